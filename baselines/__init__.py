@@ -1,0 +1,1 @@
+"""The papers' controllers as baseline policies (registry filled in by ``baselines.registry``)."""

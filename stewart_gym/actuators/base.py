@@ -1,0 +1,42 @@
+"""The interface between a leg's command and the force it puts on the mechanism.
+
+An actuator turns the env's normalised command into the axial force of each leg, once per physics
+step, from the leg's length and rate. Force legs, hydraulic and pneumatic cylinders all fit: they
+differ only in the internal state they integrate between commands.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+class LegActuator(ABC):
+    """Six leg actuators driven by one normalised command vector in [-1, 1]^6."""
+
+    #: Largest axial force magnitude each leg can produce, N.
+    force_limit: float
+
+    @abstractmethod
+    def reset(self, initial_force: FloatArray | None = None) -> None:
+        """Clear internal state; start from ``initial_force`` (N) where the model has a force state."""
+
+    @abstractmethod
+    def set_command(self, command: FloatArray) -> None:
+        """Latch the normalised command (already clipped to [-1, 1]) until the next call."""
+
+    @abstractmethod
+    def step(self, dt: float, leg_lengths: FloatArray, leg_rates: FloatArray) -> FloatArray:
+        """Advance ``dt`` seconds and return the six axial forces (N, positive extends the leg)."""
+
+    @abstractmethod
+    def get_state(self) -> FloatArray:
+        """Internal state as a flat array, for save/restore."""
+
+    @abstractmethod
+    def set_state(self, state: FloatArray) -> None:
+        """Restore a state returned by :meth:`get_state`."""

@@ -1,0 +1,393 @@
+"""``stewart_gym/StewartPosture-v0``: pose tracking with a force-driven 6-6 Stewart platform."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+
+from stewart_gym.actuators.force import IdealForceActuator
+from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
+from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
+from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.sim.ups_platform import UPSPlatformSim
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, make_reference
+
+POSE_LAYOUT: dict[str, slice] = {
+    "position_error": slice(0, 3),
+    "orientation_error": slice(3, 6),
+    "velocity": slice(6, 9),
+    "angular_velocity": slice(9, 12),
+    "reference_position": slice(12, 15),
+    "reference_rpy": slice(15, 18),
+    "reference_velocity": slice(18, 21),
+    "reference_angular_velocity": slice(21, 24),
+    "reference_acceleration": slice(24, 27),
+    "reference_angular_acceleration": slice(27, 30),
+    "leg_lengths": slice(30, 36),
+}
+LEG_LAYOUT: dict[str, slice] = {
+    "leg_lengths": slice(0, 6),
+    "leg_rates": slice(6, 12),
+    "reference_position": slice(12, 15),
+    "reference_rpy": slice(15, 18),
+    "reference_velocity": slice(18, 21),
+    "reference_angular_velocity": slice(21, 24),
+    "reference_acceleration": slice(24, 27),
+    "reference_angular_acceleration": slice(27, 30),
+}
+_BOUNDS: dict[str, float] = {
+    "position_error": 1.0,
+    "orientation_error": math.pi,
+    "velocity": 5.0,
+    "angular_velocity": 10.0,
+    "reference_position": 3.0,
+    "reference_rpy": math.pi,
+    "reference_velocity": 5.0,
+    "reference_angular_velocity": 10.0,
+    "reference_acceleration": 50.0,
+    "reference_angular_acceleration": 100.0,
+    "leg_lengths": 3.0,
+    "leg_rates": 5.0,
+}
+
+
+def _box(layout: dict[str, slice]) -> spaces.Box:
+    size = max(s.stop for s in layout.values())
+    high = np.empty(size, dtype=np.float32)
+    for name, part in layout.items():
+        high[part] = _BOUNDS[name]
+    low = -high
+    for name in ("leg_lengths",):
+        low[layout[name]] = 0.0
+    return spaces.Box(low=low, high=high, dtype=np.float32)
+
+
+class StewartPostureEnv(gym.Env, EzPickle):
+    """Pose tracking with a 6-6 U-P-S Stewart platform driven by six force legs.
+
+    ## Description
+    A motion-simulator-sized Stewart platform (the symmetric 6-6 layout of seed 001 §2.1) is
+    simulated in PyBullet as a closed chain: each leg is a universal joint, a cylinder and a
+    sliding rod, pinned to the free platform by a point-to-point constraint (the spherical joint).
+    The controller sets the six axial leg forces; the platform must follow a pose reference.
+
+    Default machine (no published table survives in our copy of seed 001; these are realistic
+    figures for a small electric driving-simulator platform): base joint radius 0.8 m, platform
+    joint radius 0.5 m, pair angles 20°, home height 0.9 m (home leg length 1.043 m), moving mass
+    150 kg (frame, seat and occupant, centre of mass in the plane of the platform joints),
+    principal inertia (13, 13, 11) kg m², legs of 8 kg cylinder + 3 kg rod + 0.5 kg joint cross,
+    leg stroke 0.80-1.30 m, peak leg force 4 kN.
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``: leg force commands; ``u_i = ±1`` is ``±force_limit`` N
+    (4000 N by default), positive extends the leg. Out-of-range actions are clipped; NaN/inf or a
+    wrong shape raises ``ValueError``.
+
+    ## Observation Space
+    ``observation="pose"`` (default), 36 float32 values, world axes:
+
+    | index | quantity | unit |
+    |---|---|---|
+    | 0-2 | position error p - p_ref | m |
+    | 3-5 | orientation error, rotation vector of R R_refᵀ | rad |
+    | 6-8 | platform velocity | m/s |
+    | 9-11 | platform angular velocity | rad/s |
+    | 12-14 | reference position | m |
+    | 15-17 | reference roll, pitch, yaw (fixed axes) | rad |
+    | 18-20 | reference velocity | m/s |
+    | 21-23 | reference angular velocity | rad/s |
+    | 24-26 | reference acceleration | m/s² |
+    | 27-29 | reference angular acceleration | rad/s² |
+    | 30-35 | measured leg lengths | m |
+
+    ``observation="leg_lengths"`` (output feedback), 30 values: leg lengths (m), leg rates (m/s),
+    then the reference block (indices 12-29 as above). The index layout is published as
+    ``env.unwrapped.observation_layout``. In the ``noise`` scenario the leg sensors are noisy and
+    the pose and twist of the ``pose`` observation are computed from them by forward kinematics,
+    as a real platform without external sensors would.
+
+    ## Rewards
+    ``r = reward_position + reward_orientation + reward_effort`` with
+    ``reward_position = exp(-|e_p| / 0.02 m)``, ``reward_orientation = exp(-|e_R| / 2°)`` and
+    ``reward_effort = -0.05 mean(u²)``; each term is in ``info``. Staying alive pays, so ending an
+    episode early never raises the return.
+
+    ## Starting State
+    The platform starts at rest at the reference's pose at t = 0 (home for the built-in
+    references). ``reset(options=...)`` accepts ``reference`` (a name or a ``PoseReference``),
+    ``initial_position`` (m), ``initial_rpy`` (rad), ``initial_velocity`` (m/s) and
+    ``initial_angular_velocity`` (rad/s).
+
+    ## Episode End
+    Terminated, with ``info["termination"]`` naming the reason, when a leg leaves its stroke
+    (``"stroke_limit"``), the loop-closure gap exceeds ``gap_tolerance`` (``"loop_closure"``), or
+    the pose error exceeds 0.3 m or 30° or a value is non-finite (``"divergence"``). Truncated by
+    the registered ``max_episode_steps`` (1000 steps, 10 s).
+
+    ## Arguments
+    ``reference`` ("circle"; one of step, sine, circle, rotation, random), ``scenario``
+    ("nominal", "disturbance", "uncertainty", "noise"), ``observation`` ("pose" or
+    "leg_lengths"), ``control_dt`` (0.01 s), ``physics_dt`` (0.001 s, must divide control_dt),
+    ``platform_mass`` (150 kg), ``platform_inertia`` ((13, 13, 11) kg m²), ``force_limit``
+    (4000 N), ``actuator_time_constant`` (0 s), ``stroke`` ((0.8, 1.3) m), ``solver_iterations``
+    (50), ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10: the ``uncertainty`` payload is this
+    fraction heavier, with inertia scaled alike), ``leg_length_noise`` (1e-4 m),
+    ``leg_rate_noise`` (2e-3 m/s), ``render_mode`` (None, "rgb_array", "human").
+
+    ## Version History
+    - v0: first release.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+
+    def __init__(
+        self,
+        reference: str | PoseReference = "circle",
+        scenario: str = "nominal",
+        observation: str = "pose",
+        control_dt: float = 0.01,
+        physics_dt: float = 0.001,
+        platform_mass: float = 150.0,
+        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
+        force_limit: float = 4000.0,
+        actuator_time_constant: float = 0.0,
+        stroke: tuple[float, float] = (0.8, 1.3),
+        solver_iterations: int = 50,
+        gap_tolerance: float = 0.002,
+        mass_error: float = 0.10,
+        leg_length_noise: float = 1e-4,
+        leg_rate_noise: float = 2e-3,
+        render_mode: str | None = None,
+    ) -> None:
+        EzPickle.__init__(
+            self, reference, scenario, observation, control_dt, physics_dt, platform_mass,
+            platform_inertia, force_limit, actuator_time_constant, stroke, solver_iterations,
+            gap_tolerance, mass_error, leg_length_noise, leg_rate_noise, render_mode,
+        )
+        self.scenario = check_scenario(scenario)
+        if observation not in ("pose", "leg_lengths"):
+            raise ValueError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
+        if render_mode not in (None, "rgb_array", "human"):
+            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
+        if isinstance(reference, str) and reference not in REFERENCE_NAMES:
+            raise ValueError(f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}")
+        for name, value in (("gap_tolerance", gap_tolerance), ("leg_length_noise", leg_length_noise),
+                            ("leg_rate_noise", leg_rate_noise)):
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        if not (math.isfinite(mass_error) and mass_error > -1.0):
+            raise ValueError(f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}")
+        if int(solver_iterations) < 1:
+            raise ValueError(f"solver_iterations must be >= 1, got {solver_iterations}")
+        self.model = StewartPlatformModel(
+            geometry=StewartGeometry.motion_simulator(),
+            platform_mass=platform_mass,
+            platform_inertia=np.asarray(platform_inertia, dtype=float),
+            legs=LegMassProperties(),
+            stroke=(float(stroke[0]), float(stroke[1])),
+            force_limit=force_limit,
+            control_dt=control_dt,
+            physics_dt=physics_dt,
+        )
+        self.observation_mode = observation
+        self.observation_layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
+        self.observation_space = _box(self.observation_layout)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
+        self.render_mode = render_mode
+        self.gap_tolerance = float(gap_tolerance)
+        self.leg_length_noise = float(leg_length_noise)
+        self.leg_rate_noise = float(leg_rate_noise)
+        self._default_reference = reference
+        truth_scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
+        self.sim = UPSPlatformSim(
+            self.model,
+            IdealForceActuator(force_limit, actuator_time_constant),
+            platform_mass=platform_mass * truth_scale,
+            platform_inertia=self.model.platform_inertia * truth_scale,
+            solver_iterations=int(solver_iterations),
+            gui=render_mode == "human",
+        )
+        weight = platform_mass * self.model.gravity
+        self._schedule = platform_disturbance(weight) if scenario == "disturbance" else None
+        self._obs_low = self.observation_space.low
+        self._obs_high = self.observation_space.high
+        self.reference: PoseReference | None = None
+        self._t = 0.0
+        self._steps = 0
+        self._estimate: tuple[np.ndarray, np.ndarray] | None = None
+
+    @property
+    def dt(self) -> float:
+        """Control period, s."""
+        return self.model.control_dt
+
+    # ------------------------------------------------------------------ gymnasium API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        known = {"reference", "initial_position", "initial_rpy", "initial_velocity",
+                 "initial_angular_velocity"}
+        unknown = set(options) - known
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
+        reference = options.get("reference", self._default_reference)
+        home = self.model.home_position
+        if isinstance(reference, PoseReference):
+            self.reference = reference
+        else:
+            self.reference = make_reference(str(reference), home, rng=self.np_random)
+        start = self.reference.evaluate(0.0)
+        position = np.asarray(options.get("initial_position", start.position), dtype=float)
+        rpy = options.get("initial_rpy")
+        rotation = start.rotation if rpy is None else rpy_to_matrix(*np.asarray(rpy, float))
+        velocity = options.get("initial_velocity")
+        angular_velocity = options.get("initial_angular_velocity")
+        lengths = self.model.geometry.leg_lengths(position, rotation)
+        low, high = self.model.stroke
+        if not np.all(np.isfinite(lengths)) or np.any(lengths <= low) or np.any(lengths >= high):
+            raise ValueError(
+                f"initial pose puts leg lengths {np.round(lengths, 4)} outside the stroke {self.model.stroke}"
+            )
+        self.sim.reset(position, rotation, velocity, angular_velocity)
+        self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
+        self._t = 0.0
+        self._steps = 0
+        self._estimate = (position.copy(), rotation.copy())
+        obs, info = self._observe(np.zeros(6))
+        return obs, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if self.reference is None:
+            raise RuntimeError("call reset() before step()")
+        u = np.asarray(action, dtype=np.float64)
+        if u.shape != (6,):
+            raise ValueError(f"action must have shape (6,), got {u.shape}")
+        if not np.all(np.isfinite(u)):
+            raise ValueError(f"action must be finite, got {u}")
+        u = np.clip(u, -1.0, 1.0)
+        if self._schedule is not None:
+            wrench = self._schedule.wrench(self._t)
+            self.sim.set_external_wrench(wrench[:3], wrench[3:])
+        self.sim.step(u, self.model.substeps)
+        self._t += self.model.control_dt
+        self._steps += 1
+        obs, info = self._observe(u)
+        reward = info["reward_position"] + info["reward_orientation"] + info["reward_effort"]
+        terminated = info["termination"] is not None
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(reward), bool(terminated), False, info
+
+    # ------------------------------------------------------------------ internals
+    def _measure(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Measured leg lengths and rates, and the pose and twist a controller would compute."""
+        lengths, rates = self.sim.leg_lengths(), self.sim.leg_rates()
+        position, rotation = self.sim.platform_pose()
+        velocity, angular_velocity = self.sim.platform_twist()
+        if self.scenario != "noise":
+            return lengths, rates, position, rotation, np.concatenate((velocity, angular_velocity))
+        rng = self.np_random
+        lengths = lengths + rng.normal(0.0, self.leg_length_noise, 6)
+        rates = rates + rng.normal(0.0, self.leg_rate_noise, 6)
+        guess_p, guess_r = self._estimate if self._estimate is not None else (position, rotation)
+        try:
+            position, rotation = self.model.geometry.forward_kinematics(lengths, guess_p, guess_r)
+        except ForwardKinematicsError:
+            pass  # keep the true pose; the divergence check below ends such an episode
+        self._estimate = (position, rotation)
+        twist = np.linalg.solve(self.model.geometry.jacobian(position, rotation), rates)
+        return lengths, rates, position, rotation, twist
+
+    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
+        assert self.reference is not None
+        ref = self.reference.evaluate(self._t)
+        lengths, rates, position, rotation, twist = self._measure()
+        true_p, true_r = self.sim.platform_pose()
+        true_position_error = true_p - ref.position
+        true_orientation_error = so3_log(true_r @ ref.rotation.T)
+        layout = self.observation_layout
+        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        if self.observation_mode == "pose":
+            obs[layout["position_error"]] = position - ref.position
+            obs[layout["orientation_error"]] = so3_log(rotation @ ref.rotation.T)
+            obs[layout["velocity"]] = twist[:3]
+            obs[layout["angular_velocity"]] = twist[3:]
+        else:
+            obs[layout["leg_rates"]] = rates
+        obs[layout["leg_lengths"]] = lengths
+        obs[layout["reference_position"]] = ref.position
+        obs[layout["reference_rpy"]] = ref.rpy
+        obs[layout["reference_velocity"]] = ref.velocity
+        obs[layout["reference_angular_velocity"]] = ref.angular_velocity
+        obs[layout["reference_acceleration"]] = ref.acceleration
+        obs[layout["reference_angular_acceleration"]] = ref.angular_acceleration
+        gaps = self.sim.loop_closure_gaps()
+        termination = self._termination(
+            self.sim.leg_lengths(), gaps, true_position_error, true_orientation_error, obs
+        )
+        obs = np.clip(np.nan_to_num(obs), self._obs_low, self._obs_high).astype(np.float32)
+        position_norm = float(math.sqrt(true_position_error @ true_position_error))
+        orientation_norm = float(math.sqrt(true_orientation_error @ true_orientation_error))
+        info = {
+            "time": self._t,
+            "reward_position": math.exp(-position_norm / 0.02),
+            "reward_orientation": math.exp(-orientation_norm / math.radians(2.0)),
+            "reward_effort": -0.05 * float(u @ u) / 6.0,
+            "termination": termination,
+            "position_error": true_position_error,
+            "orientation_error": true_orientation_error,
+            "reference_position": ref.position,
+            "reference_rpy": ref.rpy,
+            "position": true_p,
+            "rpy": matrix_to_rpy(true_r),
+            "leg_forces": self.sim.leg_forces(),
+            "loop_closure_gap": float(gaps.max()),
+        }
+        return obs, info
+
+    def _termination(
+        self,
+        lengths: np.ndarray,
+        gaps: np.ndarray,
+        position_error: np.ndarray,
+        orientation_error: np.ndarray,
+        obs: np.ndarray,
+    ) -> str | None:
+        if not (np.all(np.isfinite(obs)) and np.all(np.isfinite(gaps))):
+            return "divergence"
+        if np.linalg.norm(position_error) > 0.3 or np.linalg.norm(orientation_error) > math.radians(30):
+            return "divergence"
+        low, high = self.model.stroke
+        if np.any(lengths <= low) or np.any(lengths >= high):
+            return "stroke_limit"
+        if gaps.max() > self.gap_tolerance:
+            return "loop_closure"
+        return None
+
+    # ------------------------------------------------------------------ rendering, closing
+    def render(self) -> np.ndarray | None:
+        if self.render_mode == "rgb_array":
+            return self.sim.render_rgb()
+        return None
+
+    def close(self) -> None:
+        self.sim.close()
+
+
+def pose_from_observation(
+    obs: np.ndarray, layout: dict[str, slice]
+) -> tuple[np.ndarray, np.ndarray]:
+    """Measured platform position and rotation recovered from a ``pose`` observation."""
+    ref_p = obs[layout["reference_position"]].astype(float)
+    ref_r = rpy_to_matrix(*obs[layout["reference_rpy"]].astype(float))
+    position = ref_p + obs[layout["position_error"]]
+    rotation = so3_exp(obs[layout["orientation_error"]].astype(float)) @ ref_r
+    return position, rotation

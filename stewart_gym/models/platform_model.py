@@ -1,0 +1,124 @@
+"""The nominal model of a U-P-S Stewart platform that a controller designer knows.
+
+This is what ``env.unwrapped.model`` publishes: geometry, rigid-body properties, limits and time
+steps. Scenarios may perturb the simulated truth (payload mass, inertia); this model stays nominal.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.rotations import FloatArray
+
+
+def _positive(name: str, value: float) -> float:
+    if not (math.isfinite(value) and value > 0.0):
+        raise ValueError(f"{name} must be positive and finite, got {value}")
+    return float(value)
+
+
+@dataclass(frozen=True)
+class LegMassProperties:
+    """Mass properties of one U-P-S leg (all six legs are identical).
+
+    The cylinder (actuator body with motor) turns with the universal joint at the base; its centre
+    of mass sits ``cylinder_length / 2`` up the leg axis. The rod slides in it and ends at the
+    platform's spherical joint; its centre of mass sits ``rod_length / 2`` below that joint. The
+    cross of the universal joint (``yoke_mass``) turns about the first joint axis only.
+    """
+
+    cylinder_mass: float = 8.0
+    cylinder_length: float = 0.7
+    rod_mass: float = 3.0
+    rod_length: float = 0.7
+    yoke_mass: float = 0.5
+    radius: float = 0.04
+
+    def __post_init__(self) -> None:
+        for name in ("cylinder_mass", "cylinder_length", "rod_mass", "rod_length", "yoke_mass"):
+            _positive(name, getattr(self, name))
+        _positive("radius", self.radius)
+
+
+@dataclass(frozen=True)
+class StewartPlatformModel:
+    """Nominal geometry, mass properties, limits and time steps of a force-driven Stewart platform.
+
+    The platform frame has its origin at the moving body's centre of mass (platform plus payload)
+    and its axes along the principal axes of inertia; ``platform_inertia`` holds the principal
+    moments in that frame, kg m^2. Forces are in N, lengths in m, times in s.
+    """
+
+    geometry: StewartGeometry
+    platform_mass: float
+    platform_inertia: FloatArray
+    legs: LegMassProperties
+    stroke: tuple[float, float]
+    force_limit: float
+    control_dt: float
+    physics_dt: float
+    gravity: float = 9.81
+    home_position: FloatArray = field(default=None)  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        _positive("platform_mass", self.platform_mass)
+        inertia = np.asarray(self.platform_inertia, dtype=float)
+        if inertia.shape != (3,) or not np.all(np.isfinite(inertia)) or np.any(inertia <= 0):
+            raise ValueError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
+        if 2.0 * inertia.max() > inertia.sum() * (1.0 + 1e-9):
+            raise ValueError(
+                "platform_inertia breaks the triangle inequality (a principal moment exceeds the "
+                f"sum of the other two): {inertia}"
+            )
+        object.__setattr__(self, "platform_inertia", inertia)
+        low, high = self.stroke
+        if not (0.0 < low < high and math.isfinite(high)):
+            raise ValueError(f"stroke must be (min, max) leg lengths with 0 < min < max, got {self.stroke}")
+        _positive("force_limit", self.force_limit)
+        _positive("gravity", self.gravity)
+        _positive("control_dt", self.control_dt)
+        _positive("physics_dt", self.physics_dt)
+        ratio = self.control_dt / self.physics_dt
+        if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
+            raise ValueError(
+                f"physics_dt ({self.physics_dt}) must divide control_dt ({self.control_dt}) exactly"
+            )
+        home = self.geometry.home_position if self.home_position is None else self.home_position
+        object.__setattr__(self, "home_position", np.asarray(home, dtype=float).copy())
+        home_lengths = self.geometry.leg_lengths(self.home_position, np.eye(3))
+        if np.any(home_lengths <= low) or np.any(home_lengths >= high):
+            raise ValueError(
+                f"home pose leg lengths {np.round(home_lengths, 4)} are outside the stroke {self.stroke}"
+            )
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control step."""
+        return int(round(self.control_dt / self.physics_dt))
+
+    def inertia_world(self, rotation: FloatArray) -> FloatArray:
+        """Platform inertia tensor about its centre of mass in world axes, ``R I Rᵀ``."""
+        return (rotation * self.platform_inertia) @ rotation.T
+
+    def wrench_to_leg_forces(
+        self, position: FloatArray, rotation: FloatArray, wrench: FloatArray
+    ) -> FloatArray:
+        """Leg forces whose resultant on the platform is ``wrench`` = [force, torque about the
+        centre of mass] in world axes, by solving ``Jᵀ f = wrench``."""
+        J = self.geometry.jacobian(position, rotation)
+        return np.linalg.solve(J.T, wrench)
+
+    def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
+        """Static leg forces that hold the platform still at a pose.
+
+        The platform's weight is mapped through ``J⁻ᵀ``; each rod's weight component along its
+        leg is added, since the actuator carries it axially. The transverse load of the leg masses
+        on the joints is neglected (it is below 1 % of the platform load for the defaults).
+        """
+        J = self.geometry.jacobian(position, rotation)
+        weight = np.array([0.0, 0.0, self.platform_mass * self.gravity, 0.0, 0.0, 0.0])
+        return np.linalg.solve(J.T, weight) + self.legs.rod_mass * self.gravity * J[:, 2]
