@@ -1,1 +1,10 @@
-"""The papers' controllers as baseline policies (registry filled in by ``baselines.registry``)."""
+"""The papers' controllers as baseline policies.
+
+``baselines.make("fl_lqr", env)`` builds one for an env; ``baselines.baselines_for(env_id)`` lists
+the ones that drive it. Every policy has SB3's ``predict`` and a ``reset``.
+"""
+
+from baselines.policy import BaselinePolicy, ZeroPolicy
+from baselines.registry import baselines_for, describe, make
+
+__all__ = ["BaselinePolicy", "ZeroPolicy", "baselines_for", "describe", "make"]

@@ -145,6 +145,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    env_name = "StewartPosture-v0"
 
     def __init__(
         self,

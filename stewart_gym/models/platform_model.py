@@ -112,13 +112,40 @@ class StewartPlatformModel:
         J = self.geometry.jacobian(position, rotation)
         return np.linalg.solve(J.T, wrench)
 
-    def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
-        """Static leg forces that hold the platform still at a pose.
+    def leg_gravity_wrench(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
+        """Wrench (world axes, about the centre of mass) that the legs' own weight puts on the
+        platform through the spherical joints.
 
-        The platform's weight is mapped through ``J⁻ᵀ``; each rod's weight component along its
-        leg is added, since the actuator carries it axially. The transverse load of the leg masses
-        on the joints is neglected (it is below 1 % of the platform load for the defaults).
+        A leg hangs between its universal joint and the platform; with no moment transmitted
+        across the leg axis, the platform joint carries ``(c / l) g⊥`` with
+        ``c = m_cyl l_cyl / 2 + m_rod (l - l_rod / 2)`` the leg's first mass moment about the
+        universal joint and ``g⊥`` gravity's component across the leg.
         """
+        vectors = self.geometry.leg_vectors(position, rotation)
+        lengths = np.linalg.norm(vectors, axis=1)
+        n = vectors / lengths[:, None]
+        legs = self.legs
+        moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
+            lengths - legs.rod_length / 2
+        )
+        g = np.array([0.0, 0.0, -self.gravity])
+        across = g[None, :] - (n @ g)[:, None] * n
+        loads = (moment / lengths)[:, None] * across
+        arms = self.geometry.platform_points @ rotation.T
+        return np.concatenate((loads.sum(axis=0), np.cross(arms, loads).sum(axis=0)))
+
+    def wrench_to_leg_forces_with_legs(
+        self, position: FloatArray, rotation: FloatArray, wrench: FloatArray
+    ) -> FloatArray:
+        """Actuator forces that put ``wrench`` on the platform once the legs' own weight is
+        accounted for: the weight each leg hangs on the platform and the rod's weight that the
+        actuator carries along the axis. Leg inertia is neglected."""
         J = self.geometry.jacobian(position, rotation)
+        platform_part = wrench - self.leg_gravity_wrench(position, rotation)
+        return np.linalg.solve(J.T, platform_part) + self.legs.rod_mass * self.gravity * J[:, 2]
+
+    def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
+        """Static actuator forces that hold the platform still at a pose (platform and leg
+        weights)."""
         weight = np.array([0.0, 0.0, self.platform_mass * self.gravity, 0.0, 0.0, 0.0])
-        return np.linalg.solve(J.T, weight) + self.legs.rod_mass * self.gravity * J[:, 2]
+        return self.wrench_to_leg_forces_with_legs(position, rotation, weight)

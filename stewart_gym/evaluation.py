@@ -1,0 +1,194 @@
+"""Episode runner and metrics shared by the CLI, the tests and the agents.
+
+Any object with SB3's ``predict(obs, state, episode_start, deterministic)`` (and optionally
+``reset()``) is a policy here. Metrics carry their unit in their name; the summary of a set of
+episodes gives ``mean``, ``std`` and ``worst`` for every metric.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import gymnasium as gym
+import numpy as np
+
+AXES_POSITION = ("x", "y", "z")
+AXES_ORIENTATION = ("roll", "pitch", "yaw")
+
+
+class Policy(Protocol):
+    def predict(
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: np.ndarray | None = None,
+        deterministic: bool = True,
+    ) -> tuple[np.ndarray, Any]: ...
+
+
+@dataclass
+class Trajectory:
+    """Per-step record of one episode (arrays stacked over steps)."""
+
+    time: list[float] = field(default_factory=list)
+    info: list[dict[str, Any]] = field(default_factory=list)
+    actions: list[np.ndarray] = field(default_factory=list)
+    rewards: list[float] = field(default_factory=list)
+    frames: list[np.ndarray] = field(default_factory=list)
+
+    def stack(self, key: str) -> np.ndarray:
+        return np.array([i[key] for i in self.info], dtype=float)
+
+
+@dataclass
+class EpisodeResult:
+    metrics: dict[str, float]
+    trajectory: Trajectory
+    termination: str | None
+
+
+def _lower_is_better(name: str) -> bool:
+    return name not in ("return", "episode_length")
+
+
+def pose_tracking_metrics(trajectory: Trajectory) -> dict[str, float]:
+    """Tracking error per axis (mm, deg), leg force (N) from the envs' ``info`` records."""
+    metrics: dict[str, float] = {}
+    if not trajectory.info:
+        return metrics
+    first = trajectory.info[0]
+    if "position_error" in first:
+        e = trajectory.stack("position_error") * 1e3
+        metrics["rmse_position_mm"] = float(np.sqrt(np.mean(np.sum(e**2, axis=1))))
+        metrics["max_position_error_mm"] = float(np.max(np.linalg.norm(e, axis=1)))
+        for k, axis in enumerate(AXES_POSITION):
+            metrics[f"rmse_{axis}_mm"] = float(np.sqrt(np.mean(e[:, k] ** 2)))
+            metrics[f"max_error_{axis}_mm"] = float(np.max(np.abs(e[:, k])))
+    if "orientation_error" in first:
+        e = np.degrees(trajectory.stack("orientation_error"))
+        metrics["rmse_orientation_deg"] = float(np.sqrt(np.mean(np.sum(e**2, axis=1))))
+        metrics["max_orientation_error_deg"] = float(np.max(np.linalg.norm(e, axis=1)))
+        for k, axis in enumerate(AXES_ORIENTATION):
+            metrics[f"rmse_{axis}_deg"] = float(np.sqrt(np.mean(e[:, k] ** 2)))
+            metrics[f"max_error_{axis}_deg"] = float(np.max(np.abs(e[:, k])))
+    if "leg_forces" in first:
+        f = trajectory.stack("leg_forces")
+        metrics["rms_force_n"] = float(np.sqrt(np.mean(f**2)))
+        metrics["peak_force_n"] = float(np.max(np.abs(f)))
+    return metrics
+
+
+def run_episode(
+    env: gym.Env,
+    policy: Policy,
+    seed: int | None = None,
+    options: dict[str, Any] | None = None,
+    record_frames: bool = False,
+) -> EpisodeResult:
+    """Run one episode to termination or truncation and compute its metrics."""
+    if hasattr(policy, "reset"):
+        policy.reset()
+    obs, _ = env.reset(seed=seed, options=options)
+    trajectory = Trajectory()
+    if record_frames:
+        trajectory.frames.append(env.render())
+    episode_start = np.array([True])
+    termination: str | None = None
+    while True:
+        action, _ = policy.predict(obs, state=None, episode_start=episode_start, deterministic=True)
+        episode_start = np.array([False])
+        obs, reward, terminated, truncated, info = env.step(action)
+        trajectory.time.append(float(info.get("time", len(trajectory.time) * env.unwrapped.dt)))
+        trajectory.info.append(info)
+        trajectory.actions.append(np.asarray(action, dtype=float))
+        trajectory.rewards.append(float(reward))
+        if record_frames:
+            trajectory.frames.append(env.render())
+        if terminated or truncated:
+            termination = info.get("termination") if terminated else None
+            if terminated and termination is None:
+                termination = "terminated"
+            break
+    metrics = pose_tracking_metrics(trajectory)
+    metrics["return"] = float(np.sum(trajectory.rewards))
+    metrics["episode_length"] = float(len(trajectory.rewards))
+    metrics["failure_rate"] = 1.0 if termination is not None else 0.0
+    return EpisodeResult(metrics=metrics, trajectory=trajectory, termination=termination)
+
+
+def summarize(episodes: Sequence[dict[str, float]]) -> dict[str, dict[str, float]]:
+    """``{metric: {mean, std, worst}}`` over episodes; worst is the max, or the min for return."""
+    names = sorted({k for e in episodes for k in e})
+    summary: dict[str, dict[str, float]] = {}
+    for name in names:
+        values = np.array([e[name] for e in episodes if name in e], dtype=float)
+        worst = float(values.max() if _lower_is_better(name) else values.min())
+        summary[name] = {
+            "mean": float(values.mean()),
+            "std": float(values.std()),
+            "worst": worst,
+        }
+    return summary
+
+
+@dataclass
+class Evaluation:
+    policy: str
+    scenario: str
+    episodes: list[dict[str, float]]
+    terminations: list[str | None]
+
+    def summary(self) -> dict[str, dict[str, float]]:
+        return summarize(self.episodes)
+
+    def row(self) -> dict[str, Any]:
+        """One JSON row of ``stewart-gym compare``: policy, scenario, episodes, then metrics."""
+        return {
+            "policy": self.policy,
+            "scenario": self.scenario,
+            "episodes": len(self.episodes),
+            **self.summary(),
+        }
+
+
+def evaluate(
+    make_env: Callable[[], gym.Env],
+    make_policy: Callable[[gym.Env], Policy],
+    policy_name: str,
+    scenario: str,
+    episodes: int = 3,
+    seed: int = 0,
+    progress: Callable[[int, int, EpisodeResult], None] | None = None,
+) -> Evaluation:
+    """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) in one env instance."""
+    if episodes < 1:
+        raise ValueError(f"episodes must be >= 1, got {episodes}")
+    env = make_env()
+    try:
+        policy = make_policy(env)
+        results: list[dict[str, float]] = []
+        terminations: list[str | None] = []
+        for k in range(episodes):
+            result = run_episode(env, policy, seed=seed + k)
+            results.append(result.metrics)
+            terminations.append(result.termination)
+            if progress is not None:
+                progress(k + 1, episodes, result)
+    finally:
+        env.close()
+    return Evaluation(policy_name, scenario, results, terminations)
+
+
+def format_value(value: float) -> str:
+    """Compact number formatting for tables."""
+    if not math.isfinite(value):
+        return str(value)
+    magnitude = abs(value)
+    if magnitude >= 1000:
+        return f"{value:.0f}"
+    if magnitude >= 10:
+        return f"{value:.1f}"
+    return f"{value:.3g}"
