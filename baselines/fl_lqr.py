@@ -110,9 +110,7 @@ class FeedbackLinearizationLQR(BaselinePolicy):
         )
         acceleration = state.reference_acceleration - self.translation_gain @ error
         force = model.platform_mass * (acceleration + np.array([0.0, 0.0, model.gravity]))
-        torque_body = attitude_feedback_linearization(
-            state, model.platform_inertia, self.attitude_gain
-        )
+        torque_body = attitude_feedback_linearization(state, model.platform_inertia, self.attitude_gain)
         wrench = np.concatenate((force, state.rotation @ torque_body))
         if self.compensate_leg_gravity:
             leg_forces = model.wrench_to_leg_forces_with_legs(state.position, state.rotation, wrench)

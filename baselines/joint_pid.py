@@ -14,9 +14,7 @@ from baselines.policy import BaselinePolicy
 from stewart_gym.models.rotations import rpy_to_matrix
 
 
-def leg_pid_gains(
-    effective_mass: float, bandwidth: float
-) -> tuple[float, float, float, np.ndarray]:
+def leg_pid_gains(effective_mass: float, bandwidth: float) -> tuple[float, float, float, np.ndarray]:
     """PID gains that put the three closed-loop poles of ``m l̈ = f`` at ``-bandwidth``.
 
     Parameters

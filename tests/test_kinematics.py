@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import copy
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -131,12 +133,16 @@ def test_default_home_position() -> None:
     np.testing.assert_allclose(geometry.home_position, [0.1, -0.2, 0.3 + 0.8], atol=1e-15)
 
 
-def test_geometry_is_immutable() -> None:
-    geometry = StewartGeometry.motion_simulator()
+def test_geometry_is_immutable_and_copyable() -> None:
+    geometry = StewartGeometry.harib_srinivasan()
     with pytest.raises(ValueError, match="read-only"):
         geometry.base_points[0, 0] = 1.0
     with pytest.raises(AttributeError):
         geometry.home_position = np.zeros(3)
+    for clone in (copy.deepcopy(geometry), pickle.loads(pickle.dumps(geometry))):
+        np.testing.assert_array_equal(clone.base_points, geometry.base_points)
+        np.testing.assert_array_equal(clone.platform_points, geometry.platform_points)
+        np.testing.assert_array_equal(clone.home_position, geometry.home_position)
 
 
 # ------------------------------------------------------------------------- geometry validation
@@ -337,4 +343,6 @@ def test_forward_kinematics_validates_inputs() -> None:
         geometry.forward_kinematics(lengths, initial_position=np.zeros(4))
     with pytest.raises(ValueError, match="initial_rotation must be a rotation"):
         geometry.forward_kinematics(lengths, initial_rotation=2.0 * np.eye(3))
+    with pytest.raises(ValueError, match="max_iterations must be >= 0"):
+        geometry.forward_kinematics(lengths, max_iterations=-1)
     assert not issubclass(ForwardKinematicsError, ValueError)

@@ -104,12 +104,10 @@ def test_matrix_to_rpy_gimbal_lock(pitch: float) -> None:
     np.testing.assert_allclose(rpy_to_matrix(*rpy), R, atol=1e-12)
 
 
-# Within ~1.4e-6 rad of the lock, matrix_to_rpy takes the gimbal-lock branch (its test is
-# 1 - |R[2, 0]| < 1e-12) and assumes cos(pitch) = 0, so the matrix comes back off by ~that much.
-GIMBAL_BUG = pytest.mark.xfail(strict=True, reason="matrix_to_rpy near gimbal lock (see comment)")
+# Close to gimbal lock a branch that assumes cos(pitch) = 0 would rebuild the matrix off by ~d.
 
 
-@pytest.mark.parametrize("d", [1e-2, 1e-4, pytest.param(1e-6, marks=GIMBAL_BUG)])
+@pytest.mark.parametrize("d", [1e-2, 1e-4, 1e-6])
 @pytest.mark.parametrize("sign", [1.0, -1.0])
 def test_matrix_to_rpy_near_gimbal_lock(d: float, sign: float) -> None:
     R = rpy_to_matrix(0.4, sign * (math.pi / 2 - d), -0.9)
@@ -256,10 +254,8 @@ def test_so3_log_small_and_moderate_angles(angle: float) -> None:
     np.testing.assert_allclose(so3_log(so3_exp(w)), w, rtol=1e-9, atol=1e-20)
 
 
-# The near-pi branch of so3_log takes the axis from 0.5 * (R + I), which still holds the
-# antisymmetric part 0.5 * sin(angle) * S(axis): for angle = pi - d the axis is off by ~d (2e-4 rad
-# at d = 1e-4). The other failures come from acos(trace) near -1 (~1.5e-8 rad at d = 0).
-NEAR_PI_BUG = pytest.mark.xfail(strict=True, reason="so3_log near pi is inaccurate (see comment)")
+# Near pi, taking the axis from 0.5 (R + I) (which keeps the antisymmetric part) is off by ~2d, and
+# acos(trace) loses ~1.5e-8 rad at d = 0: these cases guard against both.
 
 
 @pytest.mark.parametrize(
@@ -267,10 +263,10 @@ NEAR_PI_BUG = pytest.mark.xfail(strict=True, reason="so3_log near pi is inaccura
     [
         1e-1,
         1e-2,
-        pytest.param(3e-4, marks=NEAR_PI_BUG),
-        pytest.param(1e-4, marks=NEAR_PI_BUG),
-        pytest.param(1e-6, marks=NEAR_PI_BUG),
-        pytest.param(0.0, marks=NEAR_PI_BUG),
+        3e-4,
+        1e-4,
+        1e-6,
+        0.0,
     ],
 )
 def test_so3_log_near_pi_accuracy(d: float) -> None:

@@ -20,6 +20,14 @@ class LegActuator(ABC):
 
     #: Largest axial force magnitude each leg can produce, N.
     force_limit: float
+    #: True when :meth:`step` needs the current leg lengths and rates (read every physics step).
+    needs_leg_state: bool = False
+
+    @property
+    def holds_force(self) -> bool:
+        """True when the force stays constant between commands (the sim then sends it once per
+        control step instead of recomputing it every physics step)."""
+        return False
 
     @abstractmethod
     def reset(self, initial_force: FloatArray | None = None) -> None:

@@ -33,9 +33,15 @@ class IdealForceActuator(LegActuator):
         self._decay_dt = -1.0
         self._blend = 1.0
 
+    @property
+    def holds_force(self) -> bool:
+        return self.time_constant == 0.0
+
     def reset(self, initial_force: FloatArray | None = None) -> None:
-        self._force = np.zeros(6) if initial_force is None else np.clip(
-            np.asarray(initial_force, dtype=float), -self.force_limit, self.force_limit
+        self._force = (
+            np.zeros(6)
+            if initial_force is None
+            else np.clip(np.asarray(initial_force, dtype=float), -self.force_limit, self.force_limit)
         )
         self._target = self._force.copy()
 

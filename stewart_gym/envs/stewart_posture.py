@@ -14,7 +14,7 @@ from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
-from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.models.rotations import rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, make_reference
 
@@ -167,9 +167,23 @@ class StewartPostureEnv(gym.Env, EzPickle):
         render_mode: str | None = None,
     ) -> None:
         EzPickle.__init__(
-            self, reference, scenario, observation, control_dt, physics_dt, platform_mass,
-            platform_inertia, force_limit, actuator_time_constant, stroke, solver_iterations,
-            gap_tolerance, mass_error, leg_length_noise, leg_rate_noise, render_mode,
+            self,
+            reference,
+            scenario,
+            observation,
+            control_dt,
+            physics_dt,
+            platform_mass,
+            platform_inertia,
+            force_limit,
+            actuator_time_constant,
+            stroke,
+            solver_iterations,
+            gap_tolerance,
+            mass_error,
+            leg_length_noise,
+            leg_rate_noise,
+            render_mode,
         )
         self.scenario = check_scenario(scenario)
         if observation not in ("pose", "leg_lengths"):
@@ -178,8 +192,11 @@ class StewartPostureEnv(gym.Env, EzPickle):
             raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
         if isinstance(reference, str) and reference not in REFERENCE_NAMES:
             raise ValueError(f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}")
-        for name, value in (("gap_tolerance", gap_tolerance), ("leg_length_noise", leg_length_noise),
-                            ("leg_rate_noise", leg_rate_noise)):
+        for name, value in (
+            ("gap_tolerance", gap_tolerance),
+            ("leg_length_noise", leg_length_noise),
+            ("leg_rate_noise", leg_rate_noise),
+        ):
             if not (math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be finite and >= 0, got {value}")
         if not (math.isfinite(mass_error) and mass_error > -1.0):
@@ -234,8 +251,13 @@ class StewartPostureEnv(gym.Env, EzPickle):
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
         options = dict(options or {})
-        known = {"reference", "initial_position", "initial_rpy", "initial_velocity",
-                 "initial_angular_velocity"}
+        known = {
+            "reference",
+            "initial_position",
+            "initial_rpy",
+            "initial_velocity",
+            "initial_angular_velocity",
+        }
         unknown = set(options) - known
         if unknown:
             raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
@@ -271,9 +293,9 @@ class StewartPostureEnv(gym.Env, EzPickle):
         u = np.asarray(action, dtype=np.float64)
         if u.shape != (6,):
             raise ValueError(f"action must have shape (6,), got {u.shape}")
-        if not np.all(np.isfinite(u)):
+        if not np.isfinite(u).all():
             raise ValueError(f"action must be finite, got {u}")
-        u = np.clip(u, -1.0, 1.0)
+        u = np.minimum(np.maximum(u, -1.0), 1.0)
         if self._schedule is not None:
             wrench = self._schedule.wrench(self._t)
             self.sim.set_external_wrench(wrench[:3], wrench[3:])
@@ -286,6 +308,11 @@ class StewartPostureEnv(gym.Env, EzPickle):
         if self.render_mode == "human":
             self.render()
         return obs, float(reward), bool(terminated), False, info
+
+    def hold_action(self) -> np.ndarray:
+        """The normalised action that holds the nominal platform still at home (for benchmarks)."""
+        forces = self.model.gravity_leg_forces(self.model.home_position, np.eye(3))
+        return (forces / self.model.force_limit).astype(np.float32)
 
     # ------------------------------------------------------------------ internals
     def _measure(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -310,33 +337,39 @@ class StewartPostureEnv(gym.Env, EzPickle):
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
         ref = self.reference.evaluate(self._t)
-        lengths, rates, position, rotation, twist = self._measure()
-        true_p, true_r = self.sim.platform_pose()
+        sim = self.sim
+        true_p, true_r = sim._position, sim._rotation
         true_position_error = true_p - ref.position
         true_orientation_error = so3_log(true_r @ ref.rotation.T)
-        layout = self.observation_layout
         obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
-        if self.observation_mode == "pose":
-            obs[layout["position_error"]] = position - ref.position
-            obs[layout["orientation_error"]] = so3_log(rotation @ ref.rotation.T)
-            obs[layout["velocity"]] = twist[:3]
-            obs[layout["angular_velocity"]] = twist[3:]
+        if self.scenario == "noise":
+            lengths, rates, position, rotation, twist = self._measure()
+            position_error = position - ref.position
+            orientation_error = so3_log(rotation @ ref.rotation.T)
         else:
-            obs[layout["leg_rates"]] = rates
-        obs[layout["leg_lengths"]] = lengths
-        obs[layout["reference_position"]] = ref.position
-        obs[layout["reference_rpy"]] = ref.rpy
-        obs[layout["reference_velocity"]] = ref.velocity
-        obs[layout["reference_angular_velocity"]] = ref.angular_velocity
-        obs[layout["reference_acceleration"]] = ref.acceleration
-        obs[layout["reference_angular_acceleration"]] = ref.angular_acceleration
-        gaps = self.sim.loop_closure_gaps()
-        termination = self._termination(
-            self.sim.leg_lengths(), gaps, true_position_error, true_orientation_error, obs
-        )
-        obs = np.clip(np.nan_to_num(obs), self._obs_low, self._obs_high).astype(np.float32)
-        position_norm = float(math.sqrt(true_position_error @ true_position_error))
-        orientation_norm = float(math.sqrt(true_orientation_error @ true_orientation_error))
+            lengths, rates = sim._lengths, sim._rates
+            position_error, orientation_error = true_position_error, true_orientation_error
+            twist = (sim._velocity, sim._angular_velocity)
+        if self.observation_mode == "pose":
+            obs[0:3] = position_error
+            obs[3:6] = orientation_error
+            obs[6:9] = twist[0] if isinstance(twist, tuple) else twist[:3]
+            obs[9:12] = twist[1] if isinstance(twist, tuple) else twist[3:]
+            obs[30:36] = lengths
+        else:
+            obs[0:6] = lengths
+            obs[6:12] = rates
+        obs[12:15] = ref.position
+        obs[15:18] = ref.rpy
+        obs[18:21] = ref.velocity
+        obs[21:24] = ref.angular_velocity
+        obs[24:27] = ref.acceleration
+        obs[27:30] = ref.angular_acceleration
+        gap = float(sim.loop_closure_gaps().max())
+        position_norm = math.sqrt(float(true_position_error @ true_position_error))
+        orientation_norm = math.sqrt(float(true_orientation_error @ true_orientation_error))
+        termination = self._termination(sim._lengths, gap, position_norm, orientation_norm, obs)
+        obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
             "time": self._t,
             "reward_position": math.exp(-position_norm / 0.02),
@@ -347,29 +380,36 @@ class StewartPostureEnv(gym.Env, EzPickle):
             "orientation_error": true_orientation_error,
             "reference_position": ref.position,
             "reference_rpy": ref.rpy,
-            "position": true_p,
-            "rpy": matrix_to_rpy(true_r),
-            "leg_forces": self.sim.leg_forces(),
-            "loop_closure_gap": float(gaps.max()),
+            "position": true_p.copy(),
+            # the platform never nears gimbal lock (tilt is capped at 30 degrees)
+            "rpy": np.array(
+                (
+                    math.atan2(true_r[2, 1], true_r[2, 2]),
+                    -math.asin(max(-1.0, min(1.0, true_r[2, 0]))),
+                    math.atan2(true_r[1, 0], true_r[0, 0]),
+                )
+            ),
+            "leg_forces": sim._forces.copy(),
+            "loop_closure_gap": gap,
         }
         return obs, info
 
     def _termination(
         self,
         lengths: np.ndarray,
-        gaps: np.ndarray,
-        position_error: np.ndarray,
-        orientation_error: np.ndarray,
+        gap: float,
+        position_error: float,
+        orientation_error: float,
         obs: np.ndarray,
     ) -> str | None:
-        if not (np.all(np.isfinite(obs)) and np.all(np.isfinite(gaps))):
+        if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
-        if np.linalg.norm(position_error) > 0.3 or np.linalg.norm(orientation_error) > math.radians(30):
+        if position_error > 0.3 or orientation_error > math.radians(30):
             return "divergence"
         low, high = self.model.stroke
-        if np.any(lengths <= low) or np.any(lengths >= high):
+        if float(lengths.min()) <= low or float(lengths.max()) >= high:
             return "stroke_limit"
-        if gaps.max() > self.gap_tolerance:
+        if gap > self.gap_tolerance:
             return "loop_closure"
         return None
 
@@ -383,9 +423,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
         self.sim.close()
 
 
-def pose_from_observation(
-    obs: np.ndarray, layout: dict[str, slice]
-) -> tuple[np.ndarray, np.ndarray]:
+def pose_from_observation(obs: np.ndarray, layout: dict[str, slice]) -> tuple[np.ndarray, np.ndarray]:
     """Measured platform position and rotation recovered from a ``pose`` observation."""
     ref_p = obs[layout["reference_position"]].astype(float)
     ref_r = rpy_to_matrix(*obs[layout["reference_rpy"]].astype(float))

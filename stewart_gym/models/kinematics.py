@@ -49,9 +49,7 @@ def _cross_rows(u: FloatArray, w: FloatArray) -> FloatArray:
     return uu[:, 1:4] * ww[:, 2:5] - uu[:, 2:5] * ww[:, 1:4]
 
 
-def _as_array(
-    value: ArrayLike, shape: tuple[int, ...], name: str, error: type[Exception]
-) -> FloatArray:
+def _as_array(value: ArrayLike, shape: tuple[int, ...], name: str, error: type[Exception]) -> FloatArray:
     """``value`` as a finite float array of ``shape``, else ``error`` naming ``name``."""
     try:
         array = np.array(value, dtype=float)
@@ -133,9 +131,7 @@ class StewartGeometry:
         base = _validate_points(base_points, "base_points")
         platform = _validate_points(platform_points, "platform_points")
         if home_position is None:
-            radii = [
-                np.linalg.norm(pts - pts.mean(axis=0), axis=1).max() for pts in (base, platform)
-            ]
+            radii = [np.linalg.norm(pts - pts.mean(axis=0), axis=1).max() for pts in (base, platform)]
             home = base.mean(axis=0) + np.array([0.0, 0.0, max(radii)])
         else:
             home = _as_array(home_position, (3,), "home_position", GeometryError)
@@ -147,6 +143,10 @@ class StewartGeometry:
 
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError(f"{type(self).__name__} is immutable")
+
+    def __reduce__(self) -> tuple[type[StewartGeometry], tuple[FloatArray, ...]]:
+        # Needed by copy and pickle, which would otherwise hit the read-only __setattr__.
+        return type(self), (self.base_points, self.platform_points, self.home_position)
 
     def __repr__(self) -> str:
         return (
@@ -265,9 +265,7 @@ class StewartGeometry:
 
     # ---------------------------------------------------------------------- inverse kinematics
 
-    def _legs(
-        self, position: FloatArray, rotation: FloatArray
-    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def _legs(self, position: FloatArray, rotation: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
         """Unvalidated ``(R b_i, L_i, |L_i|)`` for the hot path."""
         rotated = self.platform_points @ rotation.T
         legs = rotated + (position - self.base_points)
@@ -392,6 +390,8 @@ class StewartGeometry:
         residual : float
             Largest absolute leg-length error at the returned pose (m).
         """
+        if max_iterations < 0:
+            raise ValueError(f"max_iterations must be >= 0, got {max_iterations}")
         target = _as_array(leg_lengths, (N_LEGS,), "leg_lengths", ValueError)
         if target.min() <= 0.0:
             raise ValueError(f"leg_lengths must be > 0, got {target.tolist()}")

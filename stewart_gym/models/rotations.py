@@ -50,27 +50,25 @@ def so3_exp(rotation_vector: ArrayLike) -> FloatArray:
     K = skew(w)
     if angle < 1e-8:
         return np.eye(3) + K + 0.5 * (K @ K)
-    return (
-        np.eye(3) + (math.sin(angle) / angle) * K + ((1.0 - math.cos(angle)) / angle**2) * (K @ K)
-    )
+    return np.eye(3) + (math.sin(angle) / angle) * K + ((1.0 - math.cos(angle)) / angle**2) * (K @ K)
 
 
 def so3_log(rotation: ArrayLike) -> FloatArray:
     """Rotation vector (axis times angle, angle in [0, pi]) of a rotation matrix."""
     R = np.asarray(rotation, dtype=float)
-    cos_angle = max(-1.0, min(1.0, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)))
-    angle = math.acos(cos_angle)
     vee = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    cos_angle = 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)
+    angle = math.atan2(0.5 * math.sqrt(float(vee @ vee)), cos_angle)
     if angle < 1e-6:
         return 0.5 * vee
-    if angle > math.pi - 1e-4:
-        # Near pi the antisymmetric part vanishes: take the axis from the symmetric part.
-        B = 0.5 * (R + np.eye(3))
+    if angle > 0.9 * math.pi:
+        # Near pi the antisymmetric part vanishes: the symmetric part is cos I + (1 - cos) k kᵀ.
+        B = (0.5 * (R + R.T) - cos_angle * np.eye(3)) / (1.0 - cos_angle)
         k = int(np.argmax(np.diag(B)))
-        axis = B[:, k] / math.sqrt(max(B[k, k], 1e-300))
+        axis = B[:, k] / np.linalg.norm(B[:, k])
         if vee @ axis < 0.0:
             axis = -axis
-        return angle * axis / np.linalg.norm(axis)
+        return angle * axis
     return (angle / (2.0 * math.sin(angle))) * vee
 
 
@@ -89,15 +87,16 @@ def rpy_to_matrix(roll: float, pitch: float, yaw: float) -> FloatArray:
 
 
 def matrix_to_rpy(rotation: ArrayLike) -> FloatArray:
-    """Inverse of :func:`rpy_to_matrix`; pitch in [-pi/2, pi/2], yaw and roll in (-pi, pi]."""
+    """Inverse of :func:`rpy_to_matrix`; pitch in [-pi/2, pi/2], yaw and roll in (-pi, pi].
+
+    At gimbal lock (pitch = ±pi/2) only a combination of roll and yaw is defined; yaw is then 0.
+    """
     R = np.asarray(rotation, dtype=float)
-    pitch = math.asin(max(-1.0, min(1.0, -R[2, 0])))
-    if abs(R[2, 0]) < 1.0 - 1e-12:
-        roll = math.atan2(R[2, 1], R[2, 2])
-        yaw = math.atan2(R[1, 0], R[0, 0])
-    else:  # gimbal lock: only roll - yaw (or roll + yaw) is defined; put it all in roll
-        yaw = 0.0
-        roll = math.atan2(-R[1, 2], R[1, 1])
+    horizontal = math.hypot(R[0, 0], R[1, 0])
+    yaw = math.atan2(R[1, 0], R[0, 0]) if horizontal > 1e-12 else 0.0
+    pitch = math.atan2(-R[2, 0], horizontal)
+    rest = (rot_z(yaw) @ rot_y(pitch)).T @ R  # what is left is a rotation about x
+    roll = math.atan2(rest[2, 1], rest[1, 1])
     return np.array([roll, pitch, yaw])
 
 
@@ -132,7 +131,7 @@ def zxz_to_matrix(phi: float, theta: float, psi: float) -> FloatArray:
 def matrix_to_zxz(rotation: ArrayLike) -> FloatArray:
     """Inverse of :func:`zxz_to_matrix`, with theta in [0, pi]."""
     R = np.asarray(rotation, dtype=float)
-    theta = math.acos(max(-1.0, min(1.0, R[2, 2])))
+    theta = math.atan2(math.hypot(R[0, 2], R[1, 2]), R[2, 2])
     if abs(math.sin(theta)) > 1e-12:
         phi = math.atan2(R[0, 2], -R[1, 2])
         psi = math.atan2(R[2, 0], R[2, 1])
@@ -157,9 +156,7 @@ def matrix_to_quaternion(rotation: ArrayLike) -> FloatArray:
     trace = R[0, 0] + R[1, 1] + R[2, 2]
     if trace > 0.0:
         s = 2.0 * math.sqrt(trace + 1.0)
-        q = np.array(
-            [0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
-        )
+        q = np.array([0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s])
     else:
         i = int(np.argmax([R[0, 0], R[1, 1], R[2, 2]]))
         j, k = (i + 1) % 3, (i + 2) % 3

@@ -62,9 +62,7 @@ class UPSPlatformSim:
         self.actuator = actuator
         self.physics_dt = model.physics_dt
         mode = pybullet.GUI if gui else pybullet.DIRECT
-        self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(
-            connection_mode=mode
-        )
+        self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(connection_mode=mode)
         c = self._client
         c.setGravity(0.0, 0.0, -model.gravity)
         c.setPhysicsEngineParameter(
@@ -75,21 +73,33 @@ class UPSPlatformSim:
         self._u2 = [3 * i + 1 for i in range(6)]
         self._slides = [3 * i + 2 for i in range(6)]
         all_joints = list(range(18))
-        c.setJointMotorControlArray(
-            self._legs, all_joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * 18
-        )
+        c.setJointMotorControlArray(self._legs, all_joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * 18)
         for link in range(-1, 18):
-            c.changeDynamics(
-                self._legs, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0
-            )
+            c.changeDynamics(self._legs, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0)
         c.changeDynamics(self._platform, -1, linearDamping=0.0, angularDamping=0.0)
         rod_pivot = [0.0, 0.0, model.legs.rod_length / 2.0]  # joint centre in the rod's COM frame
-        for slide, b in zip(self._slides, model.geometry.platform_points):
+        for slide, b in zip(self._slides, model.geometry.platform_points, strict=True):
             c.createConstraint(
-                self._legs, slide, self._platform, -1, pybullet.JOINT_POINT2POINT,
-                [0.0, 0.0, 0.0], rod_pivot, b.tolist(),
+                self._legs,
+                slide,
+                self._platform,
+                -1,
+                pybullet.JOINT_POINT2POINT,
+                [0.0, 0.0, 0.0],
+                rod_pivot,
+                b.tolist(),
             )
+        # Bound client calls, looked up once: the client's attribute lookup costs more than the
+        # cheaper calls themselves.
+        self._set_motors = c.setJointMotorControlArray
+        self._step_physics = c.stepSimulation
+        self._joint_states = c.getJointStates
+        self._base_pose = c.getBasePositionAndOrientation
+        self._base_velocity = c.getBaseVelocity
+        self._quaternion_matrix = c.getMatrixFromQuaternion
         self._frames = leg_home_frames(model)
+        self._base_points = np.array(model.geometry.base_points)
+        self._platform_points = np.array(model.geometry.platform_points)
         self._all_joints = all_joints
         self._wrench = np.zeros(6)
         self._forces = np.zeros(6)
@@ -182,38 +192,57 @@ class UPSPlatformSim:
         actuator = self.actuator
         actuator.set_command(command)
         legs, slides, control = self._legs, self._slides, pybullet.TORQUE_CONTROL
+        set_motors, step_physics = self._set_motors, self._step_physics
         wrench = self._wrench
         apply_load = bool(np.any(wrench))
         force, torque = wrench[:3].tolist(), wrench[3:].tolist()
         lengths, rates = self._lengths, self._rates
-        needs_state = getattr(actuator, "needs_leg_state", False)
+        needs_state = actuator.needs_leg_state
+        if actuator.holds_force and not apply_load:
+            forces = actuator.step(self.physics_dt, lengths, rates)
+            force_list = forces.tolist()
+            for _ in range(substeps):
+                set_motors(legs, slides, control, forces=force_list)
+                step_physics()
+            self._forces = np.array(forces, dtype=float)
+            self._read_state()
+            return
         for _ in range(substeps):
             if needs_state:
                 states = c.getJointStates(legs, slides)
                 lengths = np.array([s[0] for s in states])
                 rates = np.array([s[1] for s in states])
             forces = actuator.step(self.physics_dt, lengths, rates)
-            c.setJointMotorControlArray(legs, slides, control, forces=forces.tolist())
+            set_motors(legs, slides, control, forces=forces.tolist())
             if apply_load:
                 position = c.getBasePositionAndOrientation(self._platform)[0]
                 c.applyExternalForce(self._platform, -1, force, position, pybullet.WORLD_FRAME)
                 c.applyExternalTorque(self._platform, -1, torque, pybullet.WORLD_FRAME)
-            c.stepSimulation()
+            step_physics()
         self._forces = np.array(forces, dtype=float)
         self._read_state()
 
+    def step_bare(self, command: np.ndarray, physics_steps: int) -> None:
+        """The least work any controller of this scene needs: a constant force command sent and
+        the physics stepped, with no state read-back. The benchmark's reference time."""
+        forces = (self.actuator.force_limit * np.asarray(command, dtype=float)).tolist()
+        legs, slides, control = self._legs, self._slides, pybullet.TORQUE_CONTROL
+        set_motors, step_physics = self._set_motors, self._step_physics
+        for _ in range(physics_steps):
+            set_motors(legs, slides, control, forces=forces)
+            step_physics()
+        self._read_state()
+
     def _read_state(self) -> None:
-        c = self.client
-        states = c.getJointStates(self._legs, self._all_joints)
+        states = self._joint_states(self._legs, self._all_joints)
         q = np.array([s[0] for s in states]).reshape(6, 3)
-        dq = np.array([s[1] for s in states]).reshape(6, 3)
         self._joint_positions = q
         self._lengths = q[:, 2].copy()
-        self._rates = dq[:, 2].copy()
-        position, orientation = c.getBasePositionAndOrientation(self._platform)
-        velocity, angular_velocity = c.getBaseVelocity(self._platform)
+        self._rates = np.array([states[k][1] for k in self._slides])
+        position, orientation = self._base_pose(self._platform)
+        velocity, angular_velocity = self._base_velocity(self._platform)
         self._position = np.array(position)
-        self._rotation = np.array(c.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        self._rotation = np.array(self._quaternion_matrix(orientation)).reshape(3, 3)
         self._velocity = np.array(velocity)
         self._angular_velocity = np.array(angular_velocity)
 
@@ -241,19 +270,20 @@ class UPSPlatformSim:
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each leg's rod end and its platform joint, m (zero for a closed loop)."""
         q = self._joint_positions
-        s1, c1 = np.sin(q[:, 0]), np.cos(q[:, 0])
-        s2, c2 = np.sin(q[:, 1]), np.cos(q[:, 1])
-        local = np.column_stack((s2, -s1 * c2, c1 * c2)) * q[:, 2:3]
-        ends = self.model.geometry.base_points + np.einsum("kij,kj->ki", self._frames, local)
-        joints = self._position + self.model.geometry.platform_points @ self._rotation.T
-        return np.linalg.norm(ends - joints, axis=1)
+        sines, cosines = np.sin(q[:, :2]), np.cos(q[:, :2])
+        local = np.empty((6, 3))
+        local[:, 0] = sines[:, 1]
+        local[:, 1] = -sines[:, 0] * cosines[:, 1]
+        local[:, 2] = cosines[:, 0] * cosines[:, 1]
+        local *= q[:, 2:3]
+        ends = self._base_points + (self._frames @ local[:, :, None])[:, :, 0]
+        gaps = ends - self._position - self._platform_points @ self._rotation.T
+        return np.sqrt((gaps * gaps).sum(axis=1))
 
     # ----------------------------------------------------------------- snapshots, rendering
     def save_state(self) -> SimSnapshot:
         """Snapshot of the whole simulation; release it with :meth:`discard_state`."""
-        return SimSnapshot(
-            self.client.saveState(), self.actuator.get_state(), self._wrench.copy()
-        )
+        return SimSnapshot(self.client.saveState(), self.actuator.get_state(), self._wrench.copy())
 
     def restore_state(self, snapshot: SimSnapshot) -> None:
         """Return to a snapshot taken by :meth:`save_state`."""
@@ -273,9 +303,7 @@ class UPSPlatformSim:
         view = c.computeViewMatrixFromYawPitchRoll(
             target.tolist(), distance=3.2, yaw=35.0, pitch=-20.0, roll=0.0, upAxisIndex=2
         )
-        projection = c.computeProjectionMatrixFOV(
-            fov=45.0, aspect=width / height, nearVal=0.05, farVal=20.0
-        )
+        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.05, farVal=20.0)
         _, _, rgba, _, _ = c.getCameraImage(
             width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
         )

@@ -68,16 +68,14 @@ def legs_urdf(model: StewartPlatformModel) -> str:
     cyl_t, cyl_a = _rod_like(legs.cylinder_mass, legs.cylinder_length, legs.radius)
     rod_t, rod_a = _rod_like(legs.rod_mass, legs.rod_length, 0.6 * legs.radius)
     yoke_i = legs.yoke_mass * legs.radius**2 / 3.0
-    for i, (point, frame) in enumerate(zip(model.geometry.base_points, leg_home_frames(model))):
+    for i, (point, frame) in enumerate(zip(model.geometry.base_points, leg_home_frames(model), strict=True)):
         roll, pitch, yaw = matrix_to_rpy(frame)
         xyz = " ".join(f"{v:.12g}" for v in point)
         parts.append(
             f'<link name="yoke_{i}">{_inertial(legs.yoke_mass, 0.0, yoke_i, yoke_i, yoke_i)}</link>'
             f'<link name="cylinder_{i}">'
             + _inertial(legs.cylinder_mass, legs.cylinder_length / 2, cyl_t, cyl_t, cyl_a)
-            + _cylinder_visual(
-                legs.cylinder_length, legs.radius, legs.cylinder_length / 2, "0.2 0.4 0.8 1"
-            )
+            + _cylinder_visual(legs.cylinder_length, legs.radius, legs.cylinder_length / 2, "0.2 0.4 0.8 1")
             + "</link>"
             f'<link name="rod_{i}">'
             + _inertial(legs.rod_mass, -legs.rod_length / 2, rod_t, rod_t, rod_a)

@@ -438,9 +438,9 @@ class CircleReference(PoseReference):
         offset = np.array([r * s, r * (1.0 - c), h * (1.0 - c)])
         # d/dt of (s, 1 - c) is (c, s) theta_dot; d/dt of (c, s) is (-s, c) theta_dot.
         velocity = np.array([r * c, r * s, h * s]) * rate
-        acceleration = np.array([r * c, r * s, h * s]) * rate_dot + np.array(
-            [-r * s, r * c, h * c]
-        ) * (rate * rate)
+        acceleration = np.array([r * c, r * s, h * s]) * rate_dot + np.array([-r * s, r * c, h * c]) * (
+            rate * rate
+        )
         return offset, velocity, acceleration, np.zeros(3), np.zeros(3), np.zeros(3)
 
 
@@ -601,9 +601,7 @@ class RandomReference(PoseReference):
         fraction = rng.uniform(self._MIN_AMPLITUDE_FRACTION, 1.0, size=(len(AXES), 1))
         bounds = np.repeat([self.max_translation, self.max_rotation], 3)[:, None]
         amplitudes = bounds * fraction * weights / weights.sum(axis=1, keepdims=True)
-        frequencies = self.max_frequency_hz * rng.uniform(
-            self._MIN_FREQUENCY_FRACTION, 1.0, size=shape
-        )
+        frequencies = self.max_frequency_hz * rng.uniform(self._MIN_FREQUENCY_FRACTION, 1.0, size=shape)
         phases = rng.uniform(0.0, 2.0 * math.pi, size=shape)
         return amplitudes, frequencies, phases
 

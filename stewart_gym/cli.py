@@ -1,0 +1,302 @@
+"""``stewart-gym``: list envs and baselines, run, compare and benchmark policies."""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import csv
+import json
+import sys
+import time
+from collections.abc import Sequence
+from typing import Any, NoReturn
+
+import gymnasium as gym
+import numpy as np
+
+import stewart_gym
+from stewart_gym.envs import ENV_IDS, canonical_env_id
+from stewart_gym.envs.scenarios import SCENARIOS, check_scenario
+from stewart_gym.evaluation import Evaluation, evaluate, format_value, run_episode
+
+TABLE_METRICS = (
+    "rmse_position_mm",
+    "max_position_error_mm",
+    "rmse_orientation_deg",
+    "max_orientation_error_deg",
+    "rms_force_n",
+    "peak_force_n",
+    "failure_rate",
+    "return",
+)
+
+
+class UsageError(Exception):
+    """Bad command-line input: reported in one line with exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(message)
+
+
+def _parse_env_kwargs(pairs: Sequence[str] | None) -> dict[str, Any]:
+    kwargs: dict[str, Any] = {}
+    for pair in pairs or ():
+        key, sep, text = pair.partition("=")
+        if not sep or not key.isidentifier():
+            raise UsageError(f"--env-kwarg expects KEY=VALUE, got {pair!r}")
+        try:
+            kwargs[key] = ast.literal_eval(text)
+        except (ValueError, SyntaxError):
+            kwargs[key] = text
+    return kwargs
+
+
+def _make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
+    try:
+        return gym.make(env_id, **{**env_kwargs, **extra})
+    except TypeError as error:  # an unknown keyword
+        raise UsageError(f"{env_id}: {error}") from None
+
+
+def _make_policy(name: str, env: gym.Env) -> Any:
+    import baselines
+
+    if name.startswith("sb3:"):
+        from agents.loading import load_agent
+
+        return load_agent(name[4:], env)
+    return baselines.make(name, env)
+
+
+def _progress(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+# ----------------------------------------------------------------------------- subcommands
+def cmd_list(args: argparse.Namespace) -> int:
+    import baselines
+
+    for env_id in ENV_IDS:
+        spec = gym.spec(env_id)
+        print(f"{env_id}  (max {spec.max_episode_steps} steps)")
+        for name in baselines.baselines_for(env_id):
+            print(f"    {name:12s} {baselines.describe(name)}")
+    print(f"scenarios: {', '.join(SCENARIOS)}")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    env_id = canonical_env_id(args.env)
+    kwargs = _parse_env_kwargs(args.env_kwarg)
+    check_scenario(args.scenario)
+    render = "rgb_array" if args.video else None
+    env = _make_env(env_id, kwargs, scenario=args.scenario, render_mode=render)
+    try:
+        policy = _make_policy(args.policy, env)
+        _progress(f"[run] {env_id} policy={args.policy} scenario={args.scenario} seed={args.seed}")
+        start = time.perf_counter()
+        result = run_episode(env, policy, seed=args.seed, record_frames=bool(args.video))
+        elapsed = time.perf_counter() - start
+    finally:
+        env.close()
+    steps = int(result.metrics["episode_length"])
+    _progress(f"[run] {steps} steps in {elapsed:.1f} s; termination: {result.termination}")
+    for name, value in result.metrics.items():
+        print(f"{name:28s} {format_value(value)}")
+    if args.plot:
+        from stewart_gym.plotting import plot_tracking
+
+        plot_tracking(result.trajectory, args.plot, title=f"{env_id} — {args.policy}")
+        _progress(f"[run] plot written to {args.plot}")
+    if args.video:
+        from stewart_gym.plotting import write_video
+
+        write_video(result.trajectory.frames, args.video, fps=int(round(1.0 / env.unwrapped.dt)))
+        _progress(f"[run] video written to {args.video}")
+    return 0
+
+
+def _table(rows: list[Evaluation]) -> str:
+    present = [m for m in TABLE_METRICS if any(m in r.summary() for r in rows)]
+    header = ["policy", "scenario", *present]
+    lines = [header]
+    for r in rows:
+        s = r.summary()
+        cells = [r.policy, r.scenario]
+        for m in present:
+            if m not in s:
+                cells.append("-")
+            elif len(r.episodes) > 1 and s[m]["std"] > 0:
+                cells.append(f"{format_value(s[m]['mean'])}±{format_value(s[m]['std'])}")
+            else:
+                cells.append(format_value(s[m]["mean"]))
+        lines.append(cells)
+    widths = [max(len(str(line[k])) for line in lines) for k in range(len(header))]
+    return "\n".join("  ".join(str(c).rjust(w) for c, w in zip(line, widths, strict=True)) for line in lines)
+
+
+def _write_csv(rows: list[dict[str, Any]], path: str) -> None:
+    metrics = sorted({k for r in rows for k, v in r.items() if isinstance(v, dict)})
+    fields = ["policy", "scenario", "episodes"]
+    fields += [f"{m}.{stat}" for m in metrics for stat in ("mean", "std", "worst")]
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        for r in rows:
+            flat = {k: r[k] for k in ("policy", "scenario", "episodes")}
+            for m in metrics:
+                for stat in ("mean", "std", "worst"):
+                    flat[f"{m}.{stat}"] = r[m][stat] if m in r else ""
+            writer.writerow(flat)
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    import baselines
+
+    env_id = canonical_env_id(args.env)
+    kwargs = _parse_env_kwargs(args.env_kwarg)
+    policies = args.policies.split(",") if args.policies else baselines.baselines_for(env_id)
+    scenarios = args.scenarios.split(",") if args.scenarios else list(SCENARIOS)
+    for scenario in scenarios:
+        check_scenario(scenario)
+    available = baselines.baselines_for(env_id)
+    for name in policies:
+        if not name.startswith("sb3:") and name not in available:
+            raise UsageError(f"unknown policy {name!r} for {env_id}; baselines: {', '.join(available)}")
+    if args.episodes < 1:
+        raise UsageError(f"--episodes must be >= 1, got {args.episodes}")
+    rows: list[Evaluation] = []
+    total = len(policies) * len(scenarios)
+    start = time.perf_counter()
+    for k, (policy, scenario) in enumerate((p, s) for p in policies for s in scenarios):
+
+        def progress(
+            done: int, n: int, result: Any, policy: str = policy, scenario: str = scenario, k: int = k
+        ) -> None:
+            _progress(
+                f"[compare {k + 1}/{total}] {policy}/{scenario} episode {done}/{n}: "
+                f"{int(result.metrics['episode_length'])} steps, "
+                f"termination {result.termination}, {time.perf_counter() - start:.0f} s"
+            )
+
+        rows.append(
+            evaluate(
+                lambda scenario=scenario: _make_env(env_id, kwargs, scenario=scenario),
+                lambda env, policy=policy: _make_policy(policy, env),
+                policy,
+                scenario,
+                episodes=args.episodes,
+                seed=args.seed,
+                progress=progress,
+            )
+        )
+    print(f"{env_id}: {args.episodes} episode(s) per cell, seed {args.seed}")
+    print(_table(rows))
+    json_rows = [r.row() for r in rows]
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(json_rows, f, indent=2)
+        _progress(f"[compare] JSON written to {args.json}")
+    if args.csv:
+        _write_csv(json_rows, args.csv)
+        _progress(f"[compare] CSV written to {args.csv}")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    env_id = canonical_env_id(args.env)
+    env = _make_env(env_id, _parse_env_kwargs(args.env_kwarg))
+    try:
+        base = env.unwrapped
+        action = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape)
+        action = np.asarray(action, dtype=np.float32)
+        substeps = base.model.substeps
+        n = args.steps
+        _progress(f"[bench] {env_id}: {n} env steps and {n * substeps} bare physics steps, 1 core")
+        env_times, bare_times = [], []
+        for _ in range(args.repeats):  # interleaved, so both see the same machine state
+            env.reset(seed=0)
+            elapsed = 0.0
+            for _ in range(n):
+                t0 = time.perf_counter()
+                _, _, terminated, truncated, _ = env.step(action)
+                elapsed += time.perf_counter() - t0
+                if terminated or truncated:
+                    env.reset()
+            env_times.append(elapsed)
+            env.reset(seed=0)
+            t0 = time.perf_counter()
+            base.sim.step_bare(action, n * substeps)
+            bare_times.append(time.perf_counter() - t0)
+        env_time, bare_time = min(env_times), min(bare_times)
+    finally:
+        env.close()
+    steps_per_s = n / env_time
+    print(f"env                      {env_id}")
+    print(f"env steps per second     {steps_per_s:.0f}")
+    print(f"real-time factor         {steps_per_s * base.dt:.1f}x  (control dt {base.dt} s)")
+    print(f"bare physics steps/s     {n * substeps / bare_time:.0f}  (physics dt {base.model.physics_dt} s)")
+    print(f"env / bare physics time  {env_time / bare_time:.3f}")
+    return 0
+
+
+# ----------------------------------------------------------------------------- parser
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="stewart-gym", description=__doc__)
+    parser.add_argument("--version", action="version", version=stewart_gym.__version__)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def env_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("env", help="env id, with or without the stewart_gym/ prefix")
+        p.add_argument(
+            "--env-kwarg",
+            action="append",
+            metavar="KEY=VALUE",
+            help="env constructor keyword (repeatable); VALUE is a Python literal or a string",
+        )
+
+    sub.add_parser("list", help="envs and their baselines").set_defaults(func=cmd_list)
+
+    run = sub.add_parser("run", help="one episode of one policy")
+    env_args(run)
+    run.add_argument("--policy", required=True, help="baseline name, or sb3:PATH to a saved agent")
+    run.add_argument("--scenario", default="nominal", help=f"one of {', '.join(SCENARIOS)}")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--plot", metavar="FILE", help="reference vs response plot (png, pdf, svg)")
+    run.add_argument("--video", metavar="FILE", help="GIF (or MP4 with imageio-ffmpeg) of the episode")
+    run.set_defaults(func=cmd_run)
+
+    compare = sub.add_parser("compare", help="table of policies x scenarios")
+    env_args(compare)
+    compare.add_argument("--policies", help="comma-separated (default: every baseline of the env)")
+    compare.add_argument("--scenarios", help=f"comma-separated (default: {','.join(SCENARIOS)})")
+    compare.add_argument("--episodes", type=int, default=3)
+    compare.add_argument("--seed", type=int, default=0)
+    compare.add_argument("--json", metavar="FILE")
+    compare.add_argument("--csv", metavar="FILE")
+    compare.set_defaults(func=cmd_compare)
+
+    bench = sub.add_parser("bench", help="env speed and its ratio to bare physics stepping")
+    env_args(bench)
+    bench.add_argument("--steps", type=int, default=1000)
+    bench.add_argument("--repeats", type=int, default=5)
+    bench.set_defaults(func=cmd_bench)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``stewart-gym`` console script."""
+    try:
+        args = build_parser().parse_args(argv)
+        return int(args.func(args))
+    except (UsageError, ValueError) as error:
+        print(f"stewart-gym: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
