@@ -13,12 +13,11 @@ import tempfile
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet
-from pybullet_utils import bullet_client
 
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_exp, wxyz_to_xyzw
+from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
 from stewart_gym.sim.urdf_builder import leg_home_frames, legs_urdf, platform_urdf
 
 
@@ -62,7 +61,8 @@ class UPSPlatformSim:
         self.actuator = actuator
         self.physics_dt = model.physics_dt
         mode = pybullet.GUI if gui else pybullet.DIRECT
-        self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(connection_mode=mode)
+        with quiet_stdout():
+            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(connection_mode=mode)
         c = self._client
         c.setGravity(0.0, 0.0, -model.gravity)
         c.setPhysicsEngineParameter(

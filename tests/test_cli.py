@@ -1,0 +1,86 @@
+"""The ``stewart-gym`` command line: output, files, schema and exit codes."""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+
+import pytest
+
+from stewart_gym.cli import main
+
+
+def test_list_names_envs_and_baselines(capsys) -> None:
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    assert "stewart_gym/StewartPosture-v0" in out
+    for name in ("zero", "joint_pid", "fl_lqr"):
+        assert name in out
+
+
+def test_compare_writes_stable_json_and_csv(tmp_path, capsys) -> None:
+    json_path, csv_path = tmp_path / "rows.json", tmp_path / "rows.csv"
+    code = main(
+        [
+            "compare", "StewartPosture-v0", "--policies", "zero,fl_lqr", "--scenarios", "nominal",
+            "--episodes", "1", "--env-kwarg", "reference='rotation'",
+            "--json", str(json_path), "--csv", str(csv_path),
+        ]
+    )  # fmt: skip
+    assert code == 0
+    captured = capsys.readouterr()
+    assert "fl_lqr" in captured.out and "rmse_position_mm" in captured.out
+    assert "[compare 2/2]" in captured.err  # progress goes to stderr
+    rows = json.loads(json_path.read_text())
+    assert [(r["policy"], r["scenario"], r["episodes"]) for r in rows] == [
+        ("zero", "nominal", 1),
+        ("fl_lqr", "nominal", 1),
+    ]
+    for key in ("rmse_position_mm", "rmse_orientation_deg", "peak_force_n", "failure_rate", "return"):
+        assert set(rows[1][key]) == {"mean", "std", "worst"}
+    assert rows[0]["failure_rate"]["mean"] == 1.0 and rows[1]["failure_rate"]["mean"] == 0.0
+    assert rows[1]["rmse_position_mm"]["mean"] < 0.2
+    with open(csv_path, newline="") as f:
+        table = list(csv.DictReader(f))
+    assert table[1]["policy"] == "fl_lqr"
+    assert float(table[1]["rmse_position_mm.mean"]) == pytest.approx(rows[1]["rmse_position_mm"]["mean"])
+
+
+def test_run_writes_a_plot(tmp_path, capsys) -> None:
+    pytest.importorskip("matplotlib")
+    plot = tmp_path / "run.png"
+    args = ["run", "stewart_gym/StewartPosture-v0", "--policy", "joint_pid", "--plot", str(plot)]
+    assert main(args + ["--env-kwarg", "reference='step'"]) == 0
+    assert plot.stat().st_size > 10_000
+    assert "rmse_position_mm" in capsys.readouterr().out
+
+
+def test_bench_reports_ratio(capsys) -> None:
+    assert main(["bench", "StewartPosture-v0", "--steps", "50", "--repeats", "1"]) == 0
+    out = capsys.readouterr().out
+    ratio = float(out.split("env / bare physics time")[1].split()[0])
+    assert ratio > 1.0  # the env does everything bare stepping does, and more
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["run", "NoSuchEnv-v0", "--policy", "zero"], "unknown env"),
+        (["run", "StewartPosture-v0", "--policy", "nope"], "unknown policy"),
+        (["compare", "StewartPosture-v0", "--scenarios", "windy"], "scenario"),
+        (["compare", "StewartPosture-v0", "--policies", "nope"], "unknown policy"),
+        (["run", "StewartPosture-v0", "--policy", "zero", "--env-kwarg", "oops"], "KEY=VALUE"),
+        (["run", "StewartPosture-v0", "--policy", "zero", "--env-kwarg", "physics_dt=0.003"], "physics_dt"),
+        (["frobnicate"], "invalid choice"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(args, message) -> None:
+    done = subprocess.run(
+        [sys.executable, "-m", "stewart_gym.cli", *args], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 2
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1, done.stderr
+    assert message in lines[0] and "Traceback" not in done.stderr
