@@ -28,6 +28,7 @@ class SimSnapshot:
     bullet_state: int
     actuator_state: FloatArray
     external_wrench: FloatArray
+    leg_forces: FloatArray
 
 
 class UPSPlatformSim:
@@ -283,13 +284,16 @@ class UPSPlatformSim:
     # ----------------------------------------------------------------- snapshots, rendering
     def save_state(self) -> SimSnapshot:
         """Snapshot of the whole simulation; release it with :meth:`discard_state`."""
-        return SimSnapshot(self.client.saveState(), self.actuator.get_state(), self._wrench.copy())
+        return SimSnapshot(
+            self.client.saveState(), self.actuator.get_state(), self._wrench.copy(), self._forces.copy()
+        )
 
     def restore_state(self, snapshot: SimSnapshot) -> None:
         """Return to a snapshot taken by :meth:`save_state`."""
         self.client.restoreState(stateId=snapshot.bullet_state)
         self.actuator.set_state(snapshot.actuator_state)
         self._wrench = snapshot.external_wrench.copy()
+        self._forces = snapshot.leg_forces.copy()
         self._read_state()
 
     def discard_state(self, snapshot: SimSnapshot) -> None:
