@@ -118,8 +118,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _table(rows: list[Evaluation]) -> str:
-    present = [m for m in TABLE_METRICS if any(m in r.summary() for r in rows)]
+def _table(rows: list[Evaluation], columns: Sequence[str] = TABLE_METRICS) -> str:
+    present = [m for m in columns if any(m in r.summary() for r in rows)]
     header = ["policy", "scenario", *present]
     lines = [header]
     for r in rows:
@@ -193,7 +193,14 @@ def cmd_compare(args: argparse.Namespace) -> int:
             )
         )
     print(f"{env_id}: {args.episodes} episode(s) per cell, seed {args.seed}")
-    print(_table(rows))
+    env_class = gym.spec(env_id).entry_point
+    columns = TABLE_METRICS
+    if isinstance(env_class, str):
+        import importlib
+
+        module, name = env_class.split(":")
+        columns = getattr(getattr(importlib.import_module(module), name), "table_metrics", TABLE_METRICS)
+    print(_table(rows, columns))
     json_rows = [r.row() for r in rows]
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:

@@ -54,30 +54,47 @@ def _lower_is_better(name: str) -> bool:
     return name not in ("return", "episode_length")
 
 
-def pose_tracking_metrics(trajectory: Trajectory) -> dict[str, float]:
-    """Tracking error per axis (mm, deg), leg force (N) from the envs' ``info`` records."""
+def _error_metrics(errors: np.ndarray, scale: float, unit: str, total: str, axes: Sequence[str]) -> dict:
+    e = errors * scale
+    metrics = {
+        f"rmse_{total}_{unit}": float(np.sqrt(np.mean(np.sum(e**2, axis=1)))),
+        f"max_{total}_error_{unit}": float(np.max(np.linalg.norm(e, axis=1))),
+    }
+    for k, axis in enumerate(axes):
+        metrics[f"rmse_{axis}_{unit}"] = float(np.sqrt(np.mean(e[:, k] ** 2)))
+        metrics[f"max_error_{axis}_{unit}"] = float(np.max(np.abs(e[:, k])))
+    return metrics
+
+
+def _effort_metrics(values: np.ndarray, quantity: str, unit: str) -> dict[str, float]:
+    return {
+        f"rms_{quantity}_{unit}": float(np.sqrt(np.mean(values**2))),
+        f"peak_{quantity}_{unit}": float(np.max(np.abs(values))),
+    }
+
+
+#: info key -> function of the stacked per-step values giving named metrics. Envs of every family
+#: report their tracking error and effort under one of these keys, in SI units.
+METRIC_EXTRACTORS: dict[str, Callable[[np.ndarray], dict[str, float]]] = {
+    "position_error": lambda e: _error_metrics(e, 1e3, "mm", "position", AXES_POSITION),
+    "orientation_error": lambda e: _error_metrics(e, 180.0 / math.pi, "deg", "orientation", AXES_ORIENTATION),
+    "joint_error": lambda e: _error_metrics(
+        e, 1e3, "mrad", "joint", [f"q{k + 1}" for k in range(e.shape[1])]
+    ),
+    "leg_forces": lambda f: _effort_metrics(f, "force", "n"),
+    "joint_torques": lambda tau: _effort_metrics(tau, "torque", "nm"),
+}
+
+
+def tracking_metrics(trajectory: Trajectory) -> dict[str, float]:
+    """Every metric of :data:`METRIC_EXTRACTORS` whose info key the env reports."""
     metrics: dict[str, float] = {}
     if not trajectory.info:
         return metrics
     first = trajectory.info[0]
-    if "position_error" in first:
-        e = trajectory.stack("position_error") * 1e3
-        metrics["rmse_position_mm"] = float(np.sqrt(np.mean(np.sum(e**2, axis=1))))
-        metrics["max_position_error_mm"] = float(np.max(np.linalg.norm(e, axis=1)))
-        for k, axis in enumerate(AXES_POSITION):
-            metrics[f"rmse_{axis}_mm"] = float(np.sqrt(np.mean(e[:, k] ** 2)))
-            metrics[f"max_error_{axis}_mm"] = float(np.max(np.abs(e[:, k])))
-    if "orientation_error" in first:
-        e = np.degrees(trajectory.stack("orientation_error"))
-        metrics["rmse_orientation_deg"] = float(np.sqrt(np.mean(np.sum(e**2, axis=1))))
-        metrics["max_orientation_error_deg"] = float(np.max(np.linalg.norm(e, axis=1)))
-        for k, axis in enumerate(AXES_ORIENTATION):
-            metrics[f"rmse_{axis}_deg"] = float(np.sqrt(np.mean(e[:, k] ** 2)))
-            metrics[f"max_error_{axis}_deg"] = float(np.max(np.abs(e[:, k])))
-    if "leg_forces" in first:
-        f = trajectory.stack("leg_forces")
-        metrics["rms_force_n"] = float(np.sqrt(np.mean(f**2)))
-        metrics["peak_force_n"] = float(np.max(np.abs(f)))
+    for key, extract in METRIC_EXTRACTORS.items():
+        if key in first:
+            metrics.update(extract(trajectory.stack(key)))
     return metrics
 
 
@@ -112,7 +129,7 @@ def run_episode(
             if terminated and termination is None:
                 termination = "terminated"
             break
-    metrics = pose_tracking_metrics(trajectory)
+    metrics = tracking_metrics(trajectory)
     metrics["return"] = float(np.sum(trajectory.rewards))
     metrics["episode_length"] = float(len(trajectory.rewards))
     metrics["failure_rate"] = 1.0 if termination is not None else 0.0
