@@ -249,6 +249,18 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_train(args: argparse.Namespace) -> int:
+    from agents.train import train_agent
+
+    env_id = canonical_env_id(args.env)
+    kwargs = _parse_env_kwargs(args.env_kwarg)
+    _progress(f"[train] {args.algo} on {env_id} for {args.timesteps} steps, seed {args.seed}")
+    result = train_agent(env_id, args.algo, args.timesteps, args.seed, kwargs, args.out)
+    print(f"saved {result.path} after {result.timesteps} steps in {result.seconds:.1f} s")
+    print(f"evaluate it with: stewart-gym compare {env_id} --policies sb3:{result.path}")
+    return 0
+
+
 # ----------------------------------------------------------------------------- parser
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="stewart-gym", description=__doc__)
@@ -284,6 +296,14 @@ def build_parser() -> argparse.ArgumentParser:
     compare.add_argument("--json", metavar="FILE")
     compare.add_argument("--csv", metavar="FILE")
     compare.set_defaults(func=cmd_compare)
+
+    train = sub.add_parser("train", help="train a stable-baselines3 agent (needs the rl extra)")
+    env_args(train)
+    train.add_argument("--algo", default="SAC", help="SAC, TD3 or PPO")
+    train.add_argument("--timesteps", type=int, default=50_000)
+    train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--out", default="agent.zip", metavar="FILE")
+    train.set_defaults(func=cmd_train)
 
     bench = sub.add_parser("bench", help="env speed and its ratio to bare physics stepping")
     env_args(bench)
