@@ -57,6 +57,20 @@ _BOUNDS: dict[str, float] = {
 }
 
 
+def _vector_option(
+    options: dict[str, Any], name: str, default: np.ndarray | None, bound: float
+) -> np.ndarray | None:
+    """A 3-vector reset option, checked: finite, shape (3,), each component within ``bound``."""
+    if options.get(name) is None:
+        return default
+    value = np.asarray(options[name], dtype=float)
+    if value.shape != (3,) or not np.isfinite(value).all() or np.abs(value).max() > bound:
+        raise ValueError(
+            f"reset option {name!r} must be 3 finite numbers within ±{bound}, got {options[name]!r}"
+        )
+    return value
+
+
 def _box(layout: dict[str, slice]) -> spaces.Box:
     size = max(s.stop for s in layout.values())
     high = np.empty(size, dtype=np.float32)
@@ -268,11 +282,13 @@ class StewartPostureEnv(gym.Env, EzPickle):
         else:
             self.reference = make_reference(str(reference), home, rng=self.np_random)
         start = self.reference.evaluate(0.0)
-        position = np.asarray(options.get("initial_position", start.position), dtype=float)
-        rpy = options.get("initial_rpy")
-        rotation = start.rotation if rpy is None else rpy_to_matrix(*np.asarray(rpy, float))
-        velocity = options.get("initial_velocity")
-        angular_velocity = options.get("initial_angular_velocity")
+        position = _vector_option(options, "initial_position", start.position, math.inf)
+        rpy = _vector_option(options, "initial_rpy", None, math.inf)
+        rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
+        velocity = _vector_option(options, "initial_velocity", None, _BOUNDS["velocity"])
+        angular_velocity = _vector_option(
+            options, "initial_angular_velocity", None, _BOUNDS["angular_velocity"]
+        )
         lengths = self.model.geometry.leg_lengths(position, rotation)
         low, high = self.model.stroke
         if not np.all(np.isfinite(lengths)) or np.any(lengths <= low) or np.any(lengths >= high):
@@ -328,7 +344,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
         guess_p, guess_r = self._estimate if self._estimate is not None else (position, rotation)
         try:
             position, rotation = self.model.geometry.forward_kinematics(lengths, guess_p, guess_r)
-        except ForwardKinematicsError:
+        except (ForwardKinematicsError, ValueError):
             pass  # keep the true pose; the divergence check below ends such an episode
         self._estimate = (position, rotation)
         twist = np.linalg.solve(self.model.geometry.jacobian(position, rotation), rates)
@@ -369,6 +385,10 @@ class StewartPostureEnv(gym.Env, EzPickle):
         position_norm = math.sqrt(float(true_position_error @ true_position_error))
         orientation_norm = math.sqrt(float(true_orientation_error @ true_orientation_error))
         termination = self._termination(sim._lengths, gap, position_norm, orientation_norm, obs)
+        if termination == "divergence":
+            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
+            position_norm = position_norm if math.isfinite(position_norm) else 1.0
+            orientation_norm = orientation_norm if math.isfinite(orientation_norm) else 1.0
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
             "time": self._t,

@@ -1,0 +1,501 @@
+"""Contract tests that every registered env inherits (DESIGN.md, "Contracts: Environments").
+
+Each test is parametrized over ``stewart_gym.ENV_IDS`` through the ``env_id`` fixture of
+``conftest.py``, so a new env gets the whole file for free. Tests of a feature that only some
+envs have (the Stewart platform's static model, the ``leg_lengths`` observation) skip envs that
+lack it. Episodes are short: the whole file runs in well under a minute on two cores.
+"""
+
+from __future__ import annotations
+
+import math
+import pickle
+import warnings
+from collections.abc import Callable, Iterator
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gymnasium_check_env
+from gymnasium.utils.passive_env_checker import env_render_passive_checker
+
+from stewart_gym.envs.scenarios import SCENARIOS
+from stewart_gym.models.rotations import rpy_to_matrix
+
+MakeEnv = Callable[..., gym.Env]
+
+#: Warnings the env checkers may emit without failing the test, as (category, message part).
+#: Empty on purpose: every warning the checkers raise is a contract violation to fix in the env.
+ALLOWED_CHECKER_WARNINGS: tuple[tuple[type[Warning], str], ...] = ()
+
+#: Constructor keywords that exercise each env's randomness: the noisy-sensor scenario (noise drawn
+#: from ``np_random``) and the randomly drawn reference. Scenario names are shared by all envs
+#: (DESIGN.md); ``reference`` is a keyword of the pose-tracking envs.
+RANDOM_VARIANTS: list[dict[str, Any]] = [
+    {},
+    {"scenario": "noise"},
+    {"reference": "random"},
+    {"scenario": "noise", "reference": "random"},
+]
+VARIANT_IDS = ["default", "noise", "random_reference", "noise_random_reference"]
+
+SEED = 1234
+
+
+# ---------------------------------------------------------------------------------------- helpers
+def _actions(env: gym.Env, n: int, seed: int, scale: float = 1.0) -> list[np.ndarray]:
+    """``n`` uniform random actions over the action box (times ``scale``), float32."""
+    rng = np.random.default_rng(seed)
+    space = env.action_space
+    return [(scale * rng.uniform(space.low, space.high)).astype(space.dtype) for _ in range(n)]
+
+
+def _assert_same_info(a: dict[str, Any], b: dict[str, Any], where: str = "") -> None:
+    assert a.keys() == b.keys(), where
+    for key in a:
+        x, y = a[key], b[key]
+        if isinstance(x, (np.ndarray, np.number, float, int)) and not isinstance(x, bool):
+            assert np.array_equal(x, y), f"info[{key!r}] differs {where}: {x} != {y}"
+        else:
+            assert type(x) is type(y) and x == y, f"info[{key!r}] differs {where}: {x} != {y}"
+
+
+def _assert_same_step(a: tuple, b: tuple, where: str = "") -> None:
+    obs_a, reward_a, term_a, trunc_a, info_a = a
+    obs_b, reward_b, term_b, trunc_b, info_b = b
+    assert np.array_equal(obs_a, obs_b), f"observations differ {where}"
+    assert reward_a == reward_b, f"rewards differ {where}: {reward_a} != {reward_b}"
+    assert (term_a, trunc_a) == (term_b, trunc_b), f"episode ends differ {where}"
+    _assert_same_info(info_a, info_b, where)
+
+
+def _rollout(env: gym.Env, actions: list[np.ndarray], seed: int) -> Iterator[tuple]:
+    """Reset with ``seed``, then yield each step's 5-tuple, resetting (unseeded) at episode ends."""
+    yield env.reset(seed=seed)
+    for action in actions:
+        result = env.step(action)
+        yield result
+        if result[2] or result[3]:
+            yield env.reset()
+
+
+def _reward_terms(info: dict[str, Any]) -> dict[str, float]:
+    return {key: value for key, value in info.items() if key.startswith("reward_")}
+
+
+def _stewart_model(env: gym.Env) -> Any:
+    model = getattr(env.unwrapped, "model", None)
+    if not hasattr(model, "gravity_leg_forces"):
+        pytest.skip("env has no Stewart-platform static model (gravity_leg_forces)")
+    return model
+
+
+# ------------------------------------------------------------------------------------ checkers
+def _unexpected(caught: list[warnings.WarningMessage]) -> list[str]:
+    return [
+        f"{w.category.__name__}: {w.message}"
+        for w in caught
+        if not any(
+            issubclass(w.category, category) and part in str(w.message)
+            for category, part in ALLOWED_CHECKER_WARNINGS
+        )
+    ]
+
+
+@pytest.mark.parametrize("kwargs", [{}, {"scenario": "noise"}], ids=["default", "noise"])
+def test_gymnasium_env_checker(env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]) -> None:
+    env = make_env(env_id, **kwargs)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        # skip_render_check: the checker makes one env per entry of metadata["render_modes"],
+        # and "human" opens the PyBullet GUI, which aborts the whole process on a machine
+        # without a display. rgb_array rendering is checked in test_render_rgb_array.
+        gymnasium_check_env(env.unwrapped, skip_render_check=True)
+    unexpected = _unexpected(caught)
+    assert not unexpected, unexpected
+
+
+@pytest.mark.parametrize("kwargs", [{}, {"scenario": "noise"}], ids=["default", "noise"])
+def test_sb3_env_checker(env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]) -> None:
+    pytest.importorskip("stable_baselines3")
+    from stable_baselines3.common import env_checker as sb3_env_checker
+
+    env = make_env(env_id, **kwargs)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sb3_env_checker.check_env(env, warn=True)
+    unexpected = _unexpected(caught)
+    assert not unexpected, unexpected
+
+
+# --------------------------------------------------------------------------------- determinism
+@pytest.mark.parametrize("kwargs", RANDOM_VARIANTS, ids=VARIANT_IDS)
+def test_same_seed_same_trajectory_in_lockstep(
+    env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]
+) -> None:
+    env_a, env_b = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
+    actions = _actions(env_a, 150, seed=7)
+    # Interleaved: each step of env_a is followed by the same step of env_b, so any state
+    # shared between instances (a global RNG, one PyBullet client) would show up here.
+    for k, (a, b) in enumerate(
+        zip(_rollout(env_a, actions, SEED), _rollout(env_b, actions, SEED), strict=True)
+    ):
+        if len(a) == 2:  # a reset
+            assert np.array_equal(a[0], b[0]), f"reset observations differ at item {k}"
+            _assert_same_info(a[1], b[1], f"at reset item {k}")
+        else:
+            _assert_same_step(a, b, f"at item {k}")
+
+
+@pytest.mark.parametrize("kwargs", RANDOM_VARIANTS, ids=VARIANT_IDS)
+def test_seeded_reset_after_rollout_reproduces_fresh_env(
+    env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]
+) -> None:
+    fresh, used = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
+    actions = _actions(fresh, 20, seed=11)
+    used.reset(seed=99)
+    for action in _actions(used, 60, seed=12):
+        if any(used.step(action)[2:4]):
+            used.reset()
+    expected_obs, expected_info = fresh.reset(seed=SEED)
+    obs, info = used.reset(seed=SEED)
+    assert np.array_equal(obs, expected_obs)
+    _assert_same_info(info, expected_info, "at reset")
+    for k, action in enumerate(actions):
+        expected = fresh.step(action)
+        _assert_same_step(used.step(action), expected, f"at step {k}")
+        if expected[2] or expected[3]:
+            break
+
+
+@pytest.mark.parametrize("kwargs", RANDOM_VARIANTS[1:], ids=VARIANT_IDS[1:])
+def test_the_seed_drives_the_random_draws(env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]) -> None:
+    """Guards the determinism tests above against passing trivially: the draws depend on seed."""
+    env_a, env_b = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
+    actions = _actions(env_a, 10, seed=13)
+    trajectory_a = [item[0] for item in _rollout(env_a, actions, seed=1)]
+    trajectory_b = [item[0] for item in _rollout(env_b, actions, seed=2)]
+    pairs = zip(trajectory_a, trajectory_b, strict=False)  # episode ends may differ in time
+    assert any(not np.array_equal(a, b) for a, b in pairs)
+
+
+def test_returned_arrays_do_not_alias_env_state(env_id: str, make_env: MakeEnv) -> None:
+    """Scribbling over the returned observation, info arrays and the action changes nothing."""
+    env, reference = make_env(env_id, scenario="noise"), make_env(env_id, scenario="noise")
+
+    def scribble(obs: np.ndarray, info: dict[str, Any]) -> None:
+        for array in (obs, *(v for v in info.values() if isinstance(v, np.ndarray))):
+            if array.flags.writeable:
+                array[...] = 7
+
+    scribble(*env.reset(seed=SEED))
+    reference.reset(seed=SEED)
+    for k, action in enumerate(_actions(env, 30, seed=17)):
+        mine = action.astype(np.float64) * 2.0
+        copy = mine.copy()
+        result = env.step(mine)
+        assert np.array_equal(mine, copy), "step() modified the action passed in"
+        expected = reference.step(action * 2.0)
+        _assert_same_step(result, expected, f"at step {k}")
+        scribble(result[0], result[4])
+        if expected[2] or expected[3]:
+            break
+
+
+def test_pickle_round_trip_and_close_twice(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id, scenario="uncertainty")
+    env.reset(seed=3)
+    env.step(env.action_space.sample())
+    clone = pickle.loads(pickle.dumps(env))
+    try:
+        assert clone.unwrapped is not env.unwrapped
+        obs, _ = env.reset(seed=SEED)
+        clone_obs, _ = clone.reset(seed=SEED)
+        assert np.array_equal(obs, clone_obs)
+        for action in _actions(env, 5, seed=5):
+            _assert_same_step(clone.step(action), env.step(action))
+    finally:
+        clone.close()
+        clone.close()
+    env.close()
+    env.close()
+
+
+# ------------------------------------------------------------------------------------ actions
+BAD_ACTIONS = {
+    "nan": lambda a: np.where(np.arange(a.size) == 2, np.nan, a),
+    "inf": lambda a: np.where(np.arange(a.size) == 0, np.inf, a),
+    "-inf": lambda a: np.where(np.arange(a.size) == a.size - 1, -np.inf, a),
+    "short": lambda a: a[:-1],
+    "long": lambda a: np.append(a, 0.0),
+    "column": lambda a: a.reshape(-1, 1),
+    "batched": lambda a: a[None, :],
+    "scalar": lambda a: np.float32(0.0),
+}
+
+
+def test_invalid_actions_raise_and_leave_env_intact(env_id: str, make_env: MakeEnv) -> None:
+    env, reference = make_env(env_id), make_env(env_id)
+    env.reset(seed=SEED)
+    reference.reset(seed=SEED)
+    for k, action in enumerate(_actions(env, 12, seed=21)):
+        name = list(BAD_ACTIONS)[k % len(BAD_ACTIONS)]
+        with pytest.raises(ValueError):
+            env.step(BAD_ACTIONS[name](action))
+        expected = reference.step(action)
+        _assert_same_step(env.step(action), expected, f"at step {k}, after a {name} action")
+        if expected[2] or expected[3]:
+            break
+
+
+def test_out_of_bound_actions_are_clipped(env_id: str, make_env: MakeEnv) -> None:
+    env, clipped = make_env(env_id), make_env(env_id)
+    low, high = env.action_space.low, env.action_space.high
+    for k, (a, b) in enumerate(
+        zip(
+            _rollout(env, _actions(env, 100, seed=31, scale=3.0), SEED),
+            _rollout(
+                clipped,
+                [np.clip(u, low, high) for u in _actions(env, 100, seed=31, scale=3.0)],
+                SEED,
+            ),
+            strict=True,
+        )
+    ):
+        if len(a) == 2:
+            assert np.array_equal(a[0], b[0])
+        else:
+            _assert_same_step(a, b, f"at item {k}")
+
+
+# ------------------------------------------------------------------------------- long random run
+def test_random_steps_stay_finite_and_in_bounds(env_id: str, make_env: MakeEnv) -> None:
+    """3000 random steps over all scenarios, resetting at each episode end."""
+    steps_per_scenario = 750
+    for scenario in SCENARIOS:
+        env = make_env(env_id, scenario=scenario)
+        space = env.observation_space
+        obs, _ = env.reset(seed=SEED)
+        assert space.contains(obs), f"{scenario}: reset observation outside {space}"
+        episodes = 0
+        for k, action in enumerate(_actions(env, steps_per_scenario, seed=41)):
+            obs, reward, terminated, truncated, info = env.step(action)
+            where = f"{scenario}, step {k}"
+            assert obs.dtype == np.float32 and np.all(np.isfinite(obs)), where
+            assert space.contains(obs), f"{where}: observation outside the observation space"
+            assert type(reward) is float and math.isfinite(reward), where
+            assert type(terminated) is bool and type(truncated) is bool, where
+            assert terminated == (info.get("termination") is not None), where
+            if terminated or truncated:
+                episodes += 1
+                obs, _ = env.reset()
+                assert space.contains(obs), f"{where}: reset observation outside {space}"
+        assert episodes > 0, f"{scenario}: random actions never ended an episode"
+
+
+def test_reward_is_exact_sum_of_named_terms(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id, scenario="noise")
+    _, info = env.reset(seed=SEED)
+    for k, action in enumerate(_actions(env, 200, seed=51)):
+        _, reward, terminated, truncated, info = env.step(action)
+        terms = _reward_terms(info)
+        assert len(terms) >= 2, f"reward terms in info: {sorted(terms)}"
+        assert abs(reward - math.fsum(terms.values())) <= 1e-12, f"step {k}: {reward} != {terms}"
+        if terminated or truncated:
+            env.reset()
+
+
+# ---------------------------------------------------------------------------------- rendering
+def test_render_rgb_array(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id, render_mode="rgb_array")
+    env.reset(seed=SEED)
+    env_render_passive_checker(env.unwrapped)
+    env.step(env.action_space.sample())
+    image = env.render()
+    assert isinstance(image, np.ndarray) and image.dtype == np.uint8
+    assert image.ndim == 3 and image.shape[2] == 3 and image.shape[0] > 0 and image.shape[1] > 0
+    assert image.std() > 0, "the rendered image is blank"
+    plain = make_env(env_id)
+    plain.reset(seed=SEED)
+    assert plain.render() is None  # no render_mode: render() returns None
+
+
+# ------------------------------------------------------------------------- constructor, options
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"physics_dt": 0.003}, "physics_dt"),  # does not divide control_dt = 0.01
+        ({"physics_dt": -0.001}, "physics_dt"),
+        ({"scenario": "bogus"}, "scenario"),
+        ({"observation": "bogus"}, "observation"),
+        ({"reference": "bogus"}, "reference"),
+    ],
+    ids=["physics_dt_divisor", "physics_dt_negative", "scenario", "observation", "reference"],
+)
+def test_bad_constructor_input_names_the_parameter(env_id: str, kwargs: dict[str, Any], name: str) -> None:
+    with pytest.raises(ValueError, match=name):
+        gym.make(env_id, **kwargs)
+
+
+def test_bad_reset_options_raise(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    # A valid first reset: in gymnasium 1.4 a first reset that raises leaves the
+    # PassiveEnvChecker wrapper of gym.make broken (its next step() raises TypeError).
+    env.reset(seed=SEED)
+    with pytest.raises(ValueError, match="bogus_option"):
+        env.reset(seed=SEED, options={"bogus_option": 1.0})
+    with pytest.raises(ValueError, match="bogus_reference"):
+        env.reset(seed=SEED, options={"reference": "bogus_reference"})
+    obs, _ = env.reset(seed=SEED)  # still usable
+    assert env.observation_space.contains(obs)
+    env.step(env.action_space.sample())
+
+
+POSE_OPTIONS = ["initial_position", "initial_rpy", "initial_velocity", "initial_angular_velocity"]
+
+
+@pytest.mark.parametrize("option", POSE_OPTIONS)
+def test_bad_reset_option_values_name_the_option(env_id: str, make_env: MakeEnv, option: str) -> None:
+    env = make_env(env_id)
+    env.reset(seed=SEED)
+    home = env.unwrapped.model.home_position
+    for bad in ([np.nan, 0.0, 0.0], [0.0, np.inf, 0.0], [0.0, 0.0]):
+        value = np.asarray(bad) + (home[: len(bad)] if option == "initial_position" else 0.0)
+        with pytest.raises(ValueError, match=option):
+            env.reset(seed=SEED, options={option: value})
+
+
+# 1e300 m/s overflows numpy on the way; those RuntimeWarnings are expected, not the point.
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+@pytest.mark.parametrize("option", ["initial_velocity", "initial_angular_velocity"])
+def test_absurd_initial_twist_is_refused_or_stays_in_bounds(
+    env_id: str, make_env: MakeEnv, option: str
+) -> None:
+    """Either reset refuses the state, or the episode ends with in-bounds, finite outputs."""
+    env = make_env(env_id)
+    env.reset(seed=SEED)
+    try:
+        obs, _ = env.reset(seed=SEED, options={option: [1e300, 0.0, 0.0]})
+    except ValueError:
+        return
+    assert env.observation_space.contains(obs)
+    obs, reward, terminated, _, info = env.step(np.zeros(env.action_space.shape, np.float32))
+    assert env.observation_space.contains(obs), f"observation {obs}"
+    assert math.isfinite(reward)
+    assert terminated and info["termination"] == "divergence"
+
+
+def test_dt_is_the_control_step(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    unwrapped = env.unwrapped
+    assert isinstance(getattr(type(unwrapped), "dt", None), property)
+    assert unwrapped.dt == unwrapped.model.control_dt
+    slow = make_env(env_id, control_dt=0.02, physics_dt=0.002)
+    assert slow.unwrapped.dt == slow.unwrapped.model.control_dt == 0.02
+    assert slow.unwrapped.model.physics_dt == 0.002
+
+
+# ------------------------------------------------------------------------ model and scenarios
+def test_model_stays_nominal_while_uncertain_truth_differs(env_id: str, make_env: MakeEnv) -> None:
+    nominal, uncertain = make_env(env_id), make_env(env_id, scenario="uncertainty")
+    model = _stewart_model(nominal)
+    uncertain_model = uncertain.unwrapped.model
+    assert uncertain_model.platform_mass == model.platform_mass == 150.0
+    assert np.array_equal(uncertain_model.platform_inertia, model.platform_inertia)
+    home = model.home_position
+    options = {"initial_position": home, "initial_rpy": np.zeros(3)}
+    # Open loop: the nominal static leg forces, held for 0.5 s.
+    action = (model.gravity_leg_forces(home, np.eye(3)) / model.force_limit).astype(np.float32)
+    sink = {}
+    for name, env in (("nominal", nominal), ("uncertainty", uncertain)):
+        _, info = env.reset(seed=SEED, options=options)
+        assert np.allclose(info["position"], home, atol=1e-12)
+        for _ in range(50):
+            _, _, terminated, truncated, info = env.step(action)
+            assert not (terminated or truncated), f"{name}: {info['termination']}"
+        sink[name] = info["position"] - home
+    # measured: nominal drift 2.5e-5 mm, uncertainty (+10 % mass) sinks 108 mm in 0.5 s
+    assert np.linalg.norm(sink["nominal"]) < 0.05e-3, sink
+    assert sink["uncertainty"][2] < -1e-3, sink
+
+
+def test_leg_length_observation_matches_pose_observation(env_id: str, make_env: MakeEnv) -> None:
+    pose_env = make_env(env_id)
+    if "leg_lengths" not in getattr(pose_env.unwrapped, "observation_layout", {}):
+        pytest.skip("env has no leg_lengths observation")
+    leg_env = make_env(env_id, observation="leg_lengths")
+    pose_layout = pose_env.unwrapped.observation_layout
+    leg_layout = leg_env.unwrapped.observation_layout
+    assert leg_env.observation_space.shape == (30,)
+    assert set(pose_layout) - set(leg_layout) == {
+        "position_error",
+        "orientation_error",
+        "velocity",
+        "angular_velocity",
+    }
+    shared = [key for key in leg_layout if key in pose_layout]
+    model = _stewart_model(pose_env)
+    home = model.home_position
+    hover = model.gravity_leg_forces(home, np.eye(3)) / model.force_limit
+    actions = [np.clip(hover + 0.2 * u, -1, 1) for u in _actions(pose_env, 40, seed=61)]
+    for k, (a, b) in enumerate(
+        zip(_rollout(pose_env, actions, SEED), _rollout(leg_env, actions, SEED), strict=True)
+    ):
+        obs_pose, obs_leg = a[0], b[0]
+        assert obs_leg.shape == (30,) and leg_env.observation_space.contains(obs_leg)
+        for key in shared:
+            assert np.array_equal(obs_pose[pose_layout[key]], obs_leg[leg_layout[key]]), (k, key)
+
+
+def test_zero_action_terminates_early(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    env.reset(seed=SEED)
+    zero = np.zeros(env.action_space.shape, dtype=env.action_space.dtype)
+    steps, terminated, truncated = 0, False, False
+    while not (terminated or truncated):
+        _, _, terminated, truncated, info = env.step(zero)
+        steps += 1
+    assert terminated and not truncated, f"ended at step {steps}: {terminated=}, {truncated=}"
+    assert steps < env.spec.max_episode_steps  # measured: 25 steps
+    # The unpowered platform falls until a leg runs out of stroke or the error grows too big.
+    assert info["termination"] in {"stroke_limit", "divergence"}
+
+
+def _leg_pd_action(model: Any, obs: np.ndarray, layout: dict[str, slice]) -> np.ndarray:
+    """Leg-length PD with gravity and reference-rate feed-forward, from a leg_lengths observation."""
+    position = obs[layout["reference_position"]].astype(float)
+    rotation = rpy_to_matrix(*obs[layout["reference_rpy"]].astype(float))
+    twist = np.concatenate(
+        (obs[layout["reference_velocity"]], obs[layout["reference_angular_velocity"]])
+    ).astype(float)
+    geometry = model.geometry
+    desired_lengths = geometry.leg_lengths(position, rotation)
+    desired_rates = geometry.jacobian(position, rotation) @ twist
+    lengths = obs[layout["leg_lengths"]].astype(float)
+    rates = obs[layout["leg_rates"]].astype(float)
+    # About 10 Hz, damping 0.7, for the ~40 kg each leg carries.
+    force = (
+        model.gravity_leg_forces(position, rotation)
+        + 1.6e5 * (desired_lengths - lengths)
+        + 3.5e3 * (desired_rates - rates)
+    )
+    return np.clip(force / model.force_limit, -1.0, 1.0).astype(np.float32)
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_good_controller_is_truncated_at_max_episode_steps(
+    env_id: str, make_env: MakeEnv, scenario: str
+) -> None:
+    env = make_env(env_id, scenario=scenario, observation="leg_lengths")
+    model = _stewart_model(env)
+    layout = env.unwrapped.observation_layout
+    obs, _ = env.reset(seed=SEED)
+    for k in range(env.spec.max_episode_steps):
+        obs, _, terminated, truncated, info = env.step(_leg_pd_action(model, obs, layout))
+        assert not terminated, f"step {k}: {info['termination']}"
+        assert info["termination"] is None
+        assert env.observation_space.contains(obs), f"step {k}: observation out of bounds"
+        if truncated:
+            break
+    assert truncated and k + 1 == env.spec.max_episode_steps == 1000
