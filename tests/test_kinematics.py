@@ -34,9 +34,7 @@ def random_poses(
     rng = np.random.default_rng(seed)
     shifts = rng.uniform(-max_shift, max_shift, size=(n, 3))
     angles = rng.uniform(-max_angle, max_angle, size=(n, 3))
-    return [
-        (geometry.home_position + s, rpy_to_matrix(*a)) for s, a in zip(shifts, angles, strict=True)
-    ]
+    return [(geometry.home_position + s, rpy_to_matrix(*a)) for s, a in zip(shifts, angles, strict=True)]
 
 
 def rotation_error(R1: np.ndarray, R2: np.ndarray) -> float:
@@ -73,9 +71,7 @@ def test_harib_srinivasan_fk_recovers_published_pose() -> None:
     geometry = StewartGeometry.harib_srinivasan()
     position, rotation = hs_pose()
     guess = so3_exp([0.02, -0.01, 0.015]) @ rotation
-    p, R = geometry.forward_kinematics(
-        geometry.leg_lengths(position, rotation), position + 0.01, guess
-    )
+    p, R = geometry.forward_kinematics(geometry.leg_lengths(position, rotation), position + 0.01, guess)
     assert np.max(np.abs(p - position)) < 1e-9
     assert rotation_error(R, rotation) < 1e-9
 
@@ -87,9 +83,7 @@ def test_symmetric_layout_angles_and_home() -> None:
     tb, tp = math.radians(20.0), math.radians(30.0)
     geometry = StewartGeometry.symmetric(0.8, 0.5, tb, tp, 0.9)
     base_deg = np.degrees(np.arctan2(geometry.base_points[:, 1], geometry.base_points[:, 0]))
-    plat_deg = np.degrees(
-        np.arctan2(geometry.platform_points[:, 1], geometry.platform_points[:, 0])
-    )
+    plat_deg = np.degrees(np.arctan2(geometry.platform_points[:, 1], geometry.platform_points[:, 0]))
     expected_base = np.array([-10.0, 10.0, 110.0, 130.0, 230.0, 250.0])
     expected_plat = np.array([-45.0, 45.0, 75.0, 165.0, 195.0, 285.0])
     np.testing.assert_allclose(np.mod(base_deg, 360.0), np.mod(expected_base, 360.0), atol=1e-12)
@@ -278,9 +272,7 @@ def test_jacobian_transpose_is_the_leg_force_wrench() -> None:
 def test_forward_inverse_round_trip(preset: str, max_shift: float, max_angle_deg: float) -> None:
     geometry = getattr(StewartGeometry, preset)()
     worst_position, worst_rotation = 0.0, 0.0
-    for position, rotation in random_poses(
-        geometry, 1000, max_shift, math.radians(max_angle_deg), seed=7
-    ):
+    for position, rotation in random_poses(geometry, 1000, max_shift, math.radians(max_angle_deg), seed=7):
         p, R = geometry.forward_kinematics(geometry.leg_lengths(position, rotation))
         worst_position = max(worst_position, float(np.max(np.abs(p - position))))
         worst_rotation = max(worst_rotation, rotation_error(R, rotation))

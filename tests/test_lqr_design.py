@@ -297,9 +297,7 @@ INVALID: list[tuple[str, Callable[[], object]]] = [
 
 
 @pytest.mark.parametrize(("parameter", "call"), INVALID, ids=[p for p, _ in INVALID])
-def test_invalid_arguments_raise_naming_the_parameter(
-    parameter: str, call: Callable[[], object]
-) -> None:
+def test_invalid_arguments_raise_naming_the_parameter(parameter: str, call: Callable[[], object]) -> None:
     with pytest.raises(ValueError, match=rf"^{parameter}\b"):
         call()
 

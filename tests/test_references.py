@@ -37,9 +37,7 @@ def _references() -> dict[str, PoseReference]:
             f"sine-{axis}": SineReference(HOME, axis, 0.05 if i < 3 else 0.1, 0.7, phase=0.3)
             for i, axis in enumerate(AXES)
         },
-        "circle": CircleReference(
-            HOME, radius=0.1, period=4.0, ramp_time=1.0, heave_amplitude=0.04
-        ),
+        "circle": CircleReference(HOME, radius=0.1, period=4.0, ramp_time=1.0, heave_amplitude=0.04),
         "rotation": RotationReference(
             HOME, (math.radians(8.0), math.radians(6.0), math.radians(10.0)), (0.3, 0.2, 0.45)
         ),
@@ -91,9 +89,7 @@ def test_first_derivatives_match_central_differences(key: str, value: str, rate:
 @pytest.mark.parametrize(
     ("value", "acceleration"), [("position", "acceleration"), ("rpy", "rpy_acceleration")]
 )
-def test_second_derivatives_match_second_differences(
-    key: str, value: str, acceleration: str
-) -> None:
+def test_second_derivatives_match_second_differences(key: str, value: str, acceleration: str) -> None:
     reference = REFERENCES[key]
     h = 1e-4
     for t in TIMES:
@@ -386,8 +382,6 @@ INVALID: list[tuple[str, Callable[[], object]]] = [
 
 
 @pytest.mark.parametrize(("parameter", "build"), INVALID, ids=[p for p, _ in INVALID])
-def test_invalid_parameters_raise_naming_the_parameter(
-    parameter: str, build: Callable[[], object]
-) -> None:
+def test_invalid_parameters_raise_naming_the_parameter(parameter: str, build: Callable[[], object]) -> None:
     with pytest.raises(ValueError, match=rf"^{parameter}\b"):
         build()

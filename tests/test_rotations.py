@@ -122,9 +122,7 @@ def test_zxz_matches_scipy_intrinsic() -> None:
     for phi, theta, psi in rng.uniform(-math.pi, math.pi, size=(50, 3)):
         R = zxz_to_matrix(phi, theta, psi)
         # scipy's uppercase sequence is intrinsic: about the moving z, then x', then z''.
-        np.testing.assert_allclose(
-            R, Rotation.from_euler("ZXZ", [phi, theta, psi]).as_matrix(), atol=1e-15
-        )
+        np.testing.assert_allclose(R, Rotation.from_euler("ZXZ", [phi, theta, psi]).as_matrix(), atol=1e-15)
         np.testing.assert_allclose(R, rot_z(phi) @ rot_x(theta) @ rot_z(psi), atol=1e-15)
 
 
@@ -171,9 +169,7 @@ def test_quaternion_to_matrix_matches_scipy() -> None:
 def test_matrix_to_quaternion_matches_scipy() -> None:
     # Include half-turns about each axis and near them, where the trace is negative.
     near_pi = [
-        Rotation.from_rotvec((math.pi - d) * axis).as_matrix()
-        for axis in np.eye(3)
-        for d in (0.0, 1e-6, 0.1)
+        Rotation.from_rotvec((math.pi - d) * axis).as_matrix() for axis in np.eye(3) for d in (0.0, 1e-6, 0.1)
     ]
     for R in np.concatenate((random_rotations(200), near_pi)):
         q = matrix_to_quaternion(R)
@@ -305,16 +301,12 @@ def _omega_world(rpy: np.ndarray, rpy_dot: np.ndarray, h: float = 1e-6) -> np.nd
 def test_rpy_rate_matrix_against_finite_differences() -> None:
     rng = np.random.default_rng(RNG_SEED)
     for rpy, rpy_dot in rng.uniform(-1.2, 1.2, size=(50, 2, 3)):
-        np.testing.assert_allclose(
-            rpy_rate_matrix(rpy) @ rpy_dot, _omega_world(rpy, rpy_dot), atol=1e-8
-        )
+        np.testing.assert_allclose(rpy_rate_matrix(rpy) @ rpy_dot, _omega_world(rpy, rpy_dot), atol=1e-8)
 
 
 def test_rpy_rate_matrix_derivative_against_finite_differences() -> None:
     rng = np.random.default_rng(RNG_SEED)
     h = 1e-6
     for rpy, rpy_dot in rng.uniform(-1.2, 1.2, size=(50, 2, 3)):
-        numeric = (rpy_rate_matrix(rpy + h * rpy_dot) - rpy_rate_matrix(rpy - h * rpy_dot)) / (
-            2.0 * h
-        )
+        numeric = (rpy_rate_matrix(rpy + h * rpy_dot) - rpy_rate_matrix(rpy - h * rpy_dot)) / (2.0 * h)
         np.testing.assert_allclose(rpy_rate_matrix_derivative(rpy, rpy_dot), numeric, atol=1e-8)
