@@ -151,3 +151,16 @@ def test_baselines_run_under_sb3_evaluate_policy() -> None:
     mean, _ = evaluate_policy(policy, vec, n_eval_episodes=2)
     vec.close()
     assert mean > 1900.0  # 1000 steps of at most 2 reward each, nearly perfect tracking
+
+
+def test_reference_keywords_reach_the_reference() -> None:
+    result = _episode("fl_lqr", reference="circle", reference_kwargs={"radius": 0.05, "period": 2.0})
+    reference = result.trajectory.stack("reference_position")
+    home = np.array([0.0, 0.0, 0.9])
+    radius = np.linalg.norm(reference[500:, :2] - np.array([0.0, 0.05]), axis=1)
+    np.testing.assert_allclose(radius, 0.05, atol=1e-6)
+    assert np.allclose(reference[0], home, atol=1e-4)
+    # a circle twice as fast needs four times the acceleration; FL + feed-forward still tracks it
+    assert result.termination is None and result.metrics["rmse_position_mm"] < 0.2
+    with pytest.raises(ValueError, match="reference_kwargs"):
+        gym.make(ENV_ID, reference_kwargs={"radiuz": 0.05})

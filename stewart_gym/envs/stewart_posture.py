@@ -152,7 +152,9 @@ class StewartPostureEnv(gym.Env, EzPickle):
     (4000 N), ``actuator_time_constant`` (0 s), ``stroke`` ((0.8, 1.3) m), ``solver_iterations``
     (50), ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10: the ``uncertainty`` payload is this
     fraction heavier, with inertia scaled alike), ``leg_length_noise`` (1e-4 m),
-    ``leg_rate_noise`` (2e-3 m/s), ``render_mode`` (None, "rgb_array", "human").
+    ``leg_rate_noise`` (2e-3 m/s), ``render_mode`` (None, "rgb_array", "human"),
+    ``reference_kwargs`` (None: keywords of the default reference, e.g. ``{"radius": 0.05}`` for
+    the circle; see :mod:`stewart_gym.tasks.references`).
 
     ## Version History
     - v0: first release.
@@ -179,6 +181,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
         leg_length_noise: float = 1e-4,
         leg_rate_noise: float = 2e-3,
         render_mode: str | None = None,
+        reference_kwargs: dict[str, Any] | None = None,
     ) -> None:
         EzPickle.__init__(
             self,
@@ -198,6 +201,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
             leg_length_noise,
             leg_rate_noise,
             render_mode,
+            reference_kwargs,
         )
         self.scenario = check_scenario(scenario)
         if observation not in ("pose", "leg_lengths"):
@@ -236,6 +240,16 @@ class StewartPostureEnv(gym.Env, EzPickle):
         self.leg_length_noise = float(leg_length_noise)
         self.leg_rate_noise = float(leg_rate_noise)
         self._default_reference = reference
+        self._reference_kwargs = dict(reference_kwargs or {})
+        if isinstance(reference, str):  # fail now, not at the first reset, on a bad keyword
+            try:
+                make_reference(
+                    reference, self.model.home_position, np.random.default_rng(0), **self._reference_kwargs
+                )
+            except TypeError as error:
+                raise ValueError(
+                    f"reference_kwargs do not fit the {reference!r} reference: {error}"
+                ) from None
         truth_scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
         self.sim = UPSPlatformSim(
             self.model,
@@ -280,7 +294,8 @@ class StewartPostureEnv(gym.Env, EzPickle):
         if isinstance(reference, PoseReference):
             self.reference = reference
         else:
-            self.reference = make_reference(str(reference), home, rng=self.np_random)
+            kwargs = self._reference_kwargs if reference == self._default_reference else {}
+            self.reference = make_reference(str(reference), home, rng=self.np_random, **kwargs)
         start = self.reference.evaluate(0.0)
         position = _vector_option(options, "initial_position", start.position, math.inf)
         rpy = _vector_option(options, "initial_rpy", None, math.inf)
