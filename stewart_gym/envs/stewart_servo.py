@@ -1,0 +1,470 @@
+"""``stewart_gym/StewartServo-v0``: the 6-RSS rotary-servo Stewart platform of seed 000."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+
+from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator, ServoSpec
+from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
+from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
+from stewart_gym.models.servo_platform_model import ServoPlatformModel
+from stewart_gym.sim.rss_platform import RSSPlatformSim
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, StepReference, make_reference
+
+SERVO_REFERENCE_NAMES: tuple[str, ...] = ("regulation", *REFERENCE_NAMES)
+
+#: Reference sizes for a desk-size platform (the library defaults are for ~1 m legs).
+SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
+    "step": {"position_offset": (0.01, 0.0, 0.01), "rpy_offset": (0.0, math.radians(3.0), 0.0)},
+    "sine": {"axis": "z", "amplitude": 0.01, "frequency_hz": 0.5},
+    "circle": {"radius": 0.01, "period": 4.0},
+    "rotation": {"amplitudes_rad": (math.radians(5.0),) * 3, "frequencies_hz": (0.25, 0.2, 0.15)},
+    "random": {"max_translation": 0.006, "max_rotation": math.radians(3.0)},
+}
+
+#: Initial orientation of the ``regulation`` task (roll, pitch, yaw), rad. Seed 000's Table 2 row
+#: "Initial orientation, top platform" is empty in our copy; this is our stand-in.
+REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.0))
+
+SERVO_LAYOUT: dict[str, slice] = {
+    "position": slice(0, 3),
+    "quaternion": slice(3, 7),
+    "velocity": slice(7, 10),
+    "angular_velocity": slice(10, 13),
+    "reference_position": slice(13, 16),
+    "reference_quaternion": slice(16, 20),
+    "reference_velocity": slice(20, 23),
+    "reference_angular_velocity": slice(23, 26),
+    "reference_acceleration": slice(26, 29),
+    "reference_angular_acceleration": slice(29, 32),
+    "servo_angles": slice(32, 38),
+    "servo_rates": slice(38, 44),
+}
+#: ``observation="leg_lengths"``: joint-space sensors only (what the servos' potentiometers give).
+SERVO_JOINT_LAYOUT: dict[str, slice] = {
+    "servo_angles": slice(0, 6),
+    "servo_rates": slice(6, 12),
+    "reference_position": slice(12, 15),
+    "reference_quaternion": slice(15, 19),
+    "reference_velocity": slice(19, 22),
+    "reference_angular_velocity": slice(22, 25),
+    "reference_acceleration": slice(25, 28),
+    "reference_angular_acceleration": slice(28, 31),
+}
+_BOUNDS = {
+    "position": 1.0,
+    "quaternion": 1.0,
+    "velocity": 5.0,
+    "angular_velocity": 50.0,
+    "reference_position": 1.0,
+    "reference_quaternion": 1.0,
+    "reference_velocity": 5.0,
+    "reference_angular_velocity": 50.0,
+    "reference_acceleration": 50.0,
+    "reference_angular_acceleration": 500.0,
+    "servo_angles": math.pi,
+    "servo_rates": 100.0,
+}
+_MAX_INITIAL_SPEED = 2.0  # m/s
+_MAX_INITIAL_RATE = 50.0  # rad/s
+
+
+def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
+    """The ``disturbance`` scenario sized for a desk platform of weight ``W`` and radius ``r``.
+
+    - a step load from 2 s to 5 s: force (0.05 W, -0.025 W, -0.04 W) and torque (0, 0.003 W r, 0)
+      (a 50 g weight set 12 mm off centre, and a light sideways push);
+    - a lateral knock at 6 s: 0.5 W for 20 ms (0.12 N s);
+    - a yaw torque impulse at 8 s: 0.007 W r for 50 ms.
+    """
+    w, wr = weight, weight * radius
+    return WrenchSchedule(
+        (
+            WrenchEvent(2.0, 3.0, (0.05 * w, -0.025 * w, -0.04 * w), (0.0, 0.003 * wr, 0.0)),
+            WrenchEvent(6.0, 0.02, (0.0, 0.5 * w, 0.0), (0.0, 0.0, 0.0)),
+            WrenchEvent(8.0, 0.05, (0.0, 0.0, 0.0), (0.0, 0.0, 0.007 * wr)),
+        )
+    )
+
+
+def _box(layout: dict[str, slice]) -> spaces.Box:
+    high = np.empty(max(s.stop for s in layout.values()), dtype=np.float32)
+    for name, part in layout.items():
+        high[part] = _BOUNDS[name]
+    return spaces.Box(low=-high, high=high, dtype=np.float32)
+
+
+def _vector(options: dict[str, Any], name: str, default: np.ndarray) -> np.ndarray:
+    if name not in options or options[name] is None:
+        return default
+    value = np.asarray(options[name], dtype=float)
+    if value.shape != (3,) or not np.all(np.isfinite(value)):
+        raise ValueError(f"{name} must be 3 finite numbers, got {options[name]!r}")
+    return value
+
+
+class StewartServoEnv(gym.Env, EzPickle):
+    """Pose regulation and tracking with a 6-RSS Stewart platform driven by six rotary servos.
+
+    ## Description
+    The platform of seed 000: six hobby servos on the base swing 30 mm arms; fixed-length rods
+    (159.6 mm) with a universal joint at the arm and a ball joint at the platform carry a 1.26 kg
+    top platform of radius 115 mm (seed 000 Table 2), 150 mm above the servo shafts at home. It
+    is simulated in PyBullet as a closed chain (servo revolute → arm → universal joint → rod, the
+    ball joint a point-to-point constraint). Servos: TowerPro MG996R at 6 V, stall torque
+    1.079 N m, no-load speed 7.48 rad/s, torque–speed envelope of a voltage-limited DC motor
+    (:mod:`stewart_gym.actuators.servo`). Standard gravity.
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``. ``action_mode="torque"`` (default): servo torques,
+    ``u = ±1`` is ``±1.079`` N m, clipped further by the speed envelope. ``action_mode="angle"``:
+    servo angle targets, ``u = ±1`` is ``±75°``, tracked by each servo's own proportional position
+    loop (full duty at 2.9° error). Out-of-range actions are clipped; NaN/inf or a wrong shape
+    raise ``ValueError``.
+
+    ## Observation Space
+    44 float32 values (``env.unwrapped.observation_layout``), world axes:
+
+    | index | quantity | unit |
+    |---|---|---|
+    | 0-2 | platform position | m |
+    | 3-6 | platform unit quaternion, scalar first (seed 000), scalar ≥ 0 | - |
+    | 7-9 | platform velocity | m/s |
+    | 10-12 | platform angular velocity (world axes) | rad/s |
+    | 13-15 | reference position | m |
+    | 16-19 | reference quaternion | - |
+    | 20-22, 23-25 | reference velocity, angular velocity | m/s, rad/s |
+    | 26-28, 29-31 | reference acceleration, angular acceleration | m/s², rad/s² |
+    | 32-37 | servo angles (0 = arm horizontal, + lifts) | rad |
+    | 38-43 | servo rates | rad/s |
+
+    In the ``noise`` scenario every measured quantity carries Gaussian noise (position 0.2 mm,
+    orientation 0.2°, velocity 5 mm/s, angular velocity 0.02 rad/s, servo angle 0.2°, servo rate
+    0.05 rad/s).
+
+    ## Rewards
+    ``r = reward_position + reward_orientation + reward_effort`` with
+    ``reward_position = exp(-|e_p| / 5 mm)``, ``reward_orientation = exp(-|e_R| / 2°)``,
+    ``reward_effort = -0.05 mean((τ/τ_s)²)`` on the delivered servo torques; each term is in
+    ``info``.
+
+    ## Starting State
+    At rest at the reference's pose at t = 0, except the ``regulation`` task, which starts at
+    home tilted by roll, pitch, yaw = (5°, -5°, 5°) and regulates to home (seed 000's case).
+    ``reset(options=...)``: ``reference`` (a name or a ``PoseReference``), ``initial_position``
+    (m), ``initial_rpy`` (rad), ``initial_velocity`` (m/s, at most 2), ``initial_angular_velocity``
+    (rad/s, at most 50). A pose out of reach raises ``ValueError``.
+
+    ## Episode End
+    Terminated, with ``info["termination"]``: ``"stroke_limit"`` (a servo leaves its ±75° range),
+    ``"joint_limit"`` (a rod tilts more than 40° from the platform normal at its ball joint),
+    ``"singularity"`` (arm and rod within 5° of collinear), ``"loop_closure"`` (gap above
+    ``gap_tolerance``), ``"divergence"`` (pose error above 50 mm or 30°, or non-finite values).
+    Truncated at 1000 steps (10 s).
+
+    ## Arguments
+    ``reference`` ("circle"; or regulation, step, sine, rotation, random), ``scenario``,
+    ``observation`` ("pose"; or "leg_lengths": joint-space sensors only, 31 values = servo angles
+    0-5, servo rates 6-11, then the reference block, named like StewartPosture-v0's output-feedback
+    mode), ``action_mode`` ("torque" or "angle"),
+    ``control_dt`` (0.01 s, seed 000's T), ``physics_dt`` (0.001 s, divides control_dt),
+    ``platform_mass`` (1.26 kg), ``platform_inertia`` (1e-4 (1.705, 1.705, 3.408) kg m²),
+    ``stall_torque`` (1.079 N m), ``no_load_speed`` (7.48 rad/s), ``servo_armature`` (2e-4 kg m²),
+    ``solver_iterations`` (50), ``gap_tolerance`` (0.5 mm), ``mass_error`` (0.2: the ``uncertainty``
+    payload is 20 % heavier, inertia alike), ``render_mode``.
+
+    ## Version History
+    - v0: first release.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    env_name = "StewartServo-v0"
+    #: constructor keywords that make every episode a seeded random task (used for training)
+    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
+    table_metrics = (
+        "rmse_position_mm",
+        "max_position_error_mm",
+        "rmse_orientation_deg",
+        "max_orientation_error_deg",
+        "rms_torque_nm",
+        "peak_torque_nm",
+        "failure_rate",
+        "return",
+    )
+
+    def __init__(
+        self,
+        reference: str | PoseReference = "circle",
+        scenario: str = "nominal",
+        observation: str = "pose",
+        action_mode: str = "torque",
+        control_dt: float = 0.01,
+        physics_dt: float = 0.001,
+        platform_mass: float = 1.26,
+        platform_inertia: tuple[float, float, float] = (1.705e-4, 1.705e-4, 3.408e-4),
+        stall_torque: float = 11.0 * 9.80665e-2,
+        no_load_speed: float = math.radians(60.0) / 0.14,
+        servo_armature: float = 2.0e-4,
+        solver_iterations: int = 50,
+        gap_tolerance: float = 5e-4,
+        mass_error: float = 0.2,
+        render_mode: str | None = None,
+    ) -> None:
+        EzPickle.__init__(
+            self,
+            reference,
+            scenario,
+            observation,
+            action_mode,
+            control_dt,
+            physics_dt,
+            platform_mass,
+            platform_inertia,
+            stall_torque,
+            no_load_speed,
+            servo_armature,
+            solver_iterations,
+            gap_tolerance,
+            mass_error,
+            render_mode,
+        )
+        self.scenario = check_scenario(scenario)
+        if observation not in ("pose", "leg_lengths"):
+            raise ValueError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
+        if action_mode not in ACTION_MODES:
+            raise ValueError(f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}")
+        if render_mode not in (None, "rgb_array", "human"):
+            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
+        if isinstance(reference, str) and reference not in SERVO_REFERENCE_NAMES:
+            raise ValueError(
+                f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
+            )
+        if not (math.isfinite(gap_tolerance) and gap_tolerance > 0.0):
+            raise ValueError(f"gap_tolerance must be positive, got {gap_tolerance}")
+        if not (math.isfinite(mass_error) and mass_error > -1.0):
+            raise ValueError(f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}")
+        if int(solver_iterations) < 1:
+            raise ValueError(f"solver_iterations must be >= 1, got {solver_iterations}")
+        servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
+        self.model = ServoPlatformModel(
+            geometry=RSSGeometry.seed000_hobby(),
+            platform_mass=platform_mass,
+            platform_inertia=np.asarray(platform_inertia, dtype=float),
+            servo=servo,
+            control_dt=control_dt,
+            physics_dt=physics_dt,
+        )
+        self.observation_mode = observation
+        self.action_mode = action_mode
+        self.observation_layout = dict(SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT)
+        self.observation_space = _box(self.observation_layout)
+        self._pick = None
+        if observation != "pose":
+            self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
+        self.render_mode = render_mode
+        self.gap_tolerance = float(gap_tolerance)
+        self._default_reference = reference
+        truth = 1.0 + mass_error if scenario == "uncertainty" else 1.0
+        self.actuator = ServoActuator(servo, action_mode)
+        self.sim = RSSPlatformSim(
+            self.model,
+            self.actuator,
+            platform_mass=platform_mass * truth,
+            platform_inertia=self.model.platform_inertia * truth,
+            solver_iterations=int(solver_iterations),
+            gui=render_mode == "human",
+        )
+        radius = float(np.linalg.norm(self.model.geometry.platform_points[0, :2]))
+        weight = platform_mass * self.model.gravity
+        self._schedule = servo_disturbance(weight, radius) if scenario == "disturbance" else None
+        self._noise = np.array([2e-4, math.radians(0.2), 5e-3, 0.02, math.radians(0.2), 0.05])
+        self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
+        self._sin_singular = math.sin(math.radians(5.0))
+        self._cos_joint = math.cos(self.model.ball_joint_limit)
+        self.reference: PoseReference | None = None
+        self._t = 0.0
+
+    @property
+    def dt(self) -> float:
+        """Control period, s."""
+        return self.model.control_dt
+
+    # ------------------------------------------------------------------ gymnasium API
+    def _make_reference(self, reference: Any) -> PoseReference:
+        if isinstance(reference, PoseReference):
+            return reference
+        home = self.model.home_position
+        if reference == "regulation":
+            return StepReference(home)
+        if reference not in REFERENCE_NAMES:
+            raise ValueError(
+                f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
+            )
+        return make_reference(reference, home, rng=self.np_random, **SERVO_REFERENCE_KWARGS[reference])
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        known = {
+            "reference",
+            "initial_position",
+            "initial_rpy",
+            "initial_velocity",
+            "initial_angular_velocity",
+        }
+        unknown = set(options) - known
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
+        name = options.get("reference", self._default_reference)
+        reference = self._make_reference(name)
+        start = reference.evaluate(0.0)
+        default_rpy = np.array(REGULATION_INITIAL_RPY) if name == "regulation" else start.rpy
+        position = _vector(options, "initial_position", start.position)
+        rpy = _vector(options, "initial_rpy", default_rpy)
+        velocity = _vector(options, "initial_velocity", np.zeros(3))
+        angular_velocity = _vector(options, "initial_angular_velocity", np.zeros(3))
+        if np.linalg.norm(velocity) > _MAX_INITIAL_SPEED:
+            raise ValueError(f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}")
+        if np.linalg.norm(angular_velocity) > _MAX_INITIAL_RATE:
+            raise ValueError(
+                f"initial_angular_velocity must be at most {_MAX_INITIAL_RATE} rad/s, got {angular_velocity}"
+            )
+        try:
+            self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)
+        except ReachError as error:
+            raise ValueError(
+                f"initial pose (initial_position, initial_rpy) is out of reach: {error}"
+            ) from None
+        self.reference = reference
+        self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
+        self._t = 0.0
+        return self._observe()
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if self.reference is None:
+            raise RuntimeError("call reset() before step()")
+        u = np.asarray(action, dtype=np.float64)
+        if u.shape != (6,):
+            raise ValueError(f"action must have shape (6,), got {u.shape}")
+        if not np.isfinite(u).all():
+            raise ValueError(f"action must be finite, got {u}")
+        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        if self._schedule is not None:
+            wrench = self._schedule.wrench(self._t)
+            self.sim.set_external_wrench(wrench[:3], wrench[3:])
+        self.sim.step(u, self.model.substeps)
+        self._t += self.model.control_dt
+        obs, info = self._observe()
+        reward = info["reward_position"] + info["reward_orientation"] + info["reward_effort"]
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(reward), info["termination"] is not None, False, info
+
+    def hold_action(self) -> np.ndarray:
+        """The normalised action that holds the nominal platform still at home (for benchmarks)."""
+        home = self.model.home_position
+        torques = self.model.gravity_servo_torques(home, np.eye(3))
+        return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
+
+    # ------------------------------------------------------------------ internals
+    def _observe(self) -> tuple[np.ndarray, dict[str, Any]]:
+        assert self.reference is not None
+        ref = self.reference.evaluate(self._t)
+        sim = self.sim
+        p, R = sim._position, sim._rotation
+        position_error = p - ref.position
+        orientation_error = so3_log(R @ ref.rotation.T)
+        quaternion = matrix_to_quaternion(R)
+        obs = np.empty(44, dtype=np.float64)
+        obs[0:3] = p
+        obs[3:7] = quaternion
+        obs[7:10] = sim._velocity
+        obs[10:13] = sim._angular_velocity
+        obs[32:38] = sim._servo_angles
+        obs[38:44] = sim._servo_rates
+        if self.scenario == "noise":
+            self._add_noise(obs, R)
+        obs[13:16] = ref.position
+        obs[16:20] = matrix_to_quaternion(ref.rotation)
+        obs[20:23] = ref.velocity
+        obs[23:26] = ref.angular_velocity
+        obs[26:29] = ref.acceleration
+        obs[29:32] = ref.angular_acceleration
+        gap = float(sim.loop_closure_gaps().max())
+        position_norm = math.sqrt(float(position_error @ position_error))
+        orientation_norm = math.sqrt(float(orientation_error @ orientation_error))
+        termination = self._termination(gap, position_norm, orientation_norm, obs)
+        torques = sim._torques
+        stall = self.model.servo.stall_torque
+        info = {
+            "time": self._t,
+            "reward_position": math.exp(-position_norm / 0.005),
+            "reward_orientation": math.exp(-orientation_norm / math.radians(2.0)),
+            "reward_effort": -0.05 * float(torques @ torques) / (6.0 * stall * stall),
+            "termination": termination,
+            "position_error": position_error,
+            "orientation_error": orientation_error,
+            "reference_position": ref.position,
+            "reference_rpy": ref.rpy,
+            "position": p.copy(),
+            "rpy": matrix_to_rpy(R),
+            "quaternion": quaternion,
+            "servo_angles": sim._servo_angles.copy(),
+            "servo_torques": torques.copy(),
+            "joint_torques": torques.copy(),
+            "loop_closure_gap": gap,
+        }
+        if self._pick is not None:
+            obs = obs[self._pick]
+        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32), info
+
+    def _add_noise(self, obs: np.ndarray, rotation: np.ndarray) -> None:
+        rng, sigma = self.np_random, self._noise
+        obs[0:3] += rng.normal(0.0, sigma[0], 3)
+        obs[3:7] = matrix_to_quaternion(so3_exp(rng.normal(0.0, sigma[1], 3)) @ rotation)
+        obs[7:10] += rng.normal(0.0, sigma[2], 3)
+        obs[10:13] += rng.normal(0.0, sigma[3], 3)
+        obs[32:38] += rng.normal(0.0, sigma[4], 6)
+        obs[38:44] += rng.normal(0.0, sigma[5], 6)
+
+    def _termination(
+        self, gap: float, position_error: float, orientation_error: float, obs: np.ndarray
+    ) -> str | None:
+        sim = self.sim
+        if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
+            return "divergence"
+        if position_error > 0.05 or orientation_error > math.radians(30.0):
+            return "divergence"
+        if float(np.abs(sim._servo_angles).max()) > self.model.servo.angle_range:
+            return "stroke_limit"
+        geometry = self.model.geometry
+        rods = geometry.rod_vectors(sim._position, sim._rotation, sim._servo_angles)
+        rods /= np.linalg.norm(rods, axis=1)[:, None]
+        if float((rods @ sim._rotation[:, 2]).min()) < self._cos_joint:
+            return "joint_limit"
+        theta = sim._servo_angles[:, None]
+        tangent = -np.sin(theta) * geometry.arm_directions + np.cos(theta) * np.array([0.0, 0.0, 1.0])
+        if float(np.abs(np.einsum("ij,ij->i", rods, tangent)).min()) < self._sin_singular:
+            return "singularity"
+        if gap > self.gap_tolerance:
+            return "loop_closure"
+        return None
+
+    # ------------------------------------------------------------------ rendering, closing
+    def render(self) -> np.ndarray | None:
+        if self.render_mode == "rgb_array":
+            return self.sim.render_rgb()
+        return None
+
+    def close(self) -> None:
+        self.sim.close()
