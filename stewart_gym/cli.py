@@ -70,6 +70,15 @@ def _make_policy(name: str, env: gym.Env) -> Any:
     return baselines.make(name, env)
 
 
+def _policy_env_kwargs(name: str, env_id: str, env_kwargs: dict[str, Any]) -> dict[str, Any]:
+    """The env keywords a baseline needs (e.g. an action mode), overridden by the user's."""
+    import baselines
+
+    if name.startswith("sb3:"):
+        return env_kwargs
+    return {**baselines.env_kwargs_for(name, env_id), **env_kwargs}
+
+
 def _progress(message: str) -> None:
     print(message, file=sys.stderr, flush=True)
 
@@ -92,6 +101,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     kwargs = _parse_env_kwargs(args.env_kwarg)
     check_scenario(args.scenario)
     render = "rgb_array" if args.video else None
+    kwargs = _policy_env_kwargs(args.policy, env_id, kwargs)
     env = _make_env(env_id, kwargs, scenario=args.scenario, render_mode=render)
     try:
         policy = _make_policy(args.policy, env)
@@ -152,6 +162,21 @@ def _write_csv(rows: list[dict[str, Any]], path: str) -> None:
             writer.writerow(flat)
 
 
+def _add_reduction_vs_reference(rows: list[Evaluation], reference: str, metric: str) -> None:
+    """Add ``reduction_vs_<reference>_db`` = 20 log10(reference / policy) of ``metric`` to each
+    episode of every row whose scenario has a ``reference`` row (same seeds, so episodes pair up)."""
+    name = f"reduction_vs_{reference}_db"
+    baseline = {r.scenario: r.episodes for r in rows if r.policy == reference}
+    for r in rows:
+        for k, episode in enumerate(r.episodes):
+            ref = baseline.get(r.scenario)
+            if ref is None or k >= len(ref) or metric not in episode or metric not in ref[k]:
+                continue
+            value, ref_value = episode[metric], ref[k][metric]
+            if value > 0.0 and ref_value > 0.0:
+                episode[name] = 20.0 * float(np.log10(ref_value / value))
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
     import baselines
 
@@ -183,7 +208,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
         rows.append(
             evaluate(
-                lambda scenario=scenario: _make_env(env_id, kwargs, scenario=scenario),
+                lambda scenario=scenario, policy=policy: _make_env(
+                    env_id, _policy_env_kwargs(policy, env_id, kwargs), scenario=scenario
+                ),
                 lambda env, policy=policy: _make_policy(policy, env),
                 policy,
                 scenario,
@@ -199,7 +226,11 @@ def cmd_compare(args: argparse.Namespace) -> int:
         import importlib
 
         module, name = env_class.split(":")
-        columns = getattr(getattr(importlib.import_module(module), name), "table_metrics", TABLE_METRICS)
+        cls = getattr(importlib.import_module(module), name)
+        columns = getattr(cls, "table_metrics", TABLE_METRICS)
+        reference = getattr(cls, "reference_policy", None)  # e.g. ("passive", "rms_..._mps2")
+        if reference is not None:
+            _add_reduction_vs_reference(rows, *reference)
     print(_table(rows, columns))
     json_rows = [r.row() for r in rows]
     if args.json:
@@ -310,6 +341,23 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--steps", type=int, default=1000)
     bench.add_argument("--repeats", type=int, default=5)
     bench.set_defaults(func=cmd_bench)
+
+    def cmd_transmissibility(args: argparse.Namespace) -> int:
+        from stewart_gym.transmissibility import cmd_transmissibility as run_transmissibility
+
+        return run_transmissibility(args)
+
+    trans = sub.add_parser("transmissibility", help="stepped-sine |T(f)| and phase from simulation")
+    env_args(trans)
+    trans.add_argument("--policy", default="passive")
+    trans.add_argument("--axis", choices=("x", "y", "z"), default="z")
+    trans.add_argument("--fmin", type=float, default=5.0)
+    trans.add_argument("--fmax", type=float, default=200.0)
+    trans.add_argument("--points", type=int, default=30)
+    trans.add_argument("--settle", type=float, default=1.5, help="seconds discarded per frequency")
+    trans.add_argument("--json", metavar="FILE")
+    trans.add_argument("--plot", metavar="FILE", help="Bode plot with the linear model's curve")
+    trans.set_defaults(func=cmd_transmissibility)
     return parser
 
 

@@ -38,6 +38,9 @@ class Trajectory:
     actions: list[np.ndarray] = field(default_factory=list)
     rewards: list[float] = field(default_factory=list)
     frames: list[np.ndarray] = field(default_factory=list)
+    #: per step, what the policy reports about itself (``policy.diagnostics()`` if it has one),
+    #: e.g. a state estimate; it belongs to the observation the action was computed from
+    policy_info: list[dict[str, Any]] = field(default_factory=list)
 
     def stack(self, key: str) -> np.ndarray:
         return np.array([i[key] for i in self.info], dtype=float)
@@ -51,7 +54,7 @@ class EpisodeResult:
 
 
 def _lower_is_better(name: str) -> bool:
-    return name not in ("return", "episode_length")
+    return name not in ("return", "episode_length") and not name.startswith("reduction_vs_")
 
 
 def _error_metrics(errors: np.ndarray, scale: float, unit: str, total: str, axes: Sequence[str]) -> dict:
@@ -86,6 +89,24 @@ METRIC_EXTRACTORS: dict[str, Callable[[np.ndarray], dict[str, float]]] = {
 }
 
 
+def _isolation_metrics(pairs: np.ndarray) -> dict[str, float]:
+    """RMS payload and base acceleration (norm over axes) and their ratio in dB (negative: isolated).
+
+    ``pairs`` stacks ``[payload acceleration (3), base acceleration (3)]`` per step, m/s².
+    """
+    payload = float(np.sqrt(np.mean(np.sum(pairs[:, :3] ** 2, axis=1))))
+    base = float(np.sqrt(np.mean(np.sum(pairs[:, 3:6] ** 2, axis=1))))
+    ratio = 20.0 * math.log10(payload / base) if payload > 0.0 and base > 0.0 else math.nan
+    return {
+        "rms_payload_acceleration_mps2": payload,
+        "rms_base_acceleration_mps2": base,
+        "isolation_db": ratio,
+    }
+
+
+METRIC_EXTRACTORS["isolation_accelerations"] = _isolation_metrics
+
+
 def tracking_metrics(trajectory: Trajectory) -> dict[str, float]:
     """Every metric of :data:`METRIC_EXTRACTORS` whose info key the env reports."""
     metrics: dict[str, float] = {}
@@ -117,6 +138,8 @@ def run_episode(
     while True:
         action, _ = policy.predict(obs, state=None, episode_start=episode_start, deterministic=True)
         episode_start = np.array([False])
+        if hasattr(policy, "diagnostics"):
+            trajectory.policy_info.append(policy.diagnostics())
         obs, reward, terminated, truncated, info = env.step(action)
         trajectory.time.append(float(info.get("time", len(trajectory.time) * env.unwrapped.dt)))
         trajectory.info.append(info)

@@ -20,8 +20,64 @@ def _pyplot():
     return plt
 
 
+def plot_joint_tracking(trajectory: Trajectory, path: str, title: str = "", joints: int = 3) -> None:
+    """The first ``joints`` joint angles (deg), like seed 004 Figs. 9-26: reference, measured
+    (sensor reading) and, when the policy reports one, estimated."""
+    plt = _pyplot()
+    t = np.asarray(trajectory.time)
+    ref = np.degrees(trajectory.stack("reference_positions"))
+    measured = np.degrees(trajectory.stack("measured_positions"))
+    estimates = [p.get("estimated_positions") for p in trajectory.policy_info]
+    has_estimate = bool(estimates) and all(e is not None for e in estimates)
+    dt = t[1] - t[0] if len(t) > 1 else 0.0
+    fig, axes = plt.subplots(joints, 1, figsize=(8, 2.4 * joints), sharex=True, squeeze=False)
+    for k, ax in enumerate(axes[:, 0]):
+        ax.plot(t, ref[:, k], "k-", lw=1.2, label="reference")
+        ax.plot(t, measured[:, k], "-", color="tab:blue", lw=0.8, alpha=0.7, label="measured")
+        if has_estimate:  # estimate k was made from the observation at t_k - dt
+            est = np.degrees(np.array(estimates, dtype=float))
+            ax.plot(t - dt, est[:, k], "--", color="tab:orange", lw=1.2, label="estimated")
+        ax.set_ylabel(f"θ{k + 1} [deg]")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[0, 0].legend(loc="best", fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_isolation(trajectory: Trajectory, path: str, title: str = "") -> None:
+    """Payload vs base acceleration (m/s²) along x, y, z, like seed 003's time histories, with the
+    RMS of each in the legend (info keys ``payload_acceleration``, ``base_acceleration``)."""
+    plt = _pyplot()
+    t = np.asarray(trajectory.time)
+    payload = trajectory.stack("payload_acceleration")
+    base = trajectory.stack("base_acceleration")
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    for k, ax in enumerate(axes):
+        rms_base, rms_payload = (float(np.sqrt(np.mean(a[:, k] ** 2))) for a in (base, payload))
+        ax.plot(t, base[:, k], "k-", lw=0.8, alpha=0.6, label=f"base (RMS {rms_base:.3g})")
+        ax.plot(t, payload[:, k], "-", color="tab:orange", lw=1.0, label=f"payload (RMS {rms_payload:.3g})")
+        ax.set_ylabel(f"a_{'xyz'[k]} [m/s²]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
-    """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response."""
+    """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response.
+    Joint-space envs (info key ``reference_positions``) get :func:`plot_joint_tracking`."""
+    if trajectory.info and "reference_positions" in trajectory.info[0]:
+        plot_joint_tracking(trajectory, path, title)
+        return
+    if trajectory.info and "base_acceleration" in trajectory.info[0]:  # vibration isolation
+        plot_isolation(trajectory, path, title)
+        return
     plt = _pyplot()
     t = np.asarray(trajectory.time)
     ref = np.hstack(

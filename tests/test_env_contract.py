@@ -8,6 +8,7 @@ lack it. Episodes are short: the whole file runs in well under a minute on two c
 
 from __future__ import annotations
 
+import importlib
 import math
 import pickle
 import warnings
@@ -29,16 +30,25 @@ MakeEnv = Callable[..., gym.Env]
 #: Empty on purpose: every warning the checkers raise is a contract violation to fix in the env.
 ALLOWED_CHECKER_WARNINGS: tuple[tuple[type[Warning], str], ...] = ()
 
-#: Constructor keywords that exercise each env's randomness: the noisy-sensor scenario (noise drawn
-#: from ``np_random``) and the randomly drawn reference. Scenario names are shared by all envs
-#: (DESIGN.md); ``reference`` is a keyword of the pose-tracking envs.
-RANDOM_VARIANTS: list[dict[str, Any]] = [
-    {},
-    {"scenario": "noise"},
-    {"reference": "random"},
-    {"scenario": "noise", "reference": "random"},
-]
-VARIANT_IDS = ["default", "noise", "random_reference", "noise_random_reference"]
+#: Variants that exercise each env's randomness: the noisy-sensor scenario (noise drawn from
+#: ``np_random``; scenario names are shared by all envs, DESIGN.md) and the seeded random task
+#: that the env class names in ``randomized_task_kwargs`` (``{"reference": "random"}`` for the
+#: pose-tracking envs). ``_variant`` turns a variant name into constructor keywords.
+VARIANT_IDS = ["default", "noise", "random_task", "noise_random_task"]
+
+
+def _variant(env_id: str, name: str) -> dict[str, Any]:
+    entry_point = gym.spec(env_id).entry_point
+    module, cls = str(entry_point).split(":")
+    task = dict(getattr(getattr(importlib.import_module(module), cls), "randomized_task_kwargs", {}))
+    if name == "random_task" and not task:
+        pytest.skip("env declares no randomized task")
+    return {
+        "default": {},
+        "noise": {"scenario": "noise"},
+        "random_task": task,
+        "noise_random_task": {"scenario": "noise", **task},
+    }[name]
 
 SEED = 1234
 
@@ -130,10 +140,11 @@ def test_sb3_env_checker(env_id: str, make_env: MakeEnv, kwargs: dict[str, Any])
 
 
 # --------------------------------------------------------------------------------- determinism
-@pytest.mark.parametrize("kwargs", RANDOM_VARIANTS, ids=VARIANT_IDS)
+@pytest.mark.parametrize("variant", VARIANT_IDS)
 def test_same_seed_same_trajectory_in_lockstep(
-    env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]
+    env_id: str, make_env: MakeEnv, variant: str
 ) -> None:
+    kwargs = _variant(env_id, variant)
     env_a, env_b = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
     actions = _actions(env_a, 150, seed=7)
     # Interleaved: each step of env_a is followed by the same step of env_b, so any state
@@ -148,10 +159,11 @@ def test_same_seed_same_trajectory_in_lockstep(
             _assert_same_step(a, b, f"at item {k}")
 
 
-@pytest.mark.parametrize("kwargs", RANDOM_VARIANTS, ids=VARIANT_IDS)
+@pytest.mark.parametrize("variant", VARIANT_IDS)
 def test_seeded_reset_after_rollout_reproduces_fresh_env(
-    env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]
+    env_id: str, make_env: MakeEnv, variant: str
 ) -> None:
+    kwargs = _variant(env_id, variant)
     fresh, used = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
     actions = _actions(fresh, 20, seed=11)
     used.reset(seed=99)
@@ -169,9 +181,10 @@ def test_seeded_reset_after_rollout_reproduces_fresh_env(
             break
 
 
-@pytest.mark.parametrize("kwargs", RANDOM_VARIANTS[1:], ids=VARIANT_IDS[1:])
-def test_the_seed_drives_the_random_draws(env_id: str, make_env: MakeEnv, kwargs: dict[str, Any]) -> None:
+@pytest.mark.parametrize("variant", VARIANT_IDS[1:])
+def test_the_seed_drives_the_random_draws(env_id: str, make_env: MakeEnv, variant: str) -> None:
     """Guards the determinism tests above against passing trivially: the draws depend on seed."""
+    kwargs = _variant(env_id, variant)
     env_a, env_b = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
     actions = _actions(env_a, 10, seed=13)
     trajectory_a = [item[0] for item in _rollout(env_a, actions, seed=1)]
@@ -450,6 +463,8 @@ def test_leg_length_observation_matches_pose_observation(env_id: str, make_env: 
 
 def test_zero_action_terminates_early(env_id: str, make_env: MakeEnv) -> None:
     env = make_env(env_id)
+    if getattr(env.unwrapped, "zero_action_is_stable", False):
+        pytest.skip("a passive structure holds this env's load: see test_zero_action_is_passively_stable")
     env.reset(seed=SEED)
     zero = np.zeros(env.action_space.shape, dtype=env.action_space.dtype)
     steps, terminated, truncated = 0, False, False
@@ -460,6 +475,21 @@ def test_zero_action_terminates_early(env_id: str, make_env: MakeEnv) -> None:
     assert steps < env.spec.max_episode_steps  # measured: 25 steps
     # The unpowered platform falls until a leg runs out of stroke or the error grows too big.
     assert info["termination"] in {"stroke_limit", "divergence"}
+
+
+def test_zero_action_is_passively_stable(env_id: str, make_env: MakeEnv) -> None:
+    """Envs that declare ``zero_action_is_stable`` (springs carry the load) run a whole episode."""
+    env = make_env(env_id)
+    if not getattr(env.unwrapped, "zero_action_is_stable", False):
+        pytest.skip("the unpowered system falls: see test_zero_action_terminates_early")
+    env.reset(seed=SEED)
+    zero = np.zeros(env.action_space.shape, dtype=env.action_space.dtype)
+    for _ in range(env.spec.max_episode_steps):
+        _, _, terminated, truncated, info = env.step(zero)
+        assert not terminated, info.get("termination")
+        if truncated:
+            break
+    assert truncated
 
 
 def _leg_pd_action(model: Any, obs: np.ndarray, layout: dict[str, slice]) -> np.ndarray:
@@ -487,6 +517,7 @@ def _leg_pd_action(model: Any, obs: np.ndarray, layout: dict[str, slice]) -> np.
 def test_good_controller_is_truncated_at_max_episode_steps(
     env_id: str, make_env: MakeEnv, scenario: str
 ) -> None:
+    _stewart_model(make_env(env_id))
     env = make_env(env_id, scenario=scenario, observation="leg_lengths")
     model = _stewart_model(env)
     layout = env.unwrapped.observation_layout

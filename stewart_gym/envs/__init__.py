@@ -9,6 +9,9 @@ NAMESPACE = "stewart_gym"
 #: env name (without namespace) -> (entry point, max_episode_steps)
 _ENVS: dict[str, tuple[str, int]] = {
     "StewartPosture-v0": ("stewart_gym.envs.stewart_posture:StewartPostureEnv", 1000),
+    "Puma560Tracking-v0": ("stewart_gym.envs.puma560:Puma560TrackingEnv", 500),
+    "StewartVibration-v0": ("stewart_gym.envs.stewart_vibration:StewartVibrationEnv", 500),
+    "StewartServo-v0": ("stewart_gym.envs.stewart_servo:StewartServoEnv", 1000),
 }
 
 ENV_IDS: tuple[str, ...] = tuple(f"{NAMESPACE}/{name}" for name in _ENVS)

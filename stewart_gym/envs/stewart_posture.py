@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -162,6 +162,8 @@ class StewartPostureEnv(gym.Env, EzPickle):
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartPosture-v0"
+    #: constructor keywords that make every episode a seeded random task (used for training)
+    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
 
     def __init__(
         self,

@@ -47,7 +47,7 @@ SERVO_LAYOUT: dict[str, slice] = {
     "servo_angles": slice(32, 38),
     "servo_rates": slice(38, 44),
 }
-#: ``observation="leg_lengths"``: joint-space sensors only (what the servos' potentiometers give).
+#: ``observation="servo_angles"``: joint-space sensors only (what the servos' potentiometers give).
 SERVO_JOINT_LAYOUT: dict[str, slice] = {
     "servo_angles": slice(0, 6),
     "servo_rates": slice(6, 12),
@@ -171,7 +171,7 @@ class StewartServoEnv(gym.Env, EzPickle):
 
     ## Arguments
     ``reference`` ("circle"; or regulation, step, sine, rotation, random), ``scenario``,
-    ``observation`` ("pose"; or "leg_lengths": joint-space sensors only, 31 values = servo angles
+    ``observation`` ("pose"; or "servo_angles": joint-space sensors only, 31 values = servo angles
     0-5, servo rates 6-11, then the reference block, named like StewartPosture-v0's output-feedback
     mode), ``action_mode`` ("torque" or "angle"),
     ``control_dt`` (0.01 s, seed 000's T), ``physics_dt`` (0.001 s, divides control_dt),
@@ -236,8 +236,8 @@ class StewartServoEnv(gym.Env, EzPickle):
             render_mode,
         )
         self.scenario = check_scenario(scenario)
-        if observation not in ("pose", "leg_lengths"):
-            raise ValueError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
+        if observation not in ("pose", "servo_angles"):
+            raise ValueError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
         if action_mode not in ACTION_MODES:
             raise ValueError(f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}")
         if render_mode not in (None, "rgb_array", "human"):

@@ -1,0 +1,357 @@
+"""``stewart_gym/Puma560Tracking-v0``: joint regulation and tracking with a torque-driven PUMA 560."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+
+from stewart_gym.envs.scenarios import check_scenario
+from stewart_gym.models.puma560 import TORQUE_LIMITS, VALID_LINKS, Puma560Model
+from stewart_gym.models.puma560_urdf import puma560_urdf_text
+from stewart_gym.sim.puma_sim import Puma560Sim
+from stewart_gym.tasks.joint_references import (
+    JOINT_REFERENCE_NAMES,
+    JointReference,
+    SetPoint,
+    make_joint_reference,
+)
+
+_REFERENCE_BLOCK = {
+    "reference_positions": slice(12, 18),
+    "reference_velocities": slice(18, 24),
+    "reference_accelerations": slice(24, 30),
+    "position_error": slice(30, 36),
+    "velocity_error": slice(36, 42),
+}
+STATE_LAYOUT: dict[str, slice] = {"positions": slice(0, 6), "velocities": slice(6, 12), **_REFERENCE_BLOCK}
+POSITIONS_LAYOUT: dict[str, slice] = {
+    "positions": slice(0, 6),
+    "reference_positions": slice(6, 12),
+    "reference_velocities": slice(12, 18),
+    "reference_accelerations": slice(18, 24),
+    "position_error": slice(24, 30),
+}
+_BOUNDS = {
+    "positions": 5.0,
+    "velocities": 20.0,
+    "reference_positions": 5.0,
+    "reference_velocities": 10.0,
+    "reference_accelerations": 100.0,
+    "position_error": 10.0,
+    "velocity_error": 30.0,
+}
+#: Observation modes: full measured state, or encoders only (output feedback).
+OBSERVATION_MODES = ("state", "positions")
+#: The ``disturbance`` scenario: joint torques (N m) as (start s, duration s, torques).
+DISTURBANCE_EVENTS: tuple[tuple[float, float, tuple[float, ...]], ...] = (
+    (1.5, 1.0, (4.0, 8.0, 4.0, 0.3, 0.3, 0.3)),  # a load step, about 8 % of the arm's limits
+    (3.0, 0.02, (30.0, 50.0, 25.0, 3.0, 3.0, 3.0)),  # a knock: 20 ms impulse
+)
+_LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
+
+
+def _box(layout: dict[str, slice]) -> spaces.Box:
+    high = np.empty(max(s.stop for s in layout.values()), dtype=np.float32)
+    for name, part in layout.items():
+        high[part] = _BOUNDS[name]
+    return spaces.Box(low=-high, high=high, dtype=np.float32)
+
+
+def disturbance_torques(t: float) -> np.ndarray:
+    """Total ``disturbance``-scenario joint torque at time ``t``, N m."""
+    total = np.zeros(6)
+    for start, duration, torques in DISTURBANCE_EVENTS:
+        if start <= t < start + duration:
+            total += torques
+    return total
+
+
+class Puma560TrackingEnv(gym.Env, EzPickle):
+    """Joint regulation and tracking with a PUMA 560 driven by its six joint torques (seed 004).
+
+    ## Description
+    The PUMA 560 of Corke & Armstrong-Hélouvry (1994), standard DH with q = 0 at ``qz``, simulated
+    in PyBullet from the shipped URDF (``stewart_gym.assets.puma560_urdf()``), with the motors'
+    reflected inertia (armature G²·Jm, emulated exactly every physics step) and viscous + Coulomb
+    joint friction (with stiction). The arm must reach a set point (seed 004 Table 2: θ1 = θ2 =
+    θ3 = 0.5 rad from qz) or follow a joint trajectory. ``env.unwrapped.model`` is the nominal
+    :class:`~stewart_gym.models.puma560.Puma560Model` (M(q), bias, gravity, friction, armature).
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``: joint torques; ``u_i = ±1`` is ``±`` the limit
+    (56, 97, 52, 10, 10, 10) N m. Out-of-range actions are clipped; NaN/inf or a wrong shape
+    raises ``ValueError``.
+
+    ## Observation Space
+    ``observation="state"`` (default), 42 float32 values:
+
+    | index | quantity | unit | bound |
+    |---|---|---|---|
+    | 0-5 | measured joint angles q | rad | ±5 |
+    | 6-11 | measured joint rates q̇ | rad/s | ±20 |
+    | 12-17 | reference q_d | rad | ±5 |
+    | 18-23 | reference rates q̇_d | rad/s | ±10 |
+    | 24-29 | reference accelerations q̈_d | rad/s² | ±100 |
+    | 30-35 | position error q_d - q (measured) | rad | ±10 |
+    | 36-41 | velocity error q̇_d - q̇ (measured) | rad/s | ±30 |
+
+    ``observation="positions"`` (encoders only, output feedback),
+    30 values: q, then q_d, q̇_d, q̈_d and q_d - q. The layout is ``env.unwrapped.observation_layout``.
+    In the ``noise`` scenario the angles carry Gaussian noise of ``position_noise`` rad and the rates
+    of ``velocity_noise`` rad/s (default √2·position_noise/control_dt, the noise of a rate
+    differenced from two encoder readings one control step apart).
+
+    ## Rewards
+    ``r = reward_tracking + reward_effort`` with ``reward_tracking = exp(-|q - q_d| / 0.02 rad)``
+    (true angles) and ``reward_effort = -0.05 mean(u²)``; both in ``info``.
+
+    ## Starting State
+    At rest at qz for a set point (``regulation``); at the reference's state at t = 0 otherwise
+    (qz for ``quintic``, a seeded random pose within 0.3 rad of qz for ``random``).
+    ``reset(options=...)`` accepts ``reference`` (a name or a ``JointReference``),
+    ``initial_position`` (6 joint angles, rad) and ``initial_velocity`` (6 rates, rad/s).
+
+    ## Episode End
+    Terminated, with ``info["termination"]``, when a joint comes within 0.01 rad of its stop
+    (``"joint_limit"``), or a joint rate exceeds ``max_joint_velocity``, a joint error exceeds
+    ``max_joint_error`` or a value is non-finite (``"divergence"``). Truncated by the registered
+    ``max_episode_steps`` (500 steps, 5 s).
+
+    ## Arguments
+    ``reference`` ("regulation"; or "quintic", "sine", "random"), ``scenario`` ("nominal",
+    "disturbance": joint torque step 1.5-2.5 s of (4, 8, 4, 0.3, 0.3, 0.3) N m and a 20 ms knock of
+    (30, 50, 25, 3, 3, 3) N m at 3 s; "uncertainty": true link 2-6 masses and inertias off by
+    (+, -, +, -, +) ``mass_error`` and a ``payload_mass`` kg point payload 0.05 m out on the
+    flange; "noise"), ``observation`` ("state", "positions"), ``control_dt`` (0.01 s),
+    ``physics_dt`` (0.001 s, must divide control_dt), ``mass_error`` (0.10), ``payload_mass``
+    (1.0 kg), ``position_noise`` (1e-3 rad), ``velocity_noise`` (None: √2·position_noise/control_dt),
+    ``max_joint_velocity`` (10 rad/s), ``max_joint_error`` (1 rad), ``render_mode``.
+
+    ## Version History
+    - v0: first release.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    env_name = "Puma560Tracking-v0"
+    #: constructor keywords that make every episode a seeded random task (used for training)
+    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
+    table_metrics: tuple[str, ...] = (
+        "rmse_joint_mrad",
+        "max_joint_error_mrad",
+        "rmse_q1_mrad",
+        "rmse_q2_mrad",
+        "rmse_q3_mrad",
+        "rms_torque_nm",
+        "peak_torque_nm",
+        "failure_rate",
+        "return",
+    )
+
+    def __init__(
+        self,
+        reference: str | JointReference = "regulation",
+        scenario: str = "nominal",
+        observation: str = "state",
+        control_dt: float = 0.01,
+        physics_dt: float = 0.001,
+        mass_error: float = 0.10,
+        payload_mass: float = 1.0,
+        position_noise: float = 1e-3,
+        velocity_noise: float | None = None,
+        max_joint_velocity: float = 10.0,
+        max_joint_error: float = 1.0,
+        render_mode: str | None = None,
+    ) -> None:
+        EzPickle.__init__(
+            self, reference, scenario, observation, control_dt, physics_dt, mass_error, payload_mass,
+            position_noise, velocity_noise, max_joint_velocity, max_joint_error, render_mode,
+        )  # fmt: skip
+        self.scenario = check_scenario(scenario)
+        if observation not in OBSERVATION_MODES:
+            raise ValueError(
+                f"observation must be one of {', '.join(OBSERVATION_MODES)}; got {observation!r}"
+            )
+        if render_mode not in (None, "rgb_array", "human"):
+            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
+        if isinstance(reference, str) and reference not in JOINT_REFERENCE_NAMES:
+            raise ValueError(
+                f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
+            )
+        if velocity_noise is None:
+            velocity_noise = math.sqrt(2.0) * position_noise / control_dt if control_dt > 0 else 0.0
+        for name, value, low in (
+            ("mass_error", mass_error, -0.9),
+            ("payload_mass", payload_mass, 0.0),
+            ("position_noise", position_noise, 0.0),
+            ("velocity_noise", velocity_noise, 0.0),
+        ):
+            if not (math.isfinite(value) and value >= low):
+                raise ValueError(f"{name} must be finite and >= {low}, got {value}")
+        for name, value in (("max_joint_velocity", max_joint_velocity), ("max_joint_error", max_joint_error)):
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be > 0, got {value}")
+        self.model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
+        self.observation_mode = observation
+        self.observation_layout = STATE_LAYOUT if self.observation_mode == "state" else POSITIONS_LAYOUT
+        self.observation_space = _box(self.observation_layout)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
+        self.render_mode = render_mode
+        self.position_noise = float(position_noise)
+        self.velocity_noise = float(velocity_noise)
+        self.max_joint_velocity = float(max_joint_velocity)
+        self.max_joint_error = float(max_joint_error)
+        self._default_reference = reference
+        urdf = None
+        if scenario == "uncertainty":
+            signs = (0.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+            truth = tuple(
+                replace(link, mass=link.mass * (1 + s * mass_error),
+                        inertia=tuple(i * (1 + s * mass_error) for i in link.inertia))
+                for link, s in zip(VALID_LINKS, signs, strict=True)
+            )  # fmt: skip
+            urdf = puma560_urdf_text(truth, payload_mass=payload_mass, payload_com=(0.0, 0.0, 0.05))
+        self.sim = Puma560Sim(self.model, urdf, gui=render_mode == "human")
+        self._limit = self.model.torque_limit
+        self._low = self.model.joint_limits[:, 0] + _LIMIT_MARGIN
+        self._high = self.model.joint_limits[:, 1] - _LIMIT_MARGIN
+        self._obs_low = self.observation_space.low
+        self._obs_high = self.observation_space.high
+        self.reference: JointReference | None = None
+        self._t = 0.0
+
+    @property
+    def dt(self) -> float:
+        """Control period, s."""
+        return self.model.control_dt
+
+    # ------------------------------------------------------------------ gymnasium API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        known = {"reference", "initial_position", "initial_velocity"}
+        unknown = set(options) - known
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
+        reference = options.get("reference", self._default_reference)
+        home = self.model.home_position
+        if isinstance(reference, JointReference):
+            self.reference = reference
+        elif isinstance(reference, str) and reference in JOINT_REFERENCE_NAMES:
+            self.reference = make_joint_reference(reference, home, self.model.joint_limits, self.np_random)
+        else:
+            raise ValueError(
+                f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
+            )
+        q_d, qd_d, _ = self.reference.evaluate(0.0)
+        default_q, default_qd = (home, np.zeros(6)) if isinstance(self.reference, SetPoint) else (q_d, qd_d)
+        q = self._option(options, "initial_position", default_q)
+        qd = self._option(options, "initial_velocity", default_qd)
+        if np.any(q <= self._low) or np.any(q >= self._high):
+            raise ValueError(f"initial_position {np.round(q, 4)} is outside the joint limits")
+        if np.any(np.abs(qd) > self.max_joint_velocity):
+            raise ValueError(f"initial_velocity {qd} exceeds max_joint_velocity {self.max_joint_velocity}")
+        self.sim.reset(q, qd)
+        self._t = 0.0
+        return self._observe(np.zeros(6))
+
+    @staticmethod
+    def _option(options: dict[str, Any], name: str, default: np.ndarray) -> np.ndarray:
+        if name not in options:
+            return np.array(default, dtype=float)
+        value = np.asarray(options[name], dtype=float)
+        if value.shape != (6,) or not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be 6 finite values, got {options[name]!r}")
+        return value.copy()
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if self.reference is None:
+            raise RuntimeError("call reset() before step()")
+        u = np.asarray(action, dtype=np.float64)
+        if u.shape != (6,):
+            raise ValueError(f"action must have shape (6,), got {u.shape}")
+        if not np.isfinite(u).all():
+            raise ValueError(f"action must be finite, got {u}")
+        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        if self.scenario == "disturbance":
+            self.sim.set_disturbance(disturbance_torques(self._t))
+        self.sim.step(u * self._limit, self.model.substeps)
+        self._t += self.model.control_dt
+        obs, info = self._observe(u)
+        reward = info["reward_tracking"] + info["reward_effort"]
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(reward), info["termination"] is not None, False, info
+
+    def hold_action(self) -> np.ndarray:
+        """The normalised action that holds the nominal arm still at qz against gravity (benchmarks)."""
+        return (self.model.gravity_torques(self.model.home_position) / self._limit).astype(np.float32)
+
+    # ------------------------------------------------------------------ internals
+    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
+        assert self.reference is not None
+        q_d, qd_d, qdd_d = self.reference.evaluate(self._t)
+        q, qd = self.sim._q, self.sim._qd
+        q_meas, qd_meas = q, qd
+        if self.scenario == "noise":
+            rng = self.np_random
+            q_meas = q + rng.normal(0.0, self.position_noise, 6)
+            qd_meas = qd + rng.normal(0.0, self.velocity_noise, 6)
+        layout = self.observation_layout
+        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        obs[layout["positions"]] = q_meas
+        obs[layout["reference_positions"]] = q_d
+        obs[layout["reference_velocities"]] = qd_d
+        obs[layout["reference_accelerations"]] = qdd_d
+        obs[layout["position_error"]] = q_d - q_meas
+        if self.observation_mode == "state":
+            obs[layout["velocities"]] = qd_meas
+            obs[layout["velocity_error"]] = qd_d - qd_meas
+        error = q - q_d
+        error_norm = math.sqrt(float(error @ error))
+        termination = None
+        if not (
+            math.isfinite(float(obs.sum())) and math.isfinite(error_norm) and math.isfinite(float(qd.sum()))
+        ):
+            termination = "divergence"
+        elif (
+            float(np.abs(qd).max()) > self.max_joint_velocity
+            or float(np.abs(error).max()) > self.max_joint_error
+        ):
+            termination = "divergence"
+        elif np.any(q <= self._low) or np.any(q >= self._high):
+            termination = "joint_limit"
+        obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
+        info = {
+            "time": self._t,
+            "reward_tracking": math.exp(-error_norm / 0.02),
+            "reward_effort": -0.05 * float(u @ u) / 6.0,
+            "termination": termination,
+            "joint_error": error,
+            "joint_torques": u * self._limit,
+            "joint_positions": q.copy(),
+            "joint_velocities": qd.copy(),
+            "measured_positions": np.array(q_meas, dtype=float),
+            "reference_positions": q_d,
+            "reference_velocities": qd_d,
+        }
+        return obs, info
+
+    # ------------------------------------------------------------------ rendering, closing
+    def render(self) -> np.ndarray | None:
+        if self.render_mode == "rgb_array":
+            return self.sim.render_rgb()
+        return None
+
+    def close(self) -> None:
+        self.sim.close()
+
+
+__all__ = ["DISTURBANCE_EVENTS", "TORQUE_LIMITS", "Puma560TrackingEnv", "disturbance_torques"]

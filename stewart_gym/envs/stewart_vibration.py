@@ -1,0 +1,379 @@
+"""``stewart_gym/StewartVibration-v0``: active vibration isolation with a hexapod on a shaking base."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+
+from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
+from stewart_gym.models.isolator import IsolatorModel
+from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
+from stewart_gym.sim.isolator_sim import IsolatorSim
+from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
+
+_BOUNDS = {
+    "leg_forces": 5000.0,
+    "payload_acceleration": 2000.0,
+    "payload_angular_velocity": 100.0,
+    "leg_deformations": 0.05,
+}
+_LAYOUTS = {
+    "forces": {
+        "leg_forces": slice(0, 6),
+        "payload_acceleration": slice(6, 9),
+        "payload_angular_velocity": slice(9, 12),
+    },
+}
+_LAYOUTS["forces_deformations"] = {**_LAYOUTS["forces"], "leg_deformations": slice(12, 18)}
+_OPTION_LIMITS = {
+    "initial_position": 0.005,
+    "initial_rpy": 0.05,
+    "initial_velocity": 1.0,
+    "initial_angular_velocity": 10.0,
+}
+
+
+def _option_vector(options: dict[str, Any], name: str) -> np.ndarray | None:
+    if name not in options:
+        return None
+    try:
+        value = np.array(options[name], dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be 3 numbers") from error
+    if value.shape != (3,) or not np.all(np.isfinite(value)):
+        raise ValueError(f"{name} must be 3 finite numbers, got {options[name]!r}")
+    return value
+
+
+def payload_pulses(weight: float) -> WrenchSchedule:
+    """``disturbance`` scenario: force pulses on the payload, scaled by its weight W: 2 W up for
+    5 ms at 0.1 s, 1 W along x for 5 ms at 0.25 s, 0.05 W m about z for 10 ms at 0.35 s."""
+    return WrenchSchedule(
+        (
+            WrenchEvent(0.1, 0.005, (0.0, 0.0, 2.0 * weight), (0.0, 0.0, 0.0)),
+            WrenchEvent(0.25, 0.005, (weight, 0.0, 0.0), (0.0, 0.0, 0.0)),
+            WrenchEvent(0.35, 0.01, (0.0, 0.0, 0.0), (0.0, 0.0, 0.05 * weight)),
+        )
+    )
+
+
+class StewartVibrationEnv(gym.Env, EzPickle):
+    """Active vibration isolation of a payload on a hexapod whose base shakes (seed 003).
+
+    ## Description
+    The parametric isolator of seed 003 (joint radii 0.18 / 0.17 m, height 0.12 m, pair angles
+    0.3 / 0.5 rad read as full separations, :meth:`StewartGeometry.seed003_isolator`) carries a
+    15.4 kg payload on six legs. Each leg is a spring (1e5 N/m) and a structural damper (2 % of
+    critical on the plunge mode) in parallel with a force actuator, with a collocated force sensor;
+    spherical joints at both ends, the leg's axial spin locked. The 1000 kg base follows a
+    prescribed acceleration (the excitation); the controller must keep the payload still. Passive
+    modes (linear model, ``env.unwrapped.model.modes()``): bending 15.13 / 15.13 Hz, plunge
+    23.0 Hz, shear 33.25 / 33.65 Hz, torsion 38.2 Hz. PyBullet physics step 0.25 ms.
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``: actuator forces, ``±1`` = ``±force_limit`` (500 N), positive
+    extends the leg (pushes the payload away from the base). Clipped; NaN/inf or a wrong shape
+    raises ``ValueError``.
+
+    ## Observation Space
+    ``observation="forces"`` (default), 12 float32 values; ``"forces_deformations"`` adds the 6
+    leg deformation sensors (e.g. LVDTs across each spring):
+
+    | index | quantity | unit | bound |
+    |---|---|---|---|
+    | 0-5 | leg force sensors (force on the payload along the leg, compression positive, static preload 34.4 N included) | N | ±5000 |
+    | 6-8 | payload IMU acceleration (centre of mass, world axes, gravity excluded, mean over the control step) | m/s² | ±2000 |
+    | 9-11 | payload IMU angular rate (world axes) | rad/s | ±100 |
+    | 12-17 | leg deformations, length minus home length | m | ±0.05 |
+
+    The layout is ``env.unwrapped.observation_layout``.
+
+    ## Rewards
+    ``reward_linear = -|a|/(1 m/s²)``, ``reward_angular = -0.1 m |α|/(1 m/s²)`` (α the payload's
+    angular acceleration) and ``reward_effort = -0.01 mean(u²)``; ``r`` is their sum, each in
+    ``info``.
+
+    ## Starting State
+    Payload at rest at home on a still base. ``reset(options=...)``: ``excitation`` (a name or a
+    :class:`BaseExcitation`), ``axis`` (x, y, z, xyz), ``initial_position`` (centre of mass, m, within 5 mm of home),
+    ``initial_rpy`` (rad, within 0.05), ``initial_velocity`` (m/s, within 1),
+    ``initial_angular_velocity`` (rad/s, within 10).
+
+    ## Episode End
+    Terminated when a leg deforms beyond ``leg_stroke`` (``"stroke_limit"``), a payload joint opens
+    by more than 1 mm (``"loop_closure"``), or a value is non-finite or the payload moves more than
+    5 cm from home (``"divergence"``). Truncated after 500 steps (0.5 s).
+
+    ## Arguments
+    ``excitation`` ("random": band-limited random, ``excitation_level`` m/s² RMS, 5-200 Hz; "sweep":
+    25 milli-g log sweep 5-200 Hz in 0.5 s; "stepped_sine"; "sine" (``excitation_level``
+    amplitude at ``sine_frequency``); "ramp": 20 g quasi-static ramp; "none"), ``axis`` ("xyz"),
+    ``excitation_level`` (0.5 m/s²), ``sine_frequency`` (20 Hz), ``scenario``, ``observation``,
+    ``control_dt`` (0.001 s), ``physics_dt`` (0.00025 s, must divide control_dt), ``force_limit``
+    (500 N), ``damping_ratio`` (0.02), ``leg_stroke`` (0.025 m), ``mass_error`` (0.2: the
+    ``uncertainty`` payload is 20 % heavier, inertia alike), ``force_noise`` (0.5 N),
+    ``acceleration_noise`` (0.05 m/s²), ``gyro_noise`` (0.002 rad/s), ``solver_iterations`` (30),
+    ``render_mode``. Any other keyword raises ``ValueError`` naming it. Scenarios: ``disturbance`` adds force pulses on the payload
+    (:func:`payload_pulses`), ``noise`` adds Gaussian sensor noise.
+
+    ## Version History
+    - v0: first release.
+    """
+
+    #: The springs carry the payload: a zero-action episode runs to truncation.
+    zero_action_is_stable: ClassVar[bool] = True
+    #: Constructor keywords that make each episode a seeded random task (contract tests).
+    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"excitation": "random"}
+    #: ``stewart-gym compare`` reports ``reduction_vs_passive_db`` = 20 log10(passive / policy) of
+    #: this metric, episode by episode (same seeds, same excitation).
+    reference_policy: ClassVar[tuple[str, str]] = ("passive", "rms_payload_acceleration_mps2")
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    env_name = "StewartVibration-v0"
+    table_metrics = (
+        "rms_payload_acceleration_mps2",
+        "reduction_vs_passive_db",
+        "isolation_db",
+        "peak_force_n",
+        "rms_force_n",
+        "failure_rate",
+    )
+
+    def __init__(
+        self,
+        excitation: str = "random",
+        axis: str = "xyz",
+        excitation_level: float = 0.5,
+        sine_frequency: float = 20.0,
+        scenario: str = "nominal",
+        observation: str = "forces",
+        control_dt: float = 0.001,
+        physics_dt: float = 0.00025,
+        force_limit: float = 500.0,
+        damping_ratio: float = 0.02,
+        leg_stroke: float = 0.025,
+        mass_error: float = 0.2,
+        force_noise: float = 0.5,
+        acceleration_noise: float = 0.05,
+        gyro_noise: float = 0.002,
+        solver_iterations: int = 30,
+        render_mode: str | None = None,
+        **unknown: Any,
+    ) -> None:
+        if unknown:  # a ValueError naming the keyword, like every other bad argument
+            raise ValueError(
+                f"unknown keyword argument(s) {', '.join(sorted(unknown))} for {self.env_name}"
+                " (the base motion is chosen with excitation=...)"
+            )
+        EzPickle.__init__(
+            self, excitation, axis, excitation_level, sine_frequency, scenario, observation, control_dt,
+            physics_dt, force_limit, damping_ratio, leg_stroke, mass_error, force_noise,
+            acceleration_noise, gyro_noise, solver_iterations, render_mode,
+        )  # fmt: skip
+        self.scenario = check_scenario(scenario)
+        if observation not in _LAYOUTS:
+            raise ValueError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
+        if excitation not in EXCITATION_NAMES:
+            raise ValueError(
+                f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {excitation!r}"
+            )
+        if axis not in AXIS_NAMES:
+            raise ValueError(f"axis must be one of {', '.join(AXIS_NAMES)}; got {axis!r}")
+        if render_mode not in (None, "rgb_array", "human"):
+            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
+        for name, value in (
+            ("excitation_level", excitation_level),
+            ("sine_frequency", sine_frequency),
+            ("leg_stroke", leg_stroke),
+        ):
+            if not (math.isfinite(value) and value > 0.0):
+                raise ValueError(f"{name} must be positive and finite, got {value}")
+        for name, value in (
+            ("force_noise", force_noise),
+            ("acceleration_noise", acceleration_noise),
+            ("gyro_noise", gyro_noise),
+        ):
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        if not (math.isfinite(mass_error) and mass_error > -1.0):
+            raise ValueError(f"mass_error must be > -1, got {mass_error}")
+        if int(solver_iterations) < 1:
+            raise ValueError(f"solver_iterations must be >= 1, got {solver_iterations}")
+        if not (math.isfinite(physics_dt) and physics_dt > 0):
+            raise ValueError(f"physics_dt must be positive, got {physics_dt}")
+        base = IsolatorModel()
+        self.model = IsolatorModel(
+            legs=replace(base.legs, damping_ratio=float(damping_ratio)),
+            force_limit=float(force_limit),
+            control_dt=float(control_dt),
+            physics_dt=float(physics_dt),
+        )
+        self.observation_mode = observation
+        self.observation_layout = _LAYOUTS[observation]
+        size = max(s.stop for s in self.observation_layout.values())
+        high = np.empty(size, dtype=np.float32)
+        for name, part in self.observation_layout.items():
+            high[part] = _BOUNDS[name]
+        self.observation_space = spaces.Box(-high, high, dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
+        self.render_mode = render_mode
+        self._default_excitation, self._default_axis = excitation, axis
+        self._level, self._sine_frequency = float(excitation_level), float(sine_frequency)
+        self.leg_stroke = float(leg_stroke)
+        self._noise = (float(force_noise), float(acceleration_noise), float(gyro_noise))
+        scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
+        self.sim = IsolatorSim(
+            self.model,
+            payload_mass_scale=scale,
+            solver_iterations=int(solver_iterations),
+            gui=render_mode == "human",
+        )
+        weight = self.model.payload.mass * self.model.gravity
+        self._schedule = payload_pulses(weight) if scenario == "disturbance" else None
+        self.excitation: BaseExcitation | None = None
+        self._steps = 0
+
+    @property
+    def dt(self) -> float:
+        """Control period, s."""
+        return self.model.control_dt
+
+    def _make_excitation(self, name: str, axis: str) -> BaseExcitation:
+        params: dict[str, float] = {}
+        if name == "random":
+            params = {"rms": self._level}
+        elif name == "sine":
+            params = {"amplitude": self._level, "frequency": self._sine_frequency}
+        return make_excitation(name, axis, rng=self.np_random, **params)
+
+    # ------------------------------------------------------------------ gymnasium API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        known = {"excitation", "axis", *_OPTION_LIMITS}
+        unknown = {name: options[name] for name in sorted(set(options) - known)}
+        if unknown:
+            raise ValueError(f"unknown reset options {unknown}; valid: {sorted(known)}")
+        chosen = options.get("excitation", self._default_excitation)
+        if isinstance(chosen, BaseExcitation):
+            excitation = chosen
+        else:
+            if chosen not in EXCITATION_NAMES:
+                raise ValueError(f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {chosen!r}")
+            axis = options.get("axis", self._default_axis)
+            if axis not in AXIS_NAMES:
+                raise ValueError(f"axis must be one of {', '.join(AXIS_NAMES)}; got {axis!r}")
+            excitation = self._make_excitation(str(chosen), str(axis))
+        values = {name: _option_vector(options, name) for name in _OPTION_LIMITS}
+        home = self.model.home_position
+        if values["initial_position"] is not None:
+            values["initial_position"] = values["initial_position"] - home
+        for name, limit in _OPTION_LIMITS.items():
+            if values[name] is not None and np.abs(values[name]).max() > limit:
+                raise ValueError(f"{name} must stay within {limit} of home/rest, got {options[name]!r}")
+        rpy = values["initial_rpy"]
+        self.excitation = excitation
+        self.sim.reset(
+            excitation,
+            values["initial_position"],
+            None if rpy is None else rpy_to_matrix(*rpy),
+            values["initial_velocity"],
+            values["initial_angular_velocity"],
+        )
+        self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
+        self._steps = 0
+        return self._observe(np.zeros(6))
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if self.excitation is None:
+            raise RuntimeError("call reset() before step()")
+        u = np.asarray(action, dtype=np.float64)
+        if u.shape != (6,):
+            raise ValueError(f"action must have shape (6,), got {u.shape}")
+        if not np.isfinite(u).all():
+            raise ValueError(f"action must be finite, got {u}")
+        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        if self._schedule is not None:
+            wrench = self._schedule.wrench(self.sim.time)
+            self.sim.set_external_wrench(wrench[:3], wrench[3:])
+        self.sim.step(u * self.model.force_limit, self.model.substeps)
+        self._steps += 1
+        obs, info = self._observe(u)
+        reward = info["reward_linear"] + info["reward_angular"] + info["reward_effort"]
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(reward), info["termination"] is not None, False, info
+
+    def hold_action(self) -> np.ndarray:
+        """The passive action (zero actuator force): the springs hold the payload."""
+        return np.zeros(6, dtype=np.float32)
+
+    # ------------------------------------------------------------------ internals
+    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
+        sim = self.sim
+        forces = sim.leg_forces()
+        acceleration = sim.payload_acceleration()
+        rate = sim.payload_angular_velocity()
+        deformation = sim.leg_deformations()
+        angular_acceleration = sim.payload_angular_acceleration()
+        base_acceleration = sim.base_acceleration()
+        measured = [forces, acceleration, rate]
+        if self.scenario == "noise":
+            rng = self.np_random
+            sigmas = self._noise
+            measured = [m + rng.normal(0.0, s, m.shape) for m, s in zip(measured, sigmas, strict=True)]
+        obs = np.concatenate(
+            [*measured, deformation] if self.observation_mode == "forces_deformations" else measured
+        )
+        offset, rotation = sim.payload_pose_relative()
+        gap = float(sim.loop_closure_gaps().max())
+        termination = None
+        if not (np.all(np.isfinite(obs)) and math.isfinite(gap)) or np.linalg.norm(offset) > 0.05:
+            termination = "divergence"
+        elif np.abs(deformation).max() > self.leg_stroke:
+            termination = "stroke_limit"
+        elif gap > 1e-3:
+            termination = "loop_closure"
+        obs = np.clip(np.nan_to_num(obs), self.observation_space.low, self.observation_space.high).astype(
+            np.float32
+        )
+        a_norm = float(np.linalg.norm(acceleration)) if math.isfinite(float(acceleration.sum())) else 1e6
+        alpha = (
+            float(np.linalg.norm(angular_acceleration))
+            if math.isfinite(float(angular_acceleration.sum()))
+            else 1e6
+        )
+        info = {
+            "time": sim.time,
+            "reward_linear": -min(a_norm, 1e6),
+            "reward_angular": -0.1 * min(alpha, 1e7),
+            "reward_effort": -0.01 * float(u @ u) / 6.0,
+            "termination": termination,
+            "leg_forces": u * self.model.force_limit,
+            "sensor_forces": forces,
+            "leg_deformations": deformation,
+            "payload_acceleration": acceleration,
+            "base_acceleration": base_acceleration,
+            "isolation_accelerations": np.concatenate((acceleration, base_acceleration)),
+            "payload_angular_velocity": rate,
+            "payload_offset": offset,
+            "payload_rpy": matrix_to_rpy(rotation),
+            "loop_closure_gap": gap,
+        }
+        return obs, info
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode == "rgb_array":
+            return self.sim.render_rgb()
+        return None
+
+    def close(self) -> None:
+        self.sim.close()

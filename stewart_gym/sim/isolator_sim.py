@@ -1,0 +1,431 @@
+"""PyBullet simulation of the seed 003 hexapod isolator on a shaking base.
+
+Bodies: one multibody whose free root is the heavy base (``model.base_mass``, 1e3 kg) carrying six
+leg chains — a universal joint at the base (two revolutes: the base-end spherical joint with the
+leg's axial spin locked), the lower leg (actuator and force sensor), a prismatic joint, the upper
+leg — and a separate free payload body. Each upper leg is pinned to the payload by a point-to-point
+constraint (the payload-end spherical joint). The prismatic joint carries the leg element: spring
+``k`` and damper ``c`` in parallel with the actuator force ``u``, applied as a joint force every
+physics step, so the leg force on the payload is ``y = F0 - k (l - l0) - c l' + u`` (``F0`` the
+static preload that holds the nominal payload at home). The collocated force sensor reads ``y``.
+
+The base's motion is prescribed: every physics step it receives the force that gives it the
+commanded acceleration (feed-forward ``M a`` and the weights it carries) plus a stiff PD on the
+integrated trajectory; the isolator's reaction perturbs it by about m/M, and transmissibility is
+computed from the base's measured motion, not the command. The commanded acceleration and its
+integrated trajectory are evaluated in blocks of ``_BLOCK`` physics steps (vectorised, the same
+numbers as step by step), so the per-physics-step Python is the leg elements and the base PD.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+
+from stewart_gym.models.isolator import IsolatorModel
+from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, matrix_to_rpy, wxyz_to_xyzw
+from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+from stewart_gym.sim.urdf_builder import leg_home_frames
+
+_BASE_PD = (4.0e5, 2.0e3)  # N/m and N s/m per 1000 kg: about 3 Hz, well under the isolator modes
+_BLOCK = 1000  # physics steps of prescribed base motion evaluated at once
+
+
+def _sampled_accelerations(excitation: Callable[[float], FloatArray] | Any, times: FloatArray) -> FloatArray:
+    """``(len(times), 3)`` base accelerations: ``excitation.accelerations`` when it has one
+    (:class:`~stewart_gym.tasks.excitation.BaseExcitation`), else the callable sample by sample."""
+    vectorised = getattr(excitation, "accelerations", None)
+    if vectorised is not None:
+        return np.asarray(vectorised(times), dtype=float).reshape(len(times), 3)
+    return np.array([excitation(float(t)) for t in times], dtype=float).reshape(len(times), 3)
+
+
+def _inertial(mass: float, com_z: float, moments: tuple[float, float, float]) -> str:
+    # ``rpy`` is written explicitly: without it PyBullet 3.2.7 zeroed the inertia of the last
+    # upper leg of this URDF ("Bad inertia tensor properties ... upper_5"; which link moved with the
+    # link order, not with the values). tests/test_isolator_sim.py checks every link's inertia.
+    ixx, iyy, izz = moments
+    return (
+        f'<inertial><origin xyz="0 0 {com_z:.9g}" rpy="0 0 0"/><mass value="{mass:.9g}"/>'
+        f'<inertia ixx="{ixx:.9g}" iyy="{iyy:.9g}" izz="{izz:.9g}" ixy="0" ixz="0" iyz="0"/></inertial>'
+    )
+
+
+def _visual(length: float, radius: float, center_z: float, rgba: str) -> str:
+    return (
+        f'<visual><origin xyz="0 0 {center_z:.9g}"/><geometry><cylinder length="{length:.9g}" '
+        f'radius="{radius:.9g}"/></geometry><material name="m{rgba.replace(" ", "_")}">'
+        f'<color rgba="{rgba}"/></material></visual>'
+    )
+
+
+def isolator_legs_urdf(model: IsolatorModel) -> str:
+    """URDF of the free base (root link) and the six U-P leg chains; ``slide_i`` is the leg length."""
+    geometry = model.geometry
+    length = float(model.leg_lengths()[0])
+    half = 0.5 * length
+    lower, upper = model.legs.lower_mass, model.legs.upper_mass
+    radius = 0.008
+    lower_t = lower * (3 * radius**2 + half**2) / 12.0
+    upper_t = upper * (3 * radius**2 + half**2) / 12.0
+    axial_l, axial_u = 0.5 * lower * radius**2, 0.5 * upper * radius**2
+    base_i = model.base_mass * 0.18**2
+    parts = [
+        '<robot name="isolator_legs"><link name="base">'
+        + _inertial(model.base_mass, 0.0, (0.55 * base_i, 0.55 * base_i, base_i))
+        + _visual(0.02, 0.2, -0.01, "0.3 0.3 0.3 1")
+        + "</link>"
+    ]
+    frames = leg_home_frames(SimpleNamespace(geometry=geometry, home_position=geometry.home_position))
+    for i, (point, frame) in enumerate(zip(geometry.base_points, frames, strict=True)):
+        roll, pitch, yaw = matrix_to_rpy(frame)
+        xyz = " ".join(f"{v:.12g}" for v in point)
+        parts.append(
+            f'<link name="yoke_{i}">{_inertial(1e-3, 0.0, (1e-7, 1e-7, 1e-7))}</link>'
+            f'<link name="lower_{i}">{_inertial(lower, half / 2, (lower_t, lower_t, axial_l))}'
+            f"{_visual(half, radius, half / 2, '0.2 0.4 0.8 1')}</link>"
+            f'<link name="upper_{i}">{_inertial(upper, -half / 2, (upper_t, upper_t, axial_u))}'
+            f"{_visual(half, 0.6 * radius, -half / 2, '0.8 0.8 0.8 1')}</link>"
+            f'<joint name="u1_{i}" type="continuous"><parent link="base"/><child link="yoke_{i}"/>'
+            f'<origin xyz="{xyz}" rpy="{roll:.12g} {pitch:.12g} {yaw:.12g}"/><axis xyz="1 0 0"/></joint>'
+            f'<joint name="u2_{i}" type="continuous"><parent link="yoke_{i}"/><child link="lower_{i}"/>'
+            '<origin xyz="0 0 0"/><axis xyz="0 1 0"/></joint>'
+            f'<joint name="slide_{i}" type="prismatic"><parent link="lower_{i}"/><child link="upper_{i}"/>'
+            '<origin xyz="0 0 0"/><axis xyz="0 0 1"/><limit lower="1" upper="-1" effort="0" velocity="0"/>'
+            "</joint>"
+        )
+    parts.append("</robot>")
+    return "".join(parts)
+
+
+def payload_urdf(mass: float, inertia: FloatArray) -> str:
+    """URDF of the payload: one free link whose frame is its centre of mass."""
+    ixx, iyy, izz = (float(v) for v in inertia)
+    return (
+        '<robot name="isolator_payload"><link name="payload">'
+        + _inertial(mass, 0.0, (ixx, iyy, izz))
+        + _visual(0.02, 0.19, 0.0432, "0.9 0.5 0.1 1")
+        + "</link></robot>"
+    )
+
+
+class IsolatorSim:
+    """The isolator in its own PyBullet client.
+
+    Parameters
+    ----------
+    model
+        Nominal model (geometry, legs, time steps).
+    payload_mass_scale
+        Simulated payload mass and inertia relative to the nominal (``uncertainty`` scenario).
+    solver_iterations
+        Constraint-solver iterations per physics step.
+    gui
+        Open the PyBullet GUI instead of the DIRECT server.
+    """
+
+    def __init__(
+        self,
+        model: IsolatorModel,
+        *,
+        payload_mass_scale: float = 1.0,
+        solver_iterations: int = 30,
+        gui: bool = False,
+    ) -> None:
+        self.model = model
+        self.physics_dt = model.physics_dt
+        with quiet_stdout():
+            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(
+                connection_mode=pybullet.GUI if gui else pybullet.DIRECT
+            )
+        c = self._client
+        c.setGravity(0.0, 0.0, -model.gravity)
+        c.setPhysicsEngineParameter(
+            fixedTimeStep=self.physics_dt, numSolverIterations=int(solver_iterations), numSubSteps=0
+        )
+        payload = model.payload
+        self.payload_mass = payload.mass * payload_mass_scale
+        inertia = np.asarray(payload.inertia, dtype=float) * payload_mass_scale
+        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
+        with tempfile.TemporaryDirectory(prefix="stewart_gym_iso_") as folder:
+            legs_path = os.path.join(folder, "legs.urdf")
+            payload_path = os.path.join(folder, "payload.urdf")
+            with open(legs_path, "w", encoding="utf-8") as f:
+                f.write(isolator_legs_urdf(model))
+            with open(payload_path, "w", encoding="utf-8") as f:
+                f.write(payload_urdf(self.payload_mass, inertia))
+            with quiet_stdout():
+                self._legs = c.loadURDF(legs_path, useFixedBase=False, flags=flags)
+                self._payload = c.loadURDF(payload_path, flags=flags)
+        self._slides = [3 * i + 2 for i in range(6)]
+        c.setJointMotorControlArray(self._legs, list(range(18)), pybullet.VELOCITY_CONTROL, forces=[0.0] * 18)
+        for link in range(-1, 18):
+            c.changeDynamics(self._legs, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0)
+        c.changeDynamics(self._payload, -1, linearDamping=0.0, angularDamping=0.0)
+        for i in range(18):
+            c.setCollisionFilterPair(self._legs, self._payload, i, -1, 0)
+        com = model.com_offset
+        pivot = 0.25 * float(model.leg_lengths()[0])  # joint centre in the upper leg's COM frame
+        for slide, b in zip(self._slides, model.geometry.platform_points, strict=True):
+            c.createConstraint(
+                self._legs, slide, self._payload, -1, pybullet.JOINT_POINT2POINT,
+                [0.0, 0.0, 0.0], [0.0, 0.0, pivot], (b - com).tolist(),
+            )  # fmt: skip
+        self._frames = leg_home_frames(
+            SimpleNamespace(geometry=model.geometry, home_position=model.geometry.home_position)
+        )
+        self._rest = model.leg_lengths()
+        self._preload = (
+            model.static_leg_forces() + model.legs.upper_mass * model.gravity * model.leg_directions()[:, 2]
+        )
+        self._k = model.legs.stiffness
+        self._c = model.leg_damping
+        carried = self.payload_mass + 6 * (model.legs.lower_mass + model.legs.upper_mass + 1e-3)
+        self._base_weight = np.array([0.0, 0.0, (model.base_mass + carried) * model.gravity])
+        self._excitation: Callable[[float], FloatArray] | Any = lambda t: np.zeros(3)
+        mass = model.base_mass
+        self._kp, self._kd = (g * mass / 1000.0 for g in _BASE_PD)
+        self._preload_list = self._preload.tolist()
+        self._rest_list = self._rest.tolist()
+        self._wrench = np.zeros(6)
+        self._command = np.zeros(6)
+        self.reset()
+
+    @property
+    def client(self) -> bullet_client.BulletClient:
+        if self._client is None:
+            raise RuntimeError("the simulator is closed")
+        return self._client
+
+    # ----------------------------------------------------------------- state
+    def reset(
+        self,
+        excitation: Callable[[float], FloatArray] | Any | None = None,
+        offset: FloatArray | None = None,
+        rotation: FloatArray | None = None,
+        velocity: FloatArray | None = None,
+        angular_velocity: FloatArray | None = None,
+    ) -> None:
+        """Base at the origin at rest; payload at home plus ``offset`` (m), ``rotation`` and twist
+        (world axes), legs on it; the base will follow ``excitation(t)`` (m/s²): a callable of
+        time, or an object with ``accelerations(times)`` (vectorised, e.g. a ``BaseExcitation``)."""
+        c = self.client
+        rotation = np.eye(3) if rotation is None else np.asarray(rotation, dtype=float)
+        offset = np.zeros(3) if offset is None else np.asarray(offset, dtype=float)
+        v = np.zeros(3) if velocity is None else np.asarray(velocity, dtype=float)
+        w = np.zeros(3) if angular_velocity is None else np.asarray(angular_velocity, dtype=float)
+        geometry = self.model.geometry
+        origin = geometry.home_position + offset
+        vectors = geometry.leg_vectors(origin, rotation)
+        lengths = np.linalg.norm(vectors, axis=1)
+        local = np.einsum("kji,kj->ki", self._frames, vectors / lengths[:, None])
+        u2 = np.arcsin(np.clip(local[:, 0], -1.0, 1.0))
+        u1 = np.arctan2(-local[:, 1], local[:, 2])
+        arms = geometry.platform_points @ rotation.T
+        point_velocity = v + np.cross(w, arms - rotation @ self.model.com_offset)
+        directions = vectors / lengths[:, None]
+        rates = np.einsum("ij,ij->i", point_velocity, directions)
+        c.resetBasePositionAndOrientation(self._legs, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0])
+        c.resetBaseVelocity(self._legs, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        for i in range(6):
+            c.resetJointState(self._legs, 3 * i, float(u1[i]), 0.0)
+            c.resetJointState(self._legs, 3 * i + 1, float(u2[i]), 0.0)
+            c.resetJointState(self._legs, 3 * i + 2, float(lengths[i]), float(rates[i]))
+        com = origin + rotation @ self.model.com_offset
+        c.resetBasePositionAndOrientation(
+            self._payload, com.tolist(), wxyz_to_xyzw(matrix_to_quaternion(rotation))
+        )
+        c.resetBaseVelocity(self._payload, v.tolist(), w.tolist())
+        if excitation is not None:
+            self._excitation = excitation
+        self._n = 0  # physics steps since reset
+        self._t = 0.0
+        self._base_reference = np.zeros(6)  # position, velocity of the prescribed base motion
+        self._block_start, self._block = 0, []  # base push feed-forward per physics step
+        self._wrench = np.zeros(6)
+        self._command = np.zeros(6)
+        self._lengths = lengths
+        self._rates = rates
+        self._forces = self._leg_forces(lengths, rates, np.zeros(6))
+        self._last_forces = self._forces.tolist()
+        self._read_bodies()
+        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity.copy())
+        self._last_angular = self._payload_angular_velocity.copy()
+        self._payload_acc = np.zeros(3)
+        self._base_acc = np.zeros(3)
+        self._payload_angular_acc = np.zeros(3)
+
+    def set_external_wrench(self, force: FloatArray, torque: FloatArray) -> None:
+        """Force (N) and torque (N m), world axes, at the payload's centre of mass, every physics step."""
+        self._wrench = np.concatenate((np.asarray(force, float), np.asarray(torque, float)))
+
+    def _leg_forces(self, lengths: FloatArray, rates: FloatArray, command: FloatArray) -> FloatArray:
+        return self._preload - self._k * (lengths - self._rest) - self._c * rates + command
+
+    # ----------------------------------------------------------------- stepping
+    def _fill_block(self) -> None:
+        """Feed-forward of the base push for the next ``_BLOCK`` physics steps: ``M a + weights +
+        kp p_ref + kd v_ref`` with ``a`` at each step's midpoint and the reference integrated as
+        ``v += a dt; p += v dt`` (``np.cumsum`` accumulates in the same order as a loop)."""
+        dt = self.physics_dt
+        times = (self._n + 0.5 + np.arange(_BLOCK)) * dt
+        acceleration = _sampled_accelerations(self._excitation, times)
+        reference = self._base_reference
+        velocity = np.cumsum(np.vstack((reference[3:], acceleration * dt)), axis=0)
+        position = np.cumsum(np.vstack((reference[:3], velocity[1:] * dt)), axis=0)
+        feed = (self.model.base_mass * acceleration + self._base_weight) + (
+            self._kp * position[:-1] + self._kd * velocity[:-1]
+        )
+        reference[:3], reference[3:] = position[-1], velocity[-1]
+        self._block_start, self._block = self._n, feed.tolist()
+
+    def _physics_steps(self, command: list[float], steps: int, wrench: bool) -> list:
+        """``steps`` physics steps: leg elements (spring, damper, actuator ``command``) and the base
+        push, both from one state read each step; returns the last leg states read."""
+        c = self.client
+        legs, slides, control, world = self._legs, self._slides, pybullet.TORQUE_CONTROL, pybullet.WORLD_FRAME
+        get_states, set_motors, step_physics = c.getJointStates, c.setJointMotorControlArray, c.stepSimulation
+        apply_force, base_velocity = c.applyExternalForce, c.getBaseVelocity
+        base_pose = c.getBasePositionAndOrientation
+        preload, rest, k, damping = self._preload_list, self._rest_list, self._k, self._c
+        kp, kd = self._kp, self._kd
+        legs_input = tuple(zip(preload, rest, command, strict=True))
+        load = self._wrench[:3].tolist(), self._wrench[3:].tolist()
+        states: list = []
+        for _ in range(steps):
+            index = self._n - self._block_start
+            if index >= len(self._block):
+                self._fill_block()
+                index = 0
+            states = get_states(legs, slides)
+            forces = [p - k * (s[0] - r) - damping * s[1] + u for s, (p, r, u) in zip(states, legs_input, strict=True)]
+            set_motors(legs, slides, control, forces=forces)
+            feed = self._block[index]
+            position = base_pose(legs)[0]
+            velocity = base_velocity(legs)[0]
+            push = [f - kp * x - kd * v for f, x, v in zip(feed, position, velocity, strict=True)]
+            apply_force(legs, -1, push, position, world)
+            if wrench:
+                com = base_pose(self._payload)[0]
+                apply_force(self._payload, -1, load[0], com, world)
+                c.applyExternalTorque(self._payload, -1, load[1], world)
+            step_physics()
+            self._n += 1
+        self._t = self._n * self.physics_dt
+        self._last_forces = forces if steps else self._last_forces
+        return states
+
+    def step(self, actuator_forces: FloatArray, substeps: int) -> None:
+        """Hold the actuator forces (N, extension positive) for ``substeps`` physics steps."""
+        command = np.asarray(actuator_forces, dtype=float).tolist()
+        states = self._physics_steps(command, substeps, bool(np.any(self._wrench)))
+        if states:
+            self._lengths = np.array([s[0] for s in states])
+            self._rates = np.array([s[1] for s in states])
+            self._forces = np.array(self._last_forces)
+        self._finish_control_step(substeps * self.physics_dt)
+
+    def step_bare(self, actuator_forces: FloatArray, physics_steps: int) -> None:
+        """The least work any controller of this scene needs, the benchmark's reference time: every
+        physics step the leg elements (spring, damper, actuator) from one leg-state read, and the
+        prescribed base motion (its push from one base-state read, feed-forward precomputed); no
+        observation, no read-back of the payload."""
+        command = np.asarray(actuator_forces, dtype=float).tolist()
+        self._physics_steps(command, physics_steps, False)
+
+    def _read_bodies(self) -> None:
+        c = self.client
+        position, orientation = c.getBasePositionAndOrientation(self._payload)
+        velocity, angular_velocity = c.getBaseVelocity(self._payload)
+        self._payload_position = np.array(position)
+        self._payload_rotation = np.array(c.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        self._payload_velocity = np.array(velocity)
+        self._payload_angular_velocity = np.array(angular_velocity)
+        base_position, _ = c.getBasePositionAndOrientation(self._legs)
+        base_velocity, _ = c.getBaseVelocity(self._legs)
+        self._base_position = np.array(base_position)
+        self._base_velocity = np.array(base_velocity)
+
+    def _finish_control_step(self, interval: float) -> None:
+        self._read_bodies()
+        last_payload, last_base = self._last_velocities
+        self._payload_acc = (self._payload_velocity - last_payload) / interval
+        self._base_acc = (self._base_velocity - last_base) / interval
+        self._payload_angular_acc = (self._payload_angular_velocity - self._last_angular) / interval
+        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity.copy())
+        self._last_angular = self._payload_angular_velocity.copy()
+
+    # ----------------------------------------------------------------- accessors
+    @property
+    def time(self) -> float:
+        return self._t
+
+    def leg_forces(self) -> FloatArray:
+        """Leg forces on the payload along each leg (N, compression positive), preload included:
+        what the collocated force sensors read, at the last physics step."""
+        return self._forces.copy()
+
+    def leg_deformations(self) -> FloatArray:
+        """Leg length minus its home length (m, extension positive)."""
+        return self._lengths - self._rest
+
+    def payload_acceleration(self) -> FloatArray:
+        """Mean payload centre-of-mass acceleration over the last control step (m/s², world)."""
+        return self._payload_acc.copy()
+
+    def base_acceleration(self) -> FloatArray:
+        """Mean base acceleration over the last control step (m/s², world)."""
+        return self._base_acc.copy()
+
+    def payload_angular_acceleration(self) -> FloatArray:
+        """Mean payload angular acceleration over the last control step (rad/s², world)."""
+        return self._payload_angular_acc.copy()
+
+    def payload_angular_velocity(self) -> FloatArray:
+        """Payload angular velocity (rad/s, world), what the IMU's gyroscope reads."""
+        return self._payload_angular_velocity.copy()
+
+    def payload_pose_relative(self) -> tuple[FloatArray, FloatArray]:
+        """Payload centre-of-mass position relative to the base, minus home (m), and rotation."""
+        return (
+            self._payload_position - self._base_position - self.model.home_position,
+            self._payload_rotation.copy(),
+        )
+
+    def loop_closure_gaps(self) -> FloatArray:
+        """Distance between each upper leg's end and its payload joint, m."""
+        c = self.client
+        ends = np.array([s[4] for s in c.getLinkStates(self._legs, self._slides)])
+        joints = (
+            self._payload_position
+            + (self.model.geometry.platform_points - self.model.com_offset) @ self._payload_rotation.T
+        )
+        return np.linalg.norm(ends - joints, axis=1)
+
+    # ----------------------------------------------------------------- snapshots, rendering
+    def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
+        """An RGB image of the isolator from PyBullet's software renderer, uint8 (H, W, 3)."""
+        c = self.client
+        target = (self._base_position + np.array([0.0, 0.0, 0.06])).tolist()
+        view = c.computeViewMatrixFromYawPitchRoll(
+            target, distance=0.8, yaw=35.0, pitch=-25.0, roll=0.0, upAxisIndex=2
+        )
+        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.02, farVal=10.0)
+        _, _, rgba, _, _ = c.getCameraImage(
+            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
+        )
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+
+    def close(self) -> None:
+        """Disconnect from PyBullet; calling it again does nothing."""
+        if self._client is not None:
+            try:
+                self._client.disconnect()
+            except pybullet.error:
+                pass
+            self._client = None

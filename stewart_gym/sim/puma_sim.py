@@ -1,0 +1,245 @@
+"""PyBullet simulation of the PUMA 560 with motor armature and joint friction emulated exactly.
+
+PyBullet has no armature (rotor inertia reflected through the gears). Each physics step reads
+the joint state, takes the links' mass matrix M(q) and bias h(q, q̇) from PyBullet (of the body
+actually loaded, so a perturbed truth is honoured), computes the acceleration the arm with
+armature J_a would have, ``q̈* = (M + J_a)⁻¹(τ + τ_f − h)``, and sends ``τ + τ_f − J_a q̈*``: PyBullet's
+own step then produces exactly q̈*.
+
+Friction τ_f is viscous plus Coulomb, ``-(B q̇ + Tc± sign q̇)``. Where a joint at rest, or one that
+would stop or reverse within the physics step, needs less than the Coulomb level to stop, the
+friction is the torque that stops it (stiction): the stuck joints' torques are solved together,
+given the sliding joints' Coulomb torques, then capped at the Coulomb levels (exact unless a cap
+binds while several joints stick in the same step).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import lapack
+
+from stewart_gym.models.puma560 import Puma560Model
+from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+
+FloatArray = np.ndarray
+_TORQUE = pybullet.TORQUE_CONTROL
+# Cholesky factor and solve of the 6x6 joint-space inertia (LAPACK without numpy's
+# per-call overhead, which would be a third of a physics step).
+_potrf, _potrs = lapack.dpotrf, lapack.dpotrs
+
+
+@dataclass
+class PumaSnapshot:
+    """A saved state: PyBullet's own plus the Python-side disturbance and last torques."""
+
+    bullet_state: int
+    disturbance: FloatArray
+    torques: FloatArray
+
+
+class Puma560Sim:
+    """The arm in its own PyBullet client.
+
+    Parameters
+    ----------
+    model
+        Nominal model: physics step, armature, friction and the joint count come from it.
+    urdf_text
+        URDF of the simulated truth (default: the shipped asset).
+    gui
+        Open the PyBullet GUI instead of the headless DIRECT server.
+    """
+
+    def __init__(self, model: Puma560Model, urdf_text: str | None = None, *, gui: bool = False) -> None:
+        self.model = model
+        self.physics_dt = model.physics_dt
+        mode = pybullet.GUI if gui else pybullet.DIRECT
+        with quiet_stdout():
+            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(connection_mode=mode)
+        c = self._client
+        c.setGravity(0.0, 0.0, -model.gravity)
+        c.setPhysicsEngineParameter(fixedTimeStep=self.physics_dt, numSubSteps=0)
+        self._body = self._load(c, urdf_text)
+        self._joints = list(range(6))
+        c.setJointMotorControlArray(self._body, self._joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * 6)
+        for link in range(-1, c.getNumJoints(self._body)):
+            c.changeDynamics(
+                self._body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
+                maxJointVelocity=1000.0,
+            )  # fmt: skip
+        self._armature = model.armature.copy()
+        self._viscous = model.viscous_friction.copy()
+        self._coulomb_pos = model.coulomb_positive.copy()
+        self._coulomb_neg = np.abs(model.coulomb_negative)
+        self._coulomb_pos_neg = -self._coulomb_pos  # friction torque while q̇ > 0
+        self._eye = np.eye(6, order="F")
+        self._zeros = [0.0] * 6
+        # bound calls, looked up once (the client's attribute lookup costs more than cheap calls)
+        self._set_motors = c.setJointMotorControlArray
+        self._step_physics = c.stepSimulation
+        self._joint_states = c.getJointStates
+        self._mass_matrix = c.calculateMassMatrix
+        self._inverse_dynamics = c.calculateInverseDynamics
+        self._disturbance = np.zeros(6)
+        self._torques = np.zeros(6)
+        self._friction = np.zeros(6)
+        self.reset(np.zeros(6))
+
+    def _load(self, c: bullet_client.BulletClient, urdf_text: str | None) -> int:
+        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
+        if urdf_text is None:
+            from stewart_gym.assets import puma560_urdf
+
+            return c.loadURDF(puma560_urdf(), useFixedBase=True, flags=flags)
+        with tempfile.TemporaryDirectory(prefix="stewart_gym_") as folder:
+            path = os.path.join(folder, "puma560.urdf")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(urdf_text)
+            return c.loadURDF(path, useFixedBase=True, flags=flags)
+
+    @property
+    def client(self) -> bullet_client.BulletClient:
+        if self._client is None:
+            raise RuntimeError("the simulator is closed")
+        return self._client
+
+    # ----------------------------------------------------------------- state
+    def reset(self, q: FloatArray, qd: FloatArray | None = None) -> None:
+        """Put the arm at joint angles ``q`` (rad) and rates ``qd`` (rad/s); clears disturbances."""
+        c = self.client
+        qd = np.zeros(6) if qd is None else qd
+        for j in range(6):
+            c.resetJointState(self._body, j, float(q[j]), float(qd[j]))
+        self._disturbance = np.zeros(6)
+        self._torques = np.zeros(6)
+        self._friction = np.zeros(6)
+        self._read_state()
+
+    def set_disturbance(self, torques: FloatArray) -> None:
+        """External joint torques (N m) added to the motor torques every physics step until changed."""
+        self._disturbance = np.asarray(torques, dtype=float).copy()
+
+    # ----------------------------------------------------------------- stepping
+    def _physics_step(self, tau: FloatArray, dt: float) -> None:
+        """One physics step with motor torques ``tau`` (N m, already saturated)."""
+        body, joints = self._body, self._joints
+        states = self._joint_states(body, joints)
+        q = [s[0] for s in states]
+        qd_list = [s[1] for s in states]
+        qd = np.array(qd_list)
+        M = np.array(self._mass_matrix(body, q))
+        M.flat[::7] += self._armature
+        h = np.array(self._inverse_dynamics(body, q, qd_list, self._zeros))
+        coulomb = np.where(qd > 0.0, self._coulomb_pos_neg, self._coulomb_neg)
+        factor = _potrf(M)[0]
+        inverse = _potrs(factor, self._eye)[0]  # (M + J_a)⁻¹
+        a0 = inverse @ (tau - h - self._viscous * qd)
+        acceleration = a0 + inverse @ coulomb
+        sticks = (qd + dt * acceleration) * qd <= 0.0  # at rest, or stopping/reversing within the step
+        if sticks.any():
+            # The stuck joints' friction stops them, given the sliding joints' Coulomb torque:
+            # solve (M + J_a)⁻¹[S, S] f_S = -(q̇_S / dt + a_S), then cap at the Coulomb levels.
+            coulomb[sticks] = 0.0
+            sliding = a0 + inverse @ coulomb
+            target = -(qd[sticks] / dt + sliding[sticks])
+            block = inverse[np.ix_(sticks, sticks)]
+            stop = target / block[0, 0] if block.shape[0] == 1 else np.linalg.solve(block, target)
+            coulomb[sticks] = np.clip(stop, self._coulomb_pos_neg[sticks], self._coulomb_neg[sticks])
+            acceleration = a0 + inverse @ coulomb
+        friction = coulomb - self._viscous * qd
+        self._set_motors(
+            body, joints, _TORQUE, forces=(tau + friction - self._armature * acceleration).tolist()
+        )
+        self._step_physics()
+        self._friction = friction
+
+    def step(self, torques: FloatArray, substeps: int) -> None:
+        """Hold motor torques (N m, already saturated) for ``substeps`` physics steps."""
+        tau = np.asarray(torques, dtype=float) + self._disturbance
+        dt = self.physics_dt
+        for _ in range(substeps):
+            self._physics_step(tau, dt)
+        self._torques = np.asarray(torques, dtype=float).copy()
+        self._read_state()
+
+    def step_bare(self, action: FloatArray, physics_steps: int) -> None:
+        """The least work any controller of this arm needs: a constant normalised torque command
+        through the armature and friction emulation (the plant itself), no observation. The
+        benchmark's reference time."""
+        tau = self.model.torque_limit * np.asarray(action, dtype=float)
+        dt = self.physics_dt
+        for _ in range(physics_steps):
+            self._physics_step(tau, dt)
+        self._read_state()
+
+    def _read_state(self) -> None:
+        states = self._joint_states(self._body, self._joints)
+        self._q = np.array([s[0] for s in states])
+        self._qd = np.array([s[1] for s in states])
+
+    # ----------------------------------------------------------------- accessors
+    def joint_positions(self) -> FloatArray:
+        """Joint angles, rad (the DH joint variables)."""
+        return self._q.copy()
+
+    def joint_velocities(self) -> FloatArray:
+        """Joint rates, rad/s."""
+        return self._qd.copy()
+
+    def joint_torques(self) -> FloatArray:
+        """Motor torques held during the last control step, N m."""
+        return self._torques.copy()
+
+    def friction_torques(self) -> FloatArray:
+        """Friction torques of the last physics step, N m."""
+        return self._friction.copy()
+
+    def body_mass_matrix(self, q: FloatArray) -> FloatArray:
+        """PyBullet's rigid-body mass matrix of the loaded body at ``q`` (for tests)."""
+        return np.array(self.client.calculateMassMatrix(self._body, [float(x) for x in q]))
+
+    def body_inverse_dynamics(self, q: FloatArray, qd: FloatArray, qdd: FloatArray) -> FloatArray:
+        """PyBullet's rigid-body inverse dynamics of the loaded body (for tests)."""
+        args = [[float(x) for x in v] for v in (q, qd, qdd)]
+        return np.array(self.client.calculateInverseDynamics(self._body, *args))
+
+    # ----------------------------------------------------------------- snapshots, rendering
+    def save_state(self) -> PumaSnapshot:
+        """Snapshot of the simulation; release it with :meth:`discard_state`."""
+        return PumaSnapshot(self.client.saveState(), self._disturbance.copy(), self._torques.copy())
+
+    def restore_state(self, snapshot: PumaSnapshot) -> None:
+        """Return to a snapshot taken by :meth:`save_state`."""
+        self.client.restoreState(stateId=snapshot.bullet_state)
+        self._disturbance = snapshot.disturbance.copy()
+        self._torques = snapshot.torques.copy()
+        self._read_state()
+
+    def discard_state(self, snapshot: PumaSnapshot) -> None:
+        """Free the PyBullet memory held by a snapshot."""
+        self.client.removeState(snapshot.bullet_state)
+
+    def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
+        """An RGB image of the arm from PyBullet's software renderer, uint8 (H, W, 3)."""
+        c = self.client
+        view = c.computeViewMatrixFromYawPitchRoll(
+            [0.2, 0.0, 0.6], distance=2.2, yaw=50.0, pitch=-20.0, roll=0.0, upAxisIndex=2
+        )
+        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.05, farVal=20.0)
+        _, _, rgba, _, _ = c.getCameraImage(
+            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
+        )
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+
+    def close(self) -> None:
+        """Disconnect from PyBullet; calling it again does nothing."""
+        if self._client is not None:
+            try:
+                self._client.disconnect()
+            except pybullet.error:
+                pass
+            self._client = None

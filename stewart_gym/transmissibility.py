@@ -1,0 +1,189 @@
+"""Transmissibility |T(f)| and phase measured from the PyBullet simulation (stepped sine).
+
+For each frequency the env runs a fresh episode with a single-sine base excitation along one
+axis, driven by a policy; after ``settle`` seconds the payload and base accelerations (both the
+mean over each control step, so the averaging cancels in the ratio) are fitted with a sine and a
+cosine at that frequency over a whole number of periods, and ``T = payload / base``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from stewart_gym.tasks.excitation import make_excitation
+
+AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
+
+
+def _fit(signal: np.ndarray, t: np.ndarray, frequency: float) -> complex:
+    basis = np.column_stack((np.sin(2 * math.pi * frequency * t), np.cos(2 * math.pi * frequency * t)))
+    (a, b), *_ = np.linalg.lstsq(basis, signal, rcond=None)
+    return complex(a, b)
+
+
+def measure_transmissibility(
+    env: gym.Env,
+    policy: Any,
+    frequencies_hz: Sequence[float],
+    axis: str = "z",
+    amplitude: float = 0.05 * 9.81,
+    settle: float = 1.5,
+    measure_periods: int = 10,
+    min_measure: float = 0.2,
+    progress: Callable[[int, int, float, complex], None] | None = None,
+) -> dict[str, list[float]]:
+    """Stepped-sine transmissibility of ``env`` (StewartVibration-v0) under ``policy``.
+
+    Parameters
+    ----------
+    env, policy
+        The env (its episode length is ignored: the loop steps its unwrapped env) and an object
+        with ``predict`` (and ``reset``), e.g. ``baselines.make("iff", env)``.
+    frequencies_hz
+        Excitation frequencies, Hz, each > 0 and below half the control rate.
+    axis
+        Base excitation and payload response axis, ``x``, ``y`` or ``z``.
+    amplitude
+        Base acceleration amplitude, m/s² (default 50 milli-g, the §5.3.1 sweep).
+    settle, measure_periods, min_measure
+        Seconds discarded, then periods (at least ``min_measure`` s) fitted, per frequency.
+
+    Returns
+    -------
+    dict
+        ``frequency_hz``, ``magnitude`` (|T|), ``magnitude_db`` and ``phase_deg`` lists.
+    """
+    if axis not in AXIS_INDEX:
+        raise ValueError(f"axis must be x, y or z; got {axis!r}")
+    base = env.unwrapped
+    nyquist = 0.5 / base.dt
+    freqs = [float(f) for f in frequencies_hz]
+    if not freqs or any(not (math.isfinite(f) and 0.0 < f < nyquist) for f in freqs):
+        raise ValueError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
+    if not (math.isfinite(amplitude) and amplitude > 0):
+        raise ValueError(f"amplitude must be > 0, got {amplitude}")
+    k = AXIS_INDEX[axis]
+    result: dict[str, list[float]] = {
+        "frequency_hz": [],
+        "magnitude": [],
+        "magnitude_db": [],
+        "phase_deg": [],
+    }
+    for n, f in enumerate(freqs):
+        periods = max(measure_periods, math.ceil(min_measure * f))
+        steps_measure = int(round(periods / f / base.dt))
+        steps_settle = int(round(settle / base.dt))
+        excitation = make_excitation("sine", axis, amplitude=amplitude, frequency=f, fade_cycles=2.0)
+        if hasattr(policy, "reset"):
+            policy.reset()
+        obs, _ = base.reset(seed=0, options={"excitation": excitation})
+        payload, base_acc, times = [], [], []
+        start = np.array([True])
+        for step in range(steps_settle + steps_measure):
+            action, _ = policy.predict(obs, episode_start=start)
+            start = np.array([False])
+            obs, _, terminated, _, info = base.step(action)
+            if terminated:
+                raise RuntimeError(f"episode terminated at {f:g} Hz: {info['termination']}")
+            if step >= steps_settle:
+                payload.append(info["payload_acceleration"][k])
+                base_acc.append(info["base_acceleration"][k])
+                times.append(info["time"] - 0.5 * base.dt)  # mid-step: the mean's centre
+        t = np.asarray(times)
+        ratio = _fit(np.asarray(payload), t, f) / _fit(np.asarray(base_acc), t, f)
+        result["frequency_hz"].append(f)
+        result["magnitude"].append(abs(ratio))
+        result["magnitude_db"].append(20 * math.log10(abs(ratio)))
+        result["phase_deg"].append(math.degrees(math.atan2(ratio.imag, ratio.real)))
+        if progress is not None:
+            progress(n + 1, len(freqs), f, ratio)
+    return result
+
+
+def plot_bode(
+    result: dict[str, list[float]], model_curve: dict[str, np.ndarray], path: str, title: str = ""
+) -> None:
+    """Bode magnitude (dB) and phase (deg): simulation points and the linear model's curve."""
+    from stewart_gym.plotting import _pyplot
+
+    plt = _pyplot()
+    fig, (ax_m, ax_p) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    ax_m.semilogx(
+        model_curve["frequency_hz"], 20 * np.log10(np.abs(model_curve["T"])), "k-", lw=1, label="linear model"
+    )
+    ax_m.semilogx(
+        result["frequency_hz"], result["magnitude_db"], "o", color="tab:orange", ms=4, label="PyBullet"
+    )
+    ax_p.semilogx(model_curve["frequency_hz"], np.degrees(np.angle(model_curve["T"])), "k-", lw=1)
+    ax_p.semilogx(result["frequency_hz"], result["phase_deg"], "o", color="tab:orange", ms=4)
+    ax_m.set_ylabel("|T| [dB]")
+    ax_p.set_ylabel("phase [deg]")
+    ax_p.set_xlabel("frequency [Hz]")
+    for ax in (ax_m, ax_p):
+        ax.grid(alpha=0.3, which="both")
+    ax_m.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def model_feedback(policy: Any) -> Callable[[np.ndarray], np.ndarray] | None:
+    """``H(s)`` of a force-feedback baseline for the linear model (None: passive/unknown)."""
+    tf = getattr(policy, "tf", None)
+    if tf is None:
+        return None
+    return lambda s: np.asarray(tf(s), dtype=complex)
+
+
+def cmd_transmissibility(args: Any) -> int:
+    """``stewart-gym transmissibility``: measure, print a table, write JSON and a Bode plot."""
+    import baselines
+    from stewart_gym.envs import canonical_env_id
+
+    env_id = canonical_env_id(args.env)
+    if not env_id.endswith("StewartVibration-v0"):
+        raise ValueError(f"transmissibility needs StewartVibration-v0, got {env_id}")
+    if not (0 < args.fmin < args.fmax):
+        raise ValueError(f"need 0 < --fmin < --fmax, got {args.fmin}, {args.fmax}")
+    if args.points < 2:
+        raise ValueError(f"--points must be >= 2, got {args.points}")
+    freqs = np.geomspace(args.fmin, args.fmax, args.points)
+    env = gym.make(env_id)
+    try:
+        policy = baselines.make(args.policy, env)
+
+        def progress(done: int, total: int, f: float, ratio: complex) -> None:
+            print(
+                f"[transmissibility] {done}/{total} {f:7.2f} Hz  {20 * math.log10(abs(ratio)):6.1f} dB",
+                file=sys.stderr,
+                flush=True,
+            )
+
+        result = measure_transmissibility(
+            env, policy, freqs, axis=args.axis, settle=args.settle, progress=progress
+        )
+        model = env.unwrapped.model
+        dense = np.geomspace(args.fmin, args.fmax, 400)
+        curve = {"frequency_hz": dense, "T": model.transmissibility(dense, args.axis, model_feedback(policy))}
+    finally:
+        env.close()
+    peak = int(np.argmax(result["magnitude"]))
+    print(f"{env_id} policy={args.policy} axis={args.axis}")
+    print(f"{'f [Hz]':>9} {'|T| [dB]':>9} {'phase [deg]':>11}")
+    for f, m, p in zip(result["frequency_hz"], result["magnitude_db"], result["phase_deg"], strict=True):
+        print(f"{f:9.2f} {m:9.2f} {p:11.1f}")
+    print(f"peak {result['magnitude_db'][peak]:.2f} dB at {result['frequency_hz'][peak]:.2f} Hz")
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as fh:
+            json.dump({"env": env_id, "policy": args.policy, "axis": args.axis, **result}, fh, indent=2)
+    if args.plot:
+        plot_bode(result, curve, args.plot, title=f"{env_id} {args.policy} {args.axis}")
+    return 0

@@ -1,0 +1,127 @@
+"""Puma560Tracking-v0: the simulated arm against roboticstoolbox-python's forward dynamics."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import stewart_gym  # noqa: F401  (registers the envs)
+from stewart_gym.envs.puma560 import disturbance_torques
+from stewart_gym.models.puma560 import VALID_LINKS
+from stewart_gym.tasks.joint_references import QuinticMove, default_sines
+
+ENV_ID = "stewart_gym/Puma560Tracking-v0"
+Q0 = np.array([0.3, 0.4, -0.5, 0.2, 0.6, -0.3])
+QD0 = np.array([0.5, -0.6, 0.7, -0.8, 0.9, -1.0])  # no joint stops within the step: no stiction
+
+
+def _rtb_accel():
+    rtb = pytest.importorskip("roboticstoolbox")
+    robot = rtb.models.DH.Puma560()
+    for link, ours in zip(robot.links, VALID_LINKS, strict=True):
+        link.d, link.I = ours.d, np.diag(ours.inertia)
+    return lambda q, qd: robot.accel(q, qd, np.zeros(6))  # armature and friction included
+
+
+def test_zero_action_step_matches_roboticstoolbox_forward_dynamics() -> None:
+    accel = _rtb_accel()
+    env = gym.make(ENV_ID)
+    _, info = env.reset(seed=0, options={"initial_position": Q0, "initial_velocity": QD0})
+    _, _, terminated, _, info = env.step(np.zeros(6, np.float32))
+    assert not terminated
+    q_env, qd_env = info["joint_positions"], info["joint_velocities"]
+    env.close()
+    # the same semi-implicit Euler at the same 1 ms: agreement to rounding
+    q, qd = Q0.copy(), QD0.copy()
+    for _ in range(10):
+        qd = qd + 1e-3 * accel(q, qd)
+        q = q + 1e-3 * qd
+    assert np.abs(q_env - q).max() < 1e-9 and np.abs(qd_env - qd).max() < 1e-9
+    # fine RK4 of the continuous dynamics: within semi-implicit Euler's O(dt) error, ½·dt·T·|q̈| ≈ 5e-5 rad
+    x = np.concatenate((Q0, QD0))
+    h = 1e-4
+    for _ in range(100):
+        f = lambda s: np.concatenate((s[6:], accel(s[:6], s[6:])))  # noqa: E731
+        k1 = f(x)
+        k2 = f(x + h / 2 * k1)
+        k3 = f(x + h / 2 * k2)
+        k4 = f(x + h * k3)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    assert np.abs(q_env - x[:6]).max() < 1e-4 and np.abs(qd_env - x[6:]).max() < 2e-3
+    assert np.abs(x[:6] - Q0 - 0.01 * QD0).max() > 1e-4  # the dynamics did something
+
+
+def test_armature_sets_the_wrist_acceleration() -> None:
+    env = gym.make(ENV_ID)
+    env.reset(seed=0, options={"initial_position": np.zeros(6)})
+    model = env.unwrapped.model
+    action = env.unwrapped.hold_action().astype(float)
+    action[5] += 1.0  # +10 N m on joint 6 above the hold torque (joint 6 axis is vertical at qz)
+    _, _, _, _, info = env.step(action.astype(np.float32))
+    env.close()
+    inertia = model.total_mass_matrix(np.zeros(6))
+    # 10 N m minus Coulomb friction, on the joint-6 inertia with armature (0.19 kg m², not 4e-5)
+    expected = np.linalg.solve(inertia, np.r_[np.zeros(5), 10.0 - model.coulomb_positive[5]])[5] * 0.01
+    assert info["joint_velocities"][5] == pytest.approx(expected, rel=0.02)
+    assert model.armature[5] > 1000 * inertia[5, 5] / 2000
+
+
+def test_hold_action_holds_and_stiction_keeps_still() -> None:
+    env = gym.make(ENV_ID)
+    env.reset(seed=0)
+    hold = env.unwrapped.hold_action()
+    for _ in range(100):
+        _, _, terminated, _, info = env.step(hold)
+    env.close()
+    assert not terminated and np.abs(info["joint_positions"]).max() < 1e-6
+
+
+def test_uncertainty_truth_differs_while_model_stays_nominal() -> None:
+    nominal, uncertain = gym.make(ENV_ID), gym.make(ENV_ID, scenario="uncertainty")
+    model = uncertain.unwrapped.model
+    assert np.array_equal(nominal.unwrapped.model.masses, model.masses)
+    q = np.array([0.2, 0.5, 0.3, 0.1, 0.4, 0.2])
+    for env, different in ((nominal, False), (uncertain, True)):
+        sim = env.unwrapped.sim
+        gravity = sim.body_inverse_dynamics(q, np.zeros(6), np.zeros(6))
+        gap = np.abs(gravity - model.gravity_torques(q)).max()
+        assert (gap > 1.0) if different else (gap < 1e-9), gap  # +10 % link 2 and a 1 kg payload
+        env.close()
+
+
+def test_noise_scenario_measures_with_one_mrad() -> None:
+    env = gym.make(ENV_ID, scenario="noise")
+    obs, info = env.reset(seed=0)
+    layout = env.unwrapped.observation_layout
+    errors = []
+    hold = env.unwrapped.hold_action()
+    for _ in range(200):
+        obs, _, _, _, info = env.step(hold)
+        errors.append(obs[layout["positions"]] - info["joint_positions"])
+    env.close()
+    assert np.std(errors) == pytest.approx(1e-3, rel=0.1)
+
+
+def test_positions_observation_has_no_rates() -> None:
+    env = gym.make(ENV_ID, observation="positions")
+    obs, _ = env.reset(seed=0)
+    assert obs.shape == (30,) and "velocities" not in env.unwrapped.observation_layout
+    env.close()
+
+
+def test_disturbance_schedule() -> None:
+    assert np.array_equal(disturbance_torques(1.0), np.zeros(6))
+    assert disturbance_torques(2.0)[1] == 8.0 and disturbance_torques(3.01)[1] == 50.0
+    assert np.array_equal(disturbance_torques(3.05), np.zeros(6))
+
+
+@pytest.mark.parametrize("reference", [QuinticMove((0.0,) * 6, (0.5,) * 6, 0.2, 1.5), default_sines()])
+def test_reference_derivatives_are_consistent(reference) -> None:
+    h = 1e-6
+    for t in np.linspace(0.05, 2.0, 17):
+        q_minus, qd_minus, _ = reference.evaluate(t - h)
+        q_plus, qd_plus, _ = reference.evaluate(t + h)
+        _, qd, qdd = reference.evaluate(t)
+        assert np.allclose((q_plus - q_minus) / (2 * h), qd, atol=1e-6)
+        assert np.allclose((qd_plus - qd_minus) / (2 * h), qdd, atol=1e-4)

@@ -1,0 +1,58 @@
+"""StewartVibration-v0 specifics: quasi-static 20 g ramp (seed 003 §5.2), metrics, scenarios."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+
+import baselines
+import stewart_gym  # noqa: F401
+from stewart_gym.evaluation import run_episode
+
+ENV = "stewart_gym/StewartVibration-v0"
+
+
+def _ramp_deformation(axis: str) -> np.ndarray:
+    env = gym.make(ENV, excitation="ramp", axis=axis)
+    env.reset(seed=0)
+    for _ in range(450):
+        *_, info = env.step(np.zeros(6, np.float32))
+    env.close()
+    return info["leg_deformations"]
+
+
+def test_20g_ramp_deforms_legs_like_the_paper_and_the_model() -> None:
+    model = gym.make(ENV).unwrapped.model
+    z = _ramp_deformation("z")
+    assert np.all((z < -6.5e-3) & (z > -7.5e-3)), z  # §5.2.2: ~7 mm compression
+    assert np.allclose(
+        z, model.quasi_static_deformation([0, 0, 20 * 9.81]), rtol=0.08
+    )  # sim 7.32 mm vs model 6.88 mm: legs' mass and ramp lag
+    x = _ramp_deformation("x")
+    expected = model.quasi_static_deformation([20 * 9.81, 0, 0])
+    # Same extension/compression pattern as the static model; magnitudes differ (sim +10.2 /
+    # -8.4 mm at 0.45 s, model +7.8 / -14.8 mm, paper +12 / -11 mm): not yet explained, see report.
+    assert np.array_equal(np.sign(x), np.sign(expected)), (x, expected)
+    assert 5e-3 < x.max() < 16e-3 and 5e-3 < -x.min() < 16e-3, x
+
+
+def test_iff_isolates_random_excitation_and_metrics_are_reported() -> None:
+    env = gym.make(ENV)
+    passive = run_episode(env, baselines.make("passive", env), seed=0).metrics
+    iff = run_episode(env, baselines.make("iff", env), seed=0).metrics
+    env.close()
+    assert iff["rms_payload_acceleration_mps2"] < 0.5 * passive["rms_payload_acceleration_mps2"]
+    assert passive["peak_force_n"] == 0.0 and 0.0 < iff["peak_force_n"] < 500.0
+    assert iff["isolation_db"] < -6.0
+
+
+def test_uncertainty_truth_is_heavier_and_model_nominal() -> None:
+    a, b = gym.make(ENV, excitation="none"), gym.make(ENV, excitation="none", scenario="uncertainty")
+    assert a.unwrapped.model.payload == b.unwrapped.model.payload
+    for env in (a, b):
+        env.reset(seed=0)
+        for _ in range(200):
+            *_, info = env.step(np.zeros(6, np.float32))
+    assert info["payload_offset"][2] < -50e-6  # 20 % heavier payload sags ~0.1 mm
+    a.close()
+    b.close()
