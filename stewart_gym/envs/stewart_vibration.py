@@ -180,9 +180,7 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         if observation not in _LAYOUTS:
             raise ValueError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
         if excitation not in EXCITATION_NAMES:
-            raise ValueError(
-                f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {excitation!r}"
-            )
+            raise ValueError(f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {excitation!r}")
         if axis not in AXIS_NAMES:
             raise ValueError(f"axis must be one of {', '.join(AXIS_NAMES)}; got {axis!r}")
         if render_mode not in (None, "rgb_array", "human"):
@@ -221,6 +219,7 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         for name, part in self.observation_layout.items():
             high[part] = _BOUNDS[name]
         self.observation_space = spaces.Box(-high, high, dtype=np.float32)
+        self._obs_low, self._obs_high = -high.astype(np.float64), high.astype(np.float64)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self._default_excitation, self._default_axis = excitation, axis
@@ -335,22 +334,21 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         )
         offset, rotation = sim.payload_pose_relative()
         gap = float(sim.loop_closure_gaps().max())
+        finite = bool(np.isfinite(obs).all()) and math.isfinite(gap)
         termination = None
-        if not (np.all(np.isfinite(obs)) and math.isfinite(gap)) or np.linalg.norm(offset) > 0.05:
+        if not finite or float(offset @ offset) > 0.05**2:
             termination = "divergence"
-        elif np.abs(deformation).max() > self.leg_stroke:
+        elif max(deformation.max(), -deformation.min()) > self.leg_stroke:
             termination = "stroke_limit"
         elif gap > 1e-3:
             termination = "loop_closure"
-        obs = np.clip(np.nan_to_num(obs), self.observation_space.low, self.observation_space.high).astype(
-            np.float32
-        )
-        a_norm = float(np.linalg.norm(acceleration)) if math.isfinite(float(acceleration.sum())) else 1e6
-        alpha = (
-            float(np.linalg.norm(angular_acceleration))
-            if math.isfinite(float(angular_acceleration.sum()))
-            else 1e6
-        )
+        if not finite:
+            obs = np.nan_to_num(obs)
+        obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
+        a_sq = float(acceleration @ acceleration)
+        alpha_sq = float(angular_acceleration @ angular_acceleration)
+        a_norm = math.sqrt(a_sq) if math.isfinite(a_sq) else 1e6
+        alpha = math.sqrt(alpha_sq) if math.isfinite(alpha_sq) else 1e6
         info = {
             "time": sim.time,
             "reward_linear": -min(a_norm, 1e6),

@@ -15,15 +15,14 @@ binds while several joints stick in the same step).
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import lapack
 
 from stewart_gym.models.puma560 import Puma560Model
-from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.quiet import pybullet
 
 FloatArray = np.ndarray
 _TORQUE = pybullet.TORQUE_CONTROL
@@ -41,7 +40,7 @@ class PumaSnapshot:
     torques: FloatArray
 
 
-class Puma560Sim:
+class Puma560Sim(BulletSim):
     """The arm in its own PyBullet client.
 
     Parameters
@@ -55,22 +54,12 @@ class Puma560Sim:
     """
 
     def __init__(self, model: Puma560Model, urdf_text: str | None = None, *, gui: bool = False) -> None:
+        super().__init__(physics_dt=model.physics_dt, gravity=model.gravity, gui=gui)
         self.model = model
-        self.physics_dt = model.physics_dt
-        mode = pybullet.GUI if gui else pybullet.DIRECT
-        with quiet_stdout():
-            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(connection_mode=mode)
-        c = self._client
-        c.setGravity(0.0, 0.0, -model.gravity)
-        c.setPhysicsEngineParameter(fixedTimeStep=self.physics_dt, numSubSteps=0)
-        self._body = self._load(c, urdf_text)
+        c = self.client
+        self._body = self._load(urdf_text)
         self._joints = list(range(6))
-        c.setJointMotorControlArray(self._body, self._joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * 6)
-        for link in range(-1, c.getNumJoints(self._body)):
-            c.changeDynamics(
-                self._body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
-                maxJointVelocity=1000.0,
-            )  # fmt: skip
+        self.free_joints(self._body, self._joints, maxJointVelocity=1000.0)
         self._armature = model.armature.copy()
         self._viscous = model.viscous_friction.copy()
         self._coulomb_pos = model.coulomb_positive.copy()
@@ -89,23 +78,13 @@ class Puma560Sim:
         self._friction = np.zeros(6)
         self.reset(np.zeros(6))
 
-    def _load(self, c: bullet_client.BulletClient, urdf_text: str | None) -> int:
-        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
+    def _load(self, urdf_text: str | None) -> int:
         if urdf_text is None:
             from stewart_gym.assets import puma560_urdf
 
-            return c.loadURDF(puma560_urdf(), useFixedBase=True, flags=flags)
-        with tempfile.TemporaryDirectory(prefix="stewart_gym_") as folder:
-            path = os.path.join(folder, "puma560.urdf")
-            with open(path, "w", encoding="utf-8") as f:
-                f.write(urdf_text)
-            return c.loadURDF(path, useFixedBase=True, flags=flags)
-
-    @property
-    def client(self) -> bullet_client.BulletClient:
-        if self._client is None:
-            raise RuntimeError("the simulator is closed")
-        return self._client
+            with open(puma560_urdf(), encoding="utf-8") as f:
+                urdf_text = f.read()
+        return self.load_urdf_text(urdf_text, fixed_base=True, name="puma560.urdf")
 
     # ----------------------------------------------------------------- state
     def reset(self, q: FloatArray, qd: FloatArray | None = None) -> None:
@@ -225,21 +204,4 @@ class Puma560Sim:
 
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
         """An RGB image of the arm from PyBullet's software renderer, uint8 (H, W, 3)."""
-        c = self.client
-        view = c.computeViewMatrixFromYawPitchRoll(
-            [0.2, 0.0, 0.6], distance=2.2, yaw=50.0, pitch=-20.0, roll=0.0, upAxisIndex=2
-        )
-        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.05, farVal=20.0)
-        _, _, rgba, _, _ = c.getCameraImage(
-            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
-        )
-        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
-
-    def close(self) -> None:
-        """Disconnect from PyBullet; calling it again does nothing."""
-        if self._client is not None:
-            try:
-                self._client.disconnect()
-            except pybullet.error:
-                pass
-            self._client = None
+        return self.render_camera([0.2, 0.0, 0.6], 2.2, yaw=50.0, width=width, height=height)

@@ -10,8 +10,6 @@ them).
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +17,8 @@ import numpy as np
 from stewart_gym.actuators.servo import ServoActuator
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, rot_z, so3_exp, wxyz_to_xyzw
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
-from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.quiet import pybullet
 from stewart_gym.sim.rss_urdf import servo_frames, servo_legs_urdf, servo_platform_urdf, universal_frames
 
 
@@ -31,7 +30,7 @@ class ServoSimSnapshot:
     torques: FloatArray
 
 
-class RSSPlatformSim:
+class RSSPlatformSim(BulletSim):
     """A closed-chain 6-RSS platform in its own PyBullet client.
 
     Parameters
@@ -58,27 +57,20 @@ class RSSPlatformSim:
         solver_iterations: int = 50,
         gui: bool = False,
     ) -> None:
+        super().__init__(
+            physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
+        )
         self.model = model
         self.actuator = actuator
-        self.physics_dt = model.physics_dt
-        with quiet_stdout():
-            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(
-                connection_mode=pybullet.GUI if gui else pybullet.DIRECT
-            )
-        c = self._client
-        c.setGravity(0.0, 0.0, -model.gravity)
-        c.setPhysicsEngineParameter(
-            fixedTimeStep=self.physics_dt, numSolverIterations=solver_iterations, numSubSteps=0
+        c = self.client
+        self._legs = self.load_urdf_text(servo_legs_urdf(model), fixed_base=True, name="servo_legs.urdf")
+        self._platform = self.load_urdf_text(
+            servo_platform_urdf(model), fixed_base=False, name="servo_platform.urdf"
         )
-        self._legs, self._platform = self._load_bodies(c)
         self._servos = [3 * i for i in range(6)]
         self._all_joints = list(range(18))
-        c.setJointMotorControlArray(
-            self._legs, self._all_joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * 18
-        )
-        for link in range(-1, 18):
-            c.changeDynamics(self._legs, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0)
-        c.changeDynamics(self._platform, -1, linearDamping=0.0, angularDamping=0.0)
+        self.free_joints(self._legs, self._all_joints)
+        self.free_joints(self._platform, [])
         rod = model.geometry.rod_length
         for i, b in enumerate(model.geometry.platform_points):
             c.createConstraint(
@@ -106,25 +98,6 @@ class RSSPlatformSim:
             model.platform_inertia if platform_inertia is None else platform_inertia,
         )
         self.reset(model.home_position, np.eye(3))
-
-    def _load_bodies(self, c: bullet_client.BulletClient) -> tuple[int, int]:
-        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
-        with tempfile.TemporaryDirectory(prefix="stewart_gym_servo_") as folder:
-            legs_path = os.path.join(folder, "servo_legs.urdf")
-            platform_path = os.path.join(folder, "servo_platform.urdf")
-            with open(legs_path, "w", encoding="utf-8") as f:
-                f.write(servo_legs_urdf(self.model))
-            with open(platform_path, "w", encoding="utf-8") as f:
-                f.write(servo_platform_urdf(self.model))
-            legs = c.loadURDF(legs_path, useFixedBase=True, flags=flags)
-            platform = c.loadURDF(platform_path, flags=flags)
-        return legs, platform
-
-    @property
-    def client(self) -> bullet_client.BulletClient:
-        if self._client is None:
-            raise RuntimeError("the simulator is closed")
-        return self._client
 
     # ----------------------------------------------------------------- state setting
     def set_mass_properties(self, mass: float, inertia: FloatArray) -> None:
@@ -297,22 +270,5 @@ class RSSPlatformSim:
 
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
         """RGB image from PyBullet's software renderer, uint8 (H, W, 3)."""
-        c = self.client
         target = self.model.home_position * np.array([1.0, 1.0, 0.5])
-        view = c.computeViewMatrixFromYawPitchRoll(
-            target.tolist(), distance=0.6, yaw=35.0, pitch=-20.0, roll=0.0, upAxisIndex=2
-        )
-        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.01, farVal=5.0)
-        _, _, rgba, _, _ = c.getCameraImage(
-            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
-        )
-        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
-
-    def close(self) -> None:
-        """Disconnect from PyBullet; calling it again does nothing."""
-        if self._client is not None:
-            try:
-                self._client.disconnect()
-            except pybullet.error:
-                pass
-            self._client = None
+        return self.render_camera(target, 0.6, width=width, height=height, near=0.01, far=5.0)

@@ -8,8 +8,6 @@ mechanism has exactly six degrees of freedom. The prismatic joint variable is th
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,7 +15,8 @@ import numpy as np
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_exp, wxyz_to_xyzw
-from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.quiet import pybullet
 from stewart_gym.sim.urdf_builder import leg_home_frames, legs_urdf, platform_urdf
 
 
@@ -31,7 +30,7 @@ class SimSnapshot:
     leg_forces: FloatArray
 
 
-class UPSPlatformSim:
+class UPSPlatformSim(BulletSim):
     """A closed-chain U-P-S platform in its own PyBullet client.
 
     Parameters
@@ -58,26 +57,20 @@ class UPSPlatformSim:
         solver_iterations: int = 50,
         gui: bool = False,
     ) -> None:
+        super().__init__(
+            physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
+        )
         self.model = model
         self.actuator = actuator
-        self.physics_dt = model.physics_dt
-        mode = pybullet.GUI if gui else pybullet.DIRECT
-        with quiet_stdout():
-            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(connection_mode=mode)
-        c = self._client
-        c.setGravity(0.0, 0.0, -model.gravity)
-        c.setPhysicsEngineParameter(
-            fixedTimeStep=self.physics_dt, numSolverIterations=solver_iterations, numSubSteps=0
-        )
-        self._legs, self._platform = self._load_bodies(c)
+        c = self.client
+        self._legs = self.load_urdf_text(legs_urdf(model), fixed_base=True, name="legs.urdf")
+        self._platform = self.load_urdf_text(platform_urdf(model), fixed_base=False, name="platform.urdf")
         self._u1 = [3 * i for i in range(6)]
         self._u2 = [3 * i + 1 for i in range(6)]
         self._slides = [3 * i + 2 for i in range(6)]
         all_joints = list(range(18))
-        c.setJointMotorControlArray(self._legs, all_joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * 18)
-        for link in range(-1, 18):
-            c.changeDynamics(self._legs, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0)
-        c.changeDynamics(self._platform, -1, linearDamping=0.0, angularDamping=0.0)
+        self.free_joints(self._legs, all_joints)
+        self.free_joints(self._platform, [])
         rod_pivot = [0.0, 0.0, model.legs.rod_length / 2.0]  # joint centre in the rod's COM frame
         for slide, b in zip(self._slides, model.geometry.platform_points, strict=True):
             c.createConstraint(
@@ -109,25 +102,6 @@ class UPSPlatformSim:
             model.platform_inertia if platform_inertia is None else platform_inertia,
         )
         self.reset(model.home_position, np.eye(3))
-
-    def _load_bodies(self, c: bullet_client.BulletClient) -> tuple[int, int]:
-        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
-        with tempfile.TemporaryDirectory(prefix="stewart_gym_") as folder:
-            legs_path = os.path.join(folder, "legs.urdf")
-            platform_path = os.path.join(folder, "platform.urdf")
-            with open(legs_path, "w", encoding="utf-8") as f:
-                f.write(legs_urdf(self.model))
-            with open(platform_path, "w", encoding="utf-8") as f:
-                f.write(platform_urdf(self.model))
-            legs = c.loadURDF(legs_path, useFixedBase=True, flags=flags)
-            platform = c.loadURDF(platform_path, flags=flags)
-        return legs, platform
-
-    @property
-    def client(self) -> bullet_client.BulletClient:
-        if self._client is None:
-            raise RuntimeError("the simulator is closed")
-        return self._client
 
     # ----------------------------------------------------------------- state setting
     def set_mass_properties(self, mass: float, inertia: FloatArray) -> None:
@@ -302,22 +276,5 @@ class UPSPlatformSim:
 
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
         """An RGB image of the platform from PyBullet's software renderer, uint8 (H, W, 3)."""
-        c = self.client
         target = self.model.home_position * np.array([1.0, 1.0, 0.5])
-        view = c.computeViewMatrixFromYawPitchRoll(
-            target.tolist(), distance=3.2, yaw=35.0, pitch=-20.0, roll=0.0, upAxisIndex=2
-        )
-        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.05, farVal=20.0)
-        _, _, rgba, _, _ = c.getCameraImage(
-            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
-        )
-        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
-
-    def close(self) -> None:
-        """Disconnect from PyBullet; calling it again does nothing."""
-        if self._client is not None:
-            try:
-                self._client.disconnect()
-            except pybullet.error:
-                pass
-            self._client = None
+        return self.render_camera(target, 3.2, width=width, height=height)

@@ -1,0 +1,107 @@
+"""What every PyBullet simulator of the package shares: its own client, URDF loading, rendering,
+closing.
+
+One client per simulator (SB3 builds envs inside worker processes), gravity and a fixed physics
+step set at once, URDF text loaded once through a temporary file, joints freed of PyBullet's
+default velocity motors and damping, an ``rgb_array`` camera on the tiny renderer, and an
+idempotent ``close``.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Sequence
+
+import numpy as np
+
+from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+
+
+class BulletSim:
+    """Base of the package's PyBullet simulators.
+
+    Parameters
+    ----------
+    physics_dt
+        Fixed physics step, s.
+    gravity
+        Standard gravity, m/s² (along -z).
+    solver_iterations
+        Constraint-solver iterations per step (PyBullet's default when None).
+    gui
+        Open the PyBullet GUI instead of the headless DIRECT server.
+    """
+
+    def __init__(
+        self, *, physics_dt: float, gravity: float, solver_iterations: int | None = None, gui: bool = False
+    ) -> None:
+        self.physics_dt = float(physics_dt)
+        with quiet_stdout():
+            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(
+                connection_mode=pybullet.GUI if gui else pybullet.DIRECT
+            )
+        c = self._client
+        c.setGravity(0.0, 0.0, -float(gravity))
+        parameters = {"fixedTimeStep": self.physics_dt, "numSubSteps": 0}
+        if solver_iterations is not None:
+            parameters["numSolverIterations"] = int(solver_iterations)
+        c.setPhysicsEngineParameter(**parameters)
+
+    @property
+    def client(self) -> bullet_client.BulletClient:
+        """The simulator's own PyBullet client; ``RuntimeError`` once closed."""
+        if self._client is None:
+            raise RuntimeError("the simulator is closed")
+        return self._client
+
+    def load_urdf_text(self, text: str, *, fixed_base: bool, name: str = "body.urdf") -> int:
+        """Load URDF text (inertias taken from the file, not from collision shapes)."""
+        with tempfile.TemporaryDirectory(prefix="stewart_gym_") as folder:
+            path = os.path.join(folder, name)
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(text)
+            return self.client.loadURDF(
+                path, useFixedBase=fixed_base, flags=pybullet.URDF_USE_INERTIA_FROM_FILE
+            )
+
+    def free_joints(self, body: int, joints: Sequence[int], **dynamics: float) -> None:
+        """Switch off the default velocity motors and zero all damping of ``body``'s links."""
+        c = self.client
+        if joints:
+            c.setJointMotorControlArray(
+                body, list(joints), pybullet.VELOCITY_CONTROL, forces=[0.0] * len(joints)
+            )
+        for link in range(-1, c.getNumJoints(body)):
+            c.changeDynamics(body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, **dynamics)
+
+    def render_camera(
+        self,
+        target: Sequence[float],
+        distance: float,
+        *,
+        yaw: float = 35.0,
+        pitch: float = -20.0,
+        width: int = 320,
+        height: int = 240,
+        near: float = 0.05,
+        far: float = 20.0,
+    ) -> np.ndarray:
+        """An RGB image from PyBullet's software renderer, uint8 (H, W, 3)."""
+        c = self.client
+        view = c.computeViewMatrixFromYawPitchRoll(
+            [float(v) for v in target], distance=distance, yaw=yaw, pitch=pitch, roll=0.0, upAxisIndex=2
+        )
+        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=near, farVal=far)
+        renderer = pybullet.ER_TINY_RENDERER
+        _, _, rgba, _, _ = c.getCameraImage(width, height, view, projection, renderer=renderer)
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+
+    def close(self) -> None:
+        """Disconnect from PyBullet; calling it again does nothing."""
+        if self._client is not None:
+            try:
+                self._client.disconnect()
+            except pybullet.error:
+                pass
+            self._client = None
