@@ -11,6 +11,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
+from stewart_gym.envs.checks import normalized_action, reset_options
 from stewart_gym.envs.scenarios import check_scenario
 from stewart_gym.models.puma560 import TORQUE_LIMITS, VALID_LINKS, Puma560Model
 from stewart_gym.models.puma560_urdf import puma560_urdf_text
@@ -235,11 +236,7 @@ class Puma560TrackingEnv(gym.Env, EzPickle):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
-        options = dict(options or {})
-        known = {"reference", "initial_position", "initial_velocity"}
-        unknown = set(options) - known
-        if unknown:
-            raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
+        options = reset_options(options, {"reference", "initial_position", "initial_velocity"})
         reference = options.get("reference", self._default_reference)
         home = self.model.home_position
         if isinstance(reference, JointReference):
@@ -274,12 +271,7 @@ class Puma560TrackingEnv(gym.Env, EzPickle):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self.reference is None:
             raise RuntimeError("call reset() before step()")
-        u = np.asarray(action, dtype=np.float64)
-        if u.shape != (6,):
-            raise ValueError(f"action must have shape (6,), got {u.shape}")
-        if not np.isfinite(u).all():
-            raise ValueError(f"action must be finite, got {u}")
-        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        u = normalized_action(action, 6)
         if self.scenario == "disturbance":
             self.sim.set_disturbance(disturbance_torques(self._t))
         self.sim.step(u * self._limit, self.model.substeps)

@@ -11,6 +11,7 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
+from stewart_gym.envs.checks import normalized_action, reset_options
 from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
@@ -280,17 +281,16 @@ class StewartPostureEnv(gym.Env, EzPickle):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
-        options = dict(options or {})
-        known = {
-            "reference",
-            "initial_position",
-            "initial_rpy",
-            "initial_velocity",
-            "initial_angular_velocity",
-        }
-        unknown = set(options) - known
-        if unknown:
-            raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
+        options = reset_options(
+            options,
+            {
+                "reference",
+                "initial_position",
+                "initial_rpy",
+                "initial_velocity",
+                "initial_angular_velocity",
+            },
+        )
         reference = options.get("reference", self._default_reference)
         home = self.model.home_position
         if isinstance(reference, PoseReference):
@@ -323,12 +323,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self.reference is None:
             raise RuntimeError("call reset() before step()")
-        u = np.asarray(action, dtype=np.float64)
-        if u.shape != (6,):
-            raise ValueError(f"action must have shape (6,), got {u.shape}")
-        if not np.isfinite(u).all():
-            raise ValueError(f"action must be finite, got {u}")
-        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        u = normalized_action(action, 6)
         if self._schedule is not None:
             wrench = self._schedule.wrench(self._t)
             self.sim.set_external_wrench(wrench[:3], wrench[3:])

@@ -11,6 +11,7 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator, ServoSpec
+from stewart_gym.envs.checks import normalized_action, reset_options
 from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
@@ -314,17 +315,16 @@ class StewartServoEnv(gym.Env, EzPickle):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
-        options = dict(options or {})
-        known = {
-            "reference",
-            "initial_position",
-            "initial_rpy",
-            "initial_velocity",
-            "initial_angular_velocity",
-        }
-        unknown = set(options) - known
-        if unknown:
-            raise ValueError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
+        options = reset_options(
+            options,
+            {
+                "reference",
+                "initial_position",
+                "initial_rpy",
+                "initial_velocity",
+                "initial_angular_velocity",
+            },
+        )
         name = options.get("reference", self._default_reference)
         reference = self._make_reference(name)
         start = reference.evaluate(0.0)
@@ -353,12 +353,7 @@ class StewartServoEnv(gym.Env, EzPickle):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self.reference is None:
             raise RuntimeError("call reset() before step()")
-        u = np.asarray(action, dtype=np.float64)
-        if u.shape != (6,):
-            raise ValueError(f"action must have shape (6,), got {u.shape}")
-        if not np.isfinite(u).all():
-            raise ValueError(f"action must be finite, got {u}")
-        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        u = normalized_action(action, 6)
         if self._schedule is not None:
             wrench = self._schedule.wrench(self._t)
             self.sim.set_external_wrench(wrench[:3], wrench[3:])
