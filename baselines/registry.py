@@ -37,7 +37,11 @@ _BASELINES: dict[str, tuple[str, tuple[str, ...], str]] = {
         ("Puma560Tracking-v0",),
         "PD plus gravity compensation (classical reference)",
     ),
-    "passive": ("baselines.force_feedback:PassiveIsolator", ("StewartVibration-v0",), "seed 003 §5.1: springs only"),
+    "passive": (
+        "baselines.force_feedback:PassiveIsolator",
+        ("StewartVibration-v0",),
+        "seed 003 §5.1: springs only",
+    ),
     "iff": (
         "baselines.force_feedback:IntegralForceFeedback",
         ("StewartVibration-v0",),

@@ -50,6 +50,7 @@ def _variant(env_id: str, name: str) -> dict[str, Any]:
         "noise_random_task": {"scenario": "noise", **task},
     }[name]
 
+
 SEED = 1234
 
 
@@ -141,9 +142,7 @@ def test_sb3_env_checker(env_id: str, make_env: MakeEnv, kwargs: dict[str, Any])
 
 # --------------------------------------------------------------------------------- determinism
 @pytest.mark.parametrize("variant", VARIANT_IDS)
-def test_same_seed_same_trajectory_in_lockstep(
-    env_id: str, make_env: MakeEnv, variant: str
-) -> None:
+def test_same_seed_same_trajectory_in_lockstep(env_id: str, make_env: MakeEnv, variant: str) -> None:
     kwargs = _variant(env_id, variant)
     env_a, env_b = make_env(env_id, **kwargs), make_env(env_id, **kwargs)
     actions = _actions(env_a, 150, seed=7)
