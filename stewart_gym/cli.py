@@ -138,7 +138,7 @@ def _table(rows: list[Evaluation], columns: Sequence[str] = TABLE_METRICS) -> st
         for m in present:
             if m not in s:
                 cells.append("-")
-            elif len(r.episodes) > 1 and s[m]["std"] > 0:
+            elif len(r.episodes) > 1 and s[m]["std"] > 1e-9 * max(abs(s[m]["mean"]), 1e-12):
                 cells.append(f"{format_value(s[m]['mean'])}±{format_value(s[m]['std'])}")
             else:
                 cells.append(format_value(s[m]["mean"]))
