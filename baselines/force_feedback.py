@@ -9,15 +9,16 @@ positive); each actuator applies ``u_i`` (N, extension positive); every leg runs
 
 ``P`` dimensionless (N/N), ``I`` in 1/s, ``D`` in milliseconds (N per N/ms; the paper's D = -2 read
 as -2 ms: as -2 s the loop is unstable in this model), ``τ`` = 1 ms the derivative's roll-off and
-``ω_h`` = 2π·1 Hz a second-order high-pass (zero gain at DC) that removes the static preload (gravity) and sensor offsets, so the
-integrator cannot drift. The sensed force includes the actuator's own force, an algebraic loop
-that a sampled controller (one control step of delay) cannot close for ``|H| > 1`` at high
-frequency; so the policy subtracts the force it commanded, ``ŷ = y - u`` (the spring and damper
-force), and applies the equivalent ``G = H / (1 - H)`` to it, which closes the same loop as
-``u = H y`` in continuous time. With legs ``y = -(k + c s) δ + u`` the loop gives ``y = -(k + c s) δ / (1 -
-H)``: negative ``I`` is integral force feedback (each mode ``s² + g s + ω²``, ``g = -I``), ``P`` in
-(0, 1) stiffens the legs (isolation region up), negative ``P`` softens them (natural frequency
-down). The filter is discretized with Tustin's method at the control step.
+``ω_h`` = 2π·1 Hz a second-order high-pass (zero gain at DC) that removes the static preload
+(gravity) and sensor offsets, so the integrator cannot drift. The sensed force includes the
+actuator's own force, an algebraic loop that a sampled controller (one control step of delay)
+cannot close for ``|H| > 1`` at high frequency; so the policy subtracts the force it commanded,
+``ŷ = y - u`` (the spring and damper force), and applies the equivalent ``G = H / (1 - H)`` to it,
+which closes the same loop as ``u = H y`` in continuous time. With legs ``y = -(k + c s) δ + u``
+the loop gives ``y = -(k + c s) δ / (1 - H)``: negative ``I`` is integral force feedback (each mode
+``s² + g s + ω²``, ``g = -I``), ``P`` in (0, 1) stiffens the legs (isolation region up), negative
+``P`` softens them (natural frequency down). The filter is discretized with Tustin's method at the
+control step.
 """
 
 from __future__ import annotations

@@ -107,6 +107,96 @@ def measure_transmissibility(
     return result
 
 
+def measure_transmissibility_multisine(
+    env: gym.Env,
+    policy: Any,
+    frequencies_hz: Sequence[float],
+    axis: str = "z",
+    amplitude: float = 0.05 * 9.81,
+    settle: float = 1.5,
+    window: float = 2.0,
+    seed: int = 0,
+) -> dict[str, list[float]]:
+    """Transmissibility at many frequencies from ONE episode: the base acceleration is a sum of
+    sines (``amplitude`` each, seeded random phases) at ``frequencies_hz``, every one a whole
+    number of cycles in the ``window`` (so the sines are orthogonal over it); after ``settle``
+    seconds, payload and base accelerations are fitted jointly with a sine and a cosine per
+    frequency and ``T = payload / base`` per frequency. Valid because the isolator is linear at
+    these amplitudes (``tests/test_force_feedback.py`` checks it against the stepped sine of
+    :func:`measure_transmissibility`).
+
+    Parameters
+    ----------
+    env, policy
+        As :func:`measure_transmissibility`.
+    frequencies_hz
+        Distinct frequencies, Hz, each a multiple of ``1 / window`` and below half the control rate.
+    axis, amplitude, settle
+        As :func:`measure_transmissibility`.
+    window
+        Seconds fitted after ``settle``.
+    seed
+        Seed of the phases and of the env reset.
+
+    Returns
+    -------
+    dict
+        ``frequency_hz``, ``magnitude``, ``magnitude_db`` and ``phase_deg`` lists.
+    """
+    from stewart_gym.tasks.excitation import RandomExcitation, axis_direction
+
+    if axis not in AXIS_INDEX:
+        raise ValueError(f"axis must be x, y or z; got {axis!r}")
+    base = env.unwrapped
+    nyquist = 0.5 / base.dt
+    freqs = np.asarray([float(f) for f in frequencies_hz])
+    if freqs.size == 0 or np.any(~np.isfinite(freqs)) or np.any(freqs <= 0) or np.any(freqs >= nyquist):
+        raise ValueError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
+    if len(set(freqs.tolist())) != freqs.size:
+        raise ValueError(f"frequencies must be distinct, got {frequencies_hz}")
+    if not (math.isfinite(window) and window > 0) or np.any(
+        np.abs(freqs * window - np.round(freqs * window)) > 1e-9
+    ):
+        raise ValueError(f"each frequency must be a multiple of 1/window = {1 / window:g} Hz")
+    if not (math.isfinite(amplitude) and amplitude > 0):
+        raise ValueError(f"amplitude must be > 0, got {amplitude}")
+    k = AXIS_INDEX[axis]
+    phases = np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi, freqs.size)
+    excitation = RandomExcitation(
+        "multisine", axis, axis_direction(axis), amplitude * math.sqrt(freqs.size / 2.0),
+        float(freqs.min()), float(freqs.max()), 1.0 / window, freqs, phases,
+    )  # fmt: skip
+    if hasattr(policy, "reset"):
+        policy.reset()
+    obs, _ = base.reset(seed=seed, options={"excitation": excitation})
+    steps_settle, steps_measure = int(round(settle / base.dt)), int(round(window / base.dt))
+    payload, base_acc, times = [], [], []
+    start = np.array([True])
+    for step in range(steps_settle + steps_measure):
+        action, _ = policy.predict(obs, episode_start=start)
+        start = np.array([False])
+        obs, _, terminated, _, info = base.step(action)
+        if terminated:
+            raise RuntimeError(f"multisine episode terminated: {info['termination']}")
+        if step >= steps_settle:
+            payload.append(info["payload_acceleration"][k])
+            base_acc.append(info["base_acceleration"][k])
+            times.append(info["time"] - 0.5 * base.dt)
+    t = np.asarray(times)[:, None]
+    basis = np.hstack((np.sin(2 * math.pi * freqs * t), np.cos(2 * math.pi * freqs * t)))
+    coefficients, *_ = np.linalg.lstsq(basis, np.column_stack((payload, base_acc)), rcond=None)
+    n = freqs.size
+    ratio = (coefficients[:n, 0] + 1j * coefficients[n:, 0]) / (
+        coefficients[:n, 1] + 1j * coefficients[n:, 1]
+    )
+    return {
+        "frequency_hz": freqs.tolist(),
+        "magnitude": np.abs(ratio).tolist(),
+        "magnitude_db": (20 * np.log10(np.abs(ratio))).tolist(),
+        "phase_deg": np.degrees(np.angle(ratio)).tolist(),
+    }
+
+
 def plot_bode(
     result: dict[str, list[float]], model_curve: dict[str, np.ndarray], path: str, title: str = ""
 ) -> None:

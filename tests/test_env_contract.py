@@ -9,6 +9,7 @@ lack it. Episodes are short: the whole file runs in well under a minute on two c
 from __future__ import annotations
 
 import importlib
+import inspect
 import math
 import pickle
 import warnings
@@ -37,10 +38,23 @@ ALLOWED_CHECKER_WARNINGS: tuple[tuple[type[Warning], str], ...] = ()
 VARIANT_IDS = ["default", "noise", "random_task", "noise_random_task"]
 
 
+def _env_class(env_id: str) -> type:
+    module, cls = str(gym.spec(env_id).entry_point).split(":")
+    return getattr(importlib.import_module(module), cls)
+
+
+def _constructor_parameters(env_id: str) -> set[str]:
+    return set(inspect.signature(_env_class(env_id).__init__).parameters)
+
+
+def _task_keyword(env_id: str) -> str:
+    """The keyword (constructor and reset option) that picks an env's task: the one its
+    ``randomized_task_kwargs`` sets, else ``reference``."""
+    return next(iter(getattr(_env_class(env_id), "randomized_task_kwargs", {})), "reference")
+
+
 def _variant(env_id: str, name: str) -> dict[str, Any]:
-    entry_point = gym.spec(env_id).entry_point
-    module, cls = str(entry_point).split(":")
-    task = dict(getattr(getattr(importlib.import_module(module), cls), "randomized_task_kwargs", {}))
+    task = dict(getattr(_env_class(env_id), "randomized_task_kwargs", {}))
     if name == "random_task" and not task:
         pytest.skip("env declares no randomized task")
     return {
@@ -341,11 +355,16 @@ def test_render_rgb_array(env_id: str, make_env: MakeEnv) -> None:
         ({"physics_dt": -0.001}, "physics_dt"),
         ({"scenario": "bogus"}, "scenario"),
         ({"observation": "bogus"}, "observation"),
-        ({"reference": "bogus"}, "reference"),
+        ({"<task>": "bogus"}, "<task>"),
     ],
-    ids=["physics_dt_divisor", "physics_dt_negative", "scenario", "observation", "reference"],
+    ids=["physics_dt_divisor", "physics_dt_negative", "scenario", "observation", "task"],
 )
 def test_bad_constructor_input_names_the_parameter(env_id: str, kwargs: dict[str, Any], name: str) -> None:
+    if name == "<task>":  # the env's own task keyword: "reference", "excitation", ...
+        name = _task_keyword(env_id)
+        kwargs = {name: "bogus"}
+    if name not in _constructor_parameters(env_id):
+        pytest.skip(f"env takes no {name!r} keyword")
     with pytest.raises(ValueError, match=name):
         gym.make(env_id, **kwargs)
 
@@ -357,8 +376,8 @@ def test_bad_reset_options_raise(env_id: str, make_env: MakeEnv) -> None:
     env.reset(seed=SEED)
     with pytest.raises(ValueError, match="bogus_option"):
         env.reset(seed=SEED, options={"bogus_option": 1.0})
-    with pytest.raises(ValueError, match="bogus_reference"):
-        env.reset(seed=SEED, options={"reference": "bogus_reference"})
+    with pytest.raises(ValueError, match="bogus_task"):
+        env.reset(seed=SEED, options={_task_keyword(env_id): "bogus_task"})
     obs, _ = env.reset(seed=SEED)  # still usable
     assert env.observation_space.contains(obs)
     env.step(env.action_space.sample())

@@ -30,10 +30,10 @@ def test_20g_ramp_deforms_legs_like_the_paper_and_the_model() -> None:
     )  # sim 7.32 mm vs model 6.88 mm: legs' mass and ramp lag
     x = _ramp_deformation("x")
     expected = model.quasi_static_deformation([20 * 9.81, 0, 0])
-    # Same extension/compression pattern as the static model; magnitudes differ (sim +10.2 /
-    # -8.4 mm at 0.45 s, model +7.8 / -14.8 mm, paper +12 / -11 mm): not yet explained, see report.
+    # sim +8.2 / -13.4 mm at 0.45 s, model +7.8 / -14.8 mm, paper +12 / -11 mm. The earlier gap
+    # (sim +10.2 / -8.4 mm) was the base tilting 0.35 rad under the legs' reaction moment.
     assert np.array_equal(np.sign(x), np.sign(expected)), (x, expected)
-    assert 5e-3 < x.max() < 16e-3 and 5e-3 < -x.min() < 16e-3, x
+    assert np.allclose(x, expected, atol=2e-3), (x, expected)
 
 
 def test_iff_isolates_random_excitation_and_metrics_are_reported() -> None:
@@ -56,3 +56,47 @@ def test_uncertainty_truth_is_heavier_and_model_nominal() -> None:
     assert info["payload_offset"][2] < -50e-6  # 20 % heavier payload sags ~0.1 mm
     a.close()
     b.close()
+
+
+def test_excitation_keyword_and_bad_names() -> None:
+    import pytest
+
+    with pytest.raises(TypeError, match="reference"):
+        gym.make(ENV, reference="random")  # the keyword is excitation=
+    env = gym.make(ENV, excitation="none")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="bogus"):
+        env.reset(seed=0, options={"excitation": "bogus"})
+    with pytest.raises(ValueError, match="observation"):
+        gym.make(ENV, observation="leg_lengths")
+    env.close()
+
+
+def test_every_link_has_the_urdf_inertia() -> None:
+    """PyBullet zeroes an inertia it rejects (it did for upper_5): compare getDynamicsInfo with the URDF."""
+    import xml.etree.ElementTree as ET
+
+    from stewart_gym.sim.isolator_sim import isolator_legs_urdf
+
+    env = gym.make(ENV)
+    sim = env.unwrapped.sim
+    c = sim.client
+    links = {link.get("name"): link for link in ET.fromstring(isolator_legs_urdf(sim.model)).iter("link")}
+    names = {-1: "base"} | {
+        j: c.getJointInfo(sim._legs, j)[12].decode() for j in range(c.getNumJoints(sim._legs))
+    }
+    for index, name in names.items():
+        inertia = links[name].find("inertial/inertia")
+        expected = [float(inertia.get(k)) for k in ("ixx", "iyy", "izz")]
+        info = c.getDynamicsInfo(sim._legs, index)
+        assert info[0] == pytest_approx(float(links[name].find("inertial/mass").get("value"))), name
+        assert np.allclose(info[2], expected, rtol=1e-6, atol=0), (name, info[2], expected)
+    payload = c.getDynamicsInfo(sim._payload, -1)
+    assert np.allclose(payload[2], sim.model.payload.inertia) and payload[0] == sim.model.payload.mass
+    env.close()
+
+
+def pytest_approx(value: float):
+    import pytest
+
+    return pytest.approx(value, rel=1e-9)

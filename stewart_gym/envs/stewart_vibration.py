@@ -87,8 +87,8 @@ class StewartVibrationEnv(gym.Env, EzPickle):
 
     | index | quantity | unit | bound |
     |---|---|---|---|
-    | 0-5 | leg force sensors (force on the payload along the leg, compression positive, static preload 34.4 N included) | N | ±5000 |
-    | 6-8 | payload IMU acceleration (centre of mass, world axes, gravity excluded, mean over the control step) | m/s² | ±2000 |
+    | 0-5 | leg force sensors (on the payload along the leg, compression +, 34.4 N preload in) | N | ±5000 |
+    | 6-8 | payload IMU acceleration (COM, world axes, no gravity, control-step mean) | m/s² | ±2000 |
     | 9-11 | payload IMU angular rate (world axes) | rad/s | ±100 |
     | 12-17 | leg deformations, length minus home length | m | ±0.05 |
 
@@ -101,8 +101,8 @@ class StewartVibrationEnv(gym.Env, EzPickle):
 
     ## Starting State
     Payload at rest at home on a still base. ``reset(options=...)``: ``excitation`` (a name or a
-    :class:`BaseExcitation`), ``axis`` (x, y, z, xyz), ``initial_position`` (centre of mass, m, within 5 mm of home),
-    ``initial_rpy`` (rad, within 0.05), ``initial_velocity`` (m/s, within 1),
+    :class:`BaseExcitation`), ``axis`` (x, y, z, xyz), ``initial_position`` (centre of mass, m,
+    within 5 mm of home), ``initial_rpy`` (rad, within 0.05), ``initial_velocity`` (m/s, within 1),
     ``initial_angular_velocity`` (rad/s, within 10).
 
     ## Episode End
@@ -119,8 +119,8 @@ class StewartVibrationEnv(gym.Env, EzPickle):
     (500 N), ``damping_ratio`` (0.02), ``leg_stroke`` (0.025 m), ``mass_error`` (0.2: the
     ``uncertainty`` payload is 20 % heavier, inertia alike), ``force_noise`` (0.5 N),
     ``acceleration_noise`` (0.05 m/s²), ``gyro_noise`` (0.002 rad/s), ``solver_iterations`` (30),
-    ``render_mode``. Any other keyword raises ``ValueError`` naming it. Scenarios: ``disturbance`` adds force pulses on the payload
-    (:func:`payload_pulses`), ``noise`` adds Gaussian sensor noise.
+    ``render_mode``. Any other keyword raises ``TypeError``. Scenarios: ``disturbance`` adds force
+    pulses on the payload (:func:`payload_pulses`), ``noise`` adds Gaussian sensor noise.
 
     ## Version History
     - v0: first release.
@@ -164,13 +164,7 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         gyro_noise: float = 0.002,
         solver_iterations: int = 30,
         render_mode: str | None = None,
-        **unknown: Any,
     ) -> None:
-        if unknown:  # a ValueError naming the keyword, like every other bad argument
-            raise ValueError(
-                f"unknown keyword argument(s) {', '.join(sorted(unknown))} for {self.env_name}"
-                " (the base motion is chosen with excitation=...)"
-            )
         EzPickle.__init__(
             self, excitation, axis, excitation_level, sine_frequency, scenario, observation, control_dt,
             physics_dt, force_limit, damping_ratio, leg_stroke, mass_error, force_noise,

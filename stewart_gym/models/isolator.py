@@ -89,7 +89,8 @@ def seed003_payload() -> PayloadProperties:
     ``sqrt(k Σ n_x² / m)`` = 0.658 x the plunge frequency (Rayleigh quotient), while the paper's
     ratio is 15.72 / 22.02 = 0.714: plunge and bending cannot both be matched. The mass puts the
     plunge mode +4.4 % high so that the bending pair comes within 5 %; shear and torsion are fitted
-    exactly (the x/y inertia difference splits the pairs). Model vs paper (Hz), from :meth:`IsolatorModel.modes`:
+    exactly (the x/y inertia difference splits the pairs). Model vs paper (Hz), from
+    :meth:`IsolatorModel.modes`:
 
     ========  =========  =========  ========
     mode      paper      model      error

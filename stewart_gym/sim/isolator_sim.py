@@ -74,7 +74,10 @@ def isolator_legs_urdf(model: IsolatorModel) -> str:
     lower_t = lower * (3 * radius**2 + half**2) / 12.0
     upper_t = upper * (3 * radius**2 + half**2) / 12.0
     axial_l, axial_u = 0.5 * lower * radius**2, 0.5 * upper * radius**2
-    base_i = model.base_mass * 0.18**2
+    # The base is a shaker table that holds its attitude: with the inertia of a 1000 kg, 0.18 m
+    # plate (18 kg m²) the legs' reaction under the 20 g X ramp (about 230 N m) tilted it by 0.35
+    # rad in 0.4 s. 1e5 times that inertia keeps the tilt below 1e-5 rad; translation is unchanged.
+    base_i = 1.0e5 * model.base_mass * 0.18**2
     parts = [
         '<robot name="isolator_legs"><link name="base">'
         + _inertial(model.base_mass, 0.0, (0.55 * base_i, 0.55 * base_i, base_i))
@@ -191,6 +194,12 @@ class IsolatorSim:
         mass = model.base_mass
         self._kp, self._kd = (g * mass / 1000.0 for g in _BASE_PD)
         self._preload_list = self._preload.tolist()
+        # bound client calls, cached once (each client attribute access builds a new partial)
+        self._base_pose = c.getBasePositionAndOrientation
+        self._base_velocity = c.getBaseVelocity
+        self._quaternion_matrix = c.getMatrixFromQuaternion
+        self._link_states = c.getLinkStates
+        self._joint_arms = model.geometry.platform_points - model.com_offset
         self._rest_list = self._rest.tolist()
         self._wrench = np.zeros(6)
         self._command = np.zeros(6)
@@ -254,7 +263,7 @@ class IsolatorSim:
         self._forces = self._leg_forces(lengths, rates, np.zeros(6))
         self._last_forces = self._forces.tolist()
         self._read_bodies()
-        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity.copy())
+        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity_now.copy())
         self._last_angular = self._payload_angular_velocity.copy()
         self._payload_acc = np.zeros(3)
         self._base_acc = np.zeros(3)
@@ -303,7 +312,10 @@ class IsolatorSim:
                 self._fill_block()
                 index = 0
             states = get_states(legs, slides)
-            forces = [p - k * (s[0] - r) - damping * s[1] + u for s, (p, r, u) in zip(states, legs_input, strict=True)]
+            forces = [
+                p - k * (s[0] - r) - damping * s[1] + u
+                for s, (p, r, u) in zip(states, legs_input, strict=True)
+            ]
             set_motors(legs, slides, control, forces=forces)
             feed = self._block[index]
             position = base_pose(legs)[0]
@@ -339,25 +351,23 @@ class IsolatorSim:
         self._physics_steps(command, physics_steps, False)
 
     def _read_bodies(self) -> None:
-        c = self.client
-        position, orientation = c.getBasePositionAndOrientation(self._payload)
-        velocity, angular_velocity = c.getBaseVelocity(self._payload)
+        _ = self.client  # raises once closed
+        position, orientation = self._base_pose(self._payload)
+        velocity, angular_velocity = self._base_velocity(self._payload)
         self._payload_position = np.array(position)
-        self._payload_rotation = np.array(c.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        self._payload_rotation = np.array(self._quaternion_matrix(orientation)).reshape(3, 3)
         self._payload_velocity = np.array(velocity)
         self._payload_angular_velocity = np.array(angular_velocity)
-        base_position, _ = c.getBasePositionAndOrientation(self._legs)
-        base_velocity, _ = c.getBaseVelocity(self._legs)
-        self._base_position = np.array(base_position)
-        self._base_velocity = np.array(base_velocity)
+        self._base_position = np.array(self._base_pose(self._legs)[0])
+        self._base_velocity_now = np.array(self._base_velocity(self._legs)[0])
 
     def _finish_control_step(self, interval: float) -> None:
         self._read_bodies()
         last_payload, last_base = self._last_velocities
         self._payload_acc = (self._payload_velocity - last_payload) / interval
-        self._base_acc = (self._base_velocity - last_base) / interval
+        self._base_acc = (self._base_velocity_now - last_base) / interval
         self._payload_angular_acc = (self._payload_angular_velocity - self._last_angular) / interval
-        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity.copy())
+        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity_now.copy())
         self._last_angular = self._payload_angular_velocity.copy()
 
     # ----------------------------------------------------------------- accessors
@@ -399,13 +409,10 @@ class IsolatorSim:
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each upper leg's end and its payload joint, m."""
-        c = self.client
-        ends = np.array([s[4] for s in c.getLinkStates(self._legs, self._slides)])
-        joints = (
-            self._payload_position
-            + (self.model.geometry.platform_points - self.model.com_offset) @ self._payload_rotation.T
-        )
-        return np.linalg.norm(ends - joints, axis=1)
+        _ = self.client  # raises once closed
+        ends = np.array([s[4] for s in self._link_states(self._legs, self._slides)])
+        gaps = ends - (self._payload_position + self._joint_arms @ self._payload_rotation.T)
+        return np.sqrt(np.einsum("ij,ij->i", gaps, gaps))
 
     # ----------------------------------------------------------------- snapshots, rendering
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
