@@ -4,7 +4,8 @@ Transmissibility comes from ONE multisine episode per (policy, axis) (``measure_
 multisine``: 1.5 s settle, 2 s window, 0.5 Hz grid), shared by the tests through module fixtures;
 the first test checks it against the stepped sine. Figures measured (dB at Hz), Z: passive 27.7 at
 23.0, IFF gain 25/50/100/200: 13.6/8.7/3.8/0.9, P 0.2/0.4: 25.4 at 26 / 24.8 at 30, D -0.1/-0.2 ms:
-30.8/34.1 at 23, PID 4.0 at 10; X: passive 31.1 at 15.0, PID 2.6 at 5 (the lowest grid point).
+30.9/34.5 at 23, PID 4.0 at 10; X: passive 31.3 at 15.0, P 0.4 20.4 at 20, PID 2.7 at 5 (the
+lowest grid point). ``python tests/test_force_feedback.py`` prints them all.
 Full stepped-sine sweeps are ``slow``.
 """
 
@@ -140,8 +141,8 @@ def test_proportional_shifts_the_isolation_region_up(z, x) -> None:
 
 def test_derivative_alone_amplifies_without_shifting(z) -> None:
     """§5.3.2 says D alone moves the isolation region DOWN; in this model (convention of
-    baselines/force_feedback.py) a negative D only removes damping: the peak grows (27.7 -> 30.8
-    -> 34.1 dB for D = -0.1, -0.2 ms) at an unchanged 23 Hz and the 0 dB point stays at 34 Hz;
+    baselines/force_feedback.py) a negative D only removes damping: the peak grows (27.7 -> 30.9
+    -> 34.5 dB for D = -0.1, -0.2 ms) at an unchanged 23 Hz and the 0 dB point stays at 34 Hz;
     from about D = -0.3 ms the loop is unstable. The paper's 'large negative D amplifies' holds,
     its downward shift is not reproduced (see the report)."""
     peaks = [_peak(z[name]) for name in ("passive", "d-0.1", "d-0.2")]
@@ -159,7 +160,7 @@ def test_pid_lowers_z_and_x_resonance(z, x) -> None:
             p_f,
             c_db,
             c_f,
-        )  # Z 27.7@23 -> 4.0@10; X 31.1@15 -> 2.6@5
+        )  # Z 27.7@23 -> 4.0@10; X 31.3@15 -> 2.7@5
 
 
 @pytest.mark.slow
@@ -190,3 +191,17 @@ def test_stepped_sine_full_sweeps_passive_iff_pid() -> None:
         }
         assert peaks["pid_force"] < peaks["passive"] - 10.0, peaks
     env.close()
+
+
+if __name__ == "__main__":  # the figures quoted above, one line per (axis, policy)
+    _env = gym.make(ENV)
+    for _axis, _names in (("z", list(_policies(_env))), ("x", ["passive", "pid", "p0.4"])):
+        for _name in _names:
+            _f, _db = _curve(_env, _name, _axis)
+            _level, _at = _peak((_f, _db))
+            print(
+                f"{_axis} {_name:8s} peak {_level:5.1f} dB at {_at:5.1f} Hz, 0 dB from "
+                f"{_isolation_starts((_f, _db)):g} Hz, 100/200 Hz {_db[-2]:.1f}/{_db[-1]:.1f} dB",
+                flush=True,
+            )
+    _env.close()
