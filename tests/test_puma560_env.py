@@ -77,6 +77,26 @@ def test_hold_action_holds_and_stiction_keeps_still() -> None:
     assert not terminated and np.abs(info["joint_positions"]).max() < 1e-6
 
 
+def test_partial_stiction_stops_the_stuck_joint_and_respects_coulomb() -> None:
+    """Joints 4-6 at rest under hold torques, 1-3 moving: the stuck joints' friction (solved
+    together, given the sliding joints' Coulomb torque) keeps them exactly at rest for one
+    physics step, inside their Coulomb levels; the sliding joints feel full Coulomb friction."""
+    env = gym.make(ENV_ID)
+    base = env.unwrapped
+    model, sim = base.model, base.sim
+    q0, qd0 = Q0.copy(), np.array([0.5, -0.6, 0.7, 0.0, 0.0, 0.0])
+    sim.reset(q0, qd0)
+    tau = model.gravity_torques(q0)
+    sim.step(tau, 1)
+    friction, qd = sim.friction_torques(), sim.joint_velocities()
+    env.close()
+    assert np.abs(qd[3:]).max() < 1e-9, qd
+    assert np.all(-model.coulomb_positive[3:] - 1e-12 <= friction[3:])
+    assert np.all(friction[3:] <= -model.coulomb_negative[3:] + 1e-12)
+    assert np.abs(friction[3:]).max() > 0.0  # the stuck joints do need friction to stay still
+    assert np.allclose(friction[:3], model.friction(qd0)[:3], rtol=1e-12, atol=1e-12)
+
+
 def test_uncertainty_truth_differs_while_model_stays_nominal() -> None:
     nominal, uncertain = gym.make(ENV_ID), gym.make(ENV_ID, scenario="uncertainty")
     model = uncertain.unwrapped.model

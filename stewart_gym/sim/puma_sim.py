@@ -66,6 +66,8 @@ class Puma560Sim(BulletSim):
         self._coulomb_neg = np.abs(model.coulomb_negative)
         self._coulomb_pos_neg = -self._coulomb_pos  # friction torque while q̇ > 0
         self._eye = np.eye(6, order="F")
+        self._armature_matrix = np.diag(self._armature)
+        self._rhs = np.zeros((6, 2), order="F")
         self._zeros = [0.0] * 6
         # bound calls, looked up once (the client's attribute lookup costs more than cheap calls)
         self._set_motors = c.setJointMotorControlArray
@@ -110,31 +112,53 @@ class Puma560Sim(BulletSim):
         q = [s[0] for s in states]
         qd_list = [s[1] for s in states]
         qd = np.array(qd_list)
-        M = np.array(self._mass_matrix(body, q))
-        M.flat[::7] += self._armature
-        h = np.array(self._inverse_dynamics(body, q, qd_list, self._zeros))
+        inertia = np.array(self._mass_matrix(body, q))
+        inertia += self._armature_matrix  # M + J_a
+        rhs = self._rhs  # columns: free torque without Coulomb friction, Coulomb friction
+        rhs[:, 0] = tau - np.array(self._inverse_dynamics(body, q, qd_list, self._zeros)) - self._viscous * qd
         coulomb = np.where(qd > 0.0, self._coulomb_pos_neg, self._coulomb_neg)
-        factor = _potrf(M)[0]
-        inverse = _potrs(factor, self._eye)[0]  # (M + J_a)⁻¹
-        a0 = inverse @ (tau - h - self._viscous * qd)
-        acceleration = a0 + inverse @ coulomb
+        rhs[:, 1] = coulomb
+        factor = _potrf(inertia)[0]
+        solution = _potrs(factor, rhs)[0]
+        a0 = solution[:, 0]
+        acceleration = a0 + solution[:, 1]
         sticks = (qd + dt * acceleration) * qd <= 0.0  # at rest, or stopping/reversing within the step
         if sticks.any():
-            # The stuck joints' friction stops them, given the sliding joints' Coulomb torque:
-            # solve (M + J_a)⁻¹[S, S] f_S = -(q̇_S / dt + a_S), then cap at the Coulomb levels.
-            coulomb[sticks] = 0.0
-            sliding = a0 + inverse @ coulomb
-            target = -(qd[sticks] / dt + sliding[sticks])
-            block = inverse[np.ix_(sticks, sticks)]
-            stop = target / block[0, 0] if block.shape[0] == 1 else np.linalg.solve(block, target)
-            coulomb[sticks] = np.clip(stop, self._coulomb_pos_neg[sticks], self._coulomb_neg[sticks])
-            acceleration = a0 + inverse @ coulomb
+            coulomb, acceleration = self._stiction(inertia, factor, a0, qd, coulomb, sticks, dt)
         friction = coulomb - self._viscous * qd
         self._set_motors(
             body, joints, _TORQUE, forces=(tau + friction - self._armature * acceleration).tolist()
         )
         self._step_physics()
         self._friction = friction
+
+    def _stiction(
+        self,
+        inertia: FloatArray,
+        factor: FloatArray,
+        a0: FloatArray,
+        qd: FloatArray,
+        coulomb: FloatArray,
+        sticks: FloatArray,
+        dt: float,
+    ) -> tuple[FloatArray, FloatArray]:
+        """The stuck joints' friction stops them, given the sliding joints' Coulomb torque:
+        solve ``(M + J_a)⁻¹[S, S] f_S = -(q̇_S / dt + a_S)``, then cap at the Coulomb levels.
+        Returns the friction's Coulomb part and the resulting acceleration."""
+        if sticks.all():  # the block is the whole inverse, whose inverse is M + J_a
+            stop = inertia @ (-(qd / dt + a0))
+            coulomb = np.minimum(np.maximum(stop, self._coulomb_pos_neg), self._coulomb_neg)
+            return coulomb, a0 + _potrs(factor, coulomb)[0]
+        inverse = _potrs(factor, self._eye)[0]  # (M + J_a)⁻¹
+        coulomb[sticks] = 0.0
+        sliding = a0 + inverse @ coulomb
+        target = -(qd[sticks] / dt + sliding[sticks])
+        block = inverse[np.ix_(sticks, sticks)]
+        stop = target / block[0, 0] if block.shape[0] == 1 else np.linalg.solve(block, target)
+        coulomb[sticks] = np.minimum(
+            np.maximum(stop, self._coulomb_pos_neg[sticks]), self._coulomb_neg[sticks]
+        )
+        return coulomb, a0 + inverse @ coulomb
 
     def step(self, torques: FloatArray, substeps: int) -> None:
         """Hold motor torques (N m, already saturated) for ``substeps`` physics steps."""
