@@ -244,39 +244,26 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
+    from stewart_gym.bench import measure_speed
+
     env_id = canonical_env_id(args.env)
     env = _make_env(env_id, _parse_env_kwargs(args.env_kwarg))
+    substeps = env.unwrapped.model.substeps
+    _progress(
+        f"[bench] {env_id}: {args.repeats} x {args.steps} env steps and {args.steps * substeps} bare"
+        " physics steps each, interleaved in chunks, 1 core"
+    )
     try:
-        base = env.unwrapped
-        action = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape)
-        action = np.asarray(action, dtype=np.float32)
-        substeps = base.model.substeps
-        n = args.steps
-        _progress(f"[bench] {env_id}: {n} env steps and {n * substeps} bare physics steps, 1 core")
-        env_times, bare_times = [], []
-        for _ in range(args.repeats):  # interleaved, so both see the same machine state
-            env.reset(seed=0)
-            elapsed = 0.0
-            for _ in range(n):
-                t0 = time.perf_counter()
-                _, _, terminated, truncated, _ = env.step(action)
-                elapsed += time.perf_counter() - t0
-                if terminated or truncated:
-                    env.reset()
-            env_times.append(elapsed)
-            env.reset(seed=0)
-            t0 = time.perf_counter()
-            base.sim.step_bare(action, n * substeps)
-            bare_times.append(time.perf_counter() - t0)
-        env_time, bare_time = min(env_times), min(bare_times)
+        result = measure_speed(env, steps=args.steps, repeats=args.repeats)
     finally:
         env.close()
-    steps_per_s = n / env_time
     print(f"env                      {env_id}")
-    print(f"env steps per second     {steps_per_s:.0f}")
-    print(f"real-time factor         {steps_per_s * base.dt:.1f}x  (control dt {base.dt} s)")
-    print(f"bare physics steps/s     {n * substeps / bare_time:.0f}  (physics dt {base.model.physics_dt} s)")
-    print(f"env / bare physics time  {env_time / bare_time:.3f}")
+    print(f"env steps per second     {result.env_steps_per_s:.0f}")
+    print(f"real-time factor         {result.real_time_factor:.1f}x  (control dt {result.control_dt} s)")
+    print(
+        f"bare physics steps/s     {result.bare_physics_steps_per_s:.0f}  (physics dt {result.physics_dt} s)"
+    )
+    print(f"env / bare physics time  {result.ratio:.3f}  (median of {result.chunks} paired chunks)")
     return 0
 
 

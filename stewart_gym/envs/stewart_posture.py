@@ -421,7 +421,7 @@ class StewartPostureEnv(gym.Env, EzPickle):
                     math.atan2(true_r[1, 0], true_r[0, 0]),
                 )
             ),
-            "leg_forces": sim._forces.copy(),
+            "leg_forces": sim._efforts.copy(),
             "loop_closure_gap": gap,
         }
         return obs, info

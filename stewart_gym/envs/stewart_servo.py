@@ -399,7 +399,7 @@ class StewartServoEnv(gym.Env, EzPickle):
         position_norm = math.sqrt(float(position_error @ position_error))
         orientation_norm = math.sqrt(float(orientation_error @ orientation_error))
         termination = self._termination(gap, position_norm, orientation_norm, obs)
-        torques = sim._torques
+        torques = sim._efforts
         stall = self.model.servo.stall_torque
         info = {
             "time": self._t,

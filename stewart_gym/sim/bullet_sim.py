@@ -51,9 +51,13 @@ class BulletSim:
     @property
     def client(self) -> bullet_client.BulletClient:
         """The simulator's own PyBullet client; ``RuntimeError`` once closed."""
+        self.check_open()
+        return self._client
+
+    def check_open(self) -> None:
+        """``RuntimeError`` once closed (for methods that only use bound client calls)."""
         if self._client is None:
             raise RuntimeError("the simulator is closed")
-        return self._client
 
     def load_urdf_text(self, text: str, *, fixed_base: bool, name: str = "body.urdf") -> int:
         """Load URDF text (inertias taken from the file, not from collision shapes)."""

@@ -19,8 +19,6 @@ numbers as step by step), so the per-physics-step Python is the leg elements and
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Callable
 from types import SimpleNamespace
 from typing import Any
@@ -29,7 +27,8 @@ import numpy as np
 
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, matrix_to_rpy, wxyz_to_xyzw
-from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.quiet import pybullet
 from stewart_gym.sim.urdf_builder import leg_home_frames
 
 _BASE_PD = (4.0e5, 2.0e3)  # N/m and N s/m per 1000 kg: about 3 Hz, well under the isolator modes
@@ -48,7 +47,7 @@ def _sampled_accelerations(excitation: Callable[[float], FloatArray] | Any, time
 def _inertial(mass: float, com_z: float, moments: tuple[float, float, float]) -> str:
     # ``rpy`` is written explicitly: without it PyBullet 3.2.7 zeroed the inertia of the last
     # upper leg of this URDF ("Bad inertia tensor properties ... upper_5"; which link moved with the
-    # link order, not with the values). tests/test_isolator_sim.py checks every link's inertia.
+    # link order, not with the values). tests/test_vibration_env.py checks every link's inertia.
     ixx, iyy, izz = moments
     return (
         f'<inertial><origin xyz="0 0 {com_z:.9g}" rpy="0 0 0"/><mass value="{mass:.9g}"/>'
@@ -117,7 +116,7 @@ def payload_urdf(mass: float, inertia: FloatArray) -> str:
     )
 
 
-class IsolatorSim:
+class IsolatorSim(BulletSim):
     """The isolator in its own PyBullet client.
 
     Parameters
@@ -140,36 +139,21 @@ class IsolatorSim:
         solver_iterations: int = 30,
         gui: bool = False,
     ) -> None:
-        self.model = model
-        self.physics_dt = model.physics_dt
-        with quiet_stdout():
-            self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(
-                connection_mode=pybullet.GUI if gui else pybullet.DIRECT
-            )
-        c = self._client
-        c.setGravity(0.0, 0.0, -model.gravity)
-        c.setPhysicsEngineParameter(
-            fixedTimeStep=self.physics_dt, numSolverIterations=int(solver_iterations), numSubSteps=0
+        super().__init__(
+            physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
         )
+        self.model = model
+        c = self.client
         payload = model.payload
         self.payload_mass = payload.mass * payload_mass_scale
         inertia = np.asarray(payload.inertia, dtype=float) * payload_mass_scale
-        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
-        with tempfile.TemporaryDirectory(prefix="stewart_gym_iso_") as folder:
-            legs_path = os.path.join(folder, "legs.urdf")
-            payload_path = os.path.join(folder, "payload.urdf")
-            with open(legs_path, "w", encoding="utf-8") as f:
-                f.write(isolator_legs_urdf(model))
-            with open(payload_path, "w", encoding="utf-8") as f:
-                f.write(payload_urdf(self.payload_mass, inertia))
-            with quiet_stdout():
-                self._legs = c.loadURDF(legs_path, useFixedBase=False, flags=flags)
-                self._payload = c.loadURDF(payload_path, flags=flags)
+        self._legs = self.load_urdf_text(isolator_legs_urdf(model), fixed_base=False, name="legs.urdf")
+        self._payload = self.load_urdf_text(
+            payload_urdf(self.payload_mass, inertia), fixed_base=False, name="payload.urdf"
+        )
         self._slides = [3 * i + 2 for i in range(6)]
-        c.setJointMotorControlArray(self._legs, list(range(18)), pybullet.VELOCITY_CONTROL, forces=[0.0] * 18)
-        for link in range(-1, 18):
-            c.changeDynamics(self._legs, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0)
-        c.changeDynamics(self._payload, -1, linearDamping=0.0, angularDamping=0.0)
+        self.free_joints(self._legs, list(range(18)))
+        self.free_joints(self._payload, [])
         for i in range(18):
             c.setCollisionFilterPair(self._legs, self._payload, i, -1, 0)
         com = model.com_offset
@@ -204,12 +188,6 @@ class IsolatorSim:
         self._wrench = np.zeros(6)
         self._command = np.zeros(6)
         self.reset()
-
-    @property
-    def client(self) -> bullet_client.BulletClient:
-        if self._client is None:
-            raise RuntimeError("the simulator is closed")
-        return self._client
 
     # ----------------------------------------------------------------- state
     def reset(
@@ -351,7 +329,7 @@ class IsolatorSim:
         self._physics_steps(command, physics_steps, False)
 
     def _read_bodies(self) -> None:
-        _ = self.client  # raises once closed
+        self.check_open()
         position, orientation = self._base_pose(self._payload)
         velocity, angular_velocity = self._base_velocity(self._payload)
         self._payload_position = np.array(position)
@@ -409,7 +387,7 @@ class IsolatorSim:
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each upper leg's end and its payload joint, m."""
-        _ = self.client  # raises once closed
+        self.check_open()
         ends = np.array([s[4] for s in self._link_states(self._legs, self._slides)])
         gaps = ends - (self._payload_position + self._joint_arms @ self._payload_rotation.T)
         return np.sqrt(np.einsum("ij,ij->i", gaps, gaps))
@@ -417,22 +395,5 @@ class IsolatorSim:
     # ----------------------------------------------------------------- snapshots, rendering
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
         """An RGB image of the isolator from PyBullet's software renderer, uint8 (H, W, 3)."""
-        c = self.client
-        target = (self._base_position + np.array([0.0, 0.0, 0.06])).tolist()
-        view = c.computeViewMatrixFromYawPitchRoll(
-            target, distance=0.8, yaw=35.0, pitch=-25.0, roll=0.0, upAxisIndex=2
-        )
-        projection = c.computeProjectionMatrixFOV(fov=45.0, aspect=width / height, nearVal=0.02, farVal=10.0)
-        _, _, rgba, _, _ = c.getCameraImage(
-            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER
-        )
-        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
-
-    def close(self) -> None:
-        """Disconnect from PyBullet; calling it again does nothing."""
-        if self._client is not None:
-            try:
-                self._client.disconnect()
-            except pybullet.error:
-                pass
-            self._client = None
+        target = self._base_position + np.array([0.0, 0.0, 0.06])
+        return self.render_camera(target, 0.8, pitch=-25.0, width=width, height=height, near=0.02, far=10.0)

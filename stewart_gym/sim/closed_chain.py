@@ -1,0 +1,211 @@
+"""What the closed-chain platform simulators share: six 3-joint leg chains on a fixed base, each
+chain's last link pinned to one free platform body by a point-to-point constraint (the spherical
+joint), actuators driving one joint per chain.
+
+The subclass builds the URDF text, names the driven joints and the chains' joint angles of a
+pose, and reads its leg-side state; this base loads the bodies, closes the loops, places the
+mechanism on a pose and twist, applies external wrenches on the platform, reads the platform
+state, and takes snapshots including the Python-side actuator and load state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_exp, wxyz_to_xyzw
+from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.quiet import pybullet
+
+
+@dataclass
+class PlatformSnapshot:
+    """A saved simulator state: PyBullet's own plus the actuator state, the external wrench and
+    the actuator efforts (forces or torques) last applied."""
+
+    bullet_state: int
+    actuator_state: FloatArray
+    external_wrench: FloatArray
+    efforts: FloatArray
+
+
+class ClosedChainPlatformSim(BulletSim):
+    """Base of the six-chain platform simulators (see the module docstring).
+
+    Subclasses call :meth:`_build` from their constructor and implement :meth:`chain_joint_angles`,
+    :meth:`_read_state` (which must call :meth:`_read_platform`) and :meth:`_bare_efforts`.
+    """
+
+    #: step of the central difference that turns a platform twist into joint rates
+    rate_difference_step = 1e-6
+    #: indices of the actuated joints, one per chain
+    _driven: list[int]
+
+    def _build(
+        self,
+        model: Any,
+        actuator: Any,
+        *,
+        legs_urdf: str,
+        platform_urdf: str,
+        name: str,
+        rod_pivot: Sequence[float],
+        platform_mass: float | None,
+        platform_inertia: FloatArray | None,
+    ) -> None:
+        """Load the bodies, close the six loops at ``rod_pivot`` (in each chain end's COM frame)
+        and the model's platform points, and place the platform at home."""
+        self.model = model
+        self.actuator = actuator
+        c = self.client
+        self._legs = self.load_urdf_text(legs_urdf, fixed_base=True, name=f"{name}_legs.urdf")
+        self._platform = self.load_urdf_text(platform_urdf, fixed_base=False, name=f"{name}_platform.urdf")
+        self._all_joints = list(range(18))
+        self.free_joints(self._legs, self._all_joints)
+        self.free_joints(self._platform, [])
+        for i, b in enumerate(model.geometry.platform_points):
+            c.createConstraint(
+                self._legs,
+                3 * i + 2,
+                self._platform,
+                -1,
+                pybullet.JOINT_POINT2POINT,
+                [0.0, 0.0, 0.0],
+                [float(v) for v in rod_pivot],
+                b.tolist(),
+            )
+        # Bound client calls, looked up once: the client's attribute lookup costs more than the
+        # cheaper calls themselves.
+        self._set_motors = c.setJointMotorControlArray
+        self._step_physics = c.stepSimulation
+        self._joint_states = c.getJointStates
+        self._base_pose = c.getBasePositionAndOrientation
+        self._base_velocity = c.getBaseVelocity
+        self._quaternion_matrix = c.getMatrixFromQuaternion
+        self._platform_points = np.array(model.geometry.platform_points)
+        self._wrench = np.zeros(6)
+        self._efforts = np.zeros(6)
+        self.set_mass_properties(
+            model.platform_mass if platform_mass is None else platform_mass,
+            model.platform_inertia if platform_inertia is None else platform_inertia,
+        )
+        self.reset(model.home_position, np.eye(3))
+
+    # ----------------------------------------------------------------- for the subclasses
+    def chain_joint_angles(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
+        """The three joint variables of each chain, (6, 3), of a platform pose."""
+        raise NotImplementedError
+
+    def _read_state(self) -> None:
+        raise NotImplementedError
+
+    def _bare_efforts(self, command: FloatArray) -> list[float]:
+        """The efforts a constant normalised command stands for, without the actuator model."""
+        raise NotImplementedError
+
+    # ----------------------------------------------------------------- state setting
+    def set_mass_properties(self, mass: float, inertia: FloatArray) -> None:
+        """Change the simulated truth of the moving body (payload scenarios)."""
+        inertia = np.asarray(inertia, dtype=float)
+        if not (np.isfinite(mass) and mass > 0.0):
+            raise ValueError(f"platform mass must be positive, got {mass}")
+        if inertia.shape != (3,) or np.any(inertia <= 0) or 2 * inertia.max() > inertia.sum():
+            raise ValueError(f"platform inertia must be 3 valid principal moments, got {inertia}")
+        self.client.changeDynamics(
+            self._platform, -1, mass=float(mass), localInertiaDiagonal=inertia.tolist()
+        )
+
+    def reset(
+        self,
+        position: FloatArray,
+        rotation: FloatArray,
+        velocity: FloatArray | None = None,
+        angular_velocity: FloatArray | None = None,
+    ) -> None:
+        """Put the platform at a pose and twist with the legs on it (loop closed exactly); clears
+        the external wrench and the actuator state."""
+        c = self.client
+        position = np.asarray(position, dtype=float)
+        rotation = np.asarray(rotation, dtype=float)
+        v = np.zeros(3) if velocity is None else np.asarray(velocity, dtype=float)
+        w = np.zeros(3) if angular_velocity is None else np.asarray(angular_velocity, dtype=float)
+        joints = self.chain_joint_angles(position, rotation)
+        h = self.rate_difference_step  # joint rates by a central difference of the inverse kinematics
+        ahead = self.chain_joint_angles(position + h * v, so3_exp(h * w) @ rotation)
+        behind = self.chain_joint_angles(position - h * v, so3_exp(-h * w) @ rotation)
+        rates = (ahead - behind) / (2 * h)
+        for i in range(6):
+            for k in range(3):
+                c.resetJointState(self._legs, 3 * i + k, joints[i, k], rates[i, k])
+        c.resetBasePositionAndOrientation(
+            self._platform, position.tolist(), wxyz_to_xyzw(matrix_to_quaternion(rotation))
+        )
+        c.resetBaseVelocity(self._platform, v.tolist(), w.tolist())
+        self._wrench = np.zeros(6)
+        self.actuator.reset()
+        self._efforts = np.zeros(6)
+        self._read_state()
+
+    def set_external_wrench(self, force: FloatArray, torque: FloatArray) -> None:
+        """Force (N) and torque (N m), world axes, at the platform's centre of mass, applied every
+        physics step until changed."""
+        self._wrench = np.concatenate((np.asarray(force, float), np.asarray(torque, float)))
+
+    def _apply_wrench(self, force: list[float], torque: list[float]) -> None:
+        """Apply the external wrench for the coming physics step (PyBullet clears it after each)."""
+        c = self.client
+        position = self._base_pose(self._platform)[0]
+        c.applyExternalForce(self._platform, -1, force, position, pybullet.WORLD_FRAME)
+        c.applyExternalTorque(self._platform, -1, torque, pybullet.WORLD_FRAME)
+
+    # ----------------------------------------------------------------- stepping
+    def step_bare(self, command: FloatArray, physics_steps: int) -> None:
+        """The least work any controller of this scene needs: constant efforts sent and the
+        physics stepped, with no actuator model and no state read-back. The benchmark's
+        reference time."""
+        efforts = self._bare_efforts(np.asarray(command, dtype=float))
+        legs, driven, control = self._legs, self._driven, pybullet.TORQUE_CONTROL
+        set_motors, step_physics = self._set_motors, self._step_physics
+        for _ in range(physics_steps):
+            set_motors(legs, driven, control, forces=efforts)
+            step_physics()
+        self._read_state()
+
+    def _read_platform(self) -> None:
+        position, orientation = self._base_pose(self._platform)
+        velocity, angular_velocity = self._base_velocity(self._platform)
+        self._position = np.array(position)
+        self._rotation = np.array(self._quaternion_matrix(orientation)).reshape(3, 3)
+        self._velocity = np.array(velocity)
+        self._angular_velocity = np.array(angular_velocity)
+
+    # ----------------------------------------------------------------- accessors
+    def platform_pose(self) -> tuple[FloatArray, FloatArray]:
+        """Platform centre-of-mass position (m, world) and rotation matrix (body to world)."""
+        return self._position.copy(), self._rotation.copy()
+
+    def platform_twist(self) -> tuple[FloatArray, FloatArray]:
+        """Platform linear velocity (m/s) and angular velocity (rad/s), both in world axes."""
+        return self._velocity.copy(), self._angular_velocity.copy()
+
+    # ----------------------------------------------------------------- snapshots
+    def save_state(self) -> PlatformSnapshot:
+        """Snapshot of the whole simulation; release it with :meth:`discard_state`."""
+        return PlatformSnapshot(
+            self.client.saveState(), self.actuator.get_state(), self._wrench.copy(), self._efforts.copy()
+        )
+
+    def restore_state(self, snapshot: PlatformSnapshot) -> None:
+        """Return to a snapshot taken by :meth:`save_state`."""
+        self.client.restoreState(stateId=snapshot.bullet_state)
+        self.actuator.set_state(snapshot.actuator_state)
+        self._wrench = snapshot.external_wrench.copy()
+        self._efforts = snapshot.efforts.copy()
+        self._read_state()
+
+    def discard_state(self, snapshot: PlatformSnapshot) -> None:
+        """Free the PyBullet memory held by a snapshot."""
+        self.client.removeState(snapshot.bullet_state)
