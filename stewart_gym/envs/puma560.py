@@ -6,12 +6,12 @@ import math
 from dataclasses import replace
 from typing import Any, ClassVar
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.checks import normalized_action, reset_options
+from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.checks import non_negative, normalized_action, one_of, positive, reset_options
 from stewart_gym.envs.scenarios import check_scenario
 from stewart_gym.models.puma560 import TORQUE_LIMITS, VALID_LINKS, Puma560Model
 from stewart_gym.models.puma560_urdf import puma560_urdf_text
@@ -73,7 +73,7 @@ def disturbance_torques(t: float) -> np.ndarray:
     return total
 
 
-class Puma560TrackingEnv(gym.Env, EzPickle):
+class Puma560TrackingEnv(SimEnv, EzPickle):
     """Joint regulation and tracking with a PUMA 560 driven by its six joint torques (seed 004).
 
     ## Description
@@ -178,8 +178,7 @@ class Puma560TrackingEnv(gym.Env, EzPickle):
             raise ValueError(
                 f"observation must be one of {', '.join(OBSERVATION_MODES)}; got {observation!r}"
             )
-        if render_mode not in (None, "rgb_array", "human"):
-            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
+        one_of("render_mode", render_mode, (None, "rgb_array", "human"))
         if isinstance(reference, str) and reference not in JOINT_REFERENCE_NAMES:
             raise ValueError(
                 f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
@@ -192,11 +191,9 @@ class Puma560TrackingEnv(gym.Env, EzPickle):
             ("position_noise", position_noise, 0.0),
             ("velocity_noise", velocity_noise, 0.0),
         ):
-            if not (math.isfinite(value) and value >= low):
-                raise ValueError(f"{name} must be finite and >= {low}, got {value}")
-        for name, value in (("max_joint_velocity", max_joint_velocity), ("max_joint_error", max_joint_error)):
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be > 0, got {value}")
+            non_negative(name, value, low)
+        positive("max_joint_velocity", max_joint_velocity)
+        positive("max_joint_error", max_joint_error)
         self.model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
         self.observation_mode = observation
         self.observation_layout = STATE_LAYOUT if self.observation_mode == "state" else POSITIONS_LAYOUT
@@ -225,11 +222,6 @@ class Puma560TrackingEnv(gym.Env, EzPickle):
         self._obs_high = self.observation_space.high
         self.reference: JointReference | None = None
         self._t = 0.0
-
-    @property
-    def dt(self) -> float:
-        """Control period, s."""
-        return self.model.control_dt
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(
@@ -335,15 +327,6 @@ class Puma560TrackingEnv(gym.Env, EzPickle):
             "reference_velocities": qd_d,
         }
         return obs, info
-
-    # ------------------------------------------------------------------ rendering, closing
-    def render(self) -> np.ndarray | None:
-        if self.render_mode == "rgb_array":
-            return self.sim.render_rgb()
-        return None
-
-    def close(self) -> None:
-        self.sim.close()
 
 
 __all__ = ["DISTURBANCE_EVENTS", "TORQUE_LIMITS", "Puma560TrackingEnv", "disturbance_torques"]

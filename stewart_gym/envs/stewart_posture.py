@@ -5,13 +5,19 @@ from __future__ import annotations
 import math
 from typing import Any, ClassVar
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.checks import normalized_action, reset_options
+from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.checks import (
+    common_keywords,
+    non_negative,
+    normalized_action,
+    reset_options,
+    vector_option,
+)
 from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
@@ -58,20 +64,6 @@ _BOUNDS: dict[str, float] = {
 }
 
 
-def _vector_option(
-    options: dict[str, Any], name: str, default: np.ndarray | None, bound: float
-) -> np.ndarray | None:
-    """A 3-vector reset option, checked: finite, shape (3,), each component within ``bound``."""
-    if options.get(name) is None:
-        return default
-    value = np.asarray(options[name], dtype=float)
-    if value.shape != (3,) or not np.isfinite(value).all() or np.abs(value).max() > bound:
-        raise ValueError(
-            f"reset option {name!r} must be 3 finite numbers within ±{bound}, got {options[name]!r}"
-        )
-    return value
-
-
 def _box(layout: dict[str, slice]) -> spaces.Box:
     size = max(s.stop for s in layout.values())
     high = np.empty(size, dtype=np.float32)
@@ -83,7 +75,7 @@ def _box(layout: dict[str, slice]) -> spaces.Box:
     return spaces.Box(low=low, high=high, dtype=np.float32)
 
 
-class StewartPostureEnv(gym.Env, EzPickle):
+class StewartPostureEnv(SimEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform driven by six force legs.
 
     ## Description
@@ -209,8 +201,6 @@ class StewartPostureEnv(gym.Env, EzPickle):
         self.scenario = check_scenario(scenario)
         if observation not in ("pose", "leg_lengths"):
             raise ValueError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
-        if render_mode not in (None, "rgb_array", "human"):
-            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
         if isinstance(reference, str) and reference not in REFERENCE_NAMES:
             raise ValueError(f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}")
         for name, value in (
@@ -218,12 +208,8 @@ class StewartPostureEnv(gym.Env, EzPickle):
             ("leg_length_noise", leg_length_noise),
             ("leg_rate_noise", leg_rate_noise),
         ):
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
-        if not (math.isfinite(mass_error) and mass_error > -1.0):
-            raise ValueError(f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}")
-        if int(solver_iterations) < 1:
-            raise ValueError(f"solver_iterations must be >= 1, got {solver_iterations}")
+            non_negative(name, value)
+        common_keywords(render_mode, mass_error, solver_iterations)
         self.model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,
@@ -271,11 +257,6 @@ class StewartPostureEnv(gym.Env, EzPickle):
         self._steps = 0
         self._estimate: tuple[np.ndarray, np.ndarray] | None = None
 
-    @property
-    def dt(self) -> float:
-        """Control period, s."""
-        return self.model.control_dt
-
     # ------------------------------------------------------------------ gymnasium API
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -299,11 +280,11 @@ class StewartPostureEnv(gym.Env, EzPickle):
             kwargs = self._reference_kwargs if reference == self._default_reference else {}
             self.reference = make_reference(str(reference), home, rng=self.np_random, **kwargs)
         start = self.reference.evaluate(0.0)
-        position = _vector_option(options, "initial_position", start.position, math.inf)
-        rpy = _vector_option(options, "initial_rpy", None, math.inf)
+        position = vector_option(options, "initial_position", start.position)
+        rpy = vector_option(options, "initial_rpy", None)
         rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
-        velocity = _vector_option(options, "initial_velocity", None, _BOUNDS["velocity"])
-        angular_velocity = _vector_option(
+        velocity = vector_option(options, "initial_velocity", None, _BOUNDS["velocity"])
+        angular_velocity = vector_option(
             options, "initial_angular_velocity", None, _BOUNDS["angular_velocity"]
         )
         lengths = self.model.geometry.leg_lengths(position, rotation)
@@ -444,15 +425,6 @@ class StewartPostureEnv(gym.Env, EzPickle):
         if gap > self.gap_tolerance:
             return "loop_closure"
         return None
-
-    # ------------------------------------------------------------------ rendering, closing
-    def render(self) -> np.ndarray | None:
-        if self.render_mode == "rgb_array":
-            return self.sim.render_rgb()
-        return None
-
-    def close(self) -> None:
-        self.sim.close()
 
 
 def pose_from_observation(obs: np.ndarray, layout: dict[str, slice]) -> tuple[np.ndarray, np.ndarray]:

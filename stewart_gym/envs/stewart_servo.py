@@ -5,13 +5,13 @@ from __future__ import annotations
 import math
 from typing import Any, ClassVar
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator, ServoSpec
-from stewart_gym.envs.checks import normalized_action, reset_options
+from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.checks import common_keywords, normalized_action, positive, reset_options, vector_option
 from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
@@ -102,16 +102,7 @@ def _box(layout: dict[str, slice]) -> spaces.Box:
     return spaces.Box(low=-high, high=high, dtype=np.float32)
 
 
-def _vector(options: dict[str, Any], name: str, default: np.ndarray) -> np.ndarray:
-    if name not in options or options[name] is None:
-        return default
-    value = np.asarray(options[name], dtype=float)
-    if value.shape != (3,) or not np.all(np.isfinite(value)):
-        raise ValueError(f"{name} must be 3 finite numbers, got {options[name]!r}")
-    return value
-
-
-class StewartServoEnv(gym.Env, EzPickle):
+class StewartServoEnv(SimEnv, EzPickle):
     """Pose regulation and tracking with a 6-RSS Stewart platform driven by six rotary servos.
 
     ## Description
@@ -241,18 +232,12 @@ class StewartServoEnv(gym.Env, EzPickle):
             raise ValueError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
         if action_mode not in ACTION_MODES:
             raise ValueError(f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}")
-        if render_mode not in (None, "rgb_array", "human"):
-            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
         if isinstance(reference, str) and reference not in SERVO_REFERENCE_NAMES:
             raise ValueError(
                 f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
             )
-        if not (math.isfinite(gap_tolerance) and gap_tolerance > 0.0):
-            raise ValueError(f"gap_tolerance must be positive, got {gap_tolerance}")
-        if not (math.isfinite(mass_error) and mass_error > -1.0):
-            raise ValueError(f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}")
-        if int(solver_iterations) < 1:
-            raise ValueError(f"solver_iterations must be >= 1, got {solver_iterations}")
+        positive("gap_tolerance", gap_tolerance)
+        common_keywords(render_mode, mass_error, solver_iterations)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
         self.model = ServoPlatformModel(
             geometry=RSSGeometry.seed000_hobby(),
@@ -293,11 +278,6 @@ class StewartServoEnv(gym.Env, EzPickle):
         self.reference: PoseReference | None = None
         self._t = 0.0
 
-    @property
-    def dt(self) -> float:
-        """Control period, s."""
-        return self.model.control_dt
-
     # ------------------------------------------------------------------ gymnasium API
     def _make_reference(self, reference: Any) -> PoseReference:
         if isinstance(reference, PoseReference):
@@ -329,10 +309,10 @@ class StewartServoEnv(gym.Env, EzPickle):
         reference = self._make_reference(name)
         start = reference.evaluate(0.0)
         default_rpy = np.array(REGULATION_INITIAL_RPY) if name == "regulation" else start.rpy
-        position = _vector(options, "initial_position", start.position)
-        rpy = _vector(options, "initial_rpy", default_rpy)
-        velocity = _vector(options, "initial_velocity", np.zeros(3))
-        angular_velocity = _vector(options, "initial_angular_velocity", np.zeros(3))
+        position = vector_option(options, "initial_position", start.position)
+        rpy = vector_option(options, "initial_rpy", default_rpy)
+        velocity = vector_option(options, "initial_velocity", np.zeros(3))
+        angular_velocity = vector_option(options, "initial_angular_velocity", np.zeros(3))
         if np.linalg.norm(velocity) > _MAX_INITIAL_SPEED:
             raise ValueError(f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}")
         if np.linalg.norm(angular_velocity) > _MAX_INITIAL_RATE:
@@ -454,12 +434,3 @@ class StewartServoEnv(gym.Env, EzPickle):
         if gap > self.gap_tolerance:
             return "loop_closure"
         return None
-
-    # ------------------------------------------------------------------ rendering, closing
-    def render(self) -> np.ndarray | None:
-        if self.render_mode == "rgb_array":
-            return self.sim.render_rgb()
-        return None
-
-    def close(self) -> None:
-        self.sim.close()

@@ -6,11 +6,20 @@ import math
 from dataclasses import replace
 from typing import Any, ClassVar
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
+from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.checks import (
+    common_keywords,
+    non_negative,
+    normalized_action,
+    one_of,
+    positive,
+    reset_options,
+    vector_option,
+)
 from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
@@ -39,18 +48,6 @@ _OPTION_LIMITS = {
 }
 
 
-def _option_vector(options: dict[str, Any], name: str) -> np.ndarray | None:
-    if name not in options:
-        return None
-    try:
-        value = np.array(options[name], dtype=float)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be 3 numbers") from error
-    if value.shape != (3,) or not np.all(np.isfinite(value)):
-        raise ValueError(f"{name} must be 3 finite numbers, got {options[name]!r}")
-    return value
-
-
 def payload_pulses(weight: float) -> WrenchSchedule:
     """``disturbance`` scenario: force pulses on the payload, scaled by its weight W: 2 W up for
     5 ms at 0.1 s, 1 W along x for 5 ms at 0.25 s, 0.05 W m about z for 10 ms at 0.35 s."""
@@ -63,7 +60,7 @@ def payload_pulses(weight: float) -> WrenchSchedule:
     )
 
 
-class StewartVibrationEnv(gym.Env, EzPickle):
+class StewartVibrationEnv(SimEnv, EzPickle):
     """Active vibration isolation of a payload on a hexapod whose base shakes (seed 003).
 
     ## Description
@@ -173,32 +170,22 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         self.scenario = check_scenario(scenario)
         if observation not in _LAYOUTS:
             raise ValueError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
-        if excitation not in EXCITATION_NAMES:
-            raise ValueError(f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {excitation!r}")
-        if axis not in AXIS_NAMES:
-            raise ValueError(f"axis must be one of {', '.join(AXIS_NAMES)}; got {axis!r}")
-        if render_mode not in (None, "rgb_array", "human"):
-            raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
+        one_of("excitation", excitation, EXCITATION_NAMES)
+        one_of("axis", axis, AXIS_NAMES)
         for name, value in (
             ("excitation_level", excitation_level),
             ("sine_frequency", sine_frequency),
             ("leg_stroke", leg_stroke),
         ):
-            if not (math.isfinite(value) and value > 0.0):
-                raise ValueError(f"{name} must be positive and finite, got {value}")
+            positive(name, value)
         for name, value in (
             ("force_noise", force_noise),
             ("acceleration_noise", acceleration_noise),
             ("gyro_noise", gyro_noise),
         ):
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
-        if not (math.isfinite(mass_error) and mass_error > -1.0):
-            raise ValueError(f"mass_error must be > -1, got {mass_error}")
-        if int(solver_iterations) < 1:
-            raise ValueError(f"solver_iterations must be >= 1, got {solver_iterations}")
-        if not (math.isfinite(physics_dt) and physics_dt > 0):
-            raise ValueError(f"physics_dt must be positive, got {physics_dt}")
+            non_negative(name, value)
+        common_keywords(render_mode, mass_error, solver_iterations)
+        positive("physics_dt", physics_dt)
         base = IsolatorModel()
         self.model = IsolatorModel(
             legs=replace(base.legs, damping_ratio=float(damping_ratio)),
@@ -232,11 +219,6 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         self.excitation: BaseExcitation | None = None
         self._steps = 0
 
-    @property
-    def dt(self) -> float:
-        """Control period, s."""
-        return self.model.control_dt
-
     def _make_excitation(self, name: str, axis: str) -> BaseExcitation:
         params: dict[str, float] = {}
         if name == "random":
@@ -250,22 +232,15 @@ class StewartVibrationEnv(gym.Env, EzPickle):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
-        options = dict(options or {})
-        known = {"excitation", "axis", *_OPTION_LIMITS}
-        unknown = {name: options[name] for name in sorted(set(options) - known)}
-        if unknown:
-            raise ValueError(f"unknown reset options {unknown}; valid: {sorted(known)}")
+        options = reset_options(options, {"excitation", "axis", *_OPTION_LIMITS})
         chosen = options.get("excitation", self._default_excitation)
         if isinstance(chosen, BaseExcitation):
             excitation = chosen
         else:
-            if chosen not in EXCITATION_NAMES:
-                raise ValueError(f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {chosen!r}")
-            axis = options.get("axis", self._default_axis)
-            if axis not in AXIS_NAMES:
-                raise ValueError(f"axis must be one of {', '.join(AXIS_NAMES)}; got {axis!r}")
+            one_of("excitation", chosen, EXCITATION_NAMES)
+            axis = one_of("axis", options.get("axis", self._default_axis), AXIS_NAMES)
             excitation = self._make_excitation(str(chosen), str(axis))
-        values = {name: _option_vector(options, name) for name in _OPTION_LIMITS}
+        values = {name: vector_option(options, name, None) for name in _OPTION_LIMITS}
         home = self.model.home_position
         if values["initial_position"] is not None:
             values["initial_position"] = values["initial_position"] - home
@@ -288,12 +263,7 @@ class StewartVibrationEnv(gym.Env, EzPickle):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self.excitation is None:
             raise RuntimeError("call reset() before step()")
-        u = np.asarray(action, dtype=np.float64)
-        if u.shape != (6,):
-            raise ValueError(f"action must have shape (6,), got {u.shape}")
-        if not np.isfinite(u).all():
-            raise ValueError(f"action must be finite, got {u}")
-        u = np.minimum(np.maximum(u, -1.0), 1.0)
+        u = normalized_action(action, 6)
         if self._schedule is not None:
             wrench = self._schedule.wrench(self.sim.time)
             self.sim.set_external_wrench(wrench[:3], wrench[3:])
@@ -361,11 +331,3 @@ class StewartVibrationEnv(gym.Env, EzPickle):
             "loop_closure_gap": gap,
         }
         return obs, info
-
-    def render(self) -> np.ndarray | None:
-        if self.render_mode == "rgb_array":
-            return self.sim.render_rgb()
-        return None
-
-    def close(self) -> None:
-        self.sim.close()
