@@ -28,6 +28,37 @@ def _fit(signal: np.ndarray, t: np.ndarray, frequency: float) -> complex:
     return complex(a, b)
 
 
+def _record(
+    base: Any,
+    policy: Any,
+    excitation: Any,
+    seed: int,
+    settle_steps: int,
+    measure_steps: int,
+    k: int,
+    label: str,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One episode under ``excitation``: payload and base acceleration along axis ``k`` and the
+    mid-step times (the centre of each control-step mean) over the ``measure_steps`` that follow
+    ``settle_steps``."""
+    if hasattr(policy, "reset"):
+        policy.reset()
+    obs, _ = base.reset(seed=seed, options={"excitation": excitation})
+    payload, base_acc, times = [], [], []
+    start = np.array([True])
+    for step in range(settle_steps + measure_steps):
+        action, _ = policy.predict(obs, episode_start=start)
+        start = np.array([False])
+        obs, _, terminated, _, info = base.step(action)
+        if terminated:
+            raise RuntimeError(f"{label} episode terminated: {info['termination']}")
+        if step >= settle_steps:
+            payload.append(info["payload_acceleration"][k])
+            base_acc.append(info["base_acceleration"][k])
+            times.append(info["time"] - 0.5 * base.dt)
+    return np.asarray(payload), np.asarray(base_acc), np.asarray(times)
+
+
 def measure_transmissibility(
     env: gym.Env,
     policy: Any,
@@ -81,23 +112,10 @@ def measure_transmissibility(
         steps_measure = int(round(periods / f / base.dt))
         steps_settle = int(round(settle / base.dt))
         excitation = make_excitation("sine", axis, amplitude=amplitude, frequency=f, fade_cycles=2.0)
-        if hasattr(policy, "reset"):
-            policy.reset()
-        obs, _ = base.reset(seed=0, options={"excitation": excitation})
-        payload, base_acc, times = [], [], []
-        start = np.array([True])
-        for step in range(steps_settle + steps_measure):
-            action, _ = policy.predict(obs, episode_start=start)
-            start = np.array([False])
-            obs, _, terminated, _, info = base.step(action)
-            if terminated:
-                raise RuntimeError(f"episode terminated at {f:g} Hz: {info['termination']}")
-            if step >= steps_settle:
-                payload.append(info["payload_acceleration"][k])
-                base_acc.append(info["base_acceleration"][k])
-                times.append(info["time"] - 0.5 * base.dt)  # mid-step: the mean's centre
-        t = np.asarray(times)
-        ratio = _fit(np.asarray(payload), t, f) / _fit(np.asarray(base_acc), t, f)
+        payload, base_acc, t = _record(
+            base, policy, excitation, 0, steps_settle, steps_measure, k, f"{f:g} Hz"
+        )
+        ratio = _fit(payload, t, f) / _fit(base_acc, t, f)
         result["frequency_hz"].append(f)
         result["magnitude"].append(abs(ratio))
         result["magnitude_db"].append(20 * math.log10(abs(ratio)))
@@ -166,23 +184,11 @@ def measure_transmissibility_multisine(
         "multisine", axis, axis_direction(axis), amplitude * math.sqrt(freqs.size / 2.0),
         float(freqs.min()), float(freqs.max()), 1.0 / window, freqs, phases,
     )  # fmt: skip
-    if hasattr(policy, "reset"):
-        policy.reset()
-    obs, _ = base.reset(seed=seed, options={"excitation": excitation})
     steps_settle, steps_measure = int(round(settle / base.dt)), int(round(window / base.dt))
-    payload, base_acc, times = [], [], []
-    start = np.array([True])
-    for step in range(steps_settle + steps_measure):
-        action, _ = policy.predict(obs, episode_start=start)
-        start = np.array([False])
-        obs, _, terminated, _, info = base.step(action)
-        if terminated:
-            raise RuntimeError(f"multisine episode terminated: {info['termination']}")
-        if step >= steps_settle:
-            payload.append(info["payload_acceleration"][k])
-            base_acc.append(info["base_acceleration"][k])
-            times.append(info["time"] - 0.5 * base.dt)
-    t = np.asarray(times)[:, None]
+    payload, base_acc, times = _record(
+        base, policy, excitation, seed, steps_settle, steps_measure, k, "multisine"
+    )
+    t = times[:, None]
     basis = np.hstack((np.sin(2 * math.pi * freqs * t), np.cos(2 * math.pi * freqs * t)))
     coefficients, *_ = np.linalg.lstsq(basis, np.column_stack((payload, base_acc)), rcond=None)
     n = freqs.size
