@@ -254,7 +254,6 @@ class StewartPostureEnv(SimEnv, EzPickle):
         self._obs_high = self.observation_space.high
         self.reference: PoseReference | None = None
         self._t = 0.0
-        self._steps = 0
         self._estimate: tuple[np.ndarray, np.ndarray] | None = None
 
     # ------------------------------------------------------------------ gymnasium API
@@ -296,7 +295,6 @@ class StewartPostureEnv(SimEnv, EzPickle):
         self.sim.reset(position, rotation, velocity, angular_velocity)
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
         self._t = 0.0
-        self._steps = 0
         self._estimate = (position.copy(), rotation.copy())
         obs, info = self._observe(np.zeros(6))
         return obs, info
@@ -310,7 +308,6 @@ class StewartPostureEnv(SimEnv, EzPickle):
             self.sim.set_external_wrench(wrench[:3], wrench[3:])
         self.sim.step(u, self.model.substeps)
         self._t += self.model.control_dt
-        self._steps += 1
         obs, info = self._observe(u)
         reward = info["reward_position"] + info["reward_orientation"] + info["reward_effort"]
         terminated = info["termination"] is not None
