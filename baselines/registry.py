@@ -92,10 +92,11 @@ def describe(name: str) -> str:
 
 def make(name: str, env: gym.Env, **kwargs: Any) -> BaselinePolicy:
     """Build baseline ``name`` for ``env``; ``ValueError`` if unknown or not meant for that env."""
-    if name not in _BASELINES:
-        raise ValueError(f"unknown policy {name!r}; baselines: {', '.join(_BASELINES)}")
     base = env.unwrapped
     env_id = base.spec.id if base.spec is not None else getattr(base, "env_name", type(base).__name__)
+    if name not in _BASELINES:
+        own = baselines_for(env_id) or list(_BASELINES)
+        raise ValueError(f"unknown policy {name!r} for {env_id}; baselines: {', '.join(own)}")
     path, envs, _ = _BASELINES[name]
     if "*" not in envs and _env_name(env_id) not in envs:
         raise ValueError(f"policy {name!r} does not drive {env_id}; it drives {', '.join(envs)}")

@@ -90,8 +90,10 @@ def cmd_list(args: argparse.Namespace) -> int:
     for env_id in ENV_IDS:
         spec = gym.spec(env_id)
         print(f"{env_id}  (max {spec.max_episode_steps} steps)")
-        for name in baselines.baselines_for(env_id):
-            print(f"    {name:12s} {baselines.describe(name)}")
+        names = baselines.baselines_for(env_id)
+        width = max(map(len, names), default=0)
+        for name in names:
+            print(f"    {name:{width}s}  {baselines.describe(name)}")
     print(f"scenarios: {', '.join(SCENARIOS)}")
     return 0
 
