@@ -131,8 +131,8 @@ def test_servo_ik_regulates_and_tracks_with_rmse_floors(
     result = _episode("servo_ik", reference)
     m = result.metrics
     assert result.termination is None
-    # measured: circle 0.073 mm / 0.006 deg, rotation 0.026 mm / 0.040 deg,
-    # regulation 1.2 mm / 0.48 deg (the servos slam at stall torque from the 5 deg tilt)
+    # measured: circle 0.172 mm / 0.006 deg, rotation 0.026 mm / 0.098 deg,
+    # regulation 0.73 mm / 0.48 deg (the servos slam at stall torque from the 5 deg tilt)
     assert m["rmse_position_mm"] < position_mm
     assert m["rmse_orientation_deg"] < orientation_deg
     torques = np.array([i["servo_torques"] for i in result.trajectory.info])
