@@ -115,8 +115,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         env.close()
     steps = int(result.metrics["episode_length"])
     _progress(f"[run] {steps} steps in {elapsed:.1f} s; termination: {result.termination}")
+    width = max(map(len, result.metrics), default=0)
     for name, value in result.metrics.items():
-        print(f"{name:28s} {format_value(value)}")
+        print(f"{name:{width}s}  {format_value(value)}")
     if args.plot:
         from stewart_gym.plotting import plot_tracking
 
