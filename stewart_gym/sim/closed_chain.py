@@ -35,8 +35,29 @@ class PlatformSnapshot:
 class ClosedChainPlatformSim(BulletSim):
     """Base of the six-chain platform simulators (see the module docstring).
 
-    Subclasses call :meth:`_build` from their constructor and implement :meth:`chain_joint_angles`,
-    :meth:`_read_state` (which must call :meth:`_read_platform`) and :meth:`_bare_efforts`.
+    Subclasses set ``_driven`` (and what their kinematics need) before calling this constructor,
+    and implement :meth:`chain_joint_angles`, :meth:`_read_state` (which must call
+    :meth:`_read_platform`) and :meth:`_bare_efforts`.
+
+    Parameters
+    ----------
+    model
+        Nominal model: ``geometry.platform_points``, ``platform_mass``, ``platform_inertia``,
+        ``home_position``, ``physics_dt``, ``gravity``.
+    actuator
+        The actuators, with ``reset``, ``get_state`` and ``set_state``.
+    legs_urdf, platform_urdf
+        URDF text of the fixed-base leg chains and of the free platform.
+    name
+        Prefix of the temporary URDF file names.
+    rod_pivot
+        The spherical joint's centre in each chain end's COM frame.
+    platform_mass, platform_inertia
+        Simulated truth of the moving body (default: the model's nominal values).
+    solver_iterations
+        PyBullet constraint-solver iterations per physics step.
+    gui
+        Open the PyBullet GUI instead of the headless DIRECT server.
     """
 
     #: step of the central difference that turns a platform twist into joint rates
@@ -44,7 +65,7 @@ class ClosedChainPlatformSim(BulletSim):
     #: indices of the actuated joints, one per chain
     _driven: list[int]
 
-    def _build(
+    def __init__(
         self,
         model: Any,
         actuator: Any,
@@ -55,9 +76,12 @@ class ClosedChainPlatformSim(BulletSim):
         rod_pivot: Sequence[float],
         platform_mass: float | None,
         platform_inertia: FloatArray | None,
+        solver_iterations: int,
+        gui: bool,
     ) -> None:
-        """Load the bodies, close the six loops at ``rod_pivot`` (in each chain end's COM frame)
-        and the model's platform points, and place the platform at home."""
+        super().__init__(
+            physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
+        )
         self.model = model
         self.actuator = actuator
         c = self.client
@@ -85,6 +109,8 @@ class ClosedChainPlatformSim(BulletSim):
         self._base_pose = c.getBasePositionAndOrientation
         self._base_velocity = c.getBaseVelocity
         self._quaternion_matrix = c.getMatrixFromQuaternion
+        self._apply_force = c.applyExternalForce
+        self._apply_torque = c.applyExternalTorque
         self._platform_points = np.array(model.geometry.platform_points)
         self._wrench = np.zeros(6)
         self._efforts = np.zeros(6)
@@ -156,10 +182,9 @@ class ClosedChainPlatformSim(BulletSim):
 
     def _apply_wrench(self, force: list[float], torque: list[float]) -> None:
         """Apply the external wrench for the coming physics step (PyBullet clears it after each)."""
-        c = self.client
         position = self._base_pose(self._platform)[0]
-        c.applyExternalForce(self._platform, -1, force, position, pybullet.WORLD_FRAME)
-        c.applyExternalTorque(self._platform, -1, torque, pybullet.WORLD_FRAME)
+        self._apply_force(self._platform, -1, force, position, pybullet.WORLD_FRAME)
+        self._apply_torque(self._platform, -1, torque, pybullet.WORLD_FRAME)
 
     # ----------------------------------------------------------------- stepping
     def step_bare(self, command: FloatArray, physics_steps: int) -> None:

@@ -49,14 +49,11 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         solver_iterations: int = 50,
         gui: bool = False,
     ) -> None:
-        super().__init__(
-            physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
-        )
         self._servos = [3 * i for i in range(6)]
         self._driven = self._servos
         self._servo_frames = servo_frames(model)
         self._universal = universal_frames(model)
-        self._build(
+        super().__init__(
             model,
             actuator,
             legs_urdf=servo_legs_urdf(model),
@@ -65,6 +62,8 @@ class RSSPlatformSim(ClosedChainPlatformSim):
             rod_pivot=[0.0, 0.0, model.geometry.rod_length / 2.0],  # the rod end, in its COM frame
             platform_mass=platform_mass,
             platform_inertia=platform_inertia,
+            solver_iterations=solver_iterations,
+            gui=gui,
         )
 
     # ----------------------------------------------------------------- kinematics of the chains

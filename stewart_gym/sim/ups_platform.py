@@ -45,14 +45,11 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         solver_iterations: int = 50,
         gui: bool = False,
     ) -> None:
-        super().__init__(
-            physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
-        )
         self._slides = [3 * i + 2 for i in range(6)]
         self._driven = self._slides
         self._frames = leg_home_frames(model)
         self._base_points = np.array(model.geometry.base_points)
-        self._build(
+        super().__init__(
             model,
             actuator,
             legs_urdf=legs_urdf(model),
@@ -61,6 +58,8 @@ class UPSPlatformSim(ClosedChainPlatformSim):
             rod_pivot=[0.0, 0.0, model.legs.rod_length / 2.0],  # joint centre in the rod's COM frame
             platform_mass=platform_mass,
             platform_inertia=platform_inertia,
+            solver_iterations=solver_iterations,
+            gui=gui,
         )
 
     # ----------------------------------------------------------------- kinematics of the chains
