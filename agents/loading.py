@@ -1,27 +1,117 @@
-"""Load a saved SB3 agent so that the evaluation harness can run it like a baseline."""
+"""Saved agents: one folder each (``model.zip``, ``vecnormalize.pkl``, ``metadata.json``), the
+shipped ones under ``agents/pretrained/<env name>/<agent name>/``.
+
+``load_agent(path, env)`` checks the agent against the env before it drives it: the env id it was
+trained on, the observation and action shapes, and (with a one-line warning) the env keywords.
+A bare SB3 ``.zip`` without metadata is still accepted and acts on the raw observation.
+"""
 
 from __future__ import annotations
 
-import os
+import json
+import pickle
+import sys
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 
+from agents.interface import env_name
+
 ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG")
+PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
+MODEL_FILE, NORMALIZER_FILE, METADATA_FILE = "model.zip", "vecnormalize.pkl", "metadata.json"
 
 
-def load_agent(path: str, env: gym.Env) -> Any:
-    """Load ``path`` (an SB3 ``.zip``), trying the algorithms in :data:`ALGORITHMS` in turn."""
-    if not os.path.exists(path):
-        raise ValueError(f"no saved agent at {path!r}")
+def pretrained_agents(env_id: str) -> dict[str, Path]:
+    """Shipped agents of ``env_id``: name -> folder."""
+    folder = PRETRAINED_DIR / env_id.split("/", 1)[-1]
+    if not folder.is_dir():
+        return {}
+    return {p.name: p for p in sorted(folder.iterdir()) if (p / METADATA_FILE).is_file()}
+
+
+def read_metadata(folder: Path) -> dict[str, Any]:
+    with open(folder / METADATA_FILE, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def _sb3() -> Any:
     try:
         import stable_baselines3 as sb3
     except ImportError as error:
         raise ValueError("loading agents needs stable-baselines3: pip install 'stewart-gym[rl]'") from error
+    return sb3
+
+
+def _load_model(path: Path, algorithm: str | None = None) -> Any:
+    sb3 = _sb3()
+    names = (algorithm,) if algorithm else ALGORITHMS
     errors = []
-    for name in ALGORITHMS:
+    for name in names:
         try:
-            return getattr(sb3, name).load(path, env=None, device="cpu")
+            return getattr(sb3, name).load(str(path), env=None, device="cpu")
         except Exception as error:  # noqa: BLE001 - the next algorithm may be the right one
             errors.append(f"{name}: {type(error).__name__}")
-    raise ValueError(f"{path!r} is not a saved SB3 agent ({'; '.join(errors)})")
+    raise ValueError(f"{str(path)!r} is not a saved SB3 agent ({'; '.join(errors)})")
+
+
+def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
+    """The agent saved at ``path`` (a folder with metadata, or a bare SB3 ``.zip``) as a policy
+    for ``env``; ``ValueError`` if it does not fit ``env``."""
+    path = Path(path)
+    if not path.exists():
+        raise ValueError(f"no saved agent at {str(path)!r}")
+    if path.is_file():
+        model = _load_model(path)
+        if model.observation_space.shape != env.observation_space.shape:
+            raise ValueError(
+                f"agent {str(path)!r} expects observations of shape {model.observation_space.shape}, "
+                f"the env gives {env.observation_space.shape}"
+            )
+        if model.action_space.shape != env.action_space.shape:
+            raise ValueError(f"agent {str(path)!r} acts with shape {model.action_space.shape}")
+        return model
+    from agents.policy import AgentPolicy
+
+    meta = read_metadata(path)
+    trained_on = meta["env_id"].split("/", 1)[-1]
+    if trained_on != env_name(env):
+        raise ValueError(f"agent {str(path)!r} was trained on {trained_on}, not {env_name(env)}")
+    _warn_keyword_mismatch(path, meta, env)
+    model = _load_model(path / MODEL_FILE, meta.get("algorithm"))
+    normalizer = None
+    if (path / NORMALIZER_FILE).is_file():
+        with open(path / NORMALIZER_FILE, "rb") as f:
+            normalizer = pickle.load(f)
+    interface = meta["interface"]
+    return AgentPolicy(
+        model,
+        env,
+        prior=interface["prior"],
+        action_scale=float(interface["action_scale"]),
+        leak_time=float(interface["leak_time"]),
+        normalizer=normalizer,
+        name=name or path.name,
+    )
+
+
+def _warn_keyword_mismatch(path: Path, meta: dict[str, Any], env: gym.Env) -> None:
+    """One line on stderr when the env's interface keywords differ from the agent's."""
+    wanted = meta.get("eval_env_kwargs", {})
+    base = env.unwrapped
+    different = {
+        key: value
+        for key, value in wanted.items()
+        if hasattr(base, key) and getattr(base, key) != value and key != "scenario"
+    }
+    if different:
+        print(f"warning: agent {path.name} was trained with env keywords {different}", file=sys.stderr)
+
+
+def agent_env_kwargs(path: str | Path) -> dict[str, Any]:
+    """Env keywords an agent needs at evaluation (e.g. its prior's action mode); empty for a zip."""
+    path = Path(path)
+    if path.is_dir() and (path / METADATA_FILE).is_file():
+        return dict(read_metadata(path).get("eval_env_kwargs", {}))
+    return {}

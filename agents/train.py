@@ -1,25 +1,38 @@
-"""Train a stable-baselines3 agent on a stewart_gym env.
+"""Train a stable-baselines3 agent on a stewart_gym env, fit for one CPU core.
 
-The agent sees exactly what the baselines see (the env's observation) and is judged by the same
-harness (``stewart-gym compare ENV --policies sb3:PATH``).
+The agent learns on :class:`agents.wrappers.LearningWrapper` (scaled features with memory, actions
+about a prior) with VecNormalize on the features. One torch thread per process. During training:
+a progress line every ``progress_s`` seconds (steps, steps/s, recent episode return, length and
+termination reasons, ETA), a checkpoint every ``checkpoint_every`` steps, and an evaluation on a
+separately seeded env per training scenario (the env's own task, deterministic actions) every
+``eval_every`` steps that keeps the best agent (fewest failures, then highest mean return).
+The saved agent is a folder: ``model.zip``, ``vecnormalize.pkl`` and
+``metadata.json`` (env id and keywords, algorithm, hyperparameters, interface, seed, steps, wall
+time, versions, evaluation), plus ``evaluations.csv``, the learning curve.
 """
 
 from __future__ import annotations
 
+import collections
+import json
+import math
+import pickle
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
-#: Defaults per algorithm: continuous-control settings in the spirit of the SB3 zoo for
-#: MuJoCo-like tasks, scaled down to what two CPU cores train in minutes.
-HYPERPARAMETERS: dict[str, dict[str, Any]] = {
-    "SAC": {"learning_rate": 3e-4, "buffer_size": 200_000, "batch_size": 256, "learning_starts": 1000},
-    "TD3": {"learning_rate": 1e-3, "buffer_size": 200_000, "batch_size": 256, "learning_starts": 1000},
-    "PPO": {"learning_rate": 3e-4, "n_steps": 2048, "batch_size": 64, "gae_lambda": 0.95},
-}
+from agents.hyperparameters import load_hyperparameters
+from agents.loading import METADATA_FILE, MODEL_FILE, NORMALIZER_FILE
+from agents.wrappers import LearningWrapper
+
+ALGORITHMS = ("SAC", "TD3", "PPO")
+EVAL_SEED = 1_000_000  # evaluation episodes are seeded apart from training ones
 
 
 @dataclass
@@ -27,6 +40,141 @@ class TrainingResult:
     path: str
     timesteps: int
     seconds: float
+    best_return: float
+    best_failure_rate: float
+
+
+def _make_training_env(
+    env_id: str, env_kwargs: dict[str, Any], scenario: str, interface: dict[str, Any], randomize: bool
+) -> gym.Env:
+    from stable_baselines3.common.monitor import Monitor
+
+    env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
+    return Monitor(LearningWrapper(env, randomize_task=randomize, **interface))
+
+
+def _zero_last_layer(model: Any, algorithm: str) -> None:
+    """Start the learned correction at exactly zero, so training starts at the prior."""
+    import torch
+
+    with torch.no_grad():
+        if algorithm == "SAC":
+            layers = [model.actor.mu]
+        elif algorithm == "TD3":
+            layers = [model.actor.mu[-2], model.actor_target.mu[-2]]
+        else:
+            layers = [model.policy.action_net]
+        for layer in layers:
+            layer.weight.zero_()
+            layer.bias.zero_()
+
+
+def evaluate_features(
+    model: Any, envs: Sequence[gym.Env], normalizer: Any, episodes: int, seed: int
+) -> tuple[float, float, float]:
+    """Mean return, failure rate and mean length of deterministic episodes on wrapped envs (one
+    per training scenario; ``episodes`` in all, at least one per env)."""
+    returns, failures, lengths = [], 0, []
+    per_env = max(1, episodes // len(envs))
+    for env, k in ((env, k) for env in envs for k in range(per_env)):
+        obs, _ = env.reset(seed=seed + k)
+        total, steps = 0.0, 0
+        while True:
+            action, _ = model.predict(normalizer.normalize_obs(obs[None, :])[0], deterministic=True)
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total += float(reward)
+            steps += 1
+            if terminated or truncated:
+                failures += int(terminated)
+                break
+        returns.append(total)
+        lengths.append(steps)
+    return float(np.mean(returns)), failures / len(returns), float(np.mean(lengths))
+
+
+def _callback(
+    total: int,
+    out: Path,
+    save: Any,
+    eval_env: Sequence[gym.Env] | None,
+    eval_every: int,
+    eval_episodes: int,
+    checkpoint_every: int,
+    progress_s: float,
+) -> Any:
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Progress(BaseCallback):
+        def __init__(self) -> None:
+            super().__init__()
+            self.start = time.perf_counter()
+            self.last_print = 0.0
+            self.returns: collections.deque[float] = collections.deque(maxlen=20)
+            self.lengths: collections.deque[int] = collections.deque(maxlen=20)
+            self.reasons: collections.Counter[str] = collections.Counter()
+            self.best = (-math.inf, 1.0)
+            self.next_eval = 0  # the first evaluation is of the untrained agent (a residual: its prior)
+            self.next_checkpoint = checkpoint_every
+            self.curve: list[tuple[int, float, float, float, float]] = []
+
+        def _on_step(self) -> bool:
+            for info, done in zip(self.locals["infos"], self.locals["dones"], strict=True):
+                if done and "episode" in info:
+                    self.returns.append(float(info["episode"]["r"]))
+                    self.lengths.append(int(info["episode"]["l"]))
+                    self.reasons[str(info.get("termination") or "truncated")] += 1
+            n = self.num_timesteps
+            now = time.perf_counter()
+            if now - self.last_print > progress_s:
+                self.last_print = now
+                self._print(n, now)
+            if eval_env is not None and n >= self.next_eval:
+                self.next_eval += eval_every
+                self._evaluate(n, now)
+            if checkpoint_every and n >= self.next_checkpoint:
+                self.next_checkpoint += checkpoint_every
+                save(out / "checkpoint", {"checkpoint_steps": n})
+            return True
+
+        def _print(self, n: int, now: float) -> None:
+            rate = n / max(now - self.start, 1e-9)
+            ret = f"{np.mean(self.returns):.1f}" if self.returns else "-"
+            length = f"{np.mean(self.lengths):.0f}" if self.lengths else "-"
+            reasons = ", ".join(f"{k} {v}" for k, v in self.reasons.most_common(3)) or "-"
+            eta = (total - n) / max(rate, 1e-9)
+            print(
+                f"[train] {n}/{total} steps  {rate:.0f} steps/s  return {ret}  length {length}  "
+                f"ends: {reasons}  ETA {eta / 60:.1f} min",
+                file=sys.stderr,
+                flush=True,
+            )
+
+        def _evaluate(self, n: int, now: float) -> None:
+            normalizer = self.model.get_vec_normalize_env()
+            mean_return, failure_rate, length = evaluate_features(
+                self.model, eval_env, normalizer, eval_episodes, EVAL_SEED
+            )
+            self.curve.append((n, now - self.start, mean_return, failure_rate, length))
+            better = (failure_rate, -mean_return) < (self.best[1], -self.best[0])
+            if better:
+                self.best = (mean_return, failure_rate)
+                save(out, {"best_at_steps": n, "evaluation": _evaluation(mean_return, failure_rate, length)})
+            print(
+                f"[eval] {n} steps: return {mean_return:.1f}, failure rate {failure_rate:.2f}, "
+                f"length {length:.0f}{'  (best so far, saved)' if better else ''}",
+                file=sys.stderr,
+                flush=True,
+            )
+            with open(out / "evaluations.csv", "w", encoding="utf-8") as f:
+                f.write("timesteps,seconds,mean_return,failure_rate,mean_length\n")
+                for row in self.curve:
+                    f.write(",".join(f"{v:.6g}" for v in row) + "\n")
+
+    return Progress()
+
+
+def _evaluation(mean_return: float, failure_rate: float, length: float) -> dict[str, float]:
+    return {"mean_return": mean_return, "failure_rate": failure_rate, "mean_length": length}
 
 
 def train_agent(
@@ -35,47 +183,162 @@ def train_agent(
     timesteps: int = 50_000,
     seed: int = 0,
     env_kwargs: dict[str, Any] | None = None,
-    path: str = "agent.zip",
-    progress: bool = True,
+    path: str | Path = "agent",
+    scenarios: Sequence[str] = ("nominal",),
+    prior: str | None = None,
+    action_scale: float | None = None,
+    hyperparameter_file: str | None = None,
+    eval_every: int = 5000,
+    eval_episodes: int = 3,
+    checkpoint_every: int = 20_000,
+    progress_s: float = 10.0,
     **overrides: Any,
 ) -> TrainingResult:
-    """Train ``algorithm`` on ``env_id`` for ``timesteps`` steps and save it to ``path``.
+    """Train ``algorithm`` on ``env_id`` and save the agent folder ``path``.
 
-    Pass ``env_kwargs={"reference": "random"}`` on the Stewart envs so that every (seeded) episode
-    differs. Raises ``ValueError`` for an unknown algorithm or a non-positive number of timesteps.
+    Parameters
+    ----------
+    env_id : str
+        A registered env id.
+    algorithm : {"SAC", "TD3", "PPO"}
+    timesteps : int
+        Environment steps in all (>= 1).
+    seed : int
+        Seed of the networks, the training episodes and the task draws.
+    env_kwargs : dict, optional
+        Env keywords (the prior's, e.g. ``action_mode="angle"`` for ``servo_ik``, are added).
+    path : str or Path
+        Folder the agent is saved to.
+    scenarios : sequence of str
+        One training env per scenario, stepped together (several = domain randomisation over them).
+    prior : str, optional
+        ``"hold"`` (a pure-RL agent) or a baseline name (a residual agent); default: the file's.
+    action_scale : float, optional
+        Span of the learned correction (default from the hyperparameter file).
+    hyperparameter_file : str, optional
+        rl-zoo3-style YAML (default ``agents/hyperparams/<algo>.yml``, or ``residual_<algo>.yml``
+        for a residual prior).
+    eval_every, eval_episodes, checkpoint_every, progress_s
+        Evaluation, checkpoint and progress periods.
+    **overrides
+        SB3 constructor keywords that replace the file's.
+
+    Returns
+    -------
+    TrainingResult
     """
+    import torch
+
+    torch.set_num_threads(1)
     algorithm = algorithm.upper()
-    if algorithm not in HYPERPARAMETERS:
-        raise ValueError(f"algorithm must be one of {', '.join(HYPERPARAMETERS)}, got {algorithm!r}")
+    if algorithm not in ALGORITHMS:
+        raise ValueError(f"algorithm must be one of {', '.join(ALGORITHMS)}, got {algorithm!r}")
     if timesteps < 1:
         raise ValueError(f"timesteps must be >= 1, got {timesteps}")
-    try:
-        import stable_baselines3 as sb3
-        from stable_baselines3.common.callbacks import BaseCallback
-        from stable_baselines3.common.monitor import Monitor
-    except ImportError as error:
-        raise ValueError("training needs stable-baselines3: pip install 'stewart-gym[rl]'") from error
+    import stable_baselines3 as sb3
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    kwargs = dict(env_kwargs or {})
-    env = Monitor(gym.make(env_id, **kwargs))
+    import baselines
+    import stewart_gym
 
-    class _Progress(BaseCallback):
-        def __init__(self) -> None:
-            super().__init__()
-            self._last = 0.0
+    config = load_hyperparameters(
+        env_id, algorithm, residual=prior not in (None, "hold"), path=hyperparameter_file
+    )
+    prior = prior or config.prior
+    interface = {
+        "prior": prior,
+        "action_scale": float(action_scale if action_scale is not None else config.action_scale),
+        "leak_time": config.leak_time,
+    }
+    kwargs = {**(baselines.env_kwargs_for(prior, env_id) if prior != "hold" else {}), **(env_kwargs or {})}
+    factories = [
+        (lambda s=s: _make_training_env(env_id, kwargs, s, interface, randomize=config.randomize_task))
+        for s in scenarios
+    ]
+    venv = VecNormalize(DummyVecEnv(factories), norm_obs=True, norm_reward=False, clip_obs=10.0)
+    venv.seed(seed)
+    params = {**config.parameters, **overrides}
+    noise_std = params.pop("action_noise_std", None)
+    if noise_std is not None:
+        from stable_baselines3.common.noise import NormalActionNoise
 
-        def _on_step(self) -> bool:
-            now = time.perf_counter()
-            if progress and (now - self._last > 5.0 or self.num_timesteps == timesteps):
-                self._last = now
-                print(f"[train] {self.num_timesteps}/{timesteps} steps", file=sys.stderr, flush=True)
-            return True
-
-    params = {**HYPERPARAMETERS[algorithm], **overrides}
-    model = getattr(sb3, algorithm)("MlpPolicy", env, seed=seed, verbose=0, device="cpu", **params)
+        size = venv.action_space.shape[0]
+        params["action_noise"] = NormalActionNoise(np.zeros(size), np.full(size, float(noise_std)))
+    if algorithm in ("SAC", "TD3") and len(scenarios) > 1:
+        params.setdefault("train_freq", 1)
+        params["gradient_steps"] = max(1, len(scenarios) // 2)
+    model = getattr(sb3, algorithm)("MlpPolicy", venv, seed=seed, verbose=0, device="cpu", **params)
+    _zero_last_layer(model, algorithm)
+    out = Path(path)
+    out.mkdir(parents=True, exist_ok=True)
+    eval_env = [
+        LearningWrapper(gym.make(env_id, **{**kwargs, "scenario": s}), randomize_task=False, **interface)
+        for s in scenarios
+    ]
     start = time.perf_counter()
-    model.learn(total_timesteps=timesteps, callback=_Progress())
+    base_meta = {
+        "env_id": env_id,
+        "eval_env_kwargs": kwargs,
+        "training_scenarios": list(scenarios),
+        "training_tasks": "randomized" if config.randomize_task else "default",
+        "algorithm": algorithm,
+        "hyperparameters": {
+            k: repr(v) if not isinstance(v, (int, float, str)) else v for k, v in params.items()
+        },
+        "hyperparameter_file": str(config.source),
+        "interface": interface,
+        "seed": seed,
+        "total_timesteps": timesteps,
+        "package_version": stewart_gym.__version__,
+        "sb3_version": sb3.__version__,
+        "torch_threads": torch.get_num_threads(),
+    }
+
+    def save(folder: Path, extra: dict[str, Any]) -> None:
+        folder.mkdir(parents=True, exist_ok=True)
+        model.save(str(folder / MODEL_FILE))
+        normalizer = model.get_vec_normalize_env()
+        with open(folder / NORMALIZER_FILE, "wb") as f:
+            venv_ref, normalizer.venv = normalizer.venv, None
+            try:
+                pickle.dump(normalizer, f)
+            finally:
+                normalizer.venv = venv_ref
+        elapsed = time.perf_counter() - start
+        meta = {**base_meta, "timesteps_done": int(model.num_timesteps), "wall_time_s": round(elapsed, 1)}
+        previous = folder / METADATA_FILE
+        if previous.is_file():
+            old = json.loads(previous.read_text(encoding="utf-8"))
+            meta = {**{k: old[k] for k in ("best_at_steps", "evaluation") if k in old}, **meta}
+        meta.update(extra)
+        meta["steps_per_s"] = round(meta["timesteps_done"] / max(elapsed, 1e-9), 1)
+        (folder / METADATA_FILE).write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
+
+    callback = _callback(
+        timesteps, out, save, eval_env, eval_every, eval_episodes, checkpoint_every, progress_s
+    )
+    model.learn(total_timesteps=timesteps, callback=callback)
+    if callback.best[0] == -math.inf:  # no evaluation ran: the final agent is the saved one
+        mean_return, failure_rate, length = evaluate_features(
+            model, eval_env, model.get_vec_normalize_env(), eval_episodes, EVAL_SEED
+        )
+        callback.best = (mean_return, failure_rate)
+        save(
+            out,
+            {
+                "best_at_steps": model.num_timesteps,
+                "evaluation": _evaluation(mean_return, failure_rate, length),
+            },
+        )
+    else:
+        save(out / "final", {})
+        meta_path = out / METADATA_FILE
+        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+        meta["training_wall_time_s"] = round(time.perf_counter() - start, 1)
+        meta["training_timesteps"] = int(model.num_timesteps)
+        meta_path.write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
     seconds = time.perf_counter() - start
-    model.save(path)
-    env.close()
-    return TrainingResult(path=path, timesteps=timesteps, seconds=seconds)
+    for env in eval_env:
+        env.close()
+    venv.close()
+    return TrainingResult(str(out), int(model.num_timesteps), seconds, callback.best[0], callback.best[1])

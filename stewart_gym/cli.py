@@ -60,22 +60,48 @@ def _make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
         raise UsageError(f"{env_id}: {error}") from None
 
 
+def _agent_path(name: str, env_id: str) -> str | None:
+    """The saved agent a policy name stands for: ``sb3:PATH`` or a shipped agent's name."""
+    if name.startswith("sb3:"):
+        return name[4:]
+    try:
+        from agents.loading import pretrained_agents
+    except ImportError:
+        return None
+    folder = pretrained_agents(env_id).get(name)
+    return None if folder is None else str(folder)
+
+
+def _shipped_agents(env_id: str) -> list[str]:
+    try:
+        from agents.loading import pretrained_agents
+    except ImportError:
+        return []
+    return list(pretrained_agents(env_id))
+
+
 def _make_policy(name: str, env: gym.Env) -> Any:
     import baselines
 
-    if name.startswith("sb3:"):
+    env_id = env.unwrapped.spec.id if env.unwrapped.spec is not None else ""
+    path = _agent_path(name, env_id)
+    if path is not None:
         from agents.loading import load_agent
 
-        return load_agent(name[4:], env)
+        return load_agent(path, env, name=name)
     return baselines.make(name, env)
 
 
 def _policy_env_kwargs(name: str, env_id: str, env_kwargs: dict[str, Any]) -> dict[str, Any]:
-    """The env keywords a baseline needs (e.g. an action mode), overridden by the user's."""
+    """The env keywords a policy needs (a baseline's action mode, an agent's prior's), overridden
+    by the user's."""
     import baselines
 
-    if name.startswith("sb3:"):
-        return env_kwargs
+    path = _agent_path(name, env_id)
+    if path is not None:
+        from agents.loading import agent_env_kwargs
+
+        return {**agent_env_kwargs(path), **env_kwargs}
     return {**baselines.env_kwargs_for(name, env_id), **env_kwargs}
 
 
@@ -91,11 +117,25 @@ def cmd_list(args: argparse.Namespace) -> int:
         spec = gym.spec(env_id)
         print(f"{env_id}  (max {spec.max_episode_steps} steps)")
         names = baselines.baselines_for(env_id)
-        width = max(map(len, names), default=0)
+        agents = _shipped_agents(env_id)
+        width = max(map(len, [*names, *agents]), default=0)
         for name in names:
             print(f"    {name:{width}s}  {baselines.describe(name)}")
+        for name in agents:
+            print(f"    {name:{width}s}  {_describe_agent(env_id, name)}")
     print(f"scenarios: {', '.join(SCENARIOS)}")
     return 0
+
+
+def _describe_agent(env_id: str, name: str) -> str:
+    from agents.loading import pretrained_agents, read_metadata
+
+    meta = read_metadata(pretrained_agents(env_id)[name])
+    prior = meta["interface"]["prior"]
+    kind = "pure RL about the holding effort" if prior == "hold" else f"residual on {prior}"
+    steps = meta.get("training_timesteps", meta.get("timesteps_done"))
+    minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
+    return f"pretrained {meta['algorithm']} agent, {kind}, {steps} steps ({minutes:.0f} min, 1 core)"
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -190,9 +230,15 @@ def cmd_compare(args: argparse.Namespace) -> int:
     for scenario in scenarios:
         check_scenario(scenario)
     available = baselines.baselines_for(env_id)
+    agents = _shipped_agents(env_id)
+    if args.policies == "all":
+        policies = [*available, *agents]
     for name in policies:
-        if not name.startswith("sb3:") and name not in available:
-            raise UsageError(f"unknown policy {name!r} for {env_id}; baselines: {', '.join(available)}")
+        if not name.startswith("sb3:") and name not in available and name not in agents:
+            raise UsageError(
+                f"unknown policy {name!r} for {env_id}; baselines: {', '.join(available)}; "
+                f"agents: {', '.join(agents) or 'none'}"
+            )
     if args.episodes < 1:
         raise UsageError(f"--episodes must be >= 1, got {args.episodes}")
     rows: list[Evaluation] = []
@@ -271,13 +317,50 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from agents.train import train_agent
+    import baselines
+    from agents.hyperparameters import load_hyperparameters
+    from agents.train import ALGORITHMS, train_agent
 
     env_id = canonical_env_id(args.env)
     kwargs = _parse_env_kwargs(args.env_kwarg)
-    _progress(f"[train] {args.algo} on {env_id} for {args.timesteps} steps, seed {args.seed}")
-    result = train_agent(env_id, args.algo, args.timesteps, args.seed, kwargs, args.out)
-    print(f"saved {result.path} after {result.timesteps} steps in {result.seconds:.1f} s")
+    algorithm = args.algo.upper()
+    if algorithm not in ALGORITHMS:
+        raise UsageError(f"--algo must be one of {', '.join(ALGORITHMS)}, got {args.algo!r}")
+    if args.residual is not None and args.residual not in baselines.baselines_for(env_id):
+        raise UsageError(
+            f"--residual {args.residual!r} is not a baseline of {env_id}: "
+            f"{', '.join(baselines.baselines_for(env_id))}"
+        )
+    scenarios = list(SCENARIOS) if args.scenarios == "all" else args.scenarios.split(",")
+    for scenario in scenarios:
+        check_scenario(scenario)
+    config = load_hyperparameters(env_id, algorithm, args.residual is not None, args.hyperparams)
+    timesteps = args.timesteps if args.timesteps is not None else config.n_timesteps
+    if timesteps < 1:
+        raise UsageError(f"--timesteps must be >= 1, got {timesteps}")
+    prior = args.residual or "hold"
+    _progress(
+        f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
+        f"scenarios {','.join(scenarios)}, hyperparameters {config.source.name}"
+    )
+    result = train_agent(
+        env_id,
+        algorithm,
+        timesteps,
+        args.seed,
+        kwargs,
+        args.out,
+        scenarios=scenarios,
+        prior=prior,
+        action_scale=args.residual_scale,
+        hyperparameter_file=args.hyperparams,
+        eval_every=args.eval_every,
+        checkpoint_every=args.checkpoint_every,
+    )
+    print(
+        f"saved {result.path} after {result.timesteps} steps in {result.seconds:.1f} s "
+        f"(best evaluation: return {result.best_return:.1f}, failure rate {result.best_failure_rate:.2f})"
+    )
     print(f"evaluate it with: stewart-gym compare {env_id} --policies sb3:{result.path}")
     return 0
 
@@ -301,7 +384,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="one episode of one policy")
     env_args(run)
-    run.add_argument("--policy", required=True, help="baseline name, or sb3:PATH to a saved agent")
+    run.add_argument("--policy", required=True, help="baseline or agent name, or sb3:PATH to a saved agent")
     run.add_argument("--scenario", default="nominal", help=f"one of {', '.join(SCENARIOS)}")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--plot", metavar="FILE", help="reference vs response plot (png, pdf, svg)")
@@ -310,7 +393,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     compare = sub.add_parser("compare", help="table of policies x scenarios")
     env_args(compare)
-    compare.add_argument("--policies", help="comma-separated (default: every baseline of the env)")
+    compare.add_argument(
+        "--policies", help="comma-separated baselines, agents, sb3:PATH, or 'all' (default: the baselines)"
+    )
     compare.add_argument("--scenarios", help=f"comma-separated (default: {','.join(SCENARIOS)})")
     compare.add_argument("--episodes", type=int, default=3)
     compare.add_argument("--seed", type=int, default=0)
@@ -321,9 +406,19 @@ def build_parser() -> argparse.ArgumentParser:
     train = sub.add_parser("train", help="train a stable-baselines3 agent (needs the rl extra)")
     env_args(train)
     train.add_argument("--algo", default="SAC", help="SAC, TD3 or PPO")
-    train.add_argument("--timesteps", type=int, default=50_000)
+    train.add_argument("--timesteps", type=int, help="env steps (default: the hyperparameter file's)")
     train.add_argument("--seed", type=int, default=0)
-    train.add_argument("--out", default="agent.zip", metavar="FILE")
+    train.add_argument("--out", default="agent", metavar="DIR", help="folder the agent is saved to")
+    train.add_argument("--residual", metavar="BASELINE", help="learn a bounded correction to this baseline")
+    train.add_argument("--residual-scale", type=float, metavar="S", help="span of the correction (fraction)")
+    train.add_argument(
+        "--scenarios", default="nominal", help="training scenarios, comma-separated, or 'all' (mixed)"
+    )
+    train.add_argument(
+        "--hyperparams", metavar="YAML", help="rl-zoo3-style file (default: agents/hyperparams)"
+    )
+    train.add_argument("--eval-every", type=int, default=5000, metavar="STEPS")
+    train.add_argument("--checkpoint-every", type=int, default=20_000, metavar="STEPS")
     train.set_defaults(func=cmd_train)
 
     bench = sub.add_parser("bench", help="env speed and its ratio to bare physics stepping")

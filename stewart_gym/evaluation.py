@@ -1,5 +1,9 @@
 """Episode runner and metrics shared by the CLI, the tests and the agents.
 
+Metrics are failure-aware: the steps an episode did not live (it terminated before the registered
+``max_episode_steps``) count at the env's declared failure bound (``failure_bounds``, e.g. 300 mm
+of position error on the posture platform), so failing fast never looks better than surviving.
+
 Any object with SB3's ``predict(obs, state, episode_start, deterministic)`` (and optionally
 ``reset()``) is a policy here. Metrics carry their unit in their name; the summary of a set of
 episodes gives ``mean``, ``std`` and ``worst`` for every metric.
@@ -107,15 +111,40 @@ def _isolation_metrics(pairs: np.ndarray) -> dict[str, float]:
 METRIC_EXTRACTORS["isolation_accelerations"] = _isolation_metrics
 
 
-def tracking_metrics(trajectory: Trajectory) -> dict[str, float]:
-    """Every metric of :data:`METRIC_EXTRACTORS` whose info key the env reports."""
+def _failure_padding(key: str, values: np.ndarray, bound: float, missing: int) -> np.ndarray:
+    """``missing`` rows that stand for the steps a failed episode did not live: each at the error
+    norm ``bound`` (equal on every axis). For ``isolation_accelerations`` only the payload half is
+    set to the bound; the base half repeats the episode's RMS base acceleration per axis."""
+    width = values.shape[1]
+    if key == "isolation_accelerations":
+        row = np.empty(width)
+        row[:3] = bound / math.sqrt(3.0)
+        row[3:] = np.sqrt(np.mean(values[:, 3:] ** 2, axis=0))
+    else:
+        row = np.full(width, bound / math.sqrt(width))
+    return np.repeat(row[None, :], missing, axis=0)
+
+
+def tracking_metrics(
+    trajectory: Trajectory, failure_bounds: dict[str, float] | None = None, missing_steps: int = 0
+) -> dict[str, float]:
+    """Every metric of :data:`METRIC_EXTRACTORS` whose info key the env reports.
+
+    Failure-aware: where an episode ended ``missing_steps`` before its horizon and the env declares
+    a bound for an info key (``env.unwrapped.failure_bounds``), the missing steps count at that
+    bound, so a policy that fails early never scores a better error than one that survives.
+    """
     metrics: dict[str, float] = {}
     if not trajectory.info:
         return metrics
     first = trajectory.info[0]
+    bounds = failure_bounds or {}
     for key, extract in METRIC_EXTRACTORS.items():
         if key in first:
-            metrics.update(extract(trajectory.stack(key)))
+            values = trajectory.stack(key)
+            if missing_steps > 0 and key in bounds:
+                values = np.vstack((values, _failure_padding(key, values, bounds[key], missing_steps)))
+            metrics.update(extract(values))
     return metrics
 
 
@@ -152,7 +181,9 @@ def run_episode(
             if terminated and termination is None:
                 termination = "terminated"
             break
-    metrics = tracking_metrics(trajectory)
+    horizon = env.spec.max_episode_steps if env.spec is not None else None
+    missing = max(0, horizon - len(trajectory.rewards)) if (termination and horizon) else 0
+    metrics = tracking_metrics(trajectory, getattr(env.unwrapped, "failure_bounds", None), missing)
     metrics["return"] = float(np.sum(trajectory.rewards))
     metrics["episode_length"] = float(len(trajectory.rewards))
     metrics["failure_rate"] = 1.0 if termination is not None else 0.0

@@ -1,49 +1,156 @@
-"""SB3 agents train on the envs and run through the same harness as the baselines."""
+"""SB3 agents train on every env, save and load with their normalisation and metadata, start a
+residual exactly at its baseline, and run through the same harness as the baselines."""
 
 from __future__ import annotations
+
+import json
 
 import gymnasium as gym
 import numpy as np
 import pytest
 
+import baselines
 from stewart_gym.cli import main
+from stewart_gym.envs import ENV_IDS
 from stewart_gym.evaluation import run_episode
 
 pytest.importorskip("stable_baselines3")
 
+from agents.hyperparameters import load_hyperparameters  # noqa: E402
 from agents.loading import load_agent  # noqa: E402
 from agents.train import train_agent  # noqa: E402
 
-ENV_ID = "stewart_gym/StewartPosture-v0"
+POSTURE = "stewart_gym/StewartPosture-v0"
+#: a learn this short only checks that the pieces fit: a few gradient steps, one evaluation
+SHORT = {
+    "SAC": {"learning_starts": 50, "batch_size": 32, "buffer_size": 1000},
+    "PPO": {"n_steps": 64, "batch_size": 32, "n_epochs": 1},
+}
+RESIDUAL_PRIORS = {
+    "stewart_gym/StewartPosture-v0": "fl_lqr",
+    "stewart_gym/StewartServo-v0": "fl_lqr",
+    "stewart_gym/Puma560Tracking-v0": "computed_torque",
+    "stewart_gym/StewartVibration-v0": "iff",
+}
 
 
-def test_trained_agent_saves_loads_and_evaluates(tmp_path) -> None:
-    path = str(tmp_path / "ppo.zip")
-    result = train_agent(
-        ENV_ID, "PPO", timesteps=128, seed=0, env_kwargs={"reference": "random"}, path=path,
-        progress=False, n_steps=64, batch_size=32, n_epochs=1,
+def _train(tmp_path, env_id: str, algorithm: str, seed: int = 0, **kwargs):
+    return train_agent(
+        env_id, algorithm, timesteps=128, seed=seed, path=tmp_path, eval_every=10**9, eval_episodes=1,
+        checkpoint_every=0, progress_s=1e9, **{**SHORT[algorithm], **kwargs},
     )  # fmt: skip
-    assert result.timesteps == 128
-    env = gym.make(ENV_ID)
-    agent = load_agent(path, env)
-    obs, _ = env.reset(seed=0)
-    action, _ = agent.predict(obs, deterministic=True)
-    assert action.shape == (6,) and np.all(np.abs(action) <= 1.0)
+
+
+def _actions(policy, env_id: str, steps: int = 20, seed: int = 3) -> np.ndarray:
+    env = gym.make(env_id)
+    obs, _ = env.reset(seed=seed)
+    policy.reset()
+    actions = []
+    for _ in range(steps):
+        action, _ = policy.predict(obs, deterministic=True)
+        actions.append(action)
+        obs, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            break
+    env.close()
+    return np.array(actions)
+
+
+@pytest.mark.parametrize("algorithm", ["SAC", "PPO"])
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_short_learn_saves_an_agent_that_loads_and_runs(tmp_path, env_id: str, algorithm: str) -> None:
+    result = _train(tmp_path, env_id, algorithm)
+    assert result.timesteps >= 128
+    meta = json.loads((tmp_path / "metadata.json").read_text())
+    for key in ("env_id", "algorithm", "hyperparameters", "seed", "timesteps_done", "wall_time_s",
+                "package_version", "evaluation", "interface", "eval_env_kwargs"):  # fmt: skip
+        assert key in meta, key
+    assert meta["env_id"] == env_id and meta["algorithm"] == algorithm
+    assert (tmp_path / "vecnormalize.pkl").is_file()
+    env = gym.make(env_id)
+    agent = load_agent(tmp_path, env)
     episode = run_episode(env, agent, seed=0)
     env.close()
     assert episode.metrics["episode_length"] >= 1
-    assert (
-        main(["compare", ENV_ID, "--policies", f"sb3:{path}", "--scenarios", "nominal", "--episodes", "1"])
-        == 0
-    )
+    assert np.all(np.abs(np.array(episode.trajectory.actions)) <= 1.0)
+
+
+@pytest.mark.parametrize("algorithm", ["SAC", "PPO"])
+def test_same_seed_twice_gives_identical_actions(tmp_path, algorithm: str) -> None:
+    first = _train(tmp_path / "a", POSTURE, algorithm, seed=7)
+    second = _train(tmp_path / "b", POSTURE, algorithm, seed=7)
+    env = gym.make(POSTURE)
+    a = _actions(load_agent(first.path, env), POSTURE)
+    b = _actions(load_agent(second.path, env), POSTURE)
+    env.close()
+    np.testing.assert_array_equal(a, b)
+
+
+def test_save_load_round_trip_keeps_predict_and_normalization(tmp_path) -> None:
+    import pickle
+
+    from stable_baselines3 import SAC
+
+    from agents.policy import AgentPolicy
+
+    _train(tmp_path, POSTURE, "SAC")
+    with open(tmp_path / "vecnormalize.pkl", "rb") as f:
+        normalizer = pickle.load(f)
+    assert np.any(normalizer.obs_rms.var != 1.0)  # statistics were learned and saved
+    env = gym.make(POSTURE)
+    model = SAC.load(tmp_path / "model.zip", device="cpu")
+    meta = json.loads((tmp_path / "metadata.json").read_text())["interface"]
+    direct = AgentPolicy(model, env, meta["prior"], meta["action_scale"], meta["leak_time"], normalizer)
+    loaded = load_agent(tmp_path, env)
+    np.testing.assert_array_equal(_actions(direct, POSTURE), _actions(loaded, POSTURE))
+    without = AgentPolicy(model, env, meta["prior"], meta["action_scale"], meta["leak_time"], None)
+    assert not np.array_equal(_actions(without, POSTURE), _actions(loaded, POSTURE))
+    env.close()
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_residual_with_zero_correction_reproduces_its_baseline(tmp_path, env_id: str) -> None:
+    prior = RESIDUAL_PRIORS[env_id]
+    # no gradient step happens before learning_starts, so the correction is its zero initialisation
+    _train(tmp_path, env_id, "SAC", prior=prior, learning_starts=10**6)
+    env = gym.make(env_id, **baselines.env_kwargs_for(prior, env_id))
+    agent = load_agent(tmp_path, env)
+    with_agent = run_episode(env, agent, seed=2)
+    with_baseline = run_episode(env, baselines.make(prior, env), seed=2)
+    env.close()
+    np.testing.assert_array_equal(with_agent.trajectory.actions, with_baseline.trajectory.actions)
+    assert with_agent.metrics == with_baseline.metrics
+
+
+def test_loader_refuses_an_agent_of_another_env(tmp_path) -> None:
+    _train(tmp_path, POSTURE, "PPO")
+    env = gym.make("stewart_gym/StewartServo-v0")
+    with pytest.raises(ValueError, match="trained on StewartPosture-v0"):
+        load_agent(tmp_path, env)
+    env.close()
+
+
+def test_hyperparameter_files_cover_every_env() -> None:
+    for env_id in ENV_IDS:
+        for algorithm in ("SAC", "TD3", "PPO"):
+            config = load_hyperparameters(env_id, algorithm)
+            assert config.prior == "hold" and 0.0 < config.action_scale <= 1.0
+            assert config.parameters["policy_kwargs"]["net_arch"] == [64, 64]
+        for algorithm in ("SAC", "PPO"):
+            residual = load_hyperparameters(env_id, algorithm, residual=True)
+            assert residual.prior == RESIDUAL_PRIORS[env_id]
+            assert residual.action_scale <= 0.05
 
 
 def test_training_input_is_validated(tmp_path) -> None:
     with pytest.raises(ValueError, match="algorithm"):
-        train_agent(ENV_ID, "DQNX", timesteps=10, path=str(tmp_path / "x.zip"))
+        train_agent(POSTURE, "DQNX", timesteps=10, path=tmp_path)
     with pytest.raises(ValueError, match="timesteps"):
-        train_agent(ENV_ID, "SAC", timesteps=0, path=str(tmp_path / "x.zip"))
-    env = gym.make(ENV_ID)
+        train_agent(POSTURE, "SAC", timesteps=0, path=tmp_path)
+    env = gym.make(POSTURE)
     with pytest.raises(ValueError, match="no saved agent"):
-        load_agent(str(tmp_path / "missing.zip"), env)
+        load_agent(tmp_path / "missing", env)
     env.close()
+    assert main(["train", "StewartPosture-v0", "--residual", "iff"]) == 2
+    assert main(["train", "StewartPosture-v0", "--algo", "DQN"]) == 2
+    assert main(["train", "StewartPosture-v0", "--scenarios", "windy"]) == 2

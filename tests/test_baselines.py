@@ -150,7 +150,7 @@ def test_baselines_run_under_sb3_evaluate_policy() -> None:
     policy = baselines.make("joint_pid", vec.envs[0])
     mean, _ = evaluate_policy(policy, vec, n_eval_episodes=2)
     vec.close()
-    assert mean > 1900.0  # 1000 steps of at most 2 reward each, nearly perfect tracking
+    assert mean > 2900.0  # 1000 steps of at most 3 reward each (alive + two kernels), near-perfect tracking
 
 
 def test_reference_keywords_reach_the_reference() -> None:

@@ -12,6 +12,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.base import SimEnv
 from stewart_gym.envs.checks import non_negative, normalized_action, one_of, positive, reset_options
+from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.envs.scenarios import check_scenario
 from stewart_gym.models.puma560 import TORQUE_LIMITS, VALID_LINKS, Puma560Model
 from stewart_gym.models.puma560_urdf import puma560_urdf_text
@@ -109,8 +110,13 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     differenced from two encoder readings one control step apart).
 
     ## Rewards
-    ``r = reward_tracking + reward_effort`` with ``reward_tracking = exp(-|q - q_d| / 0.02 rad)``
-    (true angles) and ``reward_effort = -0.05 mean(u²)``; both in ``info``.
+    ``r = reward_alive + reward_tracking + reward_effort``, each term in ``info``
+    (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
+    ``reward_tracking = K(|q - q_d|; 0.5 rad, 0.02 rad)`` with ``K(e; w, n) = 0.5 exp(-e/w) +
+    0.5 exp(-e/n)`` (true angles; the wide kernel still has a slope at the 0.87 rad start of the
+    set-point task) and ``reward_effort = -0.05 mean(u²)``. Every step earns at least 0.95, so
+    ending an episode early always lowers the return (in the first release a falling arm out-scored
+    ``pd_gravity``).
 
     ## Starting State
     At rest at qz for a set point (``regulation``); at the reference's state at t = 0 otherwise
@@ -136,6 +142,9 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
 
     ## Version History
     - v0: first release.
+    - v0 (learning update): reward with an alive bonus and a wide + narrow kernel (was
+      ``exp(-|e|/0.02 rad) - 0.05 mean(u²)``, about e^-43 at the start); ``failure_bounds``
+      published for failure-aware metrics. Physics, observations and actions unchanged.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
@@ -216,6 +225,8 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             urdf = puma560_urdf_text(truth, payload_mass=payload_mass, payload_com=(0.0, 0.0, 0.05))
         self.sim = Puma560Sim(self.model, urdf, gui=render_mode == "human")
         self._limit = self.model.torque_limit
+        #: info key -> the error norm at which an episode terminates (failure-aware metrics)
+        self.failure_bounds = {"joint_error": self.max_joint_error}
         self._low = self.model.joint_limits[:, 0] + _LIMIT_MARGIN
         self._high = self.model.joint_limits[:, 1] - _LIMIT_MARGIN
         self._obs_low = self.observation_space.low
@@ -269,7 +280,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         self.sim.step(u * self._limit, self.model.substeps)
         self._t += self.model.control_dt
         obs, info = self._observe(u)
-        reward = info["reward_tracking"] + info["reward_effort"]
+        reward = info["reward_alive"] + info["reward_tracking"] + info["reward_effort"]
         if self.render_mode == "human":
             self.render()
         return obs, float(reward), info["termination"] is not None, False, info
@@ -315,7 +326,8 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
             "time": self._t,
-            "reward_tracking": math.exp(-error_norm / 0.02),
+            "reward_alive": ALIVE_BONUS,
+            "reward_tracking": two_kernel(error_norm, 0.5, 0.02),
             "reward_effort": -0.05 * float(u @ u) / 6.0,
             "termination": termination,
             "joint_error": error,

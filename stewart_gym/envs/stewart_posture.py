@@ -18,6 +18,7 @@ from stewart_gym.envs.checks import (
     reset_options,
     vector_option,
 )
+from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
@@ -120,10 +121,12 @@ class StewartPostureEnv(SimEnv, EzPickle):
     as a real platform without external sensors would.
 
     ## Rewards
-    ``r = reward_position + reward_orientation + reward_effort`` with
-    ``reward_position = exp(-|e_p| / 0.02 m)``, ``reward_orientation = exp(-|e_R| / 2°)`` and
-    ``reward_effort = -0.05 mean(u²)``; each term is in ``info``. Staying alive pays, so ending an
-    episode early never raises the return.
+    ``r = reward_alive + reward_position + reward_orientation + reward_effort``, each term in
+    ``info`` (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
+    ``reward_position = K(|e_p|; 50 mm, 1 mm)``, ``reward_orientation = K(|e_R|; 5°, 0.1°)`` with
+    ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)`` (true pose errors), and
+    ``reward_effort = -0.05 mean(u²)``. Every step earns at least 0.95, so ending an episode early
+    always lowers the return: staying alive pays more than terminating.
 
     ## Starting State
     The platform starts at rest at the reference's pose at t = 0 (home for the built-in
@@ -151,10 +154,20 @@ class StewartPostureEnv(SimEnv, EzPickle):
 
     ## Version History
     - v0: first release.
+    - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
+      ``exp(-|e_p|/20 mm) + exp(-|e_R|/2°) - 0.05 mean(u²)``, under which dying early cost little);
+      ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
+      unchanged.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartPosture-v0"
+    #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
+    #: steps a failed episode did not live at this bound)
+    failure_bounds: ClassVar[dict[str, float]] = {
+        "position_error": 0.3,
+        "orientation_error": math.radians(30.0),
+    }
     #: constructor keywords that make every episode a seeded random task (used for training)
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
 
@@ -309,7 +322,12 @@ class StewartPostureEnv(SimEnv, EzPickle):
         self.sim.step(u, self.model.substeps)
         self._t += self.model.control_dt
         obs, info = self._observe(u)
-        reward = info["reward_position"] + info["reward_orientation"] + info["reward_effort"]
+        reward = (
+            info["reward_alive"]
+            + info["reward_position"]
+            + info["reward_orientation"]
+            + info["reward_effort"]
+        )
         terminated = info["termination"] is not None
         if self.render_mode == "human":
             self.render()
@@ -382,8 +400,9 @@ class StewartPostureEnv(SimEnv, EzPickle):
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
             "time": self._t,
-            "reward_position": math.exp(-position_norm / 0.02),
-            "reward_orientation": math.exp(-orientation_norm / math.radians(2.0)),
+            "reward_alive": ALIVE_BONUS,
+            "reward_position": two_kernel(position_norm, 0.05, 0.001),
+            "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
             "reward_effort": -0.05 * float(u @ u) / 6.0,
             "termination": termination,
             "position_error": true_position_error,

@@ -12,6 +12,7 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator, ServoSpec
 from stewart_gym.envs.base import SimEnv
 from stewart_gym.envs.checks import common_keywords, normalized_action, positive, reset_options, vector_option
+from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
@@ -142,10 +143,12 @@ class StewartServoEnv(SimEnv, EzPickle):
     0.05 rad/s).
 
     ## Rewards
-    ``r = reward_position + reward_orientation + reward_effort`` with
-    ``reward_position = exp(-|e_p| / 5 mm)``, ``reward_orientation = exp(-|e_R| / 2°)``,
-    ``reward_effort = -0.05 mean((τ/τ_s)²)`` on the delivered servo torques; each term is in
-    ``info``.
+    ``r = reward_alive + reward_position + reward_orientation + reward_effort``, each term in
+    ``info`` (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
+    ``reward_position = K(|e_p|; 10 mm, 0.2 mm)``, ``reward_orientation = K(|e_R|; 5°, 0.1°)`` with
+    ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)`` (true pose errors), and
+    ``reward_effort = -0.05 mean((τ/τ_s)²)`` on the delivered servo torques. Every step earns at
+    least 0.95, so ending an episode early always lowers the return.
 
     ## Starting State
     At rest at the reference's pose at t = 0, except the ``regulation`` task, which starts at
@@ -174,10 +177,19 @@ class StewartServoEnv(SimEnv, EzPickle):
 
     ## Version History
     - v0: first release.
+    - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
+      ``exp(-|e_p|/5 mm) + exp(-|e_R|/2°) + effort``, flat at the 20-30 mm errors an agent sees);
+      ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
+      unchanged.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartServo-v0"
+    #: info key -> the error norm at which an episode terminates (failure-aware metrics)
+    failure_bounds: ClassVar[dict[str, float]] = {
+        "position_error": 0.05,
+        "orientation_error": math.radians(30.0),
+    }
     #: constructor keywords that make every episode a seeded random task (used for training)
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
     table_metrics = (
@@ -340,7 +352,12 @@ class StewartServoEnv(SimEnv, EzPickle):
         self.sim.step(u, self.model.substeps)
         self._t += self.model.control_dt
         obs, info = self._observe()
-        reward = info["reward_position"] + info["reward_orientation"] + info["reward_effort"]
+        reward = (
+            info["reward_alive"]
+            + info["reward_position"]
+            + info["reward_orientation"]
+            + info["reward_effort"]
+        )
         if self.render_mode == "human":
             self.render()
         return obs, float(reward), info["termination"] is not None, False, info
@@ -383,8 +400,9 @@ class StewartServoEnv(SimEnv, EzPickle):
         stall = self.model.servo.stall_torque
         info = {
             "time": self._t,
-            "reward_position": math.exp(-position_norm / 0.005),
-            "reward_orientation": math.exp(-orientation_norm / math.radians(2.0)),
+            "reward_alive": ALIVE_BONUS,
+            "reward_position": two_kernel(position_norm, 0.01, 0.0002),
+            "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
             "reward_effort": -0.05 * float(torques @ torques) / (6.0 * stall * stall),
             "termination": termination,
             "position_error": position_error,

@@ -20,6 +20,7 @@ from stewart_gym.envs.checks import (
     reset_options,
     vector_option,
 )
+from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
@@ -92,9 +93,13 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     The layout is ``env.unwrapped.observation_layout``.
 
     ## Rewards
-    ``reward_linear = -|a|/(1 m/s²)``, ``reward_angular = -0.1 m |α|/(1 m/s²)`` (α the payload's
-    angular acceleration) and ``reward_effort = -0.01 mean(u²)``; ``r`` is their sum, each in
-    ``info``.
+    ``r = reward_alive + reward_linear + reward_angular + reward_effort``, each term in ``info``
+    (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``, ``reward_linear = K(|a|; 1, 0.1 m/s²)``
+    and ``reward_angular = 0.5 K(0.1 m |α|; 1, 0.1 m/s²)`` (a and α the payload's linear and
+    angular acceleration; α enters at a 0.1 m lever arm, as in the first release, and weighs half,
+    since the paper's figure of merit is the linear isolation) with
+    ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``, and ``reward_effort = -0.01 mean(u²)``.
+    Every step earns at least 0.99, so ending an episode early always lowers the return.
 
     ## Starting State
     Payload at rest at home on a still base. ``reset(options=...)``: ``excitation`` (a name or a
@@ -121,7 +126,15 @@ class StewartVibrationEnv(SimEnv, EzPickle):
 
     ## Version History
     - v0: first release.
+    - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
+      ``-|a| - 0.1 m |α| - 0.01 mean(u²)``, unbounded below, so diverging early paid);
+      ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
+      unchanged.
     """
+
+    #: info key -> the per-step value at which a failed episode's missing steps are counted
+    #: (failure-aware metrics): a payload acceleration of norm 50 m/s², 100x the excitation
+    failure_bounds: ClassVar[dict[str, float]] = {"isolation_accelerations": 50.0}
 
     #: The springs carry the payload: a zero-action episode runs to truncation.
     zero_action_is_stable: ClassVar[bool] = True
@@ -270,7 +283,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         self.sim.step(u * self.model.force_limit, self.model.substeps)
         self._steps += 1
         obs, info = self._observe(u)
-        reward = info["reward_linear"] + info["reward_angular"] + info["reward_effort"]
+        reward = info["reward_alive"] + info["reward_linear"] + info["reward_angular"] + info["reward_effort"]
         if self.render_mode == "human":
             self.render()
         return obs, float(reward), info["termination"] is not None, False, info
@@ -315,8 +328,9 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         alpha = math.sqrt(alpha_sq) if math.isfinite(alpha_sq) else 1e6
         info = {
             "time": sim.time,
-            "reward_linear": -min(a_norm, 1e6),
-            "reward_angular": -0.1 * min(alpha, 1e7),
+            "reward_alive": ALIVE_BONUS,
+            "reward_linear": two_kernel(a_norm, 1.0, 0.1),
+            "reward_angular": 0.5 * two_kernel(0.1 * alpha, 1.0, 0.1),
             "reward_effort": -0.01 * float(u @ u) / 6.0,
             "termination": termination,
             "leg_forces": u * self.model.force_limit,

@@ -1,0 +1,95 @@
+"""Per-env hyperparameters, kept as rl-zoo3 YAML (``agents/hyperparams/<algo>.yml``).
+
+Each entry is keyed by the env id and holds SB3 constructor keywords plus the zoo's own keys:
+``n_timesteps``, ``policy``, ``normalize`` and ``env_wrapper`` (our :class:`LearningWrapper`
+with its ``prior``, ``action_scale``, ``leak_time`` and ``randomize_task``), so that
+``python -m rl_zoo3.train --algo sac --env stewart_gym/StewartPosture-v0 --gym-packages stewart_gym
+--conf-file agents/hyperparams/sac.yml`` reads the same file. ``policy_kwargs`` is a Python
+expression in the zoo's style; only ``dict(...)`` of literals and ``nn.<Activation>`` are accepted.
+"""
+
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
+WRAPPER = "agents.wrappers.LearningWrapper"
+_ZOO_ONLY = ("n_timesteps", "policy", "normalize", "env_wrapper", "n_envs")
+
+
+@dataclass
+class Hyperparameters:
+    source: Path
+    parameters: dict[str, Any]
+    n_timesteps: int
+    prior: str = "hold"
+    action_scale: float = 0.1
+    leak_time: float = 2.0
+    randomize_task: bool = True
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def _policy_kwargs(text: str) -> dict[str, Any]:
+    import torch.nn as nn
+
+    tree = ast.parse(text, mode="eval")
+    allowed = (
+        *(ast.Expression, ast.Call, ast.Name, ast.Load, ast.keyword, ast.List, ast.Constant),
+        *(ast.Attribute, ast.UnaryOp, ast.USub, ast.Dict, ast.Tuple),
+    )
+    for node in ast.walk(tree):
+        if not isinstance(node, allowed):
+            raise ValueError(f"policy_kwargs: {type(node).__name__} is not allowed in {text!r}")
+    return eval(compile(tree, "policy_kwargs", "eval"), {"__builtins__": {}, "dict": dict, "nn": nn})  # noqa: S307
+
+
+def load_hyperparameters(
+    env_id: str, algorithm: str, residual: bool = False, path: str | Path | None = None
+) -> Hyperparameters:
+    """The entry of ``env_id`` in the YAML for ``algorithm`` (``residual_<algo>.yml`` for a
+    residual agent); ``ValueError`` if the file or entry is missing."""
+    import yaml
+
+    name = f"{'residual_' if residual else ''}{algorithm.lower()}.yml"
+    source = Path(path) if path is not None else HYPERPARAMS_DIR / name
+    if not source.is_file():
+        raise ValueError(f"no hyperparameter file {str(source)!r}")
+    with open(source, encoding="utf-8") as f:
+        table = yaml.safe_load(f) or {}
+    key = env_id if env_id in table else env_id.split("/", 1)[-1]
+    if key not in table:
+        raise ValueError(f"{source.name} has no entry for {env_id}")
+    entry = dict(table[key])
+    wrapper: dict[str, Any] = {}
+    for item in entry.get("env_wrapper", []) or []:
+        if isinstance(item, dict) and WRAPPER in item:
+            wrapper = dict(item[WRAPPER] or {})
+    parameters = {k: v for k, v in entry.items() if k not in _ZOO_ONLY}
+    if isinstance(parameters.get("policy_kwargs"), str):
+        parameters["policy_kwargs"] = _policy_kwargs(parameters["policy_kwargs"])
+    for key_name in ("learning_rate", "buffer_size", "learning_starts", "batch_size", "ent_coef"):
+        value = parameters.get(key_name)
+        if isinstance(value, str) and not value.startswith("auto"):
+            parameters[key_name] = float(value)
+    for int_key in ("buffer_size", "learning_starts", "batch_size", "n_steps", "n_epochs", "gradient_steps"):
+        if int_key in parameters and not isinstance(parameters[int_key], list):
+            parameters[int_key] = int(parameters[int_key])
+    noise_type, noise_std = parameters.pop("noise_type", None), parameters.pop("noise_std", None)
+    if noise_type is not None:
+        if noise_type != "normal":
+            raise ValueError(f"{source.name}: only noise_type 'normal' is supported, got {noise_type!r}")
+        parameters["action_noise_std"] = float(noise_std if noise_std is not None else 0.1)
+    if isinstance(parameters.get("train_freq"), list):
+        parameters["train_freq"] = tuple(parameters["train_freq"])
+    return Hyperparameters(
+        source=source,
+        parameters=parameters,
+        n_timesteps=int(float(entry.get("n_timesteps", 50_000))),
+        prior=str(wrapper.get("prior", "hold")),
+        action_scale=float(wrapper.get("action_scale", 0.1)),
+        leak_time=float(wrapper.get("leak_time", 2.0)),
+        randomize_task=bool(wrapper.get("randomize_task", True)),
+    )

@@ -1,0 +1,80 @@
+# rl-zoo3 format: python -m rl_zoo3.train --algo ppo --env ENV_ID --gym-packages stewart_gym \
+#     --conf-file agents/hyperparams/residual_ppo.yml
+# `stewart-gym train` reads the same entries (residual agents: the prior is a paper baseline). Budgets measured on one core of the 2-core
+# dev machine; see README "Training budgets".
+
+stewart_gym/StewartPosture-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.01
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/StewartServo-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.02
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/Puma560Tracking-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'computed_torque'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/StewartVibration-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'iff'
+        action_scale: 0.01
+        leak_time: 0.16
+        randomize_task: false

@@ -1,0 +1,88 @@
+# rl-zoo3 format: python -m rl_zoo3.train --algo td3 --env ENV_ID --gym-packages stewart_gym \
+#     --conf-file agents/hyperparams/td3.yml
+# `stewart-gym train` reads the same entries (pure-RL agents: the prior is the holding effort). Budgets measured on one core of the 2-core
+# dev machine; see README "Training budgets".
+
+stewart_gym/StewartPosture-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.1
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.1
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/StewartServo-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.1
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.15
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/Puma560Tracking-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.1
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.3
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/StewartVibration-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.1
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.05
+        leak_time: 0.16
+        randomize_task: false

@@ -1,0 +1,86 @@
+"""A trained agent as a policy of the evaluation harness: network, normalisation and interface.
+
+``AgentPolicy.predict`` takes the env's raw observation, exactly like a baseline, and runs the
+same chain as :class:`agents.wrappers.LearningWrapper` did in training: interface features →
+VecNormalize statistics → network → ``prior + scale · a``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from agents.interface import Interface, make_interface
+
+
+class AgentPolicy:
+    """An SB3 model driving ``env`` through its learning interface.
+
+    Parameters
+    ----------
+    model : stable_baselines3 BaseAlgorithm
+        The trained network.
+    env : gymnasium.Env
+        The env it will drive.
+    prior, action_scale, leak_time
+        The interface it was trained with (from its metadata).
+    normalizer : VecNormalize or None
+        Observation statistics saved with the agent (``normalize_obs`` is applied), or None.
+    name : str
+        Display name.
+    """
+
+    def __init__(
+        self,
+        model: Any,
+        env: gym.Env,
+        prior: str,
+        action_scale: float,
+        leak_time: float,
+        normalizer: Any = None,
+        name: str = "agent",
+    ) -> None:
+        self.model = model
+        self.interface: Interface = make_interface(env, prior, action_scale, leak_time)
+        self.normalizer = normalizer
+        self.name = name
+        expected = model.observation_space.shape
+        if expected != (self.interface.size,):
+            raise ValueError(
+                f"agent {name!r} expects observations of shape {expected}, its interface on "
+                f"{type(env.unwrapped).__name__} gives ({self.interface.size},)"
+            )
+        if model.action_space.shape != env.action_space.shape:
+            raise ValueError(
+                f"agent {name!r} acts with shape {model.action_space.shape}, "
+                f"the env takes {env.action_space.shape}"
+            )
+
+    def reset(self) -> None:
+        """Forget the interface memory and the prior's controller state (episode start)."""
+        self.interface.reset()
+
+    def features(self, observation: np.ndarray) -> np.ndarray:
+        """Normalised network input for one raw observation (advances the memory)."""
+        features = self.interface.observe(observation)
+        if self.normalizer is not None:
+            features = self.normalizer.normalize_obs(features[None, :])[0].astype(np.float32)
+        return features
+
+    def predict(
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: np.ndarray | None = None,
+        deterministic: bool = True,
+    ) -> tuple[np.ndarray, Any]:
+        """SB3-style call on one raw observation (not a batch)."""
+        obs = np.asarray(observation)
+        if obs.ndim != 1:
+            raise ValueError(f"AgentPolicy takes one observation at a time, got shape {obs.shape}")
+        if episode_start is not None and bool(np.atleast_1d(episode_start)[0]):
+            self.reset()
+        correction, _ = self.model.predict(self.features(obs), deterministic=deterministic)
+        return self.interface.action(obs, correction), state

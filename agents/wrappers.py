@@ -1,0 +1,130 @@
+"""The training view of an env: its learning interface, and training tasks that cover the evaluated
+ones.
+
+``LearningWrapper`` is what SB3 (and ``python -m rl_zoo3.train``, through ``env_wrapper`` in
+``agents/hyperparams/*.yml``) trains on. Its observation is the interface's features and its action
+the interface's correction, so an agent trained on it runs unchanged on the bare env through
+:class:`agents.policy.AgentPolicy`.
+
+Training tasks (``randomize_task=True``): half the episodes are the env's own evaluated task, the
+other half a seeded variant, each started off the reference, so a trained agent has seen the
+large initial errors it meets in evaluation:
+
+- posture and servo platforms: the default reference or ``random``, started up to 20 mm / 2°
+  (posture) or 4 mm / 2° (servo) off its pose at t = 0;
+- PUMA 560: the seed 004 set point from qz, or a random set point within 0.6 rad (arm) / 0.3 rad
+  (wrist) of qz started up to 0.2 rad from qz;
+- isolator: the env's seeded random excitation (every episode differs already).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from agents.interface import FEATURE_CLIP, env_name, make_interface
+from stewart_gym.tasks.joint_references import SetPoint
+
+
+def _platform_options(rng: np.random.Generator, reach: float, tilt: float) -> dict[str, Any]:
+    options: dict[str, Any] = {}
+    if rng.random() < 0.5:
+        options["reference"] = "random"
+    options["initial_offset"] = (rng.uniform(-reach, reach, 3), rng.uniform(-tilt, tilt, 3))
+    return options
+
+
+def _puma_options(rng: np.random.Generator) -> dict[str, Any]:
+    if rng.random() < 0.5:
+        return {}
+    spread = np.array([0.6, 0.6, 0.6, 0.3, 0.3, 0.3])
+    target = rng.uniform(-spread, spread)
+    start = rng.uniform(-0.2, 0.2, 6)
+    return {"reference": SetPoint(tuple(target)), "initial_position": start}
+
+
+class LearningWrapper(gym.Wrapper):
+    """An env seen through its :class:`agents.interface.Interface`.
+
+    Parameters
+    ----------
+    env : gymnasium.Env
+        A stewart_gym env.
+    prior, action_scale, leak_time
+        As for :func:`agents.interface.make_interface`.
+    randomize_task : bool
+        Draw the training tasks described in the module docstring at every reset.
+    """
+
+    def __init__(
+        self,
+        env: gym.Env,
+        prior: str = "hold",
+        action_scale: float = 0.1,
+        leak_time: float = 2.0,
+        randomize_task: bool = False,
+    ) -> None:
+        super().__init__(env)
+        self.interface = make_interface(env, prior=prior, action_scale=action_scale, leak_time=leak_time)
+        size = self.interface.size
+        self.observation_space = gym.spaces.Box(-FEATURE_CLIP, FEATURE_CLIP, (size,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, env.action_space.shape, np.float32)
+        self.randomize_task = bool(randomize_task)
+        self._task_rng = np.random.default_rng()
+        self._obs: np.ndarray | None = None
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        if seed is not None:
+            self._task_rng = np.random.default_rng(seed)
+        if options is None and self.randomize_task:
+            options = self._training_options(seed)
+            seed = None if options is not None and "initial_rpy" in options else seed  # already seeded
+        obs, info = self.env.reset(seed=seed, options=options)
+        self.interface.reset()
+        self._obs = obs
+        return self.interface.observe(obs), info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if self._obs is None:
+            raise RuntimeError("call reset() before step()")
+        u = self.interface.action(self._obs, action)
+        obs, reward, terminated, truncated, info = self.env.step(u)
+        self._obs = obs
+        return self.interface.observe(obs), reward, terminated, truncated, info
+
+    def _training_options(self, seed: int | None) -> dict[str, Any] | None:
+        rng = self._task_rng
+        name = env_name(self.env)
+        if name == "Puma560Tracking-v0":
+            options = _puma_options(rng)
+            if "initial_position" in options:
+                options["initial_position"] = (
+                    self.env.unwrapped.model.home_position + options["initial_position"]
+                )
+            return options or None
+        if name in ("StewartPosture-v0", "StewartServo-v0"):
+            reach, tilt = (
+                (0.02, math.radians(2.0)) if name == "StewartPosture-v0" else (0.004, math.radians(2.0))
+            )
+            return self._offset_start(_platform_options(rng, reach, tilt), seed)
+        return None
+
+    def _offset_start(self, options: dict[str, Any], seed: int | None) -> dict[str, Any]:
+        """Turn an ``initial_offset`` draw into initial pose options about the pose at t = 0 of the
+        episode's reference, which a first reset draws (the env's public ``reference``)."""
+        from stewart_gym.models.rotations import matrix_to_rpy
+
+        offset, tilt = options.pop("initial_offset")
+        self.env.reset(seed=seed, options=options)
+        reference = self.env.unwrapped.reference
+        start = reference.evaluate(0.0)
+        return {
+            "reference": reference,
+            "initial_position": start.position + offset,
+            "initial_rpy": matrix_to_rpy(start.rotation) + tilt,
+        }

@@ -1,0 +1,190 @@
+"""The RL-versus-paper table: every env's paper baselines and shipped agents, side by side.
+
+    python -m benchmarks.rl_vs_paper [--episodes 3] [--seed 0] [--envs A,B] [--out docs] [--readme README.md]
+
+For each env and scenario it runs every baseline and every shipped agent (``agents/pretrained``)
+through the same harness as ``stewart-gym compare`` (same seeds, failure-aware metrics), then
+writes ``<out>/rl_vs_paper.json`` (all metrics), ``<out>/rl_vs_paper.md`` (the main metric as
+mean ± std over episodes, with the failure rate and each agent's training budget) and
+``<out>/learning_curves.png`` (each agent's evaluation return against training steps), and
+replaces the table between the ``rl-vs-paper`` markers of the README.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import re
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import baselines
+from agents.loading import pretrained_agents, read_metadata
+from stewart_gym.cli import _make_env, _make_policy, _policy_env_kwargs
+from stewart_gym.envs import ENV_IDS
+from stewart_gym.envs.scenarios import SCENARIOS
+from stewart_gym.evaluation import Evaluation, evaluate, format_value
+
+#: env -> (main metric, its label); lower is better for all of them
+MAIN_METRIC = {
+    "stewart_gym/StewartPosture-v0": ("rmse_position_mm", "position RMSE, mm"),
+    "stewart_gym/StewartServo-v0": ("rmse_position_mm", "position RMSE, mm"),
+    "stewart_gym/Puma560Tracking-v0": ("rmse_joint_mrad", "joint RMSE, mrad"),
+    "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", "RMS payload acceleration, m/s²"),
+}
+MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")
+
+
+def _budget(env_id: str, name: str) -> str:
+    folder = pretrained_agents(env_id).get(name)
+    if folder is None:
+        return "-"
+    meta = read_metadata(folder)
+    steps = meta.get("training_timesteps", meta.get("timesteps_done", 0))
+    minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
+    prior = meta["interface"]["prior"]
+    kind = "pure RL" if prior == "hold" else f"residual on {prior}"
+    return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
+
+
+def evaluate_env(env_id: str, episodes: int, seed: int) -> list[Evaluation]:
+    policies = [*baselines.baselines_for(env_id), *pretrained_agents(env_id)]
+    rows = []
+    start = time.perf_counter()
+    for k, (policy, scenario) in enumerate((p, s) for p in policies for s in SCENARIOS):
+        rows.append(
+            evaluate(
+                lambda policy=policy, scenario=scenario: _make_env(
+                    env_id, _policy_env_kwargs(policy, env_id, {}), scenario=scenario
+                ),
+                lambda env, policy=policy: _make_policy(policy, env),
+                policy,
+                scenario,
+                episodes=episodes,
+                seed=seed,
+            )
+        )
+        print(
+            f"[rl-vs-paper] {env_id} {k + 1}/{len(policies) * len(SCENARIOS)} {policy}/{scenario} "
+            f"{time.perf_counter() - start:.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )
+    return rows
+
+
+def markdown(env_id: str, rows: list[Evaluation]) -> str:
+    metric, label = MAIN_METRIC[env_id]
+    agents = set(pretrained_agents(env_id))
+    cells: dict[tuple[str, str], tuple[float, str]] = {}
+    for r in rows:
+        s = r.summary()
+        mean, std, fail = s[metric]["mean"], s[metric]["std"], s["failure_rate"]["mean"]
+        text = (
+            f"{format_value(mean)} ± {format_value(std)}"
+            if std > 1e-9 * max(abs(mean), 1e-12)
+            else format_value(mean)
+        )
+        if fail > 0:
+            text += f" (fails {fail:.0%})"
+        cells[(r.policy, r.scenario)] = (mean if fail == 0 else float("inf"), text)
+    best = {
+        sc: min((v[0], p) for (p, s), v in cells.items() if s == sc and p not in agents and p != "zero")[1]
+        for sc in SCENARIOS
+    }
+    policies = list(dict.fromkeys(r.policy for r in rows))
+    lines = [
+        f"**{env_id.split('/')[-1]}**: {label} (failure-aware), mean ± std over seeded episodes",
+        "",
+        "| policy | kind | " + " | ".join(SCENARIOS) + " |",
+        "|---|---|" + "---|" * len(SCENARIOS),
+    ]
+    for p in policies:
+        kind = _budget(env_id, p) if p in agents else "paper baseline" if p != "zero" else "floor"
+        row = []
+        for sc in SCENARIOS:
+            value, text = cells[(p, sc)]
+            if p in agents and value < cells[(best[sc], sc)][0]:
+                text = f"**{text}**"
+            row.append(text)
+        lines.append(f"| `{p}` | {kind} | " + " | ".join(row) + " |")
+    lines.append("")
+    lines.append("Bold: an agent better than the best paper baseline of that scenario.")
+    return "\n".join(lines)
+
+
+def plot_learning_curves(path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7))
+    for ax, env_id in zip(axes.flat, ENV_IDS, strict=False):
+        for name, folder in pretrained_agents(env_id).items():
+            curve = folder / "evaluations.csv"
+            if not curve.is_file():
+                continue
+            with open(curve, encoding="utf-8") as f:
+                data = list(csv.DictReader(f))
+            steps = [float(d["timesteps"]) for d in data]
+            returns = [float(d["mean_return"]) for d in data]
+            ax.plot(steps, returns, marker="o", label=name)
+        ax.set_title(env_id.split("/")[-1])
+        ax.set_xlabel("training steps")
+        ax.set_ylabel("evaluation return")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def update_readme(readme: Path, table: str) -> None:
+    text = readme.read_text(encoding="utf-8")
+    start, end = MARKERS
+    pattern = re.compile(re.escape(start) + ".*?" + re.escape(end), re.S)
+    if not pattern.search(text):
+        raise SystemExit(f"{readme} has no {start} ... {end} markers")
+    readme.write_text(pattern.sub(lambda _: f"{start}\n{table}\n{end}", text), encoding="utf-8")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--episodes", type=int, default=3)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--envs", help="comma-separated env ids (default: all)")
+    parser.add_argument("--out", default="docs")
+    parser.add_argument("--readme", default="README.md", help="README to update ('' to skip)")
+    args = parser.parse_args(argv)
+    env_ids = (
+        [e if e.startswith("stewart_gym/") else f"stewart_gym/{e}" for e in args.envs.split(",")]
+        if args.envs
+        else list(ENV_IDS)
+    )
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    results: dict[str, Any] = {}
+    tables = []
+    for env_id in env_ids:
+        rows = evaluate_env(env_id, args.episodes, args.seed)
+        results[env_id] = [r.row() for r in rows]
+        tables.append(markdown(env_id, rows))
+    table = (
+        f"Regenerate: `python -m benchmarks.rl_vs_paper --episodes {args.episodes} --seed {args.seed}`\n\n"
+        + "\n\n".join(tables)
+    )
+    (out / "rl_vs_paper.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
+    (out / "rl_vs_paper.md").write_text(table + "\n", encoding="utf-8")
+    plot_learning_curves(out / "learning_curves.png")
+    if args.readme and not args.envs:
+        update_readme(Path(args.readme), table)
+    print(table)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
