@@ -29,6 +29,8 @@ class Hyperparameters:
     action_scale: float = 0.1
     leak_time: float = 2.0
     randomize_task: bool = True
+    task_space: bool = False
+    normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": False})
     extra: dict[str, Any] = field(default_factory=dict)
 
 
@@ -84,12 +86,21 @@ def load_hyperparameters(
         parameters["action_noise_std"] = float(noise_std if noise_std is not None else 0.1)
     if isinstance(parameters.get("train_freq"), list):
         parameters["train_freq"] = tuple(parameters["train_freq"])
+    normalize = entry.get("normalize", {"norm_obs": True, "norm_reward": False})
+    if isinstance(normalize, str):
+        normalize = ast.literal_eval(normalize)
+    if not isinstance(normalize, dict) or set(normalize) - {"norm_obs", "norm_reward"}:
+        raise ValueError(
+            f"{source.name}: normalize must be a dict of norm_obs/norm_reward, got {normalize!r}"
+        )
     return Hyperparameters(
         source=source,
+        normalize={"norm_obs": True, "norm_reward": False, **normalize},
         parameters=parameters,
         n_timesteps=int(float(entry.get("n_timesteps", 50_000))),
         prior=str(wrapper.get("prior", "hold")),
         action_scale=float(wrapper.get("action_scale", 0.1)),
         leak_time=float(wrapper.get("leak_time", 2.0)),
         randomize_task=bool(wrapper.get("randomize_task", True)),
+        task_space=bool(wrapper.get("task_space", False)),
     )

@@ -10,7 +10,10 @@ A learned policy therefore acts through an interface, the same in training and i
   action a memoryless policy cannot represent (the platforms' steady offset under a payload error,
   the isolator's integral force feedback); for the isolator, also a 1 Hz high-pass of the force
   sensors that removes the preload, as the IFF baseline does;
-- **action**: ``u = clip(prior(obs) + scale · a)`` with ``a`` in [-1, 1]. The prior is ``"hold"``
+- **action**: ``u = clip(prior(obs) + scale · a)`` with ``a`` in [-1, 1] (or, with
+  ``task_space=True`` on the platforms, ``a`` a platform wrench in units of ``wrench_scale``,
+  turned into leg forces or servo torques through the nominal Jacobian at the measured pose, the
+  operational-space action of robot learning). The prior is ``"hold"``
   (the holding effort: gravity compensation at home on the platforms, g(q) of the measured pose on
   the PUMA, zero on the isolator, whose springs carry the payload) for a pure-RL agent, or a
   baseline's action for a residual agent. ``scale`` is a fraction of the env's action range.
@@ -49,6 +52,8 @@ class Interface:
         Fraction of the action range the learned correction may span, in (0, 2].
     leak_time : float
         Time constant of the leaky error integrals, s.
+    task_space : bool
+        Read the correction as a platform wrench (platform interfaces only).
     """
 
     #: (block, scale) pairs of the memoryless features; a subclass documents each scale's unit
@@ -59,7 +64,17 @@ class Interface:
     #: which makes them the errors' recent mean)
     integral_time: float | None = None
 
-    def __init__(self, env: gym.Env, prior: str = "hold", action_scale: float = 0.1, leak_time: float = 2.0):
+    #: force (N) and torque (N m) of a unit task-space correction (platform interfaces)
+    wrench_scale: tuple[float, float] | None = None
+
+    def __init__(
+        self,
+        env: gym.Env,
+        prior: str = "hold",
+        action_scale: float = 0.1,
+        leak_time: float = 2.0,
+        task_space: bool = False,
+    ):
         base = env.unwrapped
         mode = getattr(base, "observation_mode", None)
         if self.observation_modes and mode not in self.observation_modes:
@@ -71,6 +86,9 @@ class Interface:
             raise ValueError(f"action_scale must be in (0, 2], got {action_scale}")
         if not (math.isfinite(leak_time) and leak_time > 0.0):
             raise ValueError(f"leak_time must be positive, got {leak_time}")
+        if task_space and self.wrench_scale is None:
+            raise ValueError(f"{type(self).__name__} has no task-space (wrench) actions")
+        self.task_space = bool(task_space)
         self.env = env
         self.model = base.model
         self.layout: dict[str, slice] = dict(base.observation_layout)
@@ -102,6 +120,10 @@ class Interface:
         """The normalised holding action for this observation."""
         return np.zeros(self.action_size)
 
+    def wrench_action(self, obs: np.ndarray, wrench: np.ndarray) -> np.ndarray:
+        """The normalised action that puts ``wrench`` (N, N m, world) on the platform."""
+        raise NotImplementedError
+
     # -------------------------------------------------------------- the interface
     def reset(self) -> None:
         """Forget the memory (call at every episode start)."""
@@ -130,7 +152,14 @@ class Interface:
     def action(self, obs: np.ndarray, correction: np.ndarray) -> np.ndarray:
         """``clip(prior(obs) + scale · correction)``, the env action."""
         a = np.clip(np.asarray(correction, dtype=np.float64), -1.0, 1.0)
-        return np.clip(self.prior(obs) + self.action_scale * a, -1.0, 1.0).astype(np.float32)
+        if self.task_space:
+            assert self.wrench_scale is not None
+            force, torque = self.wrench_scale
+            wrench = np.concatenate((force * a[:3], torque * a[3:]))
+            delta = self.wrench_action(np.asarray(obs, dtype=np.float64), wrench)
+        else:
+            delta = self.action_scale * a
+        return np.clip(self.prior(obs) + delta, -1.0, 1.0).astype(np.float32)
 
 
 class PostureInterface(Interface):
@@ -138,9 +167,18 @@ class PostureInterface(Interface):
     error 0.01 rad, velocity 0.1 m/s, angular velocity 0.1 rad/s, reference position about home
     50 mm, reference roll/pitch/yaw 0.05 rad, reference velocity 0.1 m/s and angular velocity
     0.1 rad/s, reference accelerations 1 m/s² and 1 rad/s², leg lengths about home 50 mm. Memory:
-    the position and orientation errors. Hold: the statics leg forces at home."""
+    the position and orientation errors. Hold: the statics leg forces at home. Task-space unit:
+    600 N and 100 N m (4 m/s² and 8 rad/s² on the nominal platform)."""
 
     observation_modes = ("pose",)
+    wrench_scale = (600.0, 100.0)
+
+    def wrench_action(self, obs: np.ndarray, wrench: np.ndarray) -> np.ndarray:
+        from stewart_gym.envs.stewart_posture import pose_from_observation
+
+        position, rotation = pose_from_observation(obs, self.layout)
+        jacobian = self.model.geometry.jacobian(position, rotation)
+        return np.linalg.solve(jacobian.T, wrench) / self.model.force_limit
 
     def errors(self, obs: np.ndarray) -> np.ndarray:
         return np.concatenate(
@@ -178,9 +216,17 @@ class ServoInterface(Interface):
     0.05 m/s, angular velocity 0.5 rad/s, reference position about home 10 mm, reference velocity
     0.05 m/s and angular velocity 0.5 rad/s, reference accelerations 0.5 m/s² and 5 rad/s², servo
     angles about home 0.3 rad, servo rates 3 rad/s. Memory: the pose errors. Hold: the servo
-    command that holds the platform at home."""
+    command that holds the platform at home. Task-space unit: 6 N and 0.01 N m (5 m/s² and
+    30 rad/s² on the nominal platform)."""
 
     observation_modes = ("pose",)
+    wrench_scale = (6.0, 0.01)
+
+    def wrench_action(self, obs: np.ndarray, wrench: np.ndarray) -> np.ndarray:
+        position = _block(obs, self.layout, "position")
+        rotation = quaternion_to_matrix(_unit(_block(obs, self.layout, "quaternion")))
+        torques = self.model.geometry.wrench_to_servo_torques(position, rotation, wrench)
+        return torques / self.model.servo.stall_torque
 
     def errors(self, obs: np.ndarray) -> np.ndarray:
         b = lambda name: _block(obs, self.layout, name)  # noqa: E731
@@ -288,10 +334,14 @@ def env_name(env: gym.Env) -> str:
 
 
 def make_interface(
-    env: gym.Env, prior: str = "hold", action_scale: float = 0.1, leak_time: float = 2.0
+    env: gym.Env,
+    prior: str = "hold",
+    action_scale: float = 0.1,
+    leak_time: float = 2.0,
+    task_space: bool = False,
 ) -> Interface:
     """The interface of ``env``'s family; ``ValueError`` for an env without one."""
     name = env_name(env)
     if name not in INTERFACES:
         raise ValueError(f"no learning interface for {name}; known: {', '.join(INTERFACES)}")
-    return INTERFACES[name](env, prior=prior, action_scale=action_scale, leak_time=leak_time)
+    return INTERFACES[name](env, prior, action_scale, leak_time, task_space)

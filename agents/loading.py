@@ -93,6 +93,7 @@ def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
         leak_time=float(interface["leak_time"]),
         normalizer=normalizer,
         name=name or path.name,
+        task_space=bool(interface.get("task_space", False)),
     )
 
 

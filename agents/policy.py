@@ -24,7 +24,7 @@ class AgentPolicy:
         The trained network.
     env : gymnasium.Env
         The env it will drive.
-    prior, action_scale, leak_time
+    prior, action_scale, leak_time, task_space
         The interface it was trained with (from its metadata).
     normalizer : VecNormalize or None
         Observation statistics saved with the agent (``normalize_obs`` is applied), or None.
@@ -41,9 +41,10 @@ class AgentPolicy:
         leak_time: float,
         normalizer: Any = None,
         name: str = "agent",
+        task_space: bool = False,
     ) -> None:
         self.model = model
-        self.interface: Interface = make_interface(env, prior, action_scale, leak_time)
+        self.interface: Interface = make_interface(env, prior, action_scale, leak_time, task_space)
         self.normalizer = normalizer
         self.name = name
         expected = model.observation_space.shape

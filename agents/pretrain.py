@@ -26,9 +26,9 @@ class Recipe:
 ALL_SCENARIOS = ("nominal", "disturbance", "uncertainty", "noise")
 
 RECIPES: tuple[Recipe, ...] = (
-    Recipe("StewartPosture-v0", "sac", "SAC", 120_000),
-    Recipe("StewartPosture-v0", "residual_sac", "SAC", 80_000, "fl_lqr", ALL_SCENARIOS),
-    Recipe("StewartServo-v0", "sac", "SAC", 120_000),
+    Recipe("StewartPosture-v0", "ppo", "PPO", 1_000_000),
+    Recipe("StewartPosture-v0", "residual_ppo", "PPO", 200_000, "fl_lqr", ALL_SCENARIOS),
+    Recipe("StewartServo-v0", "ppo", "PPO", 700_000),
     Recipe("StewartServo-v0", "residual_sac", "SAC", 80_000, "fl_lqr", ALL_SCENARIOS),
     Recipe("Puma560Tracking-v0", "sac", "SAC", 120_000),
     Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 80_000, "computed_torque", ALL_SCENARIOS),

@@ -53,18 +53,26 @@ def _make_training_env(
     return Monitor(LearningWrapper(env, randomize_task=randomize, **interface))
 
 
+def _last_linear(module: Any) -> Any:
+    import torch.nn as nn
+
+    linears = [m for m in module.modules() if isinstance(m, nn.Linear)]
+    return linears[-1]
+
+
 def _zero_last_layer(model: Any, algorithm: str) -> None:
     """Start the learned correction at exactly zero, so training starts at the prior."""
     import torch
 
     with torch.no_grad():
         if algorithm == "SAC":
-            layers = [model.actor.mu]
+            modules = [model.actor.mu]
         elif algorithm == "TD3":
-            layers = [model.actor.mu[-2], model.actor_target.mu[-2]]
+            modules = [model.actor.mu, model.actor_target.mu]
         else:
-            layers = [model.policy.action_net]
-        for layer in layers:
+            modules = [model.policy.action_net]
+        for module in modules:
+            layer = _last_linear(module)
             layer.weight.zero_()
             layer.bias.zero_()
 
@@ -249,13 +257,15 @@ def train_agent(
         "prior": prior,
         "action_scale": float(action_scale if action_scale is not None else config.action_scale),
         "leak_time": config.leak_time,
+        "task_space": config.task_space,
     }
     kwargs = {**(baselines.env_kwargs_for(prior, env_id) if prior != "hold" else {}), **(env_kwargs or {})}
     factories = [
         (lambda s=s: _make_training_env(env_id, kwargs, s, interface, randomize=config.randomize_task))
         for s in scenarios
     ]
-    venv = VecNormalize(DummyVecEnv(factories), norm_obs=True, norm_reward=False, clip_obs=10.0)
+    gamma = float(config.parameters.get("gamma", 0.99))
+    venv = VecNormalize(DummyVecEnv(factories), **config.normalize, clip_obs=10.0, gamma=gamma)
     venv.seed(seed)
     params = {**config.parameters, **overrides}
     noise_std = params.pop("action_noise_std", None)

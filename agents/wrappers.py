@@ -53,7 +53,7 @@ class LearningWrapper(gym.Wrapper):
     ----------
     env : gymnasium.Env
         A stewart_gym env.
-    prior, action_scale, leak_time
+    prior, action_scale, leak_time, task_space
         As for :func:`agents.interface.make_interface`.
     randomize_task : bool
         Draw the training tasks described in the module docstring at every reset.
@@ -66,9 +66,10 @@ class LearningWrapper(gym.Wrapper):
         action_scale: float = 0.1,
         leak_time: float = 2.0,
         randomize_task: bool = False,
+        task_space: bool = False,
     ) -> None:
         super().__init__(env)
-        self.interface = make_interface(env, prior=prior, action_scale=action_scale, leak_time=leak_time)
+        self.interface = make_interface(env, prior, action_scale, leak_time, task_space)
         size = self.interface.size
         self.observation_space = gym.spaces.Box(-FEATURE_CLIP, FEATURE_CLIP, (size,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, env.action_space.shape, np.float32)

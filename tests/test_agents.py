@@ -154,3 +154,48 @@ def test_training_input_is_validated(tmp_path) -> None:
     assert main(["train", "StewartPosture-v0", "--residual", "iff"]) == 2
     assert main(["train", "StewartPosture-v0", "--algo", "DQN"]) == 2
     assert main(["train", "StewartPosture-v0", "--scenarios", "windy"]) == 2
+
+
+#: main metric of each env (lower is better) and the factor by which a shipped agent must beat zero
+MAIN_METRIC = {
+    "stewart_gym/StewartPosture-v0": ("rmse_position_mm", 0.2),
+    "stewart_gym/StewartServo-v0": ("rmse_position_mm", 0.2),
+    "stewart_gym/Puma560Tracking-v0": ("rmse_joint_mrad", 0.5),
+    "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", 0.7),
+}
+
+
+def _shipped() -> list[tuple[str, str]]:
+    from agents.loading import pretrained_agents
+
+    return [(env_id, name) for env_id in ENV_IDS for name in pretrained_agents(env_id)]
+
+
+def test_every_env_ships_a_pure_and_a_residual_agent() -> None:
+    from agents.loading import pretrained_agents, read_metadata
+
+    for env_id in ENV_IDS:
+        priors = {
+            read_metadata(folder)["interface"]["prior"] for folder in pretrained_agents(env_id).values()
+        }
+        assert "hold" in priors, f"{env_id}: no pure-RL agent shipped"
+        assert priors - {"hold"}, f"{env_id}: no residual agent shipped"
+
+
+@pytest.mark.parametrize(("env_id", "name"), _shipped())
+def test_every_shipped_agent_loads_and_beats_zero(env_id: str, name: str) -> None:
+    from agents.loading import pretrained_agents
+
+    metric, factor = MAIN_METRIC[env_id]
+    folder = pretrained_agents(env_id)[name]
+    from agents.loading import agent_env_kwargs
+
+    env = gym.make(env_id, **agent_env_kwargs(folder))
+    agent = run_episode(env, load_agent(folder, env), seed=0)
+    zero = run_episode(env, baselines.make("zero", env), seed=0)
+    env.close()
+    assert agent.termination is None, f"{name} failed: {agent.termination}"
+    assert agent.metrics[metric] < factor * zero.metrics[metric], (
+        agent.metrics[metric],
+        zero.metrics[metric],
+    )

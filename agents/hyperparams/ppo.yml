@@ -5,41 +5,43 @@
 
 stewart_gym/StewartPosture-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 3e5
-  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  n_timesteps: !!float 1e6
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2.0)"
   learning_rate: !!float 3e-4
-  n_steps: 1024
-  batch_size: 64
+  n_steps: 2048
+  batch_size: 256
   n_epochs: 10
-  gamma: 0.98
+  gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
-  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  normalize: "{'norm_obs': True, 'norm_reward': True}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
         action_scale: 0.1
         leak_time: 2.0
         randomize_task: true
+        task_space: true
 
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 3e5
-  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  n_timesteps: !!float 1e6
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2.0)"
   learning_rate: !!float 3e-4
-  n_steps: 1024
-  batch_size: 64
+  n_steps: 2048
+  batch_size: 256
   n_epochs: 10
-  gamma: 0.98
+  gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
-  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  normalize: "{'norm_obs': True, 'norm_reward': True}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
         action_scale: 0.15
         leak_time: 2.0
         randomize_task: true
+        task_space: true
 
 stewart_gym/Puma560Tracking-v0:
   policy: 'MlpPolicy'

@@ -6,7 +6,7 @@
 stewart_gym/StewartPosture-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-3)"
   learning_rate: !!float 7.3e-4
   buffer_size: 200000
   batch_size: 256
@@ -16,6 +16,8 @@ stewart_gym/StewartPosture-v0:
   gamma: 0.98
   tau: 0.02
   ent_coef: 'auto_0.05'
+  use_sde: true
+  use_sde_at_warmup: true
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:

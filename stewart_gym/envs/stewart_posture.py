@@ -123,7 +123,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
     ## Rewards
     ``r = reward_alive + reward_position + reward_orientation + reward_effort``, each term in
     ``info`` (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
-    ``reward_position = K(|e_p|; 50 mm, 1 mm)``, ``reward_orientation = K(|e_R|; 5°, 0.1°)`` with
+    ``reward_position = K(|e_p|; 100 mm, 1 mm)``, ``reward_orientation = K(|e_R|; 10°, 0.1°)`` with
     ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)`` (true pose errors), and
     ``reward_effort = -0.05 mean(u²)``. Every step earns at least 0.95, so ending an episode early
     always lowers the return: staying alive pays more than terminating.
@@ -401,8 +401,8 @@ class StewartPostureEnv(SimEnv, EzPickle):
         info = {
             "time": self._t,
             "reward_alive": ALIVE_BONUS,
-            "reward_position": two_kernel(position_norm, 0.05, 0.001),
-            "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
+            "reward_position": two_kernel(position_norm, 0.1, 0.001),
+            "reward_orientation": two_kernel(orientation_norm, math.radians(10.0), math.radians(0.1)),
             "reward_effort": -0.05 * float(u @ u) / 6.0,
             "termination": termination,
             "position_error": true_position_error,

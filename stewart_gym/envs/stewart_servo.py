@@ -145,7 +145,7 @@ class StewartServoEnv(SimEnv, EzPickle):
     ## Rewards
     ``r = reward_alive + reward_position + reward_orientation + reward_effort``, each term in
     ``info`` (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
-    ``reward_position = K(|e_p|; 10 mm, 0.2 mm)``, ``reward_orientation = K(|e_R|; 5°, 0.1°)`` with
+    ``reward_position = K(|e_p|; 20 mm, 0.2 mm)``, ``reward_orientation = K(|e_R|; 10°, 0.1°)`` with
     ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)`` (true pose errors), and
     ``reward_effort = -0.05 mean((τ/τ_s)²)`` on the delivered servo torques. Every step earns at
     least 0.95, so ending an episode early always lowers the return.
@@ -401,8 +401,8 @@ class StewartServoEnv(SimEnv, EzPickle):
         info = {
             "time": self._t,
             "reward_alive": ALIVE_BONUS,
-            "reward_position": two_kernel(position_norm, 0.01, 0.0002),
-            "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
+            "reward_position": two_kernel(position_norm, 0.02, 0.0002),
+            "reward_orientation": two_kernel(orientation_norm, math.radians(10.0), math.radians(0.1)),
             "reward_effort": -0.05 * float(torques @ torques) / (6.0 * stall * stall),
             "termination": termination,
             "position_error": position_error,
