@@ -21,19 +21,18 @@ class Recipe:
     residual: str | None = None
     scenarios: tuple[str, ...] = ("nominal",)
     seed: int = 0
+    actor_warmup: int = 0
 
-
-ALL_SCENARIOS = ("nominal", "disturbance", "uncertainty", "noise")
 
 RECIPES: tuple[Recipe, ...] = (
-    Recipe("StewartPosture-v0", "ppo", "PPO", 1_000_000),
-    Recipe("StewartPosture-v0", "residual_ppo", "PPO", 200_000, "fl_lqr", ALL_SCENARIOS),
-    Recipe("StewartServo-v0", "ppo", "PPO", 700_000),
-    Recipe("StewartServo-v0", "residual_sac", "SAC", 80_000, "fl_lqr", ALL_SCENARIOS),
-    Recipe("Puma560Tracking-v0", "sac", "SAC", 120_000),
-    Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 80_000, "computed_torque", ALL_SCENARIOS),
-    Recipe("StewartVibration-v0", "sac", "SAC", 120_000),
-    Recipe("StewartVibration-v0", "residual_sac", "SAC", 80_000, "iff", ALL_SCENARIOS),
+    Recipe("StewartPosture-v0", "sac", "SAC", 150_000, actor_warmup=10_000),
+    Recipe("StewartPosture-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",)),
+    Recipe("StewartServo-v0", "sac", "SAC", 150_000, actor_warmup=10_000),
+    Recipe("StewartServo-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",)),
+    Recipe("Puma560Tracking-v0", "sac", "SAC", 120_000, actor_warmup=10_000),
+    Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
+    Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=10_000),
+    Recipe("StewartVibration-v0", "residual_sac", "SAC", 60_000, "iff", ("disturbance",)),
 )
 
 
@@ -46,6 +45,8 @@ def command(recipe: Recipe) -> list[str]:
     ]  # fmt: skip
     if recipe.residual:
         args += ["--residual", recipe.residual]
+    if recipe.actor_warmup:
+        args += ["--actor-warmup", str(recipe.actor_warmup)]
     return args
 
 

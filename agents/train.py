@@ -60,11 +60,18 @@ def _last_linear(module: Any) -> Any:
     return linears[-1]
 
 
-def _zero_last_layer(model: Any, algorithm: str) -> None:
-    """Start the learned correction at exactly zero, so training starts at the prior."""
+def _zero_last_layer(model: Any, algorithm: str, log_std_init: float | None = None) -> None:
+    """Start the learned correction at exactly zero, so training starts at the prior; for SAC
+    without gSDE, also start its exploration at ``exp(log_std_init)`` (SB3 applies
+    ``policy_kwargs["log_std_init"]`` only with gSDE), so that the first episodes explore about
+    the prior instead of shaking the machine apart."""
     import torch
 
     with torch.no_grad():
+        if algorithm == "SAC" and log_std_init is not None and not model.use_sde:
+            layer = _last_linear(model.actor.log_std)
+            layer.weight.zero_()
+            layer.bias.fill_(float(log_std_init))
         if algorithm == "SAC":
             modules = [model.actor.mu]
         elif algorithm == "TD3":
@@ -100,6 +107,11 @@ def evaluate_features(
     return float(np.mean(returns)), failures / len(returns), float(np.mean(lengths))
 
 
+def _set_actor_trainable(model: Any, trainable: bool) -> None:
+    for parameter in model.actor.parameters():
+        parameter.requires_grad_(trainable)
+
+
 def _callback(
     total: int,
     out: Path,
@@ -109,6 +121,7 @@ def _callback(
     eval_episodes: int,
     checkpoint_every: int,
     progress_s: float,
+    actor_warmup: int = 0,
 ) -> Any:
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -125,7 +138,13 @@ def _callback(
             self.next_checkpoint = checkpoint_every
             self.curve: list[tuple[int, float, float, float, float]] = []
 
+        def _on_training_start(self) -> None:
+            if actor_warmup > 0 and hasattr(self.model, "actor"):
+                _set_actor_trainable(self.model, False)
+
         def _on_step(self) -> bool:
+            if actor_warmup > 0 and self.num_timesteps == actor_warmup and hasattr(self.model, "actor"):
+                _set_actor_trainable(self.model, True)
             for info, done in zip(self.locals["infos"], self.locals["dones"], strict=True):
                 if done and "episode" in info:
                     self.returns.append(float(info["episode"]["r"]))
@@ -200,6 +219,7 @@ def train_agent(
     eval_episodes: int = 3,
     checkpoint_every: int = 20_000,
     progress_s: float = 10.0,
+    actor_warmup: int = 0,
     **overrides: Any,
 ) -> TrainingResult:
     """Train ``algorithm`` on ``env_id`` and save the agent folder ``path``.
@@ -228,6 +248,10 @@ def train_agent(
         for a residual prior).
     eval_every, eval_episodes, checkpoint_every, progress_s
         Evaluation, checkpoint and progress periods.
+    actor_warmup : int
+        Off-policy algorithms: steps during which only the critic learns (the actor, and so the
+        exploration about the prior, stays as initialised), so that the first actor updates
+        follow a critic that has seen the prior's behaviour instead of an untrained one.
     **overrides
         SB3 constructor keywords that replace the file's.
 
@@ -278,7 +302,7 @@ def train_agent(
         params.setdefault("train_freq", 1)
         params["gradient_steps"] = max(1, len(scenarios) // 2)
     model = getattr(sb3, algorithm)("MlpPolicy", venv, seed=seed, verbose=0, device="cpu", **params)
-    _zero_last_layer(model, algorithm)
+    _zero_last_layer(model, algorithm, params.get("policy_kwargs", {}).get("log_std_init"))
     out = Path(path)
     out.mkdir(parents=True, exist_ok=True)
     eval_env = [
@@ -302,6 +326,7 @@ def train_agent(
         "package_version": stewart_gym.__version__,
         "sb3_version": sb3.__version__,
         "torch_threads": torch.get_num_threads(),
+        "actor_warmup": actor_warmup,
     }
 
     def save(folder: Path, extra: dict[str, Any]) -> None:
@@ -325,7 +350,7 @@ def train_agent(
         (folder / METADATA_FILE).write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
 
     callback = _callback(
-        timesteps, out, save, eval_env, eval_every, eval_episodes, checkpoint_every, progress_s
+        timesteps, out, save, eval_env, eval_every, eval_episodes, checkpoint_every, progress_s, actor_warmup
     )
     model.learn(total_timesteps=timesteps, callback=callback)
     if callback.best[0] == -math.inf:  # no evaluation ran: the final agent is the saved one

@@ -356,6 +356,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         hyperparameter_file=args.hyperparams,
         eval_every=args.eval_every,
         checkpoint_every=args.checkpoint_every,
+        actor_warmup=args.actor_warmup,
     )
     print(
         f"saved {result.path} after {result.timesteps} steps in {result.seconds:.1f} s "
@@ -419,6 +420,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     train.add_argument("--eval-every", type=int, default=5000, metavar="STEPS")
     train.add_argument("--checkpoint-every", type=int, default=20_000, metavar="STEPS")
+    train.add_argument(
+        "--actor-warmup", type=int, default=0, metavar="STEPS", help="SAC/TD3: steps of critic-only learning"
+    )
     train.set_defaults(func=cmd_train)
 
     bench = sub.add_parser("bench", help="env speed and its ratio to bare physics stepping")

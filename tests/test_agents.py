@@ -94,16 +94,18 @@ def test_save_load_round_trip_keeps_predict_and_normalization(tmp_path) -> None:
     from agents.policy import AgentPolicy
 
     _train(tmp_path, POSTURE, "SAC")
-    with open(tmp_path / "vecnormalize.pkl", "rb") as f:
+    trained = tmp_path / "final"  # the agent after its gradient steps (the best one may be step 0)
+    with open(trained / "vecnormalize.pkl", "rb") as f:
         normalizer = pickle.load(f)
     assert np.any(normalizer.obs_rms.var != 1.0)  # statistics were learned and saved
     env = gym.make(POSTURE)
-    model = SAC.load(tmp_path / "model.zip", device="cpu")
-    meta = json.loads((tmp_path / "metadata.json").read_text())["interface"]
-    direct = AgentPolicy(model, env, meta["prior"], meta["action_scale"], meta["leak_time"], normalizer)
-    loaded = load_agent(tmp_path, env)
+    model = SAC.load(trained / "model.zip", device="cpu")
+    meta = json.loads((trained / "metadata.json").read_text())["interface"]
+    interface = (meta["prior"], meta["action_scale"], meta["leak_time"])
+    direct = AgentPolicy(model, env, *interface, normalizer, task_space=meta["task_space"])
+    loaded = load_agent(trained, env)
     np.testing.assert_array_equal(_actions(direct, POSTURE), _actions(loaded, POSTURE))
-    without = AgentPolicy(model, env, meta["prior"], meta["action_scale"], meta["leak_time"], None)
+    without = AgentPolicy(model, env, *interface, None, task_space=meta["task_space"])
     assert not np.array_equal(_actions(without, POSTURE), _actions(loaded, POSTURE))
     env.close()
 
@@ -120,6 +122,15 @@ def test_residual_with_zero_correction_reproduces_its_baseline(tmp_path, env_id:
     env.close()
     np.testing.assert_array_equal(with_agent.trajectory.actions, with_baseline.trajectory.actions)
     assert with_agent.metrics == with_baseline.metrics
+
+
+def test_domain_randomised_training_steps_one_env_per_scenario(tmp_path) -> None:
+    from stewart_gym.envs.scenarios import SCENARIOS
+
+    result = _train(tmp_path, "stewart_gym/StewartVibration-v0", "SAC", scenarios=SCENARIOS)
+    meta = json.loads((tmp_path / "metadata.json").read_text())
+    assert meta["training_scenarios"] == list(SCENARIOS)
+    assert result.timesteps >= 128  # four envs stepped together
 
 
 def test_loader_refuses_an_agent_of_another_env(tmp_path) -> None:

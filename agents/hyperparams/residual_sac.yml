@@ -5,17 +5,17 @@
 
 stewart_gym/StewartPosture-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 4e4
+  n_timesteps: !!float 6e4
   policy_kwargs: "dict(net_arch=[64, 64])"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 5000
+  learning_starts: 1000
   train_freq: 2
   gradient_steps: 1
-  gamma: 0.98
-  tau: 0.02
-  ent_coef: 'auto_0.01'
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
@@ -26,17 +26,17 @@ stewart_gym/StewartPosture-v0:
 
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 4e4
+  n_timesteps: !!float 6e4
   policy_kwargs: "dict(net_arch=[64, 64])"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 5000
+  learning_starts: 1000
   train_freq: 2
   gradient_steps: 1
-  gamma: 0.98
-  tau: 0.02
-  ent_coef: 'auto_0.01'
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
@@ -47,17 +47,17 @@ stewart_gym/StewartServo-v0:
 
 stewart_gym/Puma560Tracking-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 4e4
+  n_timesteps: !!float 6e4
   policy_kwargs: "dict(net_arch=[64, 64])"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 5000
+  learning_starts: 1000
   train_freq: 2
   gradient_steps: 1
-  gamma: 0.98
-  tau: 0.02
-  ent_coef: 'auto_0.01'
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
@@ -68,17 +68,17 @@ stewart_gym/Puma560Tracking-v0:
 
 stewart_gym/StewartVibration-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 4e4
+  n_timesteps: !!float 6e4
   policy_kwargs: "dict(net_arch=[64, 64])"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 5000
+  learning_starts: 1000
   train_freq: 2
   gradient_steps: 1
-  gamma: 0.98
-  tau: 0.02
-  ent_coef: 'auto_0.01'
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:

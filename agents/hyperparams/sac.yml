@@ -6,18 +6,16 @@
 stewart_gym/StewartPosture-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-3)"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 7.3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 1000
+  learning_starts: 256
   train_freq: 2
   gradient_steps: 1
   gamma: 0.98
   tau: 0.02
   ent_coef: 'auto_0.05'
-  use_sde: true
-  use_sde_at_warmup: true
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
@@ -25,15 +23,16 @@ stewart_gym/StewartPosture-v0:
         action_scale: 0.1
         leak_time: 2.0
         randomize_task: true
+        task_space: true
 
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 7.3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 1000
+  learning_starts: 256
   train_freq: 2
   gradient_steps: 1
   gamma: 0.98
@@ -46,15 +45,16 @@ stewart_gym/StewartServo-v0:
         action_scale: 0.15
         leak_time: 2.0
         randomize_task: true
+        task_space: true
 
 stewart_gym/Puma560Tracking-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 7.3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 1000
+  learning_starts: 256
   train_freq: 2
   gradient_steps: 1
   gamma: 0.98
@@ -71,11 +71,11 @@ stewart_gym/Puma560Tracking-v0:
 stewart_gym/StewartVibration-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 7.3e-4
   buffer_size: 200000
   batch_size: 256
-  learning_starts: 1000
+  learning_starts: 256
   train_freq: 2
   gradient_steps: 1
   gamma: 0.98
