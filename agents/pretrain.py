@@ -26,13 +26,13 @@ class Recipe:
 
 RECIPES: tuple[Recipe, ...] = (
     Recipe("StewartPosture-v0", "sac", "SAC", 150_000, actor_warmup=10_000),
-    Recipe("StewartPosture-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",)),
+    Recipe("StewartPosture-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",), actor_warmup=10_000),
     Recipe("StewartServo-v0", "sac", "SAC", 150_000, actor_warmup=10_000),
-    Recipe("StewartServo-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",)),
+    Recipe("StewartServo-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",), actor_warmup=10_000),
     Recipe("Puma560Tracking-v0", "sac", "SAC", 120_000, actor_warmup=10_000),
     Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=10_000),
-    Recipe("StewartVibration-v0", "residual_sac", "SAC", 60_000, "iff", ("disturbance",)),
+    Recipe("StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=10_000),
 )
 
 

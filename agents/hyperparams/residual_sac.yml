@@ -6,7 +6,7 @@
 stewart_gym/StewartPosture-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
@@ -27,7 +27,7 @@ stewart_gym/StewartPosture-v0:
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
@@ -68,8 +68,8 @@ stewart_gym/Puma560Tracking-v0:
 
 stewart_gym/StewartVibration-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 6e4
-  policy_kwargs: "dict(net_arch=[64, 64])"
+  n_timesteps: !!float 1.5e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
   learning_rate: !!float 3e-4
   buffer_size: 200000
   batch_size: 256
