@@ -22,6 +22,7 @@ import numpy as np
 
 from baselines.joint_kalman import JointKalmanFilter, design_joint_kalman
 from baselines.policy import BaselinePolicy
+from stewart_gym.validation import ConfigurationError
 
 VELOCITY_SOURCES = ("measured", "finite_difference")
 
@@ -70,14 +71,16 @@ class ComputedTorque(BaselinePolicy):
     ) -> None:
         super().__init__(env)
         if not (np.isfinite(natural_frequency) and natural_frequency > 0):
-            raise ValueError(f"natural_frequency must be > 0 rad/s, got {natural_frequency}")
+            raise ConfigurationError(f"natural_frequency must be > 0 rad/s, got {natural_frequency}")
         if not (np.isfinite(damping_ratio) and damping_ratio > 0):
-            raise ValueError(f"damping_ratio must be > 0, got {damping_ratio}")
+            raise ConfigurationError(f"damping_ratio must be > 0, got {damping_ratio}")
         if velocity not in VELOCITY_SOURCES:
-            raise ValueError(f"velocity must be one of {', '.join(VELOCITY_SOURCES)}; got {velocity!r}")
+            raise ConfigurationError(
+                f"velocity must be one of {', '.join(VELOCITY_SOURCES)}; got {velocity!r}"
+            )
         for name, value in (("kp", kp), ("kd", kd)):
             if value is not None and not np.all(np.asarray(value, dtype=float) > 0):
-                raise ValueError(f"{name} must be > 0, got {value!r}")
+                raise ConfigurationError(f"{name} must be > 0, got {value!r}")
         self.kp = np.broadcast_to(np.asarray(natural_frequency**2 if kp is None else kp, float), (6,)).copy()
         self.kd = np.broadcast_to(
             np.asarray(2 * damping_ratio * natural_frequency if kd is None else kd, float), (6,)

@@ -31,6 +31,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.validation import ConfigurationError
 
 HIGH_PASS_HZ = 1.0
 DERIVATIVE_TAU = 1.0e-3
@@ -60,11 +61,11 @@ def force_feedback_tf(
     """
     for name, value in (("p", p), ("i", i), ("d_ms", d_ms)):
         if not math.isfinite(value):
-            raise ValueError(f"{name} must be finite, got {value}")
+            raise ConfigurationError(f"{name} must be finite, got {value}")
     if not (math.isfinite(high_pass_hz) and high_pass_hz > 0):
-        raise ValueError(f"high_pass_hz must be > 0, got {high_pass_hz}")
+        raise ConfigurationError(f"high_pass_hz must be > 0, got {high_pass_hz}")
     if not (math.isfinite(tau) and tau > 0):
-        raise ValueError(f"tau must be > 0, got {tau}")
+        raise ConfigurationError(f"tau must be > 0, got {tau}")
     s = control.tf("s")
     wh = 2.0 * math.pi * high_pass_hz
     # (P + I/s + D s/(tau s + 1)) * (s/(s + wh))^2, written without the cancelling s
@@ -80,7 +81,7 @@ class DecentralizedForceFeedback(BaselinePolicy):
     def __init__(self, env: gym.Env, p: float = 0.0, i: float = 0.0, d_ms: float = 0.0) -> None:
         super().__init__(env)
         if "leg_forces" not in self.observation_layout:
-            raise ValueError("force feedback needs the leg_forces observation")
+            raise ConfigurationError("force feedback needs the leg_forces observation")
         self.gains = (float(p), float(i), float(d_ms))
         self.tf = force_feedback_tf(p, i, d_ms)
         passive_tf = control.minreal(control.feedback(self.tf, 1, sign=1), verbose=False)  # H / (1 - H)
@@ -125,7 +126,7 @@ class IntegralForceFeedback(DecentralizedForceFeedback):
 
     def __init__(self, env: gym.Env, gain: float = 200.0) -> None:
         if not (math.isfinite(gain) and gain >= 0):
-            raise ValueError(f"gain must be finite and >= 0, got {gain}")
+            raise ConfigurationError(f"gain must be finite and >= 0, got {gain}")
         super().__init__(env, i=-float(gain))
 
 

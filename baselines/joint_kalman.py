@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
+from stewart_gym.validation import ConfigurationError
+
 
 @dataclass(frozen=True)
 class JointKalmanDesign:
@@ -72,7 +74,7 @@ def design_joint_kalman(
         If a period or noise level is not positive and finite.
     """
     if not (np.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be > 0 s, got {dt}")
+        raise ConfigurationError(f"dt must be > 0 s, got {dt}")
     levels = {"acceleration_noise": acceleration_noise, "position_noise": position_noise}
     if velocity_noise is not None:
         levels["velocity_noise"] = velocity_noise
@@ -80,7 +82,7 @@ def design_joint_kalman(
     for name, value in levels.items():
         array = np.broadcast_to(np.asarray(value, dtype=float), (6,))
         if not (np.all(np.isfinite(array)) and np.all(array > 0)):
-            raise ValueError(f"{name} must be > 0 and finite, got {value!r}")
+            raise ConfigurationError(f"{name} must be > 0 and finite, got {value!r}")
         arrays[name] = array
     A = np.array([[1.0, dt], [0.0, 1.0]])
     B = np.array([[0.5 * dt * dt], [dt]])

@@ -12,6 +12,7 @@ import numpy as np
 from baselines.platform_state import read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.validation import ConfigurationError
 
 
 def leg_pid_gains(effective_mass: float, bandwidth: float) -> tuple[float, float, float, np.ndarray]:
@@ -47,7 +48,7 @@ def leg_pid_gains(effective_mass: float, bandwidth: float) -> tuple[float, float
     """
     for name, value in (("effective_mass", effective_mass), ("bandwidth", bandwidth)):
         if not (np.isfinite(value) and value > 0.0):
-            raise ValueError(f"{name} must be positive and finite, got {value}")
+            raise ConfigurationError(f"{name} must be positive and finite, got {value}")
     m, w = float(effective_mass), float(bandwidth)
     kp, ki, kd = 3.0 * m * w**2, m * w**3, 3.0 * m * w
     plant = control.tf([1.0], [m, 0.0, 0.0])

@@ -64,6 +64,8 @@ import control
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from stewart_gym.validation import ConfigurationError
+
 __all__ = [
     "SEED000_GAINS",
     "SEED000_PLATFORM_MASS",
@@ -104,37 +106,37 @@ def _matrix(value: ArrayLike, name: str) -> FloatArray:
     try:
         matrix = np.array(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real matrix, got {value!r}") from None
+        raise ConfigurationError(f"{name} must be a real matrix, got {value!r}") from None
     if matrix.ndim > 2:
-        raise ValueError(f"{name} must be at most 2-D, got shape {matrix.shape}")
+        raise ConfigurationError(f"{name} must be at most 2-D, got shape {matrix.shape}")
     matrix = np.atleast_2d(matrix)
     if not np.all(np.isfinite(matrix)):
-        raise ValueError(f"{name} must be finite")
+        raise ConfigurationError(f"{name} must be finite")
     return matrix
 
 
 def _require_shape(matrix: FloatArray, shape: tuple[int, int], name: str) -> None:
     if matrix.shape != shape:
-        raise ValueError(f"{name} must have shape {shape}, got {matrix.shape}")
+        raise ConfigurationError(f"{name} must have shape {shape}, got {matrix.shape}")
 
 
 def _scalar(value: float, name: str, *, minimum: float, strict: bool) -> float:
     try:
         result = float(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+        raise ConfigurationError(f"{name} must be a real number, got {value!r}") from None
     if not math.isfinite(result):
-        raise ValueError(f"{name} must be finite, got {value!r}")
+        raise ConfigurationError(f"{name} must be finite, got {value!r}")
     if result < minimum or (strict and result == minimum):
         relation = ">" if strict else ">="
-        raise ValueError(f"{name} must be {relation} {minimum:g}, got {value!r}")
+        raise ConfigurationError(f"{name} must be {relation} {minimum:g}, got {value!r}")
     return result
 
 
 def _symmetric(matrix: FloatArray, name: str) -> FloatArray:
     scale = max(1.0, float(np.max(np.abs(matrix))))
     if not np.allclose(matrix, matrix.T, rtol=0.0, atol=_TOLERANCE * scale):
-        raise ValueError(f"{name} must be symmetric")
+        raise ConfigurationError(f"{name} must be symmetric")
     return 0.5 * (matrix + matrix.T)
 
 
@@ -154,7 +156,7 @@ def _check_stabilizable(A: FloatArray, B: FloatArray) -> None:
         pencil = np.hstack((eigenvalue * np.eye(n) - A, B))
         singular_values = np.linalg.svd(pencil, compute_uv=False)
         if singular_values[-1] <= 1e-9 * scale:
-            raise ValueError(
+            raise ConfigurationError(
                 "(A + alpha*I, B) is not stabilizable: its mode at "
                 f"{complex(eigenvalue):.6g} cannot be moved by B, so no gain puts every pole "
                 "left of -alpha"
@@ -169,7 +171,7 @@ def _validated(
     n = A_.shape[0]
     _require_shape(A_, (n, n), "A")
     if B_.shape[0] != n:
-        raise ValueError(f"B must have {n} rows (the size of A), got shape {B_.shape}")
+        raise ConfigurationError(f"B must have {n} rows (the size of A), got shape {B_.shape}")
     m = B_.shape[1]
     Q_, R_ = _matrix(Q, "Q"), _matrix(R, "R")
     _require_shape(Q_, (n, n), "Q")
@@ -179,11 +181,11 @@ def _validated(
 
     smallest, tolerance = _min_eigenvalue(R_)
     if smallest <= tolerance:
-        raise ValueError(f"R must be positive definite, its smallest eigenvalue is {smallest:.6g}")
+        raise ConfigurationError(f"R must be positive definite, its smallest eigenvalue is {smallest:.6g}")
     if N is None:
         smallest, tolerance = _min_eigenvalue(Q_)
         if smallest < -tolerance:
-            raise ValueError(
+            raise ConfigurationError(
                 f"Q is indefinite (smallest eigenvalue {smallest:.6g}): the LQR cost is then not "
                 "bounded below and has no solution; Q must be positive semidefinite"
             )
@@ -192,7 +194,7 @@ def _validated(
     _require_shape(N_, (n, m), "N")
     smallest, tolerance = _min_eigenvalue(np.block([[Q_, N_], [N_.T, R_]]))
     if smallest < -tolerance:
-        raise ValueError(
+        raise ConfigurationError(
             "N makes the joint weight [[Q, N], [N^T, R]] indefinite (smallest eigenvalue "
             f"{smallest:.6g}); it must be positive semidefinite"
         )
@@ -320,7 +322,7 @@ def double_integrator(n_axes: int = 1, mass: float = 1.0) -> tuple[FloatArray, F
         If ``n_axes`` is not a positive integer or ``mass`` is not positive and finite.
     """
     if isinstance(n_axes, bool) or not isinstance(n_axes, (int, np.integer)) or n_axes < 1:
-        raise ValueError(f"n_axes must be a positive integer, got {n_axes!r}")
+        raise ConfigurationError(f"n_axes must be a positive integer, got {n_axes!r}")
     mass_ = _scalar(mass, "mass", minimum=0.0, strict=True)
     identity, zeros = np.eye(n_axes), np.zeros((n_axes, n_axes))
     A = np.block([[zeros, identity], [zeros, zeros]])

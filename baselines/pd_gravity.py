@@ -13,6 +13,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.validation import ConfigurationError
 
 
 class PDGravity(BaselinePolicy):
@@ -23,9 +24,9 @@ class PDGravity(BaselinePolicy):
     def __init__(self, env: gym.Env, natural_frequency: float = 8.0, damping_ratio: float = 1.0) -> None:
         super().__init__(env)
         if not (np.isfinite(natural_frequency) and natural_frequency > 0):
-            raise ValueError(f"natural_frequency must be > 0 rad/s, got {natural_frequency}")
+            raise ConfigurationError(f"natural_frequency must be > 0 rad/s, got {natural_frequency}")
         if not (np.isfinite(damping_ratio) and damping_ratio > 0):
-            raise ValueError(f"damping_ratio must be > 0, got {damping_ratio}")
+            raise ConfigurationError(f"damping_ratio must be > 0, got {damping_ratio}")
         inertia = np.diag(self.model.total_mass_matrix(self.model.home_position))
         self.kp = inertia * natural_frequency**2
         self.kd = inertia * 2 * damping_ratio * natural_frequency

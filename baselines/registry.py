@@ -8,6 +8,7 @@ from typing import Any
 import gymnasium as gym
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.validation import ConfigurationError
 
 #: baseline name -> (import path "module:Class", env names it drives, one-line description)
 _BASELINES: dict[str, tuple[str, tuple[str, ...], str]] = {
@@ -96,10 +97,10 @@ def make(name: str, env: gym.Env, **kwargs: Any) -> BaselinePolicy:
     env_id = base.spec.id if base.spec is not None else getattr(base, "env_name", type(base).__name__)
     if name not in _BASELINES:
         own = baselines_for(env_id) or list(_BASELINES)
-        raise ValueError(f"unknown policy {name!r} for {env_id}; baselines: {', '.join(own)}")
+        raise ConfigurationError(f"unknown policy {name!r} for {env_id}; baselines: {', '.join(own)}")
     path, envs, _ = _BASELINES[name]
     if "*" not in envs and _env_name(env_id) not in envs:
-        raise ValueError(f"policy {name!r} does not drive {env_id}; it drives {', '.join(envs)}")
+        raise ConfigurationError(f"policy {name!r} does not drive {env_id}; it drives {', '.join(envs)}")
     path = _ENV_CLASSES.get((name, _env_name(env_id)), path)
     module, cls = path.split(":")
     return getattr(importlib.import_module(module), cls)(env, **kwargs)

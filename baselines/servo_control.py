@@ -25,6 +25,7 @@ from baselines.platform_state import PlatformState
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.rotations import quaternion_to_matrix
 from stewart_gym.models.rss_kinematics import ReachError
+from stewart_gym.validation import ConfigurationError
 
 
 def servo_platform_state(observation: np.ndarray, layout: dict[str, slice]) -> PlatformState:
@@ -50,7 +51,7 @@ def servo_platform_state(observation: np.ndarray, layout: dict[str, slice]) -> P
 def _require_mode(env: gym.Env, mode: str, name: str) -> None:
     actual = getattr(env.unwrapped, "action_mode", None)
     if actual != mode:
-        raise ValueError(f"{name} needs action_mode={mode!r}, the env has action_mode={actual!r}")
+        raise ConfigurationError(f"{name} needs action_mode={mode!r}, the env has action_mode={actual!r}")
 
 
 class ServoFeedbackLinearizationLQR(BaselinePolicy):
@@ -81,7 +82,9 @@ class ServoFeedbackLinearizationLQR(BaselinePolicy):
     ) -> None:
         _require_mode(env, "torque", "fl_lqr")
         if getattr(env.unwrapped, "observation_mode", "pose") != "pose":
-            raise ValueError("fl_lqr needs observation='pose' (it feeds back the measured pose and twist)")
+            raise ConfigurationError(
+                "fl_lqr needs observation='pose' (it feeds back the measured pose and twist)"
+            )
         super().__init__(env)
         A, B = double_integrator(3)
         Q, R = q_weight * np.eye(6), r_weight * np.eye(3)

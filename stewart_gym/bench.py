@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from stewart_gym.validation import ConfigurationError
+
 
 @dataclass(frozen=True)
 class BenchResult:
@@ -49,7 +51,7 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
     BenchResult
     """
     if steps < 1 or repeats < 1 or chunk < 1:
-        raise ValueError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
+        raise ConfigurationError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
     base = env.unwrapped
     hold = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape)
     action = np.asarray(hold, dtype=np.float32)

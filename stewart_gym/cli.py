@@ -18,6 +18,7 @@ import stewart_gym
 from stewart_gym.envs import ENV_IDS, canonical_env_id
 from stewart_gym.envs.scenarios import SCENARIOS, check_scenario
 from stewart_gym.evaluation import Evaluation, evaluate, format_value, run_episode
+from stewart_gym.validation import ConfigurationError
 
 TABLE_METRICS = (
     "rmse_position_mm",
@@ -451,7 +452,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
         return int(args.func(args))
-    except (UsageError, ValueError) as error:
+    except (UsageError, ConfigurationError) as error:
+        # only bad input ends in one line; any other error (a LinAlgError in a run, say) keeps
+        # its traceback and exits 1
         print(f"stewart-gym: error: {error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

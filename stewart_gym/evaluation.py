@@ -19,6 +19,8 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
+from stewart_gym.validation import ConfigurationError
+
 AXES_POSITION = ("x", "y", "z")
 AXES_ORIENTATION = ("roll", "pitch", "yaw")
 
@@ -236,7 +238,7 @@ def evaluate(
 ) -> Evaluation:
     """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) in one env instance."""
     if episodes < 1:
-        raise ValueError(f"episodes must be >= 1, got {episodes}")
+        raise ConfigurationError(f"episodes must be >= 1, got {episodes}")
     env = make_env()
     try:
         policy = make_policy(env)

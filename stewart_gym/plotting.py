@@ -7,6 +7,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from stewart_gym.evaluation import Trajectory
+from stewart_gym.validation import ConfigurationError
 
 
 def _pyplot():
@@ -16,7 +17,7 @@ def _pyplot():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError as error:
-        raise ValueError("plotting needs matplotlib: pip install 'stewart-gym[plot]'") from error
+        raise ConfigurationError("plotting needs matplotlib: pip install 'stewart-gym[plot]'") from error
     return plt
 
 
@@ -105,10 +106,10 @@ def write_video(frames: Sequence[np.ndarray], path: str, fps: int = 30, every: i
     try:
         import imageio.v2 as imageio
     except ImportError as error:
-        raise ValueError("videos need imageio: pip install 'stewart-gym[plot]'") from error
+        raise ConfigurationError("videos need imageio: pip install 'stewart-gym[plot]'") from error
     chosen = [f for f in frames[::every] if f is not None]
     if not chosen:
-        raise ValueError("no frames to write (was the env created with render_mode='rgb_array'?)")
+        raise ConfigurationError("no frames to write (was the env created with render_mode='rgb_array'?)")
     rate = max(1, round(fps / every))
     if path.lower().endswith(".gif"):
         imageio.mimsave(path, chosen, duration=1.0 / rate, loop=0)
@@ -116,6 +117,6 @@ def write_video(frames: Sequence[np.ndarray], path: str, fps: int = 30, every: i
         try:
             imageio.mimsave(path, chosen, fps=rate)
         except (ValueError, RuntimeError, ImportError) as error:
-            raise ValueError(
+            raise ConfigurationError(
                 f"cannot write {path}: {error}; use a .gif name or install imageio-ffmpeg"
             ) from error

@@ -17,7 +17,9 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from stewart_gym.models.nominal import GRAVITY
 from stewart_gym.tasks.excitation import make_excitation
+from stewart_gym.validation import ConfigurationError
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 
@@ -64,7 +66,7 @@ def measure_transmissibility(
     policy: Any,
     frequencies_hz: Sequence[float],
     axis: str = "z",
-    amplitude: float = 0.05 * 9.81,
+    amplitude: float = 0.05 * GRAVITY,
     settle: float = 1.5,
     measure_periods: int = 10,
     min_measure: float = 0.2,
@@ -92,14 +94,14 @@ def measure_transmissibility(
         ``frequency_hz``, ``magnitude`` (|T|), ``magnitude_db`` and ``phase_deg`` lists.
     """
     if axis not in AXIS_INDEX:
-        raise ValueError(f"axis must be x, y or z; got {axis!r}")
+        raise ConfigurationError(f"axis must be x, y or z; got {axis!r}")
     base = env.unwrapped
     nyquist = 0.5 / base.dt
     freqs = [float(f) for f in frequencies_hz]
     if not freqs or any(not (math.isfinite(f) and 0.0 < f < nyquist) for f in freqs):
-        raise ValueError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
+        raise ConfigurationError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
     if not (math.isfinite(amplitude) and amplitude > 0):
-        raise ValueError(f"amplitude must be > 0, got {amplitude}")
+        raise ConfigurationError(f"amplitude must be > 0, got {amplitude}")
     k = AXIS_INDEX[axis]
     result: dict[str, list[float]] = {
         "frequency_hz": [],
@@ -130,7 +132,7 @@ def measure_transmissibility_multisine(
     policy: Any,
     frequencies_hz: Sequence[float],
     axis: str = "z",
-    amplitude: float = 0.05 * 9.81,
+    amplitude: float = 0.05 * GRAVITY,
     settle: float = 1.5,
     window: float = 2.0,
     seed: int = 0,
@@ -164,20 +166,20 @@ def measure_transmissibility_multisine(
     from stewart_gym.tasks.excitation import RandomExcitation, axis_direction
 
     if axis not in AXIS_INDEX:
-        raise ValueError(f"axis must be x, y or z; got {axis!r}")
+        raise ConfigurationError(f"axis must be x, y or z; got {axis!r}")
     base = env.unwrapped
     nyquist = 0.5 / base.dt
     freqs = np.asarray([float(f) for f in frequencies_hz])
     if freqs.size == 0 or np.any(~np.isfinite(freqs)) or np.any(freqs <= 0) or np.any(freqs >= nyquist):
-        raise ValueError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
+        raise ConfigurationError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
     if len(set(freqs.tolist())) != freqs.size:
-        raise ValueError(f"frequencies must be distinct, got {frequencies_hz}")
+        raise ConfigurationError(f"frequencies must be distinct, got {frequencies_hz}")
     if not (math.isfinite(window) and window > 0) or np.any(
         np.abs(freqs * window - np.round(freqs * window)) > 1e-9
     ):
-        raise ValueError(f"each frequency must be a multiple of 1/window = {1 / window:g} Hz")
+        raise ConfigurationError(f"each frequency must be a multiple of 1/window = {1 / window:g} Hz")
     if not (math.isfinite(amplitude) and amplitude > 0):
-        raise ValueError(f"amplitude must be > 0, got {amplitude}")
+        raise ConfigurationError(f"amplitude must be > 0, got {amplitude}")
     k = AXIS_INDEX[axis]
     phases = np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi, freqs.size)
     excitation = RandomExcitation(
@@ -246,11 +248,11 @@ def cmd_transmissibility(args: Any) -> int:
 
     env_id = canonical_env_id(args.env)
     if not env_id.endswith("StewartVibration-v0"):
-        raise ValueError(f"transmissibility needs StewartVibration-v0, got {env_id}")
+        raise ConfigurationError(f"transmissibility needs StewartVibration-v0, got {env_id}")
     if not (0 < args.fmin < args.fmax):
-        raise ValueError(f"need 0 < --fmin < --fmax, got {args.fmin}, {args.fmax}")
+        raise ConfigurationError(f"need 0 < --fmin < --fmax, got {args.fmin}, {args.fmax}")
     if args.points < 2:
-        raise ValueError(f"--points must be >= 2, got {args.points}")
+        raise ConfigurationError(f"--points must be >= 2, got {args.points}")
     freqs = np.geomspace(args.fmin, args.fmax, args.points)
     env = gym.make(env_id)
     try:

@@ -23,7 +23,9 @@ from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from gymnasium.utils.passive_env_checker import env_render_passive_checker
 
 from stewart_gym.envs.scenarios import SCENARIOS
+from stewart_gym.models.nominal import NominalModel
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.validation import ConfigurationError
 
 MakeEnv = Callable[..., gym.Env]
 
@@ -365,7 +367,7 @@ def test_bad_constructor_input_names_the_parameter(env_id: str, kwargs: dict[str
         kwargs = {name: "bogus"}
     if name not in _constructor_parameters(env_id):
         pytest.skip(f"env takes no {name!r} keyword")
-    with pytest.raises(ValueError, match=name):
+    with pytest.raises(ConfigurationError, match=name):
         gym.make(env_id, **kwargs)
 
 
@@ -428,6 +430,17 @@ def test_dt_is_the_control_step(env_id: str, make_env: MakeEnv) -> None:
 
 
 # ------------------------------------------------------------------------ model and scenarios
+def test_model_satisfies_the_nominal_model_protocol(env_id: str, make_env: MakeEnv) -> None:
+    model = make_env(env_id).unwrapped.model
+    assert isinstance(model, NominalModel)
+    assert model.substeps * model.physics_dt == pytest.approx(model.control_dt, rel=1e-12)
+    assert model.gravity == pytest.approx(9.81, rel=1e-3)
+    limits = np.asarray(model.effort_limits)
+    assert limits.shape == (6,) and np.all(limits > 0) and np.all(np.isfinite(limits))
+    assert model.effort_unit in ("N", "N m")
+    assert np.all(np.isfinite(model.home))
+
+
 def test_model_stays_nominal_while_uncertain_truth_differs(env_id: str, make_env: MakeEnv) -> None:
     nominal, uncertain = make_env(env_id), make_env(env_id, scenario="uncertainty")
     model = _stewart_model(nominal)

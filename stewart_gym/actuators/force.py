@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from stewart_gym.actuators.base import FloatArray, LegActuator
+from stewart_gym.validation import ConfigurationError
 
 
 class IdealForceActuator(LegActuator):
@@ -23,9 +24,9 @@ class IdealForceActuator(LegActuator):
 
     def __init__(self, force_limit: float, time_constant: float = 0.0) -> None:
         if not (math.isfinite(force_limit) and force_limit > 0.0):
-            raise ValueError(f"force_limit must be a positive finite force in N, got {force_limit}")
+            raise ConfigurationError(f"force_limit must be a positive finite force in N, got {force_limit}")
         if not (math.isfinite(time_constant) and time_constant >= 0.0):
-            raise ValueError(f"time_constant must be >= 0 s, got {time_constant}")
+            raise ConfigurationError(f"time_constant must be >= 0 s, got {time_constant}")
         self.force_limit = float(force_limit)
         self.time_constant = float(time_constant)
         self._target = np.zeros(6)

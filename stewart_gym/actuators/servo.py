@@ -18,55 +18,14 @@ are the servo angles and rates, and "forces" are the servo torques (N m).
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-
 import numpy as np
 
 from stewart_gym.actuators.base import FloatArray, LegActuator
+from stewart_gym.models.servo_spec import ServoSpec
+from stewart_gym.validation import one_of
 
 ACTION_MODES: tuple[str, ...] = ("torque", "angle")
-
-
-@dataclass(frozen=True)
-class ServoSpec:
-    """Constants of one servo (all six are identical).
-
-    Attributes
-    ----------
-    stall_torque : float
-        τ_s, N m (MG996R at 6 V: 1.079).
-    no_load_speed : float
-        ω_0, rad/s (MG996R at 6 V: 0.14 s/60° = 7.48).
-    position_gain : float
-        k_p of the built-in position loop, 1/rad: full duty at 1/k_p rad of error (20 → 2.9°).
-    angle_range : float
-        θ_max, rad: the angle command ``u = ±1`` is ``±θ_max``, and the mechanical range.
-    armature : float
-        Reflected rotor and gear inertia at the output shaft, kg m². Not on the datasheet: our
-        estimate for a ~1:200 train on a micro motor of ~5e-9 kg m².
-    """
-
-    stall_torque: float = 11.0 * 9.80665e-2
-    no_load_speed: float = math.radians(60.0) / 0.14
-    position_gain: float = 20.0
-    angle_range: float = math.radians(75.0)
-    armature: float = 2.0e-4
-
-    def __post_init__(self) -> None:
-        for name in ("stall_torque", "no_load_speed", "position_gain", "angle_range"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise ValueError(f"{name} must be positive and finite, got {value}")
-        if not (math.isfinite(self.armature) and self.armature >= 0.0):
-            raise ValueError(f"armature must be finite and >= 0, got {self.armature}")
-        if self.angle_range >= math.pi / 2:
-            raise ValueError(f"angle_range must be below pi/2 (arm vertical), got {self.angle_range}")
-
-    @property
-    def back_emf(self) -> float:
-        """k_e = τ_s / ω_0, N m s/rad."""
-        return self.stall_torque / self.no_load_speed
+__all__ = ["ACTION_MODES", "ServoActuator", "ServoSpec"]
 
 
 class ServoActuator(LegActuator):
@@ -75,8 +34,7 @@ class ServoActuator(LegActuator):
     needs_leg_state = True
 
     def __init__(self, spec: ServoSpec, mode: str = "torque") -> None:
-        if mode not in ACTION_MODES:
-            raise ValueError(f"action_mode must be one of {', '.join(ACTION_MODES)}; got {mode!r}")
+        one_of("action_mode", mode, ACTION_MODES)
         self.spec = spec
         self.mode = mode
         self.force_limit = spec.stall_torque

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import gymnasium as gym
 
+from stewart_gym.validation import ConfigurationError
+
 NAMESPACE = "stewart_gym"
 
 #: env name (without namespace) -> (entry point, max_episode_steps)
@@ -29,5 +31,5 @@ def canonical_env_id(name: str) -> str:
     """Accept an env id with or without the ``stewart_gym/`` prefix; raise ``ValueError`` if unknown."""
     env_id = name if name.startswith(f"{NAMESPACE}/") else f"{NAMESPACE}/{name}"
     if env_id not in ENV_IDS:
-        raise ValueError(f"unknown env {name!r}; known envs: {', '.join(ENV_IDS)}")
+        raise ConfigurationError(f"unknown env {name!r}; known envs: {', '.join(ENV_IDS)}")
     return env_id

@@ -23,6 +23,7 @@ from stewart_gym.tasks.joint_references import (
     SetPoint,
     make_joint_reference,
 )
+from stewart_gym.validation import ConfigurationError
 
 _REFERENCE_BLOCK = {
     "reference_positions": slice(12, 18),
@@ -184,12 +185,12 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         )  # fmt: skip
         self.scenario = check_scenario(scenario)
         if observation not in OBSERVATION_MODES:
-            raise ValueError(
+            raise ConfigurationError(
                 f"observation must be one of {', '.join(OBSERVATION_MODES)}; got {observation!r}"
             )
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
         if isinstance(reference, str) and reference not in JOINT_REFERENCE_NAMES:
-            raise ValueError(
+            raise ConfigurationError(
                 f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
             )
         if velocity_noise is None:
@@ -247,7 +248,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         elif isinstance(reference, str) and reference in JOINT_REFERENCE_NAMES:
             self.reference = make_joint_reference(reference, home, self.model.joint_limits, self.np_random)
         else:
-            raise ValueError(
+            raise ConfigurationError(
                 f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
             )
         q_d, qd_d, _ = self.reference.evaluate(0.0)
@@ -255,9 +256,11 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         q = self._option(options, "initial_position", default_q)
         qd = self._option(options, "initial_velocity", default_qd)
         if np.any(q <= self._low) or np.any(q >= self._high):
-            raise ValueError(f"initial_position {np.round(q, 4)} is outside the joint limits")
+            raise ConfigurationError(f"initial_position {np.round(q, 4)} is outside the joint limits")
         if np.any(np.abs(qd) > self.max_joint_velocity):
-            raise ValueError(f"initial_velocity {qd} exceeds max_joint_velocity {self.max_joint_velocity}")
+            raise ConfigurationError(
+                f"initial_velocity {qd} exceeds max_joint_velocity {self.max_joint_velocity}"
+            )
         self.sim.reset(q, qd)
         self._t = 0.0
         return self._observe(np.zeros(6))
@@ -268,7 +271,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             return np.array(default, dtype=float)
         value = np.asarray(options[name], dtype=float)
         if value.shape != (6,) or not np.all(np.isfinite(value)):
-            raise ValueError(f"{name} must be 6 finite values, got {options[name]!r}")
+            raise ConfigurationError(f"{name} must be 6 finite values, got {options[name]!r}")
         return value.copy()
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
+from stewart_gym.validation import ConfigurationError
 
 SCENARIOS: tuple[str, ...] = ("nominal", "disturbance", "uncertainty", "noise")
 
@@ -14,7 +15,7 @@ SCENARIOS: tuple[str, ...] = ("nominal", "disturbance", "uncertainty", "noise")
 def check_scenario(scenario: str) -> str:
     """Return ``scenario`` if it is a known scenario name, else raise ``ValueError``."""
     if scenario not in SCENARIOS:
-        raise ValueError(f"scenario must be one of {', '.join(SCENARIOS)}; got {scenario!r}")
+        raise ConfigurationError(f"scenario must be one of {', '.join(SCENARIOS)}; got {scenario!r}")
     return scenario
 
 

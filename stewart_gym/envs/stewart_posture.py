@@ -25,6 +25,7 @@ from stewart_gym.models.platform_model import LegMassProperties, StewartPlatform
 from stewart_gym.models.rotations import rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, make_reference
+from stewart_gym.validation import ConfigurationError
 
 POSE_LAYOUT: dict[str, slice] = {
     "position_error": slice(0, 3),
@@ -213,9 +214,11 @@ class StewartPostureEnv(SimEnv, EzPickle):
         )
         self.scenario = check_scenario(scenario)
         if observation not in ("pose", "leg_lengths"):
-            raise ValueError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
+            raise ConfigurationError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
         if isinstance(reference, str) and reference not in REFERENCE_NAMES:
-            raise ValueError(f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}")
+            raise ConfigurationError(
+                f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}"
+            )
         for name, value in (
             ("gap_tolerance", gap_tolerance),
             ("leg_length_noise", leg_length_noise),
@@ -249,7 +252,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
                     reference, self.model.home_position, np.random.default_rng(0), **self._reference_kwargs
                 )
             except TypeError as error:
-                raise ValueError(
+                raise ConfigurationError(
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
                 ) from None
         truth_scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
@@ -302,7 +305,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
         lengths = self.model.geometry.leg_lengths(position, rotation)
         low, high = self.model.stroke
         if not np.all(np.isfinite(lengths)) or np.any(lengths <= low) or np.any(lengths >= high):
-            raise ValueError(
+            raise ConfigurationError(
                 f"initial pose puts leg lengths {np.round(lengths, 4)} outside the stroke {self.model.stroke}"
             )
         self.sim.reset(position, rotation, velocity, angular_velocity)

@@ -9,7 +9,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator, ServoSpec
+from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import SimEnv
 from stewart_gym.envs.checks import common_keywords, normalized_action, positive, reset_options, vector_option
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
@@ -17,8 +17,10 @@ from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenar
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
+from stewart_gym.models.servo_spec import ServoSpec
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, StepReference, make_reference
+from stewart_gym.validation import ConfigurationError
 
 SERVO_REFERENCE_NAMES: tuple[str, ...] = ("regulation", *REFERENCE_NAMES)
 
@@ -213,7 +215,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         physics_dt: float = 0.001,
         platform_mass: float = 1.26,
         platform_inertia: tuple[float, float, float] = (1.705e-4, 1.705e-4, 3.408e-4),
-        stall_torque: float = 11.0 * 9.80665e-2,
+        stall_torque: float = ServoSpec.stall_torque,
         no_load_speed: float = math.radians(60.0) / 0.14,
         servo_armature: float = 2.0e-4,
         solver_iterations: int = 50,
@@ -241,11 +243,13 @@ class StewartServoEnv(SimEnv, EzPickle):
         )
         self.scenario = check_scenario(scenario)
         if observation not in ("pose", "servo_angles"):
-            raise ValueError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
+            raise ConfigurationError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
         if action_mode not in ACTION_MODES:
-            raise ValueError(f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}")
+            raise ConfigurationError(
+                f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}"
+            )
         if isinstance(reference, str) and reference not in SERVO_REFERENCE_NAMES:
-            raise ValueError(
+            raise ConfigurationError(
                 f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
             )
         positive("gap_tolerance", gap_tolerance)
@@ -298,7 +302,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         if reference == "regulation":
             return StepReference(home)
         if reference not in REFERENCE_NAMES:
-            raise ValueError(
+            raise ConfigurationError(
                 f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
             )
         return make_reference(reference, home, rng=self.np_random, **SERVO_REFERENCE_KWARGS[reference])
@@ -326,15 +330,17 @@ class StewartServoEnv(SimEnv, EzPickle):
         velocity = vector_option(options, "initial_velocity", np.zeros(3))
         angular_velocity = vector_option(options, "initial_angular_velocity", np.zeros(3))
         if np.linalg.norm(velocity) > _MAX_INITIAL_SPEED:
-            raise ValueError(f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}")
+            raise ConfigurationError(
+                f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}"
+            )
         if np.linalg.norm(angular_velocity) > _MAX_INITIAL_RATE:
-            raise ValueError(
+            raise ConfigurationError(
                 f"initial_angular_velocity must be at most {_MAX_INITIAL_RATE} rad/s, got {angular_velocity}"
             )
         try:
             self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)
         except ReachError as error:
-            raise ValueError(
+            raise ConfigurationError(
                 f"initial pose (initial_position, initial_rpy) is out of reach: {error}"
             ) from None
         self.reference = reference

@@ -26,6 +26,7 @@ from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
+from stewart_gym.validation import ConfigurationError
 
 _BOUNDS = {
     "leg_forces": 5000.0,
@@ -182,7 +183,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         )  # fmt: skip
         self.scenario = check_scenario(scenario)
         if observation not in _LAYOUTS:
-            raise ValueError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
+            raise ConfigurationError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
         one_of("excitation", excitation, EXCITATION_NAMES)
         one_of("axis", axis, AXIS_NAMES)
         for name, value in (
@@ -259,7 +260,9 @@ class StewartVibrationEnv(SimEnv, EzPickle):
             values["initial_position"] = values["initial_position"] - home
         for name, limit in _OPTION_LIMITS.items():
             if values[name] is not None and np.abs(values[name]).max() > limit:
-                raise ValueError(f"{name} must stay within {limit} of home/rest, got {options[name]!r}")
+                raise ConfigurationError(
+                    f"{name} must stay within {limit} of home/rest, got {options[name]!r}"
+                )
         rpy = values["initial_rpy"]
         self.excitation = excitation
         self.sim.reset(

@@ -33,6 +33,8 @@ import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
 from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.validation import ConfigurationError, positive, step_ratio
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -45,13 +47,6 @@ PAPER_MODES_HZ: dict[str, tuple[float, ...]] = {
     "torsion": (38.2003,),
 }
 AXES = ("x", "y", "z")
-
-
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not (math.isfinite(value) and value > 0.0):
-        raise ValueError(f"{name} must be positive and finite, got {value}")
-    return value
 
 
 @dataclass(frozen=True)
@@ -68,15 +63,17 @@ class PayloadProperties:
     com_offset: tuple[float, float, float]
 
     def __post_init__(self) -> None:
-        _positive("payload mass", self.mass)
+        positive("payload mass", self.mass)
         inertia = np.asarray(self.inertia, dtype=float)
         if inertia.shape != (3,) or np.any(~np.isfinite(inertia)) or np.any(inertia <= 0):
-            raise ValueError(f"payload inertia must be 3 positive principal moments, got {self.inertia}")
+            raise ConfigurationError(
+                f"payload inertia must be 3 positive principal moments, got {self.inertia}"
+            )
         if 2.0 * inertia.max() > inertia.sum():
-            raise ValueError(f"payload inertia breaks the triangle inequality: {self.inertia}")
+            raise ConfigurationError(f"payload inertia breaks the triangle inequality: {self.inertia}")
         offset = np.asarray(self.com_offset, dtype=float)
         if offset.shape != (3,) or np.any(~np.isfinite(offset)):
-            raise ValueError(f"payload com_offset must be 3 finite values, got {self.com_offset}")
+            raise ConfigurationError(f"payload com_offset must be 3 finite values, got {self.com_offset}")
 
 
 def seed003_payload() -> PayloadProperties:
@@ -124,11 +121,11 @@ class LegProperties:
     upper_mass: float = 0.02
 
     def __post_init__(self) -> None:
-        _positive("leg stiffness", self.stiffness)
+        positive("leg stiffness", self.stiffness)
         if not (math.isfinite(self.damping_ratio) and 0.0 <= self.damping_ratio < 1.0):
-            raise ValueError(f"damping_ratio must be in [0, 1), got {self.damping_ratio}")
-        _positive("lower_mass", self.lower_mass)
-        _positive("upper_mass", self.upper_mass)
+            raise ConfigurationError(f"damping_ratio must be in [0, 1), got {self.damping_ratio}")
+        positive("lower_mass", self.lower_mass)
+        positive("upper_mass", self.upper_mass)
 
 
 @dataclass(frozen=True)
@@ -145,24 +142,32 @@ class IsolatorModel:
     force_limit: float = 500.0
     control_dt: float = 0.001
     physics_dt: float = 0.00025
-    gravity: float = 9.81
+    gravity: float = GRAVITY
 
     def __post_init__(self) -> None:
-        _positive("base_mass", self.base_mass)
-        _positive("force_limit", self.force_limit)
-        control = _positive("control_dt", self.control_dt)
-        physics = _positive("physics_dt", self.physics_dt)
-        ratio = control / physics
-        if physics > control or abs(ratio - round(ratio)) > 1e-9 * ratio:
-            raise ValueError(f"physics_dt ({physics}) must divide control_dt ({control}) exactly")
+        positive("base_mass", self.base_mass)
+        positive("force_limit", self.force_limit)
+        step_ratio(self.control_dt, self.physics_dt)
         if not (math.isfinite(self.gravity) and self.gravity >= 0.0):
-            raise ValueError(f"gravity must be finite and >= 0, got {self.gravity}")
+            raise ConfigurationError(f"gravity must be finite and >= 0, got {self.gravity}")
 
     # ----------------------------------------------------------------- geometry at equilibrium
     @property
     def substeps(self) -> int:
         """Physics steps per control step."""
-        return int(round(self.control_dt / self.physics_dt))
+        return step_ratio(self.control_dt, self.physics_dt)
+
+    @property
+    def home(self) -> FloatArray:
+        """Home position of the payload's centre of mass, m (the nominal-model protocol's name)."""
+        return self.home_position
+
+    @property
+    def effort_limits(self) -> FloatArray:
+        """Actuator force of ``u = ±1`` per leg, N."""
+        return np.full(6, float(self.force_limit))
+
+    effort_unit = "N"
 
     @property
     def home_position(self) -> FloatArray:
@@ -254,7 +259,7 @@ class IsolatorModel:
         """
         a = np.asarray(base_acceleration, dtype=float)
         if a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise ValueError(f"base_acceleration must be 3 finite values, got {base_acceleration}")
+            raise ConfigurationError(f"base_acceleration must be 3 finite values, got {base_acceleration}")
         load = np.concatenate((-self.payload.mass * a, np.zeros(3)))
         x = np.linalg.solve(self.stiffness_matrix(), load)
         return self.jacobian() @ x
@@ -287,10 +292,10 @@ class IsolatorModel:
             ``T(j ω)`` for each frequency.
         """
         if axis not in AXES:
-            raise ValueError(f"axis must be one of x, y, z; got {axis!r}")
+            raise ConfigurationError(f"axis must be one of x, y, z; got {axis!r}")
         f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
         if f.ndim != 1 or np.any(~np.isfinite(f)) or np.any(f <= 0):
-            raise ValueError("frequencies_hz must be finite and > 0")
+            raise ConfigurationError("frequencies_hz must be finite and > 0")
         s = 2j * math.pi * f
         H = np.zeros_like(s) if feedback is None else np.asarray(feedback(s), dtype=complex)
         k, c = self.legs.stiffness, self.leg_damping

@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from stewart_gym.models.rotations import so3_exp
+from stewart_gym.validation import ConfigurationError
 
 __all__ = ["ForwardKinematicsError", "GeometryError", "StewartGeometry"]
 
@@ -33,7 +34,7 @@ _EYE3 = np.eye(3)
 _EYE3.setflags(write=False)
 
 
-class GeometryError(ValueError):
+class GeometryError(ConfigurationError):
     """An invalid or degenerate Stewart-platform geometry."""
 
 

@@ -12,13 +12,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.nominal import GRAVITY
 from stewart_gym.models.rotations import FloatArray
-
-
-def _positive(name: str, value: float) -> float:
-    if not (math.isfinite(value) and value > 0.0):
-        raise ValueError(f"{name} must be positive and finite, got {value}")
-    return float(value)
+from stewart_gym.validation import ConfigurationError, positive, step_ratio
 
 
 @dataclass(frozen=True)
@@ -40,8 +36,8 @@ class LegMassProperties:
 
     def __post_init__(self) -> None:
         for name in ("cylinder_mass", "cylinder_length", "rod_mass", "rod_length", "yoke_mass"):
-            _positive(name, getattr(self, name))
-        _positive("radius", self.radius)
+            positive(name, getattr(self, name))
+        positive("radius", self.radius)
 
 
 @dataclass(frozen=True)
@@ -61,44 +57,52 @@ class StewartPlatformModel:
     force_limit: float
     control_dt: float
     physics_dt: float
-    gravity: float = 9.81
+    gravity: float = GRAVITY
     home_position: FloatArray = field(default=None)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
-        _positive("platform_mass", self.platform_mass)
+        positive("platform_mass", self.platform_mass)
         inertia = np.asarray(self.platform_inertia, dtype=float)
         if inertia.shape != (3,) or not np.all(np.isfinite(inertia)) or np.any(inertia <= 0):
-            raise ValueError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
+            raise ConfigurationError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
         if 2.0 * inertia.max() > inertia.sum() * (1.0 + 1e-9):
-            raise ValueError(
+            raise ConfigurationError(
                 "platform_inertia breaks the triangle inequality (a principal moment exceeds the "
                 f"sum of the other two): {inertia}"
             )
         object.__setattr__(self, "platform_inertia", inertia)
         low, high = self.stroke
         if not (0.0 < low < high and math.isfinite(high)):
-            raise ValueError(f"stroke must be (min, max) leg lengths with 0 < min < max, got {self.stroke}")
-        _positive("force_limit", self.force_limit)
-        _positive("gravity", self.gravity)
-        _positive("control_dt", self.control_dt)
-        _positive("physics_dt", self.physics_dt)
-        ratio = self.control_dt / self.physics_dt
-        if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
-            raise ValueError(
-                f"physics_dt ({self.physics_dt}) must divide control_dt ({self.control_dt}) exactly"
+            raise ConfigurationError(
+                f"stroke must be (min, max) leg lengths with 0 < min < max, got {self.stroke}"
             )
+        positive("force_limit", self.force_limit)
+        positive("gravity", self.gravity)
+        step_ratio(self.control_dt, self.physics_dt)
         home = self.geometry.home_position if self.home_position is None else self.home_position
         object.__setattr__(self, "home_position", np.asarray(home, dtype=float).copy())
         home_lengths = self.geometry.leg_lengths(self.home_position, np.eye(3))
         if np.any(home_lengths <= low) or np.any(home_lengths >= high):
-            raise ValueError(
+            raise ConfigurationError(
                 f"home pose leg lengths {np.round(home_lengths, 4)} are outside the stroke {self.stroke}"
             )
 
     @property
     def substeps(self) -> int:
         """Physics steps per control step."""
-        return int(round(self.control_dt / self.physics_dt))
+        return step_ratio(self.control_dt, self.physics_dt)
+
+    @property
+    def home(self) -> FloatArray:
+        """Home position of the platform's centre of mass, m (the nominal-model protocol's name)."""
+        return self.home_position
+
+    @property
+    def effort_limits(self) -> FloatArray:
+        """Leg force of ``u = ±1`` per action channel, N."""
+        return np.full(6, float(self.force_limit))
+
+    effort_unit = "N"
 
     def inertia_world(self, rotation: FloatArray) -> FloatArray:
         """Platform inertia tensor about its centre of mass in world axes, ``R I Rᵀ``."""

@@ -21,9 +21,11 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.validation import ConfigurationError, step_ratio
+
 FloatArray = np.ndarray
 
-GRAVITY = 9.81
 #: Torque limits often quoted for the PUMA 560's motor fuses, N m.
 TORQUE_LIMITS = (56.0, 97.0, 52.0, 10.0, 10.0, 10.0)
 
@@ -125,20 +127,14 @@ class Puma560Model:
 
     def __post_init__(self) -> None:
         if len(self.links) != 6:
-            raise ValueError(f"links must hold 6 links, got {len(self.links)}")
-        for name in ("control_dt", "physics_dt"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be a positive number of seconds, got {value!r}")
-        ratio = self.control_dt / self.physics_dt
-        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-            raise ValueError(f"physics_dt {self.physics_dt} must divide control_dt {self.control_dt} exactly")
+            raise ConfigurationError(f"links must hold 6 links, got {len(self.links)}")
+        substeps = step_ratio(self.control_dt, self.physics_dt)
         if not (math.isfinite(self.payload_mass) and self.payload_mass >= 0.0):
-            raise ValueError(f"payload_mass must be >= 0 kg, got {self.payload_mass}")
+            raise ConfigurationError(f"payload_mass must be >= 0 kg, got {self.payload_mass}")
         limits = np.asarray(self.torque_limits, dtype=float)
         if limits.shape != (6,) or not np.all(np.isfinite(limits)) or np.any(limits <= 0):
-            raise ValueError(f"torque_limits must be 6 positive values, got {self.torque_limits}")
-        self.substeps = int(round(ratio))
+            raise ConfigurationError(f"torque_limits must be 6 positive values, got {self.torque_limits}")
+        self.substeps = substeps
         self.home_position = np.zeros(6)  # the qz pose, rad (joint space)
         self.torque_limit = limits
         self.d = np.array([link.d for link in self.links])
@@ -279,6 +275,18 @@ class Puma560Model:
         q = self._check_q(q, "q")
         qd = self._check_q(qd, "qd")
         return self._rnea(q, qd[None], np.zeros((1, 6)), np.array([self.gravity]))[0]
+
+    @property
+    def home(self) -> FloatArray:
+        """The qz pose, rad (the nominal-model protocol's name for ``home_position``)."""
+        return self.home_position
+
+    @property
+    def effort_limits(self) -> FloatArray:
+        """Joint torque of ``u = ±1`` per action channel, N m (``torque_limit``)."""
+        return self.torque_limit
+
+    effort_unit = "N m"
 
     def gravity_torques(self, q: FloatArray) -> FloatArray:
         """G(q): the joint torques that hold the arm still against gravity, N m."""

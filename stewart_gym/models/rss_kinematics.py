@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike
 
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.rotations import FloatArray, so3_exp
+from stewart_gym.validation import ConfigurationError
 
 __all__ = ["RSSGeometry", "ReachError"]
 
@@ -87,12 +88,12 @@ class RSSGeometry:
         self.stewart = StewartGeometry(servo_points, platform_points, home)
         d = np.array(arm_directions, dtype=float)
         if d.shape != (6, 3) or not np.all(np.isfinite(d)):
-            raise ValueError(f"arm_directions must be a finite (6, 3) array, got shape {d.shape}")
+            raise ConfigurationError(f"arm_directions must be a finite (6, 3) array, got shape {d.shape}")
         if np.abs(np.linalg.norm(d, axis=1) - 1.0).max() > 1e-9 or np.abs(d[:, 2]).max() > 1e-9:
-            raise ValueError("arm_directions must be horizontal unit vectors")
+            raise ConfigurationError("arm_directions must be horizontal unit vectors")
         for name, value in (("arm_length", arm_length), ("rod_length", rod_length)):
             if not (math.isfinite(value) and value > 0.0):
-                raise ValueError(f"{name} must be positive and finite, got {value}")
+                raise ConfigurationError(f"{name} must be positive and finite, got {value}")
         self.arm_directions = d
         self.servo_axes = _cross_rows(d, np.tile(_E_Z, (6, 1)))
         self.arm_length = float(arm_length)

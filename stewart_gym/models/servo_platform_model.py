@@ -15,17 +15,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from stewart_gym.actuators.servo import ServoSpec
+from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.rss_kinematics import RSSGeometry
-
-STANDARD_GRAVITY = 9.80665
-
-
-def _positive(name: str, value: float) -> float:
-    if not (math.isfinite(value) and value > 0.0):
-        raise ValueError(f"{name} must be positive and finite, got {value}")
-    return float(value)
+from stewart_gym.models.servo_spec import ServoSpec
+from stewart_gym.validation import ConfigurationError, positive, step_ratio
 
 
 @dataclass(frozen=True)
@@ -39,7 +33,7 @@ class ServoLegMasses:
 
     def __post_init__(self) -> None:
         for name in ("arm_mass", "cross_mass", "rod_mass"):
-            _positive(name, getattr(self, name))
+            positive(name, getattr(self, name))
 
 
 @dataclass(frozen=True)
@@ -57,31 +51,38 @@ class ServoPlatformModel:
     gravity: float = STANDARD_GRAVITY
 
     def __post_init__(self) -> None:
-        _positive("platform_mass", self.platform_mass)
+        positive("platform_mass", self.platform_mass)
         inertia = np.asarray(self.platform_inertia, dtype=float)
         if inertia.shape != (3,) or not np.all(np.isfinite(inertia)) or np.any(inertia <= 0):
-            raise ValueError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
+            raise ConfigurationError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
         if 2.0 * inertia.max() > inertia.sum() * (1.0 + 1e-9):
-            raise ValueError(f"platform_inertia breaks the triangle inequality: {inertia}")
+            raise ConfigurationError(f"platform_inertia breaks the triangle inequality: {inertia}")
         object.__setattr__(self, "platform_inertia", inertia)
-        _positive("gravity", self.gravity)
-        _positive("control_dt", self.control_dt)
-        _positive("physics_dt", self.physics_dt)
-        _positive("ball_joint_limit", self.ball_joint_limit)
-        ratio = self.control_dt / self.physics_dt
-        if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
-            raise ValueError(
-                f"physics_dt ({self.physics_dt}) must divide control_dt ({self.control_dt}) exactly"
-            )
+        positive("gravity", self.gravity)
+        positive("ball_joint_limit", self.ball_joint_limit)
+        step_ratio(self.control_dt, self.physics_dt)
 
     @property
     def substeps(self) -> int:
         """Physics steps per control step."""
-        return int(round(self.control_dt / self.physics_dt))
+        return step_ratio(self.control_dt, self.physics_dt)
 
     @property
     def home_position(self) -> FloatArray:
         return np.array(self.geometry.home_position)
+
+    @property
+    def home(self) -> FloatArray:
+        """Home position of the platform's centre of mass, m (the nominal-model protocol's name)."""
+        return self.home_position
+
+    @property
+    def effort_limits(self) -> FloatArray:
+        """Servo torque of ``u = ±1`` in torque mode, per action channel, N m (in angle mode
+        ``u = ±1`` is instead the angle target ``±servo.angle_range``)."""
+        return np.full(6, float(self.servo.stall_torque))
+
+    effort_unit = "N m"
 
     @property
     def arm_com_distance(self) -> float:

@@ -19,6 +19,7 @@ import numpy as np
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_exp, wxyz_to_xyzw
 from stewart_gym.sim.bullet_sim import BulletSim
 from stewart_gym.sim.quiet import pybullet
+from stewart_gym.validation import ConfigurationError
 
 
 @dataclass
@@ -137,9 +138,9 @@ class ClosedChainPlatformSim(BulletSim):
         """Change the simulated truth of the moving body (payload scenarios)."""
         inertia = np.asarray(inertia, dtype=float)
         if not (np.isfinite(mass) and mass > 0.0):
-            raise ValueError(f"platform mass must be positive, got {mass}")
+            raise ConfigurationError(f"platform mass must be positive, got {mass}")
         if inertia.shape != (3,) or np.any(inertia <= 0) or 2 * inertia.max() > inertia.sum():
-            raise ValueError(f"platform inertia must be 3 valid principal moments, got {inertia}")
+            raise ConfigurationError(f"platform inertia must be 3 valid principal moments, got {inertia}")
         self.client.changeDynamics(
             self._platform, -1, mass=float(mass), localInertiaDiagonal=inertia.tolist()
         )

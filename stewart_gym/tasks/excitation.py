@@ -14,28 +14,23 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.validation import ConfigurationError, one_of, positive
+
 FloatArray = NDArray[np.float64]
-G = 9.81
+G = GRAVITY  # the unit of the amplitudes below (0.05 g, ...)
 EXCITATION_NAMES: tuple[str, ...] = ("random", "sweep", "stepped_sine", "sine", "ramp", "none")
 AXIS_NAMES: tuple[str, ...] = ("x", "y", "z", "xyz")
 
 
 def axis_direction(axis: str) -> FloatArray:
     """Per-axis weights of an excitation along ``axis`` (each excited axis gets weight 1)."""
-    if axis not in AXIS_NAMES:
-        raise ValueError(f"axis must be one of {', '.join(AXIS_NAMES)}; got {axis!r}")
+    one_of("axis", axis, AXIS_NAMES)
     if axis == "xyz":
         return np.ones(3)
     out = np.zeros(3)
     out["xyz".index(axis)] = 1.0
     return out
-
-
-def _check_positive(name: str, value: float) -> float:
-    value = float(value)
-    if not (math.isfinite(value) and value > 0.0):
-        raise ValueError(f"{name} must be positive and finite, got {value}")
-    return value
 
 
 @dataclass(frozen=True)
@@ -163,14 +158,14 @@ def make_excitation(
     ``rng`` draws the phases of ``random`` (a fresh default generator when None).
     """
     if name not in EXCITATION_NAMES:
-        raise ValueError(f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {name!r}")
+        raise ConfigurationError(f"excitation must be one of {', '.join(EXCITATION_NAMES)}; got {name!r}")
     weights = axis_direction(axis)
     if name == "random":
-        f_low = _check_positive("f_low", params.pop("f_low", 5.0))
-        f_high = _check_positive("f_high", params.pop("f_high", 200.0))
-        df = _check_positive("df", params.pop("df", 1.0))
+        f_low = positive("f_low", params.pop("f_low", 5.0))
+        f_high = positive("f_high", params.pop("f_high", 200.0))
+        df = positive("df", params.pop("df", 1.0))
         if f_high <= f_low:
-            raise ValueError(f"f_high ({f_high}) must exceed f_low ({f_low})")
+            raise ConfigurationError(f"f_high ({f_high}) must exceed f_low ({f_low})")
         rng = np.random.default_rng() if rng is None else rng
         freqs = np.arange(f_low, f_high + 0.5 * df, df)
         phases = rng.uniform(0.0, 2.0 * math.pi, (3, freqs.size))
@@ -188,7 +183,7 @@ def make_excitation(
     try:
         return classes[name](name, axis, weights, **params)
     except TypeError as error:
-        raise ValueError(f"bad parameter for excitation {name!r}: {error}") from None
+        raise ConfigurationError(f"bad parameter for excitation {name!r}: {error}") from None
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from stewart_gym.validation import ConfigurationError
+
 FloatArray = np.ndarray
 
 #: names accepted by :func:`make_joint_reference`
@@ -24,7 +26,7 @@ TABLE2_SET_POINT = np.array([0.5, 0.5, 0.5, 0.0, 0.0, 0.0])
 def _vector(value: FloatArray, name: str) -> FloatArray:
     array = np.asarray(value, dtype=float)
     if array.shape != (6,) or not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be 6 finite values, got {value!r}")
+        raise ConfigurationError(f"{name} must be 6 finite values, got {value!r}")
     return array.copy()
 
 
@@ -67,9 +69,9 @@ class QuinticMove(JointReference):
         _vector(self.start, "start")
         _vector(self.goal, "goal")
         if not (math.isfinite(self.duration) and self.duration > 0):
-            raise ValueError(f"duration must be > 0 s, got {self.duration}")
+            raise ConfigurationError(f"duration must be > 0 s, got {self.duration}")
         if not (math.isfinite(self.t0) and self.t0 >= 0):
-            raise ValueError(f"t0 must be >= 0 s, got {self.t0}")
+            raise ConfigurationError(f"t0 must be >= 0 s, got {self.t0}")
 
     def evaluate(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
         start, goal = np.array(self.start, dtype=float), np.array(self.goal, dtype=float)
@@ -144,6 +146,6 @@ def make_joint_reference(
         return default_sines()
     if name == "random":
         if rng is None:
-            raise ValueError("reference 'random' needs a random generator")
+            raise ConfigurationError("reference 'random' needs a random generator")
         return random_move(start, np.asarray(limits, dtype=float), rng)
-    raise ValueError(f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {name!r}")
+    raise ConfigurationError(f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {name!r}")

@@ -35,6 +35,7 @@ from stewart_gym.models.rotations import (
     rpy_rate_matrix_derivative,
     rpy_to_matrix,
 )
+from stewart_gym.validation import ConfigurationError, finite, non_negative, positive
 
 __all__ = [
     "AXES",
@@ -97,39 +98,15 @@ class PoseSample:
 # ---------------------------------------------------------------------------------------------
 
 
-def _finite_float(value: float, name: str) -> float:
-    try:
-        result = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(result):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return result
-
-
-def _positive(value: float, name: str) -> float:
-    result = _finite_float(value, name)
-    if result <= 0.0:
-        raise ValueError(f"{name} must be positive, got {value!r}")
-    return result
-
-
-def _non_negative(value: float, name: str) -> float:
-    result = _finite_float(value, name)
-    if result < 0.0:
-        raise ValueError(f"{name} must be non-negative, got {value!r}")
-    return result
-
-
 def _vector3(value: ArrayLike, name: str) -> FloatArray:
     try:
         vector = np.array(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a sequence of 3 real numbers, got {value!r}") from None
+        raise ConfigurationError(f"{name} must be a sequence of 3 real numbers, got {value!r}") from None
     if vector.shape != (3,):
-        raise ValueError(f"{name} must have shape (3,), got shape {vector.shape}")
+        raise ConfigurationError(f"{name} must have shape (3,), got shape {vector.shape}")
     if not np.all(np.isfinite(vector)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
+        raise ConfigurationError(f"{name} must be finite, got {value!r}")
     return vector
 
 
@@ -310,7 +287,7 @@ class StepReference(PoseReference):
         super().__init__(home_position)
         self.position_offset = _vector3(position_offset, "position_offset")
         self.rpy_offset = _vector3(rpy_offset, "rpy_offset")
-        self.step_time = _finite_float(step_time, "step_time")
+        self.step_time = finite("step_time", step_time)
 
     def _position_rpy(self, t: float) -> _Motion:
         after = t >= self.step_time
@@ -348,11 +325,11 @@ class SineReference(PoseReference):
     ) -> None:
         super().__init__(home_position)
         if axis not in AXES:
-            raise ValueError(f"axis must be one of {AXES}, got {axis!r}")
+            raise ConfigurationError(f"axis must be one of {AXES}, got {axis!r}")
         self.axis = axis
-        self.amplitude = _finite_float(amplitude, "amplitude")
-        self.frequency_hz = _positive(frequency_hz, "frequency_hz")
-        self.phase = _finite_float(phase, "phase")
+        self.amplitude = finite("amplitude", amplitude)
+        self.frequency_hz = positive("frequency_hz", frequency_hz)
+        self.phase = finite("phase", phase)
         self._index = AXES.index(axis)
         self._omega = 2.0 * math.pi * self.frequency_hz
 
@@ -411,10 +388,10 @@ class CircleReference(PoseReference):
         heave_amplitude: float = 0.0,
     ) -> None:
         super().__init__(home_position)
-        self.radius = _positive(radius, "radius")
-        self.period = _positive(period, "period")
-        self.ramp_time = _non_negative(ramp_time, "ramp_time")
-        self.heave_amplitude = _finite_float(heave_amplitude, "heave_amplitude")
+        self.radius = positive("radius", radius)
+        self.period = positive("period", period)
+        self.ramp_time = non_negative("ramp_time", ramp_time)
+        self.heave_amplitude = finite("heave_amplitude", heave_amplitude)
         self._rate = 2.0 * math.pi / self.period
 
     def angle(self, t: float) -> tuple[float, float, float]:
@@ -479,8 +456,8 @@ class RotationReference(PoseReference):
         self.amplitudes_rad = _vector3(amplitudes_rad, "amplitudes_rad")
         self.frequencies_hz = _vector3(frequencies_hz, "frequencies_hz")
         if np.any(self.frequencies_hz <= 0.0):
-            raise ValueError(f"frequencies_hz must be positive, got {self.frequencies_hz}")
-        self.ramp_time = _non_negative(ramp_time, "ramp_time")
+            raise ConfigurationError(f"frequencies_hz must be positive, got {self.frequencies_hz}")
+        self.ramp_time = non_negative("ramp_time", ramp_time)
         self._angles = _SineSum(
             self.amplitudes_rad, 2.0 * math.pi * self.frequencies_hz, np.zeros(3), self.ramp_time
         )
@@ -523,8 +500,8 @@ class QuinticReference(PoseReference):
         super().__init__(home_position)
         self.position_offset = _vector3(position_offset, "position_offset")
         self.rpy_offset = _vector3(rpy_offset, "rpy_offset")
-        self.duration = _positive(duration, "duration")
-        self.start_time = _finite_float(start_time, "start_time")
+        self.duration = positive("duration", duration)
+        self.start_time = finite("start_time", start_time)
 
     def _position_rpy(self, t: float) -> _Motion:
         blend, first, second = _smoothstep((t - self.start_time) / self.duration)
@@ -579,16 +556,16 @@ class RandomReference(PoseReference):
     ) -> None:
         super().__init__(home_position)
         if not isinstance(rng, np.random.Generator):
-            raise ValueError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
-        self.max_translation = _non_negative(max_translation, "max_translation")
-        self.max_rotation = _non_negative(max_rotation, "max_rotation")
+            raise ConfigurationError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+        self.max_translation = non_negative("max_translation", max_translation)
+        self.max_rotation = non_negative("max_rotation", max_rotation)
         if isinstance(n_components, bool) or not isinstance(n_components, (int, np.integer)):
-            raise ValueError(f"n_components must be an integer, got {n_components!r}")
+            raise ConfigurationError(f"n_components must be an integer, got {n_components!r}")
         if n_components < 1:
-            raise ValueError(f"n_components must be at least 1, got {n_components}")
+            raise ConfigurationError(f"n_components must be at least 1, got {n_components}")
         self.n_components = int(n_components)
-        self.max_frequency_hz = _positive(max_frequency_hz, "max_frequency_hz")
-        self.ramp_time = _positive(ramp_time, "ramp_time")
+        self.max_frequency_hz = positive("max_frequency_hz", max_frequency_hz)
+        self.ramp_time = positive("ramp_time", ramp_time)
         self.amplitudes, self.frequencies_hz, self.phases = self._draw(rng)
         self._offsets = _SineSum(
             self.amplitudes, 2.0 * math.pi * self.frequencies_hz, self.phases, self.ramp_time
@@ -688,11 +665,11 @@ def make_reference(
     array([0., 0., 1.])
     """
     if name not in _CLASSES:
-        raise ValueError(f"unknown reference name {name!r}; valid names are {REFERENCE_NAMES}")
+        raise ConfigurationError(f"unknown reference name {name!r}; valid names are {REFERENCE_NAMES}")
     arguments = _default_kwargs(name)
     arguments.update(kwargs)
     if name == "random":
         if rng is None:
-            raise ValueError("rng must be a numpy.random.Generator for the 'random' reference")
+            raise ConfigurationError("rng must be a numpy.random.Generator for the 'random' reference")
         arguments["rng"] = rng
     return _CLASSES[name](home_position, **arguments)

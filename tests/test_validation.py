@@ -1,0 +1,135 @@
+"""The package's one validation module, its exception, and the CLI's exit-code rule."""
+
+from __future__ import annotations
+
+import ast
+import pathlib
+import subprocess
+import sys
+import types
+
+import numpy as np
+import pytest
+
+import stewart_gym
+from stewart_gym import cli
+from stewart_gym.models.isolator import IsolatorModel
+from stewart_gym.models.platform_model import LegMassProperties
+from stewart_gym.models.puma560 import Puma560Model
+from stewart_gym.models.servo_platform_model import ServoPlatformModel
+from stewart_gym.models.servo_spec import ServoSpec
+from stewart_gym.tasks.excitation import make_excitation
+from stewart_gym.tasks.references import CircleReference
+from stewart_gym.validation import (
+    ConfigurationError,
+    finite,
+    finite_vector,
+    non_negative,
+    one_of,
+    positive,
+    step_ratio,
+)
+
+PACKAGE = pathlib.Path(stewart_gym.__file__).parent
+
+
+def test_configuration_error_is_a_value_error() -> None:
+    assert issubclass(ConfigurationError, ValueError)
+
+
+@pytest.mark.parametrize(
+    ("check", "args", "message"),
+    [
+        (finite, ("x", float("nan")), "x must be finite"),
+        (finite, ("x", "1.0"), "x must be a real number"),
+        (positive, ("gain", 0.0), "gain must be positive"),
+        (non_negative, ("noise", -1e-9), "noise must be finite and >= 0"),
+        (one_of, ("mode", "c", ("a", "b")), "mode must be one of a, b"),
+        (finite_vector, ("q", [1.0, 2.0], 3), "q must be 3 finite values"),
+        (step_ratio, (0.01, 0.003), "physics_dt .* must divide control_dt"),
+        (step_ratio, (0.001, 0.01), "must divide"),
+        (step_ratio, (0.01, -0.001), "physics_dt must be positive"),
+    ],
+)
+def test_checks_raise_configuration_error_naming_the_parameter(check, args, message) -> None:
+    with pytest.raises(ConfigurationError, match=message):
+        check(*args)
+
+
+def test_checks_return_floats_and_the_step_ratio() -> None:
+    assert positive("x", np.float32(2.5)) == 2.5 and isinstance(positive("x", 2), float)
+    assert non_negative("x", 0) == 0.0 and one_of("m", "a", ("a",)) == "a"
+    assert step_ratio(0.01, 0.001) == 10 and step_ratio(0.001, 0.00025) == 4
+    assert finite_vector("v", (1, 2, 3), 3).tolist() == [1.0, 2.0, 3.0]
+
+
+@pytest.mark.parametrize(
+    "build",
+    [
+        lambda: LegMassProperties(rod_mass=0.0),
+        lambda: ServoSpec(stall_torque=-1.0),
+        lambda: ServoPlatformModel(control_dt=0.01, physics_dt=0.003),
+        lambda: Puma560Model(control_dt=0.01, physics_dt=0.003),
+        lambda: IsolatorModel(control_dt=0.001, physics_dt=0.0003),
+        lambda: CircleReference(np.zeros(3), radius=-1.0),
+        lambda: make_excitation("random", "w"),
+    ],
+    ids=[
+        "leg_masses",
+        "servo_spec",
+        "servo_model",
+        "puma_model",
+        "isolator_model",
+        "reference",
+        "excitation",
+    ],
+)
+def test_models_and_tasks_raise_configuration_error(build) -> None:
+    with pytest.raises(ConfigurationError):
+        build()
+
+
+def _imports(path: pathlib.Path) -> set[str]:
+    tree = ast.parse(path.read_text())
+    names: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            names.add(node.module)
+        elif isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+    return names
+
+
+@pytest.mark.parametrize("path", sorted((PACKAGE / "models").glob("*.py")), ids=lambda p: p.name)
+def test_models_import_no_upper_layer(path: pathlib.Path) -> None:
+    upper = ("stewart_gym.actuators", "stewart_gym.sim", "stewart_gym.envs", "stewart_gym.tasks", "pybullet")
+    assert not [name for name in _imports(path) if name.startswith(upper)]
+
+
+def test_cli_turns_only_configuration_errors_into_exit_2(monkeypatch, capsys) -> None:
+    def fail(error: Exception):
+        def func(args):
+            raise error
+
+        parser = types.SimpleNamespace(parse_args=lambda argv: types.SimpleNamespace(func=func))
+        monkeypatch.setattr(cli, "build_parser", lambda: parser)
+
+    fail(ConfigurationError("gain must be positive"))
+    assert cli.main([]) == 2
+    assert "stewart-gym: error: gain must be positive" in capsys.readouterr().err
+    fail(np.linalg.LinAlgError("Singular matrix"))  # a ValueError, but numerical: not bad input
+    with pytest.raises(np.linalg.LinAlgError):
+        cli.main([])
+
+
+def test_cli_numerical_error_exits_1_with_traceback(tmp_path) -> None:
+    script = (
+        "import sys, numpy as np\n"
+        "from stewart_gym import cli\n"
+        "def boom(args): raise np.linalg.LinAlgError('Singular matrix')\n"
+        "cli.cmd_list = boom\n"
+        "sys.exit(cli.main(['list']))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1
+    assert "Traceback" in done.stderr and "LinAlgError: Singular matrix" in done.stderr
