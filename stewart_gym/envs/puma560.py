@@ -296,7 +296,8 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
         q_d, qd_d, qdd_d = self.reference.evaluate(self._t)
-        q, qd = self.sim._q, self.sim._qd
+        state = self.sim.state
+        q, qd = state.joint_positions, state.joint_velocities
         q_meas, qd_meas = q, qd
         if self.scenario == "noise":
             rng = self.np_random

@@ -365,7 +365,8 @@ class StewartPostureEnv(SimEnv, EzPickle):
         assert self.reference is not None
         ref = self.reference.evaluate(self._t)
         sim = self.sim
-        true_p, true_r = sim._position, sim._rotation
+        state = sim.state
+        true_p, true_r = state.position, state.rotation
         true_position_error = true_p - ref.position
         true_orientation_error = so3_log(true_r @ ref.rotation.T)
         obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
@@ -374,9 +375,9 @@ class StewartPostureEnv(SimEnv, EzPickle):
             position_error = position - ref.position
             orientation_error = so3_log(rotation @ ref.rotation.T)
         else:
-            lengths, rates = sim._lengths, sim._rates
+            lengths, rates = state.drive_positions, state.drive_rates
             position_error, orientation_error = true_position_error, true_orientation_error
-            twist = (sim._velocity, sim._angular_velocity)
+            twist = (state.velocity, state.angular_velocity)
         if self.observation_mode == "pose":
             obs[0:3] = position_error
             obs[3:6] = orientation_error
@@ -395,7 +396,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
         gap = float(sim.loop_closure_gaps().max())
         position_norm = math.sqrt(float(true_position_error @ true_position_error))
         orientation_norm = math.sqrt(float(true_orientation_error @ true_orientation_error))
-        termination = self._termination(sim._lengths, gap, position_norm, orientation_norm, obs)
+        termination = self._termination(state.drive_positions, gap, position_norm, orientation_norm, obs)
         if termination == "divergence":
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
             position_norm = position_norm if math.isfinite(position_norm) else 1.0
@@ -421,7 +422,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
                     math.atan2(true_r[1, 0], true_r[0, 0]),
                 )
             ),
-            "leg_forces": sim._efforts.copy(),
+            "leg_forces": state.efforts.copy(),
             "loop_closure_gap": gap,
         }
         return obs, info

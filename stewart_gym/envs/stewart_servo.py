@@ -379,17 +379,18 @@ class StewartServoEnv(SimEnv, EzPickle):
         assert self.reference is not None
         ref = self.reference.evaluate(self._t)
         sim = self.sim
-        p, R = sim._position, sim._rotation
+        state = sim.state
+        p, R = state.position, state.rotation
         position_error = p - ref.position
         orientation_error = so3_log(R @ ref.rotation.T)
         quaternion = matrix_to_quaternion(R)
         obs = np.empty(44, dtype=np.float64)
         obs[0:3] = p
         obs[3:7] = quaternion
-        obs[7:10] = sim._velocity
-        obs[10:13] = sim._angular_velocity
-        obs[32:38] = sim._servo_angles
-        obs[38:44] = sim._servo_rates
+        obs[7:10] = state.velocity
+        obs[10:13] = state.angular_velocity
+        obs[32:38] = state.drive_positions
+        obs[38:44] = state.drive_rates
         if self.scenario == "noise":
             self._add_noise(obs, R)
         obs[13:16] = ref.position
@@ -402,7 +403,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         position_norm = math.sqrt(float(position_error @ position_error))
         orientation_norm = math.sqrt(float(orientation_error @ orientation_error))
         termination = self._termination(gap, position_norm, orientation_norm, obs)
-        torques = sim._efforts
+        torques = state.efforts
         stall = self.model.servo.stall_torque
         info = {
             "time": self._t,
@@ -418,7 +419,7 @@ class StewartServoEnv(SimEnv, EzPickle):
             "position": p.copy(),
             "rpy": matrix_to_rpy(R),
             "quaternion": quaternion,
-            "servo_angles": sim._servo_angles.copy(),
+            "servo_angles": state.drive_positions.copy(),
             "servo_torques": torques.copy(),
             "joint_torques": torques.copy(),
             "loop_closure_gap": gap,
@@ -439,19 +440,19 @@ class StewartServoEnv(SimEnv, EzPickle):
     def _termination(
         self, gap: float, position_error: float, orientation_error: float, obs: np.ndarray
     ) -> str | None:
-        sim = self.sim
+        state = self.sim.state
         if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
         if position_error > 0.05 or orientation_error > math.radians(30.0):
             return "divergence"
-        if float(np.abs(sim._servo_angles).max()) > self.model.servo.angle_range:
+        if float(np.abs(state.drive_positions).max()) > self.model.servo.angle_range:
             return "stroke_limit"
         geometry = self.model.geometry
-        rods = geometry.rod_vectors(sim._position, sim._rotation, sim._servo_angles)
+        rods = geometry.rod_vectors(state.position, state.rotation, state.drive_positions)
         rods /= np.linalg.norm(rods, axis=1)[:, None]
-        if float((rods @ sim._rotation[:, 2]).min()) < self._cos_joint:
+        if float((rods @ state.rotation[:, 2]).min()) < self._cos_joint:
             return "joint_limit"
-        theta = sim._servo_angles[:, None]
+        theta = state.drive_positions[:, None]
         tangent = -np.sin(theta) * geometry.arm_directions + np.cos(theta) * np.array([0.0, 0.0, 1.0])
         if float(np.abs(np.einsum("ij,ij->i", rods, tangent)).min()) < self._sin_singular:
             return "singularity"

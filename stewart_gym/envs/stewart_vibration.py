@@ -298,12 +298,13 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     # ------------------------------------------------------------------ internals
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         sim = self.sim
-        forces = sim.leg_forces()
-        acceleration = sim.payload_acceleration()
-        rate = sim.payload_angular_velocity()
-        deformation = sim.leg_deformations()
-        angular_acceleration = sim.payload_angular_acceleration()
-        base_acceleration = sim.base_acceleration()
+        state = sim.state
+        forces = state.leg_forces
+        acceleration = state.payload_acceleration
+        rate = state.payload_angular_velocity
+        deformation = state.leg_deformations
+        angular_acceleration = state.payload_angular_acceleration
+        base_acceleration = state.base_acceleration
         measured = [forces, acceleration, rate]
         if self.scenario == "noise":
             rng = self.np_random
@@ -312,7 +313,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         obs = np.concatenate(
             [*measured, deformation] if self.observation_mode == "forces_deformations" else measured
         )
-        offset, rotation = sim.payload_pose_relative()
+        offset, rotation = state.payload_offset, state.payload_rotation
         gap = float(sim.loop_closure_gaps().max())
         finite = bool(np.isfinite(obs).all()) and math.isfinite(gap)
         termination = None

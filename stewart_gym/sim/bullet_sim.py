@@ -14,8 +14,15 @@ import tempfile
 from collections.abc import Sequence
 
 import numpy as np
+from numpy.typing import NDArray
 
 from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
+
+
+def readonly(array: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``array`` marked read-only: a published state is never written, so readers need no copy."""
+    array.flags.writeable = False
+    return array
 
 
 class BulletSim:

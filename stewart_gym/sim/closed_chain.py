@@ -3,9 +3,10 @@ chain's last link pinned to one free platform body by a point-to-point constrain
 joint), actuators driving one joint per chain.
 
 The subclass builds the URDF text, names the driven joints and the chains' joint angles of a
-pose, and reads its leg-side state; this base loads the bodies, closes the loops, places the
-mechanism on a pose and twist, applies external wrenches on the platform, reads the platform
-state, and takes snapshots including the Python-side actuator and load state.
+pose; this base loads the bodies, closes the loops, places the mechanism on a pose and twist,
+applies external wrenches on the platform, publishes the state after every reset, step and
+restore as one immutable :class:`PlatformState` (``sim.state``), and takes snapshots including
+the Python-side actuator and load state.
 """
 
 from __future__ import annotations
@@ -17,9 +18,40 @@ from typing import Any
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_exp, wxyz_to_xyzw
-from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.bullet_sim import BulletSim, readonly
 from stewart_gym.sim.quiet import pybullet
 from stewart_gym.validation import ConfigurationError
+
+
+@dataclass(frozen=True)
+class PlatformState:
+    """What the simulated platform is doing, published as ``sim.state`` after every reset, step and
+    restore. Arrays are read-only, and each step publishes a new snapshot, so a reader may keep them.
+
+    Attributes
+    ----------
+    position, rotation
+        Platform centre-of-mass position (m, world) and rotation matrix (body to world).
+    velocity, angular_velocity
+        Platform linear (m/s) and angular (rad/s) velocity, world axes.
+    joint_positions
+        The three joint variables of each chain, (6, 3).
+    drive_positions, drive_rates
+        The driven joint of each chain: leg lengths (m) and rates (m/s) for U-P-S legs, servo
+        angles (rad) and rates (rad/s) for R-S-S legs.
+    efforts
+        Efforts the actuators applied during the last physics step: leg forces (N) or servo
+        torques (N m).
+    """
+
+    position: FloatArray
+    rotation: FloatArray
+    velocity: FloatArray
+    angular_velocity: FloatArray
+    joint_positions: FloatArray
+    drive_positions: FloatArray
+    drive_rates: FloatArray
+    efforts: FloatArray
 
 
 @dataclass
@@ -36,9 +68,8 @@ class PlatformSnapshot:
 class ClosedChainPlatformSim(BulletSim):
     """Base of the six-chain platform simulators (see the module docstring).
 
-    Subclasses set ``_driven`` (and what their kinematics need) before calling this constructor,
-    and implement :meth:`chain_joint_angles`, :meth:`_read_state` (which must call
-    :meth:`_read_platform`) and :meth:`_bare_efforts`.
+    Subclasses set ``_driven`` and ``_drive_column`` (and what their kinematics need) before
+    calling this constructor, and implement :meth:`chain_joint_angles` and :meth:`_bare_efforts`.
 
     Parameters
     ----------
@@ -65,6 +96,10 @@ class ClosedChainPlatformSim(BulletSim):
     rate_difference_step = 1e-6
     #: indices of the actuated joints, one per chain
     _driven: list[int]
+    #: which of a chain's three joint variables is the driven one
+    _drive_column: int
+    #: the state after the last reset, step or restore
+    state: PlatformState
 
     def __init__(
         self,
@@ -124,9 +159,6 @@ class ClosedChainPlatformSim(BulletSim):
     # ----------------------------------------------------------------- for the subclasses
     def chain_joint_angles(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
         """The three joint variables of each chain, (6, 3), of a platform pose."""
-        raise NotImplementedError
-
-    def _read_state(self) -> None:
         raise NotImplementedError
 
     def _bare_efforts(self, command: FloatArray) -> list[float]:
@@ -200,28 +232,37 @@ class ClosedChainPlatformSim(BulletSim):
             step_physics()
         self._read_state()
 
-    def _read_platform(self) -> None:
+    def _read_state(self) -> None:
+        """Read the chains and the platform from PyBullet and publish :attr:`state`."""
+        states = self._joint_states(self._legs, self._all_joints)
+        q = np.array([s[0] for s in states]).reshape(6, 3)
         position, orientation = self._base_pose(self._platform)
         velocity, angular_velocity = self._base_velocity(self._platform)
-        self._position = np.array(position)
-        self._rotation = np.array(self._quaternion_matrix(orientation)).reshape(3, 3)
-        self._velocity = np.array(velocity)
-        self._angular_velocity = np.array(angular_velocity)
+        self.state = PlatformState(
+            position=readonly(np.array(position)),
+            rotation=readonly(np.array(self._quaternion_matrix(orientation)).reshape(3, 3)),
+            velocity=readonly(np.array(velocity)),
+            angular_velocity=readonly(np.array(angular_velocity)),
+            joint_positions=readonly(q),
+            drive_positions=readonly(q[:, self._drive_column].copy()),
+            drive_rates=readonly(np.array([states[k][1] for k in self._driven])),
+            efforts=readonly(np.array(self._efforts, dtype=float)),
+        )
 
     # ----------------------------------------------------------------- accessors
     def platform_pose(self) -> tuple[FloatArray, FloatArray]:
         """Platform centre-of-mass position (m, world) and rotation matrix (body to world)."""
-        return self._position.copy(), self._rotation.copy()
+        return self.state.position.copy(), self.state.rotation.copy()
 
     def platform_twist(self) -> tuple[FloatArray, FloatArray]:
         """Platform linear velocity (m/s) and angular velocity (rad/s), both in world axes."""
-        return self._velocity.copy(), self._angular_velocity.copy()
+        return self.state.velocity.copy(), self.state.angular_velocity.copy()
 
     # ----------------------------------------------------------------- snapshots
     def save_state(self) -> PlatformSnapshot:
         """Snapshot of the whole simulation; release it with :meth:`discard_state`."""
         return PlatformSnapshot(
-            self.client.saveState(), self.actuator.get_state(), self._wrench.copy(), self._efforts.copy()
+            self.client.saveState(), self.actuator.get_state(), self._wrench.copy(), self.state.efforts.copy()
         )
 
     def restore_state(self, snapshot: PlatformSnapshot) -> None:

@@ -20,6 +20,7 @@ numbers as step by step), so the per-physics-step Python is the leg elements and
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from types import SimpleNamespace
 from typing import Any
 
@@ -27,7 +28,7 @@ import numpy as np
 
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, matrix_to_rpy, wxyz_to_xyzw
-from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.bullet_sim import BulletSim, readonly
 from stewart_gym.sim.quiet import pybullet
 from stewart_gym.sim.urdf_builder import leg_home_frames
 
@@ -116,6 +117,41 @@ def payload_urdf(mass: float, inertia: FloatArray) -> str:
     )
 
 
+@dataclass(frozen=True)
+class IsolatorState:
+    """What the simulated isolator is doing, published as ``sim.state`` after every reset and
+    control step; arrays are read-only and each step publishes a new snapshot.
+
+    Attributes
+    ----------
+    time
+        Physics steps since reset times ``physics_dt``, s.
+    leg_forces
+        Leg forces on the payload along each leg (N, compression positive), preload included: what
+        the collocated force sensors read, at the last physics step.
+    leg_deformations
+        Leg length minus its home length (m, extension positive).
+    payload_acceleration, base_acceleration
+        Mean centre-of-mass accelerations over the last control step (m/s², world).
+    payload_angular_acceleration
+        Mean payload angular acceleration over the last control step (rad/s², world).
+    payload_angular_velocity
+        Payload angular velocity (rad/s, world), what the IMU's gyroscope reads.
+    payload_offset, payload_rotation
+        Payload centre-of-mass position relative to the base, minus home (m), and its rotation.
+    """
+
+    time: float
+    leg_forces: FloatArray
+    leg_deformations: FloatArray
+    payload_acceleration: FloatArray
+    base_acceleration: FloatArray
+    payload_angular_acceleration: FloatArray
+    payload_angular_velocity: FloatArray
+    payload_offset: FloatArray
+    payload_rotation: FloatArray
+
+
 class IsolatorSim(BulletSim):
     """The isolator in its own PyBullet client.
 
@@ -167,6 +203,7 @@ class IsolatorSim(BulletSim):
             SimpleNamespace(geometry=model.geometry, home_position=model.geometry.home_position)
         )
         self._rest = model.leg_lengths()
+        self._home = model.home_position
         self._preload = (
             model.static_leg_forces() + model.legs.upper_mass * model.gravity * model.leg_directions()[:, 2]
         )
@@ -246,6 +283,7 @@ class IsolatorSim(BulletSim):
         self._payload_acc = np.zeros(3)
         self._base_acc = np.zeros(3)
         self._payload_angular_acc = np.zeros(3)
+        self._publish()
 
     def set_external_wrench(self, force: FloatArray, torque: FloatArray) -> None:
         """Force (N) and torque (N m), world axes, at the payload's centre of mass, every physics step."""
@@ -347,43 +385,55 @@ class IsolatorSim(BulletSim):
         self._payload_angular_acc = (self._payload_angular_velocity - self._last_angular) / interval
         self._last_velocities = (self._payload_velocity.copy(), self._base_velocity_now.copy())
         self._last_angular = self._payload_angular_velocity.copy()
+        self._publish()
+
+    def _publish(self) -> None:
+        self.state = IsolatorState(
+            time=self._t,
+            leg_forces=readonly(self._forces.copy()),
+            leg_deformations=readonly(self._lengths - self._rest),
+            payload_acceleration=readonly(self._payload_acc.copy()),
+            base_acceleration=readonly(self._base_acc.copy()),
+            payload_angular_acceleration=readonly(self._payload_angular_acc.copy()),
+            payload_angular_velocity=readonly(self._payload_angular_velocity.copy()),
+            payload_offset=readonly(self._payload_position - self._base_position - self._home),
+            payload_rotation=readonly(self._payload_rotation.copy()),
+        )
 
     # ----------------------------------------------------------------- accessors
     @property
     def time(self) -> float:
+        """Simulated time since reset, physics steps times ``physics_dt``, s."""
         return self._t
 
     def leg_forces(self) -> FloatArray:
         """Leg forces on the payload along each leg (N, compression positive), preload included:
         what the collocated force sensors read, at the last physics step."""
-        return self._forces.copy()
+        return self.state.leg_forces.copy()
 
     def leg_deformations(self) -> FloatArray:
         """Leg length minus its home length (m, extension positive)."""
-        return self._lengths - self._rest
+        return self.state.leg_deformations.copy()
 
     def payload_acceleration(self) -> FloatArray:
         """Mean payload centre-of-mass acceleration over the last control step (m/s², world)."""
-        return self._payload_acc.copy()
+        return self.state.payload_acceleration.copy()
 
     def base_acceleration(self) -> FloatArray:
         """Mean base acceleration over the last control step (m/s², world)."""
-        return self._base_acc.copy()
+        return self.state.base_acceleration.copy()
 
     def payload_angular_acceleration(self) -> FloatArray:
         """Mean payload angular acceleration over the last control step (rad/s², world)."""
-        return self._payload_angular_acc.copy()
+        return self.state.payload_angular_acceleration.copy()
 
     def payload_angular_velocity(self) -> FloatArray:
         """Payload angular velocity (rad/s, world), what the IMU's gyroscope reads."""
-        return self._payload_angular_velocity.copy()
+        return self.state.payload_angular_velocity.copy()
 
     def payload_pose_relative(self) -> tuple[FloatArray, FloatArray]:
         """Payload centre-of-mass position relative to the base, minus home (m), and rotation."""
-        return (
-            self._payload_position - self._base_position - self.model.home_position,
-            self._payload_rotation.copy(),
-        )
+        return self.state.payload_offset.copy(), self.state.payload_rotation.copy()
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each upper leg's end and its payload joint, m."""

@@ -21,7 +21,7 @@ import numpy as np
 from scipy.linalg import lapack
 
 from stewart_gym.models.puma560 import Puma560Model
-from stewart_gym.sim.bullet_sim import BulletSim
+from stewart_gym.sim.bullet_sim import BulletSim, readonly
 from stewart_gym.sim.quiet import pybullet
 
 FloatArray = np.ndarray
@@ -29,6 +29,24 @@ _TORQUE = pybullet.TORQUE_CONTROL
 # Cholesky factor and solve of the 6x6 joint-space inertia (LAPACK without numpy's
 # per-call overhead, which would be a third of a physics step).
 _potrf, _potrs = lapack.dpotrf, lapack.dpotrs
+
+
+@dataclass(frozen=True)
+class PumaState:
+    """What the simulated arm is doing, published as ``sim.state`` after every reset, step and
+    restore; arrays are read-only and each step publishes a new snapshot.
+
+    Attributes
+    ----------
+    joint_positions, joint_velocities
+        Joint angles (rad) and rates (rad/s).
+    joint_torques
+        Motor torques held during the last control step, N m.
+    """
+
+    joint_positions: FloatArray
+    joint_velocities: FloatArray
+    joint_torques: FloatArray
 
 
 @dataclass
@@ -181,21 +199,24 @@ class Puma560Sim(BulletSim):
 
     def _read_state(self) -> None:
         states = self._joint_states(self._body, self._joints)
-        self._q = np.array([s[0] for s in states])
-        self._qd = np.array([s[1] for s in states])
+        self.state = PumaState(
+            joint_positions=readonly(np.array([s[0] for s in states])),
+            joint_velocities=readonly(np.array([s[1] for s in states])),
+            joint_torques=readonly(self._torques.copy()),
+        )
 
     # ----------------------------------------------------------------- accessors
     def joint_positions(self) -> FloatArray:
         """Joint angles, rad (the DH joint variables)."""
-        return self._q.copy()
+        return self.state.joint_positions.copy()
 
     def joint_velocities(self) -> FloatArray:
         """Joint rates, rad/s."""
-        return self._qd.copy()
+        return self.state.joint_velocities.copy()
 
     def joint_torques(self) -> FloatArray:
         """Motor torques held during the last control step, N m."""
-        return self._torques.copy()
+        return self.state.joint_torques.copy()
 
     def friction_torques(self) -> FloatArray:
         """Friction torques of the last physics step, N m."""

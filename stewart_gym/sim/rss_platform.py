@@ -51,6 +51,7 @@ class RSSPlatformSim(ClosedChainPlatformSim):
     ) -> None:
         self._servos = [3 * i for i in range(6)]
         self._driven = self._servos
+        self._drive_column = 0
         self._servo_frames = servo_frames(model)
         self._universal = universal_frames(model)
         super().__init__(
@@ -94,7 +95,7 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         wrench = self._wrench
         apply_load = bool(np.any(wrench))
         force, torque = wrench[:3].tolist(), wrench[3:].tolist()
-        angles, rates = self._servo_angles, self._servo_rates
+        angles, rates = self.state.drive_positions, self.state.drive_rates
         torques = self._efforts
         for k in range(substeps):
             if k:
@@ -112,30 +113,22 @@ class RSSPlatformSim(ClosedChainPlatformSim):
     def _bare_efforts(self, command: FloatArray) -> list[float]:
         return (self.actuator.spec.stall_torque * command).tolist()
 
-    def _read_state(self) -> None:
-        states = self._joint_states(self._legs, self._all_joints)
-        q = np.array([s[0] for s in states]).reshape(6, 3)
-        self._joint_positions = q
-        self._servo_angles = q[:, 0].copy()
-        self._servo_rates = np.array([states[k][1] for k in self._servos])
-        self._read_platform()
-
     # ----------------------------------------------------------------- accessors
     def servo_angles(self) -> FloatArray:
         """Servo angles, rad (what the servo potentiometers read)."""
-        return self._servo_angles.copy()
+        return self.state.drive_positions.copy()
 
     def servo_rates(self) -> FloatArray:
         """Servo angular rates, rad/s."""
-        return self._servo_rates.copy()
+        return self.state.drive_rates.copy()
 
     def servo_torques(self) -> FloatArray:
         """Torques the servos applied during the last physics step, N m."""
-        return self._efforts.copy()
+        return self.state.efforts.copy()
 
     def rod_ends(self) -> FloatArray:
         """World position of each rod's platform end from the leg chain's joint angles, (6, 3)."""
-        q = self._joint_positions
+        q = self.state.joint_positions
         geometry = self.model.geometry
         tips = geometry.arm_tips(q[:, 0])
         sines, cosines = np.sin(q[:, 1:]), np.cos(q[:, 1:])
@@ -145,7 +138,8 @@ class RSSPlatformSim(ClosedChainPlatformSim):
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each rod end and its platform ball joint, m (zero for a closed loop)."""
-        joints = self._position + self.model.geometry.platform_points @ self._rotation.T
+        state = self.state
+        joints = state.position + self.model.geometry.platform_points @ state.rotation.T
         return np.linalg.norm(self.rod_ends() - joints, axis=1)
 
     # ----------------------------------------------------------------- rendering

@@ -47,6 +47,7 @@ class UPSPlatformSim(ClosedChainPlatformSim):
     ) -> None:
         self._slides = [3 * i + 2 for i in range(6)]
         self._driven = self._slides
+        self._drive_column = 2
         self._frames = leg_home_frames(model)
         self._base_points = np.array(model.geometry.base_points)
         super().__init__(
@@ -84,7 +85,7 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         wrench = self._wrench
         apply_load = bool(np.any(wrench))
         force, torque = wrench[:3].tolist(), wrench[3:].tolist()
-        lengths, rates = self._lengths, self._rates
+        lengths, rates = self.state.drive_positions, self.state.drive_rates
         needs_state = actuator.needs_leg_state
         if actuator.holds_force and not apply_load:
             forces = actuator.step(self.physics_dt, lengths, rates)
@@ -111,30 +112,23 @@ class UPSPlatformSim(ClosedChainPlatformSim):
     def _bare_efforts(self, command: FloatArray) -> list[float]:
         return (self.actuator.force_limit * command).tolist()
 
-    def _read_state(self) -> None:
-        states = self._joint_states(self._legs, self._all_joints)
-        q = np.array([s[0] for s in states]).reshape(6, 3)
-        self._joint_positions = q
-        self._lengths = q[:, 2].copy()
-        self._rates = np.array([states[k][1] for k in self._slides])
-        self._read_platform()
-
     # ----------------------------------------------------------------- accessors
     def leg_lengths(self) -> FloatArray:
         """Prismatic joint positions, m (what a leg's length sensor reads)."""
-        return self._lengths.copy()
+        return self.state.drive_positions.copy()
 
     def leg_rates(self) -> FloatArray:
         """Prismatic joint velocities, m/s."""
-        return self._rates.copy()
+        return self.state.drive_rates.copy()
 
     def leg_forces(self) -> FloatArray:
         """Axial forces the actuators applied during the last physics step, N."""
-        return self._efforts.copy()
+        return self.state.efforts.copy()
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each leg's rod end and its platform joint, m (zero for a closed loop)."""
-        q = self._joint_positions
+        state = self.state
+        q = state.joint_positions
         sines, cosines = np.sin(q[:, :2]), np.cos(q[:, :2])
         local = np.empty((6, 3))
         local[:, 0] = sines[:, 1]
@@ -142,7 +136,7 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         local[:, 2] = cosines[:, 0] * cosines[:, 1]
         local *= q[:, 2:3]
         ends = self._base_points + (self._frames @ local[:, :, None])[:, :, 0]
-        gaps = ends - self._position - self._platform_points @ self._rotation.T
+        gaps = ends - state.position - self._platform_points @ state.rotation.T
         return np.sqrt((gaps * gaps).sum(axis=1))
 
     # ----------------------------------------------------------------- rendering
