@@ -429,6 +429,31 @@ def test_dt_is_the_control_step(env_id: str, make_env: MakeEnv) -> None:
     assert slow.unwrapped.model.physics_dt == 0.002
 
 
+def test_time_is_step_count_times_control_dt(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    base = env.unwrapped
+    _, info = env.reset(seed=SEED)
+    assert info["time"] == 0.0
+    for k in range(1, 31):
+        _, _, terminated, _, info = env.step(base.hold_action())
+        assert info["time"] == base.time == k * base.dt  # exact: a product, not a running sum
+        if terminated:
+            break
+
+
+def test_render_fps_follows_the_control_rate(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    assert env.unwrapped.metadata["render_fps"] == round(1.0 / env.unwrapped.dt)
+    slow = make_env(env_id, control_dt=0.02, physics_dt=0.002)
+    assert slow.unwrapped.metadata["render_fps"] == 50
+
+
+def test_pickles_by_keyword(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id, scenario="noise")
+    state = env.unwrapped.__getstate__()
+    assert state["_ezpickle_args"] == () and state["_ezpickle_kwargs"]["scenario"] == "noise"
+
+
 # ------------------------------------------------------------------------ model and scenarios
 def test_model_satisfies_the_nominal_model_protocol(env_id: str, make_env: MakeEnv) -> None:
     model = make_env(env_id).unwrapped.model

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import pathlib
+import re
 import subprocess
 import sys
 import types
@@ -133,3 +134,13 @@ def test_cli_numerical_error_exits_1_with_traceback(tmp_path) -> None:
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
     assert done.returncode == 1
     assert "Traceback" in done.stderr and "LinAlgError: Singular matrix" in done.stderr
+
+
+ENV_SOURCES = sorted((PACKAGE / "envs").glob("*.py"))
+
+
+@pytest.mark.parametrize("path", ENV_SOURCES, ids=lambda p: p.name)
+def test_envs_read_no_private_simulator_field_and_branch_on_no_scenario_name(path: pathlib.Path) -> None:
+    text = path.read_text()
+    assert not re.search(r"\bsim\._[a-z]", text)
+    assert not re.search(r"scenario\s*[!=]=", text)

@@ -1,26 +1,123 @@
-"""What every env of the package shares beyond the Gymnasium API: the control period and the
-simulator's rendering and closing."""
+"""``SimEnv``: the one reset/step loop of every env of the package.
+
+An env composes a simulator (``self.sim``, publishing ``sim.state``), a nominal model
+(``self.model``, see :class:`~stewart_gym.models.nominal.NominalModel`), a task (reference choice,
+observation, reward terms, termination) and a scenario (:mod:`stewart_gym.scenarios`). The
+subclass supplies those parts and three hooks; this class runs the episode:
+
+- ``reset``: seeds ``np_random``, checks the options against :attr:`SimEnv.reset_option_names`,
+  calls :meth:`SimEnv._begin_episode`, restarts the clock and returns :meth:`SimEnv._observe` of a
+  zero action;
+- ``step``: refuses to run before ``reset``, checks and clips the action, lets the scenario's
+  disturbance act at the current time, calls :meth:`SimEnv._advance`, moves the clock, observes,
+  and returns the reward as the sum of the ``reward_*`` terms the observation put in ``info``.
+
+Time is ``step_count * control_dt``: a product, so it does not drift (a running sum ``t += dt``
+reaches 5.9999999999999 after 600 steps of 10 ms, and an event due at 6 s fires a step late).
+"""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 
+from stewart_gym.envs.checks import normalized_action, reset_options
+from stewart_gym.scenarios import Scenario
+
+Observation = tuple[np.ndarray, dict[str, Any]]
+
+
+def constructor_keywords(arguments: dict[str, Any]) -> dict[str, Any]:
+    """The constructor's arguments from its ``locals()`` taken on its first line, for
+    ``EzPickle.__init__(self, **constructor_keywords(locals()))`` (pickling by keyword)."""
+    return {name: value for name, value in arguments.items() if name not in ("self", "__class__")}
+
 
 class SimEnv(gym.Env):
-    """Base of the envs: each sets ``self.model`` (with ``control_dt``), ``self.sim`` (with
-    ``render_rgb`` and ``close``) and ``self.render_mode``."""
+    """Base of the envs (see the module docstring).
+
+    Subclasses set ``model``, ``sim``, ``scenario``, ``render_mode``, ``action_space`` and
+    ``observation_space`` in their constructor, list :attr:`reset_option_names` and
+    :attr:`reward_terms`, and implement :meth:`_begin_episode`, :meth:`_advance` and
+    :meth:`_observe`.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
+    #: the options ``reset(options=...)`` accepts
+    reset_option_names: ClassVar[tuple[str, ...]] = ()
+    #: the ``info`` keys whose sum is the reward, in the order they are added
+    reward_terms: ClassVar[tuple[str, ...]] = ()
 
     model: Any
     sim: Any
+    scenario: Scenario
     render_mode: str | None
+    _steps: int = 0
+    _running: bool = False
 
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        for term in cls.reward_terms:
+            if not term.startswith("reward_"):
+                raise TypeError(f"{cls.__name__}.reward_terms: {term!r} does not start with 'reward_'")
+
+    # ------------------------------------------------------------------ hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
+        """Choose the episode's task (reference, excitation) and put the simulator in its initial
+        state; ``options`` holds only known keys. Draw any randomness from ``self.np_random``."""
+        raise NotImplementedError
+
+    def _advance(self, u: np.ndarray) -> None:
+        """Send the clipped normalised action ``u`` to the simulator and step one control period."""
+        raise NotImplementedError
+
+    def _observe(self, u: np.ndarray) -> Observation:
+        """Observation and ``info`` after the last reset or step; ``info`` holds the reward terms
+        and ``termination`` (None, or the name of the failure that ends the episode)."""
+        raise NotImplementedError
+
+    # ------------------------------------------------------------------ composition
+    def _compose(self, model: Any, sim: Any, scenario: Scenario) -> None:
+        """Set the env's parts; ``metadata["render_fps"]`` follows the control rate."""
+        self.model, self.sim, self.scenario = model, sim, scenario
+        self.metadata = {**type(self).metadata, "render_fps": round(1.0 / model.control_dt)}
+
+    # ------------------------------------------------------------------ the loop
     @property
     def dt(self) -> float:
         """Control period, s."""
         return self.model.control_dt
+
+    @property
+    def time(self) -> float:
+        """Time since the last reset, ``step_count * control_dt``, s."""
+        return self._steps * self.model.control_dt
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> Observation:
+        super().reset(seed=seed)
+        self._begin_episode(reset_options(options, self.reset_option_names))
+        self._steps = 0
+        self._running = True
+        return self._observe(np.zeros(self.action_space.shape[0]))
+
+    def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if not self._running:
+            raise RuntimeError("call reset() before step()")
+        u = normalized_action(action, self.action_space.shape[0])
+        disturbance = self.scenario.disturbance
+        if disturbance is not None:
+            disturbance.apply(self.sim, self.time)
+        self._advance(u)
+        self._steps += 1
+        obs, info = self._observe(u)
+        reward = 0.0
+        for term in self.reward_terms:
+            reward += info[term]
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(reward), info["termination"] is not None, False, info
 
     def render(self) -> np.ndarray | None:
         if self.render_mode == "rgb_array":

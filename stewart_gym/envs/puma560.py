@@ -3,19 +3,23 @@
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.base import SimEnv
-from stewart_gym.envs.checks import non_negative, normalized_action, one_of, positive, reset_options
+from stewart_gym.envs.base import SimEnv, constructor_keywords
+from stewart_gym.envs.checks import non_negative, one_of, positive
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.envs.scenarios import check_scenario
-from stewart_gym.models.puma560 import TORQUE_LIMITS, VALID_LINKS, Puma560Model
-from stewart_gym.models.puma560_urdf import puma560_urdf_text
+from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
+from stewart_gym.scenarios import (
+    JointTorqueDisturbance,
+    LinkMassError,
+    SensorNoise,
+    check_scenario,
+    select_scenario,
+)
 from stewart_gym.sim.puma_sim import Puma560Sim
 from stewart_gym.tasks.joint_references import (
     JOINT_REFERENCE_NAMES,
@@ -146,10 +150,15 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     - v0 (learning update): reward with an alive bonus and a wide + narrow kernel (was
       ``exp(-|e|/0.02 rad) - 0.05 mean(u²)``, about e^-43 at the start); ``failure_bounds``
       published for failure-aware metrics. Physics, observations and actions unchanged.
+    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
+      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
+      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
+      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "Puma560Tracking-v0"
+    reset_option_names = ("reference", "initial_position", "initial_velocity")
+    reward_terms = ("reward_alive", "reward_tracking", "reward_effort")
     #: constructor keywords that make every episode a seeded random task (used for training)
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
     table_metrics: tuple[str, ...] = (
@@ -179,11 +188,8 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         max_joint_error: float = 1.0,
         render_mode: str | None = None,
     ) -> None:
-        EzPickle.__init__(
-            self, reference, scenario, observation, control_dt, physics_dt, mass_error, payload_mass,
-            position_noise, velocity_noise, max_joint_velocity, max_joint_error, render_mode,
-        )  # fmt: skip
-        self.scenario = check_scenario(scenario)
+        EzPickle.__init__(self, **constructor_keywords(locals()))
+        check_scenario(scenario)
         if observation not in OBSERVATION_MODES:
             raise ConfigurationError(
                 f"observation must be one of {', '.join(OBSERVATION_MODES)}; got {observation!r}"
@@ -204,43 +210,34 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             non_negative(name, value, low)
         positive("max_joint_velocity", max_joint_velocity)
         positive("max_joint_error", max_joint_error)
-        self.model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
+        model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
         self.observation_mode = observation
         self.observation_layout = STATE_LAYOUT if self.observation_mode == "state" else POSITIONS_LAYOUT
         self.observation_space = _box(self.observation_layout)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
-        self.position_noise = float(position_noise)
-        self.velocity_noise = float(velocity_noise)
         self.max_joint_velocity = float(max_joint_velocity)
         self.max_joint_error = float(max_joint_error)
         self._default_reference = reference
-        urdf = None
-        if scenario == "uncertainty":
-            signs = (0.0, 1.0, -1.0, 1.0, -1.0, 1.0)
-            truth = tuple(
-                replace(link, mass=link.mass * (1 + s * mass_error),
-                        inertia=tuple(i * (1 + s * mass_error) for i in link.inertia))
-                for link, s in zip(VALID_LINKS, signs, strict=True)
-            )  # fmt: skip
-            urdf = puma560_urdf_text(truth, payload_mass=payload_mass, payload_com=(0.0, 0.0, 0.05))
-        self.sim = Puma560Sim(self.model, urdf, gui=render_mode == "human")
-        self._limit = self.model.torque_limit
+        chosen = select_scenario(
+            scenario,
+            disturbance=JointTorqueDisturbance(disturbance_torques),
+            truth=LinkMassError(mass_error, payload_mass),
+            noise=SensorNoise((("positions", position_noise, 6), ("velocities", velocity_noise, 6))),
+        )
+        urdf = None if chosen.truth is None else chosen.truth.urdf()
+        self._compose(model, Puma560Sim(model, urdf, gui=render_mode == "human"), chosen)
+        self._limit = model.torque_limit
         #: info key -> the error norm at which an episode terminates (failure-aware metrics)
         self.failure_bounds = {"joint_error": self.max_joint_error}
-        self._low = self.model.joint_limits[:, 0] + _LIMIT_MARGIN
-        self._high = self.model.joint_limits[:, 1] - _LIMIT_MARGIN
+        self._low = model.joint_limits[:, 0] + _LIMIT_MARGIN
+        self._high = model.joint_limits[:, 1] - _LIMIT_MARGIN
         self._obs_low = self.observation_space.low
         self._obs_high = self.observation_space.high
         self.reference: JointReference | None = None
-        self._t = 0.0
 
-    # ------------------------------------------------------------------ gymnasium API
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
-        options = reset_options(options, {"reference", "initial_position", "initial_velocity"})
+    # ------------------------------------------------------------------ SimEnv hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
         reference = options.get("reference", self._default_reference)
         home = self.model.home_position
         if isinstance(reference, JointReference):
@@ -262,8 +259,6 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
                 f"initial_velocity {qd} exceeds max_joint_velocity {self.max_joint_velocity}"
             )
         self.sim.reset(q, qd)
-        self._t = 0.0
-        return self._observe(np.zeros(6))
 
     @staticmethod
     def _option(options: dict[str, Any], name: str, default: np.ndarray) -> np.ndarray:
@@ -274,19 +269,8 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             raise ConfigurationError(f"{name} must be 6 finite values, got {options[name]!r}")
         return value.copy()
 
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self.reference is None:
-            raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, 6)
-        if self.scenario == "disturbance":
-            self.sim.set_disturbance(disturbance_torques(self._t))
+    def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u * self._limit, self.model.substeps)
-        self._t += self.model.control_dt
-        obs, info = self._observe(u)
-        reward = info["reward_alive"] + info["reward_tracking"] + info["reward_effort"]
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), info["termination"] is not None, False, info
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal arm still at qz against gravity (benchmarks)."""
@@ -295,14 +279,14 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     # ------------------------------------------------------------------ internals
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
-        q_d, qd_d, qdd_d = self.reference.evaluate(self._t)
+        q_d, qd_d, qdd_d = self.reference.evaluate(self.time)
         state = self.sim.state
         q, qd = state.joint_positions, state.joint_velocities
         q_meas, qd_meas = q, qd
-        if self.scenario == "noise":
-            rng = self.np_random
-            q_meas = q + rng.normal(0.0, self.position_noise, 6)
-            qd_meas = qd + rng.normal(0.0, self.velocity_noise, 6)
+        if self.scenario.noise is not None:
+            noise = self.scenario.noise.draw(self.np_random)
+            q_meas = q + noise["positions"]
+            qd_meas = qd + noise["velocities"]
         layout = self.observation_layout
         obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
         obs[layout["positions"]] = q_meas
@@ -329,7 +313,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             termination = "joint_limit"
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
-            "time": self._t,
+            "time": self.time,
             "reward_alive": ALIVE_BONUS,
             "reward_tracking": two_kernel(error_norm, 0.5, 0.02),
             "reward_effort": -0.05 * float(u @ u) / 6.0,

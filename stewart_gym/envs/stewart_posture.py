@@ -10,19 +10,24 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import (
     common_keywords,
     non_negative,
-    normalized_action,
-    reset_options,
     vector_option,
 )
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.scenarios import (
+    MassScale,
+    SensorNoise,
+    WrenchDisturbance,
+    check_scenario,
+    platform_disturbance,
+    select_scenario,
+)
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, make_reference
 from stewart_gym.validation import ConfigurationError
@@ -159,10 +164,21 @@ class StewartPostureEnv(SimEnv, EzPickle):
       ``exp(-|e_p|/20 mm) + exp(-|e_R|/2°) - 0.05 mean(u²)``, under which dying early cost little);
       ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
       unchanged.
+    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
+      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
+      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
+      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartPosture-v0"
+    reset_option_names = (
+        "reference",
+        "initial_position",
+        "initial_rpy",
+        "initial_velocity",
+        "initial_angular_velocity",
+    )
+    reward_terms = ("reward_alive", "reward_position", "reward_orientation", "reward_effort")
     #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
     #: steps a failed episode did not live at this bound)
     failure_bounds: ClassVar[dict[str, float]] = {
@@ -192,27 +208,8 @@ class StewartPostureEnv(SimEnv, EzPickle):
         render_mode: str | None = None,
         reference_kwargs: dict[str, Any] | None = None,
     ) -> None:
-        EzPickle.__init__(
-            self,
-            reference,
-            scenario,
-            observation,
-            control_dt,
-            physics_dt,
-            platform_mass,
-            platform_inertia,
-            force_limit,
-            actuator_time_constant,
-            stroke,
-            solver_iterations,
-            gap_tolerance,
-            mass_error,
-            leg_length_noise,
-            leg_rate_noise,
-            render_mode,
-            reference_kwargs,
-        )
-        self.scenario = check_scenario(scenario)
+        EzPickle.__init__(self, **constructor_keywords(locals()))
+        check_scenario(scenario)
         if observation not in ("pose", "leg_lengths"):
             raise ConfigurationError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
         if isinstance(reference, str) and reference not in REFERENCE_NAMES:
@@ -226,7 +223,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
         ):
             non_negative(name, value)
         common_keywords(render_mode, mass_error, solver_iterations)
-        self.model = StewartPlatformModel(
+        model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,
             platform_inertia=np.asarray(platform_inertia, dtype=float),
@@ -242,51 +239,40 @@ class StewartPostureEnv(SimEnv, EzPickle):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
-        self.leg_length_noise = float(leg_length_noise)
-        self.leg_rate_noise = float(leg_rate_noise)
         self._default_reference = reference
         self._reference_kwargs = dict(reference_kwargs or {})
         if isinstance(reference, str):  # fail now, not at the first reset, on a bad keyword
             try:
                 make_reference(
-                    reference, self.model.home_position, np.random.default_rng(0), **self._reference_kwargs
+                    reference, model.home_position, np.random.default_rng(0), **self._reference_kwargs
                 )
             except TypeError as error:
                 raise ConfigurationError(
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
                 ) from None
-        truth_scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
-        self.sim = UPSPlatformSim(
-            self.model,
+        chosen = select_scenario(
+            scenario,
+            disturbance=WrenchDisturbance(platform_disturbance(platform_mass * model.gravity)),
+            truth=MassScale(1.0 + mass_error),
+            noise=SensorNoise((("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))),
+        )
+        truth_scale = 1.0 if chosen.truth is None else chosen.truth.scale
+        sim = UPSPlatformSim(
+            model,
             IdealForceActuator(force_limit, actuator_time_constant),
             platform_mass=platform_mass * truth_scale,
-            platform_inertia=self.model.platform_inertia * truth_scale,
+            platform_inertia=model.platform_inertia * truth_scale,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        weight = platform_mass * self.model.gravity
-        self._schedule = platform_disturbance(weight) if scenario == "disturbance" else None
+        self._compose(model, sim, chosen)
         self._obs_low = self.observation_space.low
         self._obs_high = self.observation_space.high
         self.reference: PoseReference | None = None
-        self._t = 0.0
         self._estimate: tuple[np.ndarray, np.ndarray] | None = None
 
-    # ------------------------------------------------------------------ gymnasium API
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
-        options = reset_options(
-            options,
-            {
-                "reference",
-                "initial_position",
-                "initial_rpy",
-                "initial_velocity",
-                "initial_angular_velocity",
-            },
-        )
+    # ------------------------------------------------------------------ SimEnv hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
         reference = options.get("reference", self._default_reference)
         home = self.model.home_position
         if isinstance(reference, PoseReference):
@@ -310,31 +296,10 @@ class StewartPostureEnv(SimEnv, EzPickle):
             )
         self.sim.reset(position, rotation, velocity, angular_velocity)
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-        self._t = 0.0
         self._estimate = (position.copy(), rotation.copy())
-        obs, info = self._observe(np.zeros(6))
-        return obs, info
 
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self.reference is None:
-            raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, 6)
-        if self._schedule is not None:
-            wrench = self._schedule.wrench(self._t)
-            self.sim.set_external_wrench(wrench[:3], wrench[3:])
+    def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u, self.model.substeps)
-        self._t += self.model.control_dt
-        obs, info = self._observe(u)
-        reward = (
-            info["reward_alive"]
-            + info["reward_position"]
-            + info["reward_orientation"]
-            + info["reward_effort"]
-        )
-        terminated = info["termination"] is not None
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), bool(terminated), False, info
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
@@ -347,11 +312,12 @@ class StewartPostureEnv(SimEnv, EzPickle):
         lengths, rates = self.sim.leg_lengths(), self.sim.leg_rates()
         position, rotation = self.sim.platform_pose()
         velocity, angular_velocity = self.sim.platform_twist()
-        if self.scenario != "noise":
+        noise = self.scenario.noise
+        if noise is None:
             return lengths, rates, position, rotation, np.concatenate((velocity, angular_velocity))
-        rng = self.np_random
-        lengths = lengths + rng.normal(0.0, self.leg_length_noise, 6)
-        rates = rates + rng.normal(0.0, self.leg_rate_noise, 6)
+        draws = noise.draw(self.np_random)
+        lengths = lengths + draws["leg_lengths"]
+        rates = rates + draws["leg_rates"]
         guess_p, guess_r = self._estimate if self._estimate is not None else (position, rotation)
         try:
             position, rotation = self.model.geometry.forward_kinematics(lengths, guess_p, guess_r)
@@ -363,14 +329,14 @@ class StewartPostureEnv(SimEnv, EzPickle):
 
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
-        ref = self.reference.evaluate(self._t)
+        ref = self.reference.evaluate(self.time)
         sim = self.sim
         state = sim.state
         true_p, true_r = state.position, state.rotation
         true_position_error = true_p - ref.position
         true_orientation_error = so3_log(true_r @ ref.rotation.T)
         obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
-        if self.scenario == "noise":
+        if self.scenario.noise is not None:
             lengths, rates, position, rotation, twist = self._measure()
             position_error = position - ref.position
             orientation_error = so3_log(rotation @ ref.rotation.T)
@@ -403,7 +369,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
             orientation_norm = orientation_norm if math.isfinite(orientation_norm) else 1.0
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
-            "time": self._t,
+            "time": self.time,
             "reward_alive": ALIVE_BONUS,
             "reward_position": two_kernel(position_norm, 0.05, 0.001),
             "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),

@@ -10,14 +10,22 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
-from stewart_gym.envs.base import SimEnv
-from stewart_gym.envs.checks import common_keywords, normalized_action, positive, reset_options, vector_option
+from stewart_gym.envs.base import SimEnv, constructor_keywords
+from stewart_gym.envs.checks import common_keywords, positive, vector_option
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
+from stewart_gym.scenarios import (
+    MassScale,
+    SensorNoise,
+    WrenchDisturbance,
+    WrenchEvent,
+    WrenchSchedule,
+    check_scenario,
+    select_scenario,
+)
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, StepReference, make_reference
 from stewart_gym.validation import ConfigurationError
@@ -175,7 +183,10 @@ class StewartServoEnv(SimEnv, EzPickle):
     ``platform_mass`` (1.26 kg), ``platform_inertia`` (1e-4 (1.705, 1.705, 3.408) kg m²),
     ``stall_torque`` (1.079 N m), ``no_load_speed`` (7.48 rad/s), ``servo_armature`` (2e-4 kg m²),
     ``solver_iterations`` (50), ``gap_tolerance`` (0.5 mm), ``mass_error`` (0.2: the ``uncertainty``
-    payload is 20 % heavier, inertia alike), ``render_mode``.
+    payload is 20 % heavier, inertia alike), ``render_mode``; the ``noise`` scenario's standard
+    deviations ``position_noise`` (2e-4 m), ``orientation_noise`` (0.2° as a rotation vector),
+    ``velocity_noise`` (5e-3 m/s), ``angular_velocity_noise`` (0.02 rad/s), ``servo_angle_noise``
+    (0.2°) and ``servo_rate_noise`` (0.05 rad/s).
 
     ## Version History
     - v0: first release.
@@ -183,10 +194,23 @@ class StewartServoEnv(SimEnv, EzPickle):
       ``exp(-|e_p|/5 mm) + exp(-|e_R|/2°) + effort``, flat at the 20-30 mm errors an agent sees);
       ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
       unchanged.
+    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
+      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
+      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
+      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
+      The ``noise`` scenario's levels are keywords (``position_noise`` ... ``servo_rate_noise``; defaults
+      are the former fixed values).
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartServo-v0"
+    reset_option_names = (
+        "reference",
+        "initial_position",
+        "initial_rpy",
+        "initial_velocity",
+        "initial_angular_velocity",
+    )
+    reward_terms = ("reward_alive", "reward_position", "reward_orientation", "reward_effort")
     #: info key -> the error norm at which an episode terminates (failure-aware metrics)
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.05,
@@ -222,26 +246,15 @@ class StewartServoEnv(SimEnv, EzPickle):
         gap_tolerance: float = 5e-4,
         mass_error: float = 0.2,
         render_mode: str | None = None,
+        position_noise: float = 2e-4,
+        orientation_noise: float = math.radians(0.2),
+        velocity_noise: float = 5e-3,
+        angular_velocity_noise: float = 0.02,
+        servo_angle_noise: float = math.radians(0.2),
+        servo_rate_noise: float = 0.05,
     ) -> None:
-        EzPickle.__init__(
-            self,
-            reference,
-            scenario,
-            observation,
-            action_mode,
-            control_dt,
-            physics_dt,
-            platform_mass,
-            platform_inertia,
-            stall_torque,
-            no_load_speed,
-            servo_armature,
-            solver_iterations,
-            gap_tolerance,
-            mass_error,
-            render_mode,
-        )
-        self.scenario = check_scenario(scenario)
+        EzPickle.__init__(self, **constructor_keywords(locals()))
+        check_scenario(scenario)
         if observation not in ("pose", "servo_angles"):
             raise ConfigurationError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
         if action_mode not in ACTION_MODES:
@@ -255,7 +268,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         positive("gap_tolerance", gap_tolerance)
         common_keywords(render_mode, mass_error, solver_iterations)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
-        self.model = ServoPlatformModel(
+        model = ServoPlatformModel(
             geometry=RSSGeometry.seed000_hobby(),
             platform_mass=platform_mass,
             platform_inertia=np.asarray(platform_inertia, dtype=float),
@@ -274,27 +287,39 @@ class StewartServoEnv(SimEnv, EzPickle):
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
         self._default_reference = reference
-        truth = 1.0 + mass_error if scenario == "uncertainty" else 1.0
+        radius = float(np.linalg.norm(model.geometry.platform_points[0, :2]))
+        chosen = select_scenario(
+            scenario,
+            disturbance=WrenchDisturbance(servo_disturbance(platform_mass * model.gravity, radius)),
+            truth=MassScale(1.0 + mass_error),
+            noise=SensorNoise(
+                (
+                    ("position", position_noise, 3),
+                    ("orientation", orientation_noise, 3),
+                    ("velocity", velocity_noise, 3),
+                    ("angular_velocity", angular_velocity_noise, 3),
+                    ("servo_angles", servo_angle_noise, 6),
+                    ("servo_rates", servo_rate_noise, 6),
+                )
+            ),
+        )
+        truth = 1.0 if chosen.truth is None else chosen.truth.scale
         self.actuator = ServoActuator(servo, action_mode)
-        self.sim = RSSPlatformSim(
-            self.model,
+        sim = RSSPlatformSim(
+            model,
             self.actuator,
             platform_mass=platform_mass * truth,
-            platform_inertia=self.model.platform_inertia * truth,
+            platform_inertia=model.platform_inertia * truth,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        radius = float(np.linalg.norm(self.model.geometry.platform_points[0, :2]))
-        weight = platform_mass * self.model.gravity
-        self._schedule = servo_disturbance(weight, radius) if scenario == "disturbance" else None
-        self._noise = np.array([2e-4, math.radians(0.2), 5e-3, 0.02, math.radians(0.2), 0.05])
+        self._compose(model, sim, chosen)
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._sin_singular = math.sin(math.radians(5.0))
-        self._cos_joint = math.cos(self.model.ball_joint_limit)
+        self._cos_joint = math.cos(model.ball_joint_limit)
         self.reference: PoseReference | None = None
-        self._t = 0.0
 
-    # ------------------------------------------------------------------ gymnasium API
+    # ------------------------------------------------------------------ SimEnv hooks
     def _make_reference(self, reference: Any) -> PoseReference:
         if isinstance(reference, PoseReference):
             return reference
@@ -307,20 +332,7 @@ class StewartServoEnv(SimEnv, EzPickle):
             )
         return make_reference(reference, home, rng=self.np_random, **SERVO_REFERENCE_KWARGS[reference])
 
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
-        options = reset_options(
-            options,
-            {
-                "reference",
-                "initial_position",
-                "initial_rpy",
-                "initial_velocity",
-                "initial_angular_velocity",
-            },
-        )
+    def _begin_episode(self, options: dict[str, Any]) -> None:
         name = options.get("reference", self._default_reference)
         reference = self._make_reference(name)
         start = reference.evaluate(0.0)
@@ -345,28 +357,9 @@ class StewartServoEnv(SimEnv, EzPickle):
             ) from None
         self.reference = reference
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-        self._t = 0.0
-        return self._observe()
 
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self.reference is None:
-            raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, 6)
-        if self._schedule is not None:
-            wrench = self._schedule.wrench(self._t)
-            self.sim.set_external_wrench(wrench[:3], wrench[3:])
+    def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u, self.model.substeps)
-        self._t += self.model.control_dt
-        obs, info = self._observe()
-        reward = (
-            info["reward_alive"]
-            + info["reward_position"]
-            + info["reward_orientation"]
-            + info["reward_effort"]
-        )
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), info["termination"] is not None, False, info
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
@@ -375,9 +368,9 @@ class StewartServoEnv(SimEnv, EzPickle):
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
 
     # ------------------------------------------------------------------ internals
-    def _observe(self) -> tuple[np.ndarray, dict[str, Any]]:
+    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
-        ref = self.reference.evaluate(self._t)
+        ref = self.reference.evaluate(self.time)
         sim = self.sim
         state = sim.state
         p, R = state.position, state.rotation
@@ -391,8 +384,8 @@ class StewartServoEnv(SimEnv, EzPickle):
         obs[10:13] = state.angular_velocity
         obs[32:38] = state.drive_positions
         obs[38:44] = state.drive_rates
-        if self.scenario == "noise":
-            self._add_noise(obs, R)
+        if self.scenario.noise is not None:
+            self._add_noise(obs, R, self.scenario.noise.draw(self.np_random))
         obs[13:16] = ref.position
         obs[16:20] = matrix_to_quaternion(ref.rotation)
         obs[20:23] = ref.velocity
@@ -406,7 +399,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         torques = state.efforts
         stall = self.model.servo.stall_torque
         info = {
-            "time": self._t,
+            "time": self.time,
             "reward_alive": ALIVE_BONUS,
             "reward_position": two_kernel(position_norm, 0.01, 0.0002),
             "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
@@ -428,14 +421,14 @@ class StewartServoEnv(SimEnv, EzPickle):
             obs = obs[self._pick]
         return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32), info
 
-    def _add_noise(self, obs: np.ndarray, rotation: np.ndarray) -> None:
-        rng, sigma = self.np_random, self._noise
-        obs[0:3] += rng.normal(0.0, sigma[0], 3)
-        obs[3:7] = matrix_to_quaternion(so3_exp(rng.normal(0.0, sigma[1], 3)) @ rotation)
-        obs[7:10] += rng.normal(0.0, sigma[2], 3)
-        obs[10:13] += rng.normal(0.0, sigma[3], 3)
-        obs[32:38] += rng.normal(0.0, sigma[4], 6)
-        obs[38:44] += rng.normal(0.0, sigma[5], 6)
+    @staticmethod
+    def _add_noise(obs: np.ndarray, rotation: np.ndarray, noise: dict[str, np.ndarray]) -> None:
+        obs[0:3] += noise["position"]
+        obs[3:7] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ rotation)
+        obs[7:10] += noise["velocity"]
+        obs[10:13] += noise["angular_velocity"]
+        obs[32:38] += noise["servo_angles"]
+        obs[38:44] += noise["servo_rates"]
 
     def _termination(
         self, gap: float, position_error: float, orientation_error: float, obs: np.ndarray

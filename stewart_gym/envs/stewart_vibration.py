@@ -10,20 +10,26 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import (
     common_keywords,
     non_negative,
-    normalized_action,
     one_of,
     positive,
-    reset_options,
     vector_option,
 )
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
+from stewart_gym.scenarios import (
+    MassScale,
+    SensorNoise,
+    WrenchDisturbance,
+    WrenchEvent,
+    WrenchSchedule,
+    check_scenario,
+    select_scenario,
+)
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
 from stewart_gym.validation import ConfigurationError
@@ -131,6 +137,11 @@ class StewartVibrationEnv(SimEnv, EzPickle):
       ``-|a| - 0.1 m |α| - 0.01 mean(u²)``, unbounded below, so diverging early paid);
       ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
       unchanged.
+    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
+      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late).
+      ``metadata["render_fps"]`` follows the control rate (1000 for the default 1 ms); bad keywords and
+      options raise ``ConfigurationError`` (a ``ValueError``). Here the clock was already exact, so no
+      figure moves.
     """
 
     #: info key -> the per-step value at which a failed episode's missing steps are counted
@@ -145,7 +156,8 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     #: this metric, episode by episode (same seeds, same excitation).
     reference_policy: ClassVar[tuple[str, str]] = ("passive", "rms_payload_acceleration_mps2")
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    reset_option_names = ("excitation", "axis", *_OPTION_LIMITS)
+    reward_terms = ("reward_alive", "reward_linear", "reward_angular", "reward_effort")
     env_name = "StewartVibration-v0"
     table_metrics = (
         "rms_payload_acceleration_mps2",
@@ -176,12 +188,8 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         solver_iterations: int = 30,
         render_mode: str | None = None,
     ) -> None:
-        EzPickle.__init__(
-            self, excitation, axis, excitation_level, sine_frequency, scenario, observation, control_dt,
-            physics_dt, force_limit, damping_ratio, leg_stroke, mass_error, force_noise,
-            acceleration_noise, gyro_noise, solver_iterations, render_mode,
-        )  # fmt: skip
-        self.scenario = check_scenario(scenario)
+        EzPickle.__init__(self, **constructor_keywords(locals()))
+        check_scenario(scenario)
         if observation not in _LAYOUTS:
             raise ConfigurationError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
         one_of("excitation", excitation, EXCITATION_NAMES)
@@ -201,7 +209,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         common_keywords(render_mode, mass_error, solver_iterations)
         positive("physics_dt", physics_dt)
         base = IsolatorModel()
-        self.model = IsolatorModel(
+        model = IsolatorModel(
             legs=replace(base.legs, damping_ratio=float(damping_ratio)),
             force_limit=float(force_limit),
             control_dt=float(control_dt),
@@ -220,18 +228,27 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         self._default_excitation, self._default_axis = excitation, axis
         self._level, self._sine_frequency = float(excitation_level), float(sine_frequency)
         self.leg_stroke = float(leg_stroke)
-        self._noise = (float(force_noise), float(acceleration_noise), float(gyro_noise))
-        scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
-        self.sim = IsolatorSim(
-            self.model,
+        chosen = select_scenario(
+            scenario,
+            disturbance=WrenchDisturbance(payload_pulses(model.payload.mass * model.gravity)),
+            truth=MassScale(1.0 + mass_error),
+            noise=SensorNoise(
+                (
+                    ("leg_forces", force_noise, 6),
+                    ("payload_acceleration", acceleration_noise, 3),
+                    ("payload_angular_velocity", gyro_noise, 3),
+                )
+            ),
+        )
+        scale = 1.0 if chosen.truth is None else chosen.truth.scale
+        sim = IsolatorSim(
+            model,
             payload_mass_scale=scale,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        weight = self.model.payload.mass * self.model.gravity
-        self._schedule = payload_pulses(weight) if scenario == "disturbance" else None
+        self._compose(model, sim, chosen)
         self.excitation: BaseExcitation | None = None
-        self._steps = 0
 
     def _make_excitation(self, name: str, axis: str) -> BaseExcitation:
         params: dict[str, float] = {}
@@ -241,12 +258,8 @@ class StewartVibrationEnv(SimEnv, EzPickle):
             params = {"amplitude": self._level, "frequency": self._sine_frequency}
         return make_excitation(name, axis, rng=self.np_random, **params)
 
-    # ------------------------------------------------------------------ gymnasium API
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[np.ndarray, dict]:
-        super().reset(seed=seed)
-        options = reset_options(options, {"excitation", "axis", *_OPTION_LIMITS})
+    # ------------------------------------------------------------------ SimEnv hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
         chosen = options.get("excitation", self._default_excitation)
         if isinstance(chosen, BaseExcitation):
             excitation = chosen
@@ -273,23 +286,9 @@ class StewartVibrationEnv(SimEnv, EzPickle):
             values["initial_angular_velocity"],
         )
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-        self._steps = 0
-        return self._observe(np.zeros(6))
 
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self.excitation is None:
-            raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, 6)
-        if self._schedule is not None:
-            wrench = self._schedule.wrench(self.sim.time)
-            self.sim.set_external_wrench(wrench[:3], wrench[3:])
+    def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u * self.model.force_limit, self.model.substeps)
-        self._steps += 1
-        obs, info = self._observe(u)
-        reward = info["reward_alive"] + info["reward_linear"] + info["reward_angular"] + info["reward_effort"]
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), info["termination"] is not None, False, info
 
     def hold_action(self) -> np.ndarray:
         """The passive action (zero actuator force): the springs hold the payload."""
@@ -306,10 +305,10 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         angular_acceleration = state.payload_angular_acceleration
         base_acceleration = state.base_acceleration
         measured = [forces, acceleration, rate]
-        if self.scenario == "noise":
-            rng = self.np_random
-            sigmas = self._noise
-            measured = [m + rng.normal(0.0, s, m.shape) for m, s in zip(measured, sigmas, strict=True)]
+        if self.scenario.noise is not None:
+            noise = self.scenario.noise.draw(self.np_random)
+            measured = [forces + noise["leg_forces"], acceleration + noise["payload_acceleration"],
+                        rate + noise["payload_angular_velocity"]]  # fmt: skip
         obs = np.concatenate(
             [*measured, deformation] if self.observation_mode == "forces_deformations" else measured
         )
@@ -331,7 +330,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         a_norm = math.sqrt(a_sq) if math.isfinite(a_sq) else 1e6
         alpha = math.sqrt(alpha_sq) if math.isfinite(alpha_sq) else 1e6
         info = {
-            "time": sim.time,
+            "time": self.time,
             "reward_alive": ALIVE_BONUS,
             "reward_linear": two_kernel(a_norm, 1.0, 0.1),
             "reward_angular": 0.5 * two_kernel(0.1 * alpha, 1.0, 0.1),
