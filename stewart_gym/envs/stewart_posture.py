@@ -16,10 +16,10 @@ from stewart_gym.envs.checks import (
     non_negative,
     vector_option,
 )
-from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
+from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
-from stewart_gym.models.rotations import rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.models.rotations import rpy_to_matrix, so3_exp
 from stewart_gym.scenarios import (
     MassScale,
     SensorNoise,
@@ -29,7 +29,8 @@ from stewart_gym.scenarios import (
     select_scenario,
 )
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, make_reference
+from stewart_gym.tasks.pose_tracking import PoseTrackingTask
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
 
 POSE_LAYOUT: dict[str, slice] = {
@@ -240,12 +241,18 @@ class StewartPostureEnv(SimEnv, EzPickle):
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
         self._default_reference = reference
-        self._reference_kwargs = dict(reference_kwargs or {})
+        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
+        self.task = PoseTrackingTask(
+            home=model.home_position,
+            reference_names=REFERENCE_NAMES,
+            reference_sizes=sizes,
+            position_kernel=(0.05, 0.001),
+            orientation_kernel=(math.radians(5.0), math.radians(0.1)),
+            failure_bounds=self.failure_bounds,
+        )
         if isinstance(reference, str):  # fail now, not at the first reset, on a bad keyword
             try:
-                make_reference(
-                    reference, model.home_position, np.random.default_rng(0), **self._reference_kwargs
-                )
+                self.task.reference(reference, np.random.default_rng(0))
             except TypeError as error:
                 raise ConfigurationError(
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
@@ -273,13 +280,9 @@ class StewartPostureEnv(SimEnv, EzPickle):
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        reference = options.get("reference", self._default_reference)
-        home = self.model.home_position
-        if isinstance(reference, PoseReference):
-            self.reference = reference
-        else:
-            kwargs = self._reference_kwargs if reference == self._default_reference else {}
-            self.reference = make_reference(str(reference), home, rng=self.np_random, **kwargs)
+        self.reference = self.task.reference(
+            options.get("reference", self._default_reference), self.np_random
+        )
         start = self.reference.evaluate(0.0)
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(options, "initial_rpy", None)
@@ -333,35 +336,30 @@ class StewartPostureEnv(SimEnv, EzPickle):
         sim = self.sim
         state = sim.state
         true_p, true_r = state.position, state.rotation
-        true_position_error = true_p - ref.position
-        true_orientation_error = so3_log(true_r @ ref.rotation.T)
-        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        true = self.task.errors(true_p, true_r, ref)
         if self.scenario.noise is not None:
             lengths, rates, position, rotation, twist = self._measure()
-            position_error = position - ref.position
-            orientation_error = so3_log(rotation @ ref.rotation.T)
+            measured = self.task.errors(position, rotation, ref)
+            velocity, angular_velocity = twist[:3], twist[3:]
         else:
-            lengths, rates = state.drive_positions, state.drive_rates
-            position_error, orientation_error = true_position_error, true_orientation_error
-            twist = (state.velocity, state.angular_velocity)
-        if self.observation_mode == "pose":
-            obs[0:3] = position_error
-            obs[3:6] = orientation_error
-            obs[6:9] = twist[0] if isinstance(twist, tuple) else twist[:3]
-            obs[9:12] = twist[1] if isinstance(twist, tuple) else twist[3:]
-            obs[30:36] = lengths
-        else:
-            obs[0:6] = lengths
-            obs[6:12] = rates
-        obs[12:15] = ref.position
-        obs[15:18] = ref.rpy
-        obs[18:21] = ref.velocity
-        obs[21:24] = ref.angular_velocity
-        obs[24:27] = ref.acceleration
-        obs[27:30] = ref.angular_acceleration
+            lengths, rates, measured = state.drive_positions, state.drive_rates, true
+            velocity, angular_velocity = state.velocity, state.angular_velocity
+        blocks = {
+            "position_error": measured.position,
+            "orientation_error": measured.orientation,
+            "velocity": velocity,
+            "angular_velocity": angular_velocity,
+            "leg_lengths": lengths,
+            "leg_rates": rates,
+        }
+        layout = self.observation_layout
+        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        for name, part in layout.items():
+            if name in blocks:
+                obs[part] = blocks[name]
+        self.task.write_reference(obs, layout, ref)
         gap = float(sim.loop_closure_gaps().max())
-        position_norm = math.sqrt(float(true_position_error @ true_position_error))
-        orientation_norm = math.sqrt(float(true_orientation_error @ true_orientation_error))
+        position_norm, orientation_norm = true.position_norm, true.orientation_norm
         termination = self._termination(state.drive_positions, gap, position_norm, orientation_norm, obs)
         if termination == "divergence":
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
@@ -371,12 +369,11 @@ class StewartPostureEnv(SimEnv, EzPickle):
         info = {
             "time": self.time,
             "reward_alive": ALIVE_BONUS,
-            "reward_position": two_kernel(position_norm, 0.05, 0.001),
-            "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
+            **self.task.reward_terms(position_norm, orientation_norm),
             "reward_effort": -0.05 * float(u @ u) / 6.0,
             "termination": termination,
-            "position_error": true_position_error,
-            "orientation_error": true_orientation_error,
+            "position_error": true.position,
+            "orientation_error": true.orientation,
             "reference_position": ref.position,
             "reference_rpy": ref.rpy,
             "position": true_p.copy(),
@@ -403,7 +400,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
     ) -> str | None:
         if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
-        if position_error > 0.3 or orientation_error > math.radians(30):
+        if self.task.diverged(position_error, orientation_error):
             return "divergence"
         low, high = self.model.stroke
         if float(lengths.min()) <= low or float(lengths.max()) >= high:

@@ -12,8 +12,8 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
-from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.envs.rewards import ALIVE_BONUS
+from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
@@ -27,10 +27,11 @@ from stewart_gym.scenarios import (
     select_scenario,
 )
 from stewart_gym.sim.rss_platform import RSSPlatformSim
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, StepReference, make_reference
+from stewart_gym.tasks.pose_tracking import REGULATION, PoseTrackingTask
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
 
-SERVO_REFERENCE_NAMES: tuple[str, ...] = ("regulation", *REFERENCE_NAMES)
+SERVO_REFERENCE_NAMES: tuple[str, ...] = (REGULATION, *REFERENCE_NAMES)
 
 #: Reference sizes for a desk-size platform (the library defaults are for ~1 m legs).
 SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
@@ -318,23 +319,19 @@ class StewartServoEnv(SimEnv, EzPickle):
         self._sin_singular = math.sin(math.radians(5.0))
         self._cos_joint = math.cos(model.ball_joint_limit)
         self.reference: PoseReference | None = None
+        self.task = PoseTrackingTask(
+            home=model.home_position,
+            reference_names=SERVO_REFERENCE_NAMES,
+            reference_sizes=SERVO_REFERENCE_KWARGS,
+            position_kernel=(0.01, 0.0002),
+            orientation_kernel=(math.radians(5.0), math.radians(0.1)),
+            failure_bounds=self.failure_bounds,
+        )
 
     # ------------------------------------------------------------------ SimEnv hooks
-    def _make_reference(self, reference: Any) -> PoseReference:
-        if isinstance(reference, PoseReference):
-            return reference
-        home = self.model.home_position
-        if reference == "regulation":
-            return StepReference(home)
-        if reference not in REFERENCE_NAMES:
-            raise ConfigurationError(
-                f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
-            )
-        return make_reference(reference, home, rng=self.np_random, **SERVO_REFERENCE_KWARGS[reference])
-
     def _begin_episode(self, options: dict[str, Any]) -> None:
         name = options.get("reference", self._default_reference)
-        reference = self._make_reference(name)
+        reference = self.task.reference(name, self.np_random)
         start = reference.evaluate(0.0)
         default_rpy = np.array(REGULATION_INITIAL_RPY) if name == "regulation" else start.rpy
         position = vector_option(options, "initial_position", start.position)
@@ -374,39 +371,35 @@ class StewartServoEnv(SimEnv, EzPickle):
         sim = self.sim
         state = sim.state
         p, R = state.position, state.rotation
-        position_error = p - ref.position
-        orientation_error = so3_log(R @ ref.rotation.T)
+        errors = self.task.errors(p, R, ref)
         quaternion = matrix_to_quaternion(R)
-        obs = np.empty(44, dtype=np.float64)
-        obs[0:3] = p
-        obs[3:7] = quaternion
-        obs[7:10] = state.velocity
-        obs[10:13] = state.angular_velocity
-        obs[32:38] = state.drive_positions
-        obs[38:44] = state.drive_rates
+        measured = {
+            "position": p,
+            "quaternion": quaternion,
+            "velocity": state.velocity,
+            "angular_velocity": state.angular_velocity,
+            "servo_angles": state.drive_positions,
+            "servo_rates": state.drive_rates,
+        }
+        obs = np.empty(44, dtype=np.float64)  # the pose layout; the servo_angles one is a pick of it
+        for name, value in measured.items():
+            obs[SERVO_LAYOUT[name]] = value
         if self.scenario.noise is not None:
             self._add_noise(obs, R, self.scenario.noise.draw(self.np_random))
-        obs[13:16] = ref.position
-        obs[16:20] = matrix_to_quaternion(ref.rotation)
-        obs[20:23] = ref.velocity
-        obs[23:26] = ref.angular_velocity
-        obs[26:29] = ref.acceleration
-        obs[29:32] = ref.angular_acceleration
+        self.task.write_reference(obs, SERVO_LAYOUT, ref)
         gap = float(sim.loop_closure_gaps().max())
-        position_norm = math.sqrt(float(position_error @ position_error))
-        orientation_norm = math.sqrt(float(orientation_error @ orientation_error))
+        position_norm, orientation_norm = errors.position_norm, errors.orientation_norm
         termination = self._termination(gap, position_norm, orientation_norm, obs)
         torques = state.efforts
         stall = self.model.servo.stall_torque
         info = {
             "time": self.time,
             "reward_alive": ALIVE_BONUS,
-            "reward_position": two_kernel(position_norm, 0.01, 0.0002),
-            "reward_orientation": two_kernel(orientation_norm, math.radians(5.0), math.radians(0.1)),
+            **self.task.reward_terms(position_norm, orientation_norm),
             "reward_effort": -0.05 * float(torques @ torques) / (6.0 * stall * stall),
             "termination": termination,
-            "position_error": position_error,
-            "orientation_error": orientation_error,
+            "position_error": errors.position,
+            "orientation_error": errors.orientation,
             "reference_position": ref.position,
             "reference_rpy": ref.rpy,
             "position": p.copy(),
@@ -423,12 +416,10 @@ class StewartServoEnv(SimEnv, EzPickle):
 
     @staticmethod
     def _add_noise(obs: np.ndarray, rotation: np.ndarray, noise: dict[str, np.ndarray]) -> None:
-        obs[0:3] += noise["position"]
-        obs[3:7] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ rotation)
-        obs[7:10] += noise["velocity"]
-        obs[10:13] += noise["angular_velocity"]
-        obs[32:38] += noise["servo_angles"]
-        obs[38:44] += noise["servo_rates"]
+        layout = SERVO_LAYOUT
+        obs[layout["quaternion"]] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ rotation)
+        for name in ("position", "velocity", "angular_velocity", "servo_angles", "servo_rates"):
+            obs[layout[name]] += noise[name]
 
     def _termination(
         self, gap: float, position_error: float, orientation_error: float, obs: np.ndarray
@@ -436,7 +427,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         state = self.sim.state
         if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
-        if position_error > 0.05 or orientation_error > math.radians(30.0):
+        if self.task.diverged(position_error, orientation_error):
             return "divergence"
         if float(np.abs(state.drive_positions).max()) > self.model.servo.angle_range:
             return "stroke_limit"
