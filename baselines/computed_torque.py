@@ -22,6 +22,7 @@ import numpy as np
 
 from baselines.joint_kalman import JointKalmanFilter, design_joint_kalman
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.puma560 import Puma560Model
 from stewart_gym.validation import ConfigurationError
 
 VELOCITY_SOURCES = ("measured", "finite_difference")
@@ -58,6 +59,13 @@ class ComputedTorque(BaselinePolicy):
     """
 
     name = "computed_torque"
+    model_types = (Puma560Model,)
+    observation_blocks = (
+        "positions",
+        "reference_positions",
+        "reference_velocities",
+        "reference_accelerations",
+    )
 
     def __init__(
         self,

@@ -22,6 +22,7 @@ import numpy as np
 from baselines.lqr_design import alpha_lqr, double_integrator
 from baselines.platform_state import PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_quaternion, skew
 
 
@@ -82,6 +83,16 @@ class FeedbackLinearizationLQR(BaselinePolicy):
     """
 
     name = "fl_lqr"
+    model_types = (StewartPlatformModel,)
+    observation_blocks = (
+        "leg_lengths",
+        "reference_position",
+        "reference_rpy",
+        "reference_velocity",
+        "reference_angular_velocity",
+        "reference_acceleration",
+        "reference_angular_acceleration",
+    )
 
     def __init__(
         self,

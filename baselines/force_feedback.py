@@ -31,6 +31,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.validation import ConfigurationError
 
 HIGH_PASS_HZ = 1.0
@@ -77,11 +78,11 @@ class DecentralizedForceFeedback(BaselinePolicy):
     """The same discrete filter ``H(z)`` from each leg's force sensor to its actuator."""
 
     name = "force_feedback"
+    model_types = (IsolatorModel,)
+    observation_blocks = ("leg_forces",)
 
     def __init__(self, env: gym.Env, p: float = 0.0, i: float = 0.0, d_ms: float = 0.0) -> None:
         super().__init__(env)
-        if "leg_forces" not in self.observation_layout:
-            raise ConfigurationError("force feedback needs the leg_forces observation")
         self.gains = (float(p), float(i), float(d_ms))
         self.tf = force_feedback_tf(p, i, d_ms)
         passive_tf = control.minreal(control.feedback(self.tf, 1, sign=1), verbose=False)  # H / (1 - H)
@@ -110,6 +111,7 @@ class PassiveIsolator(BaselinePolicy):
     """No actuation: the springs and structural damping alone (seed 003 §5.1)."""
 
     name = "passive"
+    model_types = (IsolatorModel,)
 
     def initial_memory(self) -> dict[str, Any]:
         return {}

@@ -13,6 +13,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.puma560 import Puma560Model
 from stewart_gym.validation import ConfigurationError
 
 
@@ -20,6 +21,8 @@ class PDGravity(BaselinePolicy):
     """PD plus gravity compensation from the measured state (differenced angles without rates)."""
 
     name = "pd_gravity"
+    model_types = (Puma560Model,)
+    observation_blocks = ("positions", "reference_positions", "reference_velocities")
 
     def __init__(self, env: gym.Env, natural_frequency: float = 8.0, damping_ratio: float = 1.0) -> None:
         super().__init__(env)

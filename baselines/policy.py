@@ -8,23 +8,61 @@ slot, so SB3's ``evaluate_policy`` can drive them on a ``VecEnv`` too.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
+
+from stewart_gym.validation import ConfigurationError
 
 
 class BaselinePolicy(ABC):
     """A classical controller built from the env it drives.
 
     Subclasses implement :meth:`initial_memory` and :meth:`act`; they may read only the
-    observation, the observation layout and the env's published nominal model.
+    observation, the observation layout and the env's published nominal model. What a baseline
+    needs of an env is declared in class attributes that :meth:`supports` checks, so the registry
+    finds the envs it drives without naming them.
+
+    Parameters
+    ----------
+    env
+        The env to drive; ``ConfigurationError`` with :meth:`supports`'s reason if it cannot.
     """
 
     #: registry name, e.g. ``"fl_lqr"``
     name: str = ""
+    #: nominal-model classes the design needs (empty: any model)
+    model_types: ClassVar[tuple[type, ...]] = ()
+    #: observation blocks :meth:`act` reads
+    observation_blocks: ClassVar[tuple[str, ...]] = ()
+    #: env attributes and the values they must have (an action or observation mode)
+    env_attributes: ClassVar[dict[str, Any]] = {}
+    #: env constructor keywords that give an env those attributes (see ``baselines.env_kwargs_for``)
+    env_kwargs: ClassVar[dict[str, Any]] = {}
+
+    @classmethod
+    def supports(cls, env: gym.Env) -> str | None:
+        """None if this baseline can drive ``env``, else the reason it cannot."""
+        base = env.unwrapped
+        model = getattr(base, "model", None)
+        if cls.model_types and not isinstance(model, cls.model_types):
+            kinds = " or ".join(t.__name__ for t in cls.model_types)
+            return f"{cls.name} needs a model of type {kinds}, the env's is {type(model).__name__}"
+        layout = getattr(base, "observation_layout", {})
+        missing = [block for block in cls.observation_blocks if block not in layout]
+        if missing:
+            return f"{cls.name} needs the observation blocks {', '.join(missing)}"
+        for key, value in cls.env_attributes.items():
+            actual = getattr(base, key, None)
+            if actual != value:
+                return f"{cls.name} needs {key}={value!r}, the env has {key}={actual!r}"
+        return None
 
     def __init__(self, env: gym.Env) -> None:
+        reason = self.supports(env)
+        if reason is not None:
+            raise ConfigurationError(reason)
         base = env.unwrapped
         self.model = base.model
         self.observation_layout: dict[str, slice] = dict(base.observation_layout)

@@ -2,73 +2,93 @@
 
 from __future__ import annotations
 
+import functools
 import importlib
 from typing import Any
 
 import gymnasium as gym
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.envs import NAMESPACE
 from stewart_gym.validation import ConfigurationError
 
-#: baseline name -> (import path "module:Class", env names it drives, one-line description)
-_BASELINES: dict[str, tuple[str, tuple[str, ...], str]] = {
-    "zero": ("baselines.policy:ZeroPolicy", ("*",), "no action: the floor to clear"),
+#: baseline name -> (classes "module:Class" that implement it, tried in order; one-line description).
+#: Which envs a baseline drives is not listed: each class's ``supports(env)`` decides.
+_BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
+    "zero": (("baselines.policy:ZeroPolicy",), "no action: the floor to clear"),
     "joint_pid": (
-        "baselines.joint_pid:JointPID",
-        ("StewartPosture-v0",),
+        ("baselines.joint_pid:JointPID",),
         "seed 001 §2.3: inverse kinematics + one PID per leg (gravity feed-forward)",
     ),
     "fl_lqr": (
-        "baselines.fl_lqr:FeedbackLinearizationLQR",
-        ("StewartPosture-v0", "StewartServo-v0"),
+        (
+            "baselines.fl_lqr:FeedbackLinearizationLQR",
+            "baselines.servo_control:ServoFeedbackLinearizationLQR",
+        ),
         "seed 000: feedback linearization + alpha-stabilized LQR, Jacobian-transpose forces",
     ),
     "computed_torque": (
-        "baselines.computed_torque:ComputedTorque",
-        ("Puma560Tracking-v0",),
+        ("baselines.computed_torque:ComputedTorque",),
         "seed 004: feedback linearization (computed torque) from the measured state",
     ),
     "computed_torque_kf": (
-        "baselines.computed_torque:ComputedTorqueKF",
-        ("Puma560Tracking-v0",),
+        ("baselines.computed_torque:ComputedTorqueKF",),
         "seed 004: computed torque fed by a per-joint steady-state Kalman filter (dlqe)",
     ),
-    "pd_gravity": (
-        "baselines.pd_gravity:PDGravity",
-        ("Puma560Tracking-v0",),
-        "PD plus gravity compensation (classical reference)",
-    ),
-    "passive": (
-        "baselines.force_feedback:PassiveIsolator",
-        ("StewartVibration-v0",),
-        "seed 003 §5.1: springs only",
-    ),
+    "pd_gravity": (("baselines.pd_gravity:PDGravity",), "PD plus gravity compensation (classical reference)"),
+    "passive": (("baselines.force_feedback:PassiveIsolator",), "seed 003 §5.1: springs only"),
     "iff": (
-        "baselines.force_feedback:IntegralForceFeedback",
-        ("StewartVibration-v0",),
+        ("baselines.force_feedback:IntegralForceFeedback",),
         "seed 003 §5.3.1: decentralized integral force feedback, one gain, high-passed",
     ),
     "pid_force": (
-        "baselines.force_feedback:PIDForceFeedback",
-        ("StewartVibration-v0",),
+        ("baselines.force_feedback:PIDForceFeedback",),
         "seed 003 §5.3.3: decentralized PID force feedback, I=-200, D=-2 ms, P=-2.5",
     ),
     "servo_ik": (
-        "baselines.servo_control:ServoInverseKinematics",
-        ("StewartServo-v0",),
+        ("baselines.servo_control:ServoInverseKinematics",),
         "reference inverse kinematics sent as servo angle targets (servo's own position loop)",
     ),
 }
 
-#: (baseline, env name) -> "module:Class" where one method needs a different class on one env
-_ENV_CLASSES: dict[tuple[str, str], str] = {
-    ("fl_lqr", "StewartServo-v0"): "baselines.servo_control:ServoFeedbackLinearizationLQR",
-}
 
-#: (baseline, env name) -> env constructor keywords the baseline needs (e.g. an action mode)
-_ENV_KWARGS: dict[tuple[str, str], dict[str, Any]] = {
-    ("servo_ik", "StewartServo-v0"): {"action_mode": "angle"},
-}
+def canonical_id(env_id: str) -> str:
+    """``env_id`` as registered with Gymnasium: a bare stewart_gym name gets its namespace."""
+    if "/" not in env_id and f"{NAMESPACE}/{env_id}" in gym.registry:
+        return f"{NAMESPACE}/{env_id}"
+    return env_id
+
+
+def _class(path: str) -> type[BaselinePolicy]:
+    module, name = path.split(":")
+    return getattr(importlib.import_module(module), name)
+
+
+@functools.cache
+def _drivers(env_id: str) -> dict[str, tuple[str, tuple[tuple[str, Any], ...]]]:
+    """Baseline name -> (the class that drives ``env_id``, the env keywords it needs), for every
+    baseline one of whose classes supports the env built with that class's ``env_kwargs``."""
+    envs: dict[tuple[tuple[str, Any], ...], gym.Env | None] = {}
+    found: dict[str, tuple[str, tuple[tuple[str, Any], ...]]] = {}
+    try:
+        for name, (paths, _) in _BASELINES.items():
+            for path in paths:
+                cls = _class(path)
+                kwargs = tuple(sorted(cls.env_kwargs.items()))
+                if kwargs not in envs:
+                    try:
+                        envs[kwargs] = gym.make(env_id, **dict(kwargs))
+                    except TypeError:  # the env takes no such keyword
+                        envs[kwargs] = None
+                env = envs[kwargs]
+                if env is not None and cls.supports(env) is None:
+                    found[name] = (path, kwargs)
+                    break
+    finally:
+        for env in envs.values():
+            if env is not None:
+                env.close()
+    return found
 
 
 def _env_name(env_id: str) -> str:
@@ -76,31 +96,36 @@ def _env_name(env_id: str) -> str:
 
 
 def baselines_for(env_id: str) -> list[str]:
-    """Names of the baselines that drive ``env_id`` (with or without the namespace)."""
-    name = _env_name(env_id)
-    return [b for b, (_, envs, _) in _BASELINES.items() if "*" in envs or name in envs]
+    """Names of the baselines that drive ``env_id`` (with or without the namespace), in registry
+    order, as their classes' ``supports`` decide."""
+    return list(_drivers(canonical_id(env_id)))
 
 
 def env_kwargs_for(name: str, env_id: str) -> dict[str, Any]:
     """Env constructor keywords baseline ``name`` needs on ``env_id`` (empty for most)."""
-    return dict(_ENV_KWARGS.get((name, _env_name(env_id)), {}))
+    driver = _drivers(canonical_id(env_id)).get(name)
+    return {} if driver is None else dict(driver[1])
 
 
 def describe(name: str) -> str:
     """One-line description of a baseline."""
-    return _BASELINES[name][2]
+    return _BASELINES[name][1]
 
 
 def make(name: str, env: gym.Env, **kwargs: Any) -> BaselinePolicy:
-    """Build baseline ``name`` for ``env``; ``ValueError`` if unknown or not meant for that env."""
+    """Build baseline ``name`` for ``env``; ``ConfigurationError`` if unknown or unable to drive it."""
     base = env.unwrapped
     env_id = base.spec.id if base.spec is not None else getattr(base, "env_name", type(base).__name__)
     if name not in _BASELINES:
-        own = baselines_for(env_id) or list(_BASELINES)
-        raise ConfigurationError(f"unknown policy {name!r} for {env_id}; baselines: {', '.join(own)}")
-    path, envs, _ = _BASELINES[name]
-    if "*" not in envs and _env_name(env_id) not in envs:
-        raise ConfigurationError(f"policy {name!r} does not drive {env_id}; it drives {', '.join(envs)}")
-    path = _ENV_CLASSES.get((name, _env_name(env_id)), path)
-    module, cls = path.split(":")
-    return getattr(importlib.import_module(module), cls)(env, **kwargs)
+        own = baselines_for(env_id) if base.spec is not None else list(_BASELINES)
+        raise ConfigurationError(
+            f"unknown policy {name!r} for {env_id}; baselines: {', '.join(own or _BASELINES)}"
+        )
+    reasons = []
+    for path in _BASELINES[name][0]:
+        cls = _class(path)
+        reason = cls.supports(env)
+        if reason is None:
+            return cls(env, **kwargs)
+        reasons.append(reason)
+    raise ConfigurationError(f"policy {name!r} does not drive {env_id}: {'; '.join(reasons)}")

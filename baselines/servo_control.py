@@ -25,7 +25,7 @@ from baselines.platform_state import PlatformState
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.rotations import quaternion_to_matrix
 from stewart_gym.models.rss_kinematics import ReachError
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.models.servo_platform_model import ServoPlatformModel
 
 
 def servo_platform_state(observation: np.ndarray, layout: dict[str, slice]) -> PlatformState:
@@ -48,12 +48,6 @@ def servo_platform_state(observation: np.ndarray, layout: dict[str, slice]) -> P
     )
 
 
-def _require_mode(env: gym.Env, mode: str, name: str) -> None:
-    actual = getattr(env.unwrapped, "action_mode", None)
-    if actual != mode:
-        raise ConfigurationError(f"{name} needs action_mode={mode!r}, the env has action_mode={actual!r}")
-
-
 class ServoFeedbackLinearizationLQR(BaselinePolicy):
     """Seed 000's feedback linearization + α-LQR for the servo platform (torque mode).
 
@@ -71,6 +65,10 @@ class ServoFeedbackLinearizationLQR(BaselinePolicy):
     """
 
     name = "fl_lqr"
+    model_types = (ServoPlatformModel,)
+    observation_blocks = ("position", "quaternion", "velocity", "angular_velocity", "servo_angles")
+    # it feeds back the measured pose and twist, and sets torques
+    env_attributes = {"action_mode": "torque", "observation_mode": "pose"}
 
     def __init__(
         self,
@@ -80,11 +78,6 @@ class ServoFeedbackLinearizationLQR(BaselinePolicy):
         r_weight: float = 1.0,
         compensate_legs: bool = True,
     ) -> None:
-        _require_mode(env, "torque", "fl_lqr")
-        if getattr(env.unwrapped, "observation_mode", "pose") != "pose":
-            raise ConfigurationError(
-                "fl_lqr needs observation='pose' (it feeds back the measured pose and twist)"
-            )
         super().__init__(env)
         A, B = double_integrator(3)
         Q, R = q_weight * np.eye(6), r_weight * np.eye(3)
@@ -136,9 +129,12 @@ class ServoInverseKinematics(BaselinePolicy):
     """
 
     name = "servo_ik"
+    model_types = (ServoPlatformModel,)
+    observation_blocks = ("reference_position", "reference_quaternion")
+    env_attributes = {"action_mode": "angle"}
+    env_kwargs = {"action_mode": "angle"}
 
     def __init__(self, env: gym.Env, gravity_offset: bool = True) -> None:
-        _require_mode(env, "angle", "servo_ik")
         super().__init__(env)
         self.gravity_offset = gravity_offset
 

@@ -164,3 +164,24 @@ def test_reference_keywords_reach_the_reference() -> None:
     assert result.termination is None and result.metrics["rmse_position_mm"] < 0.2
     with pytest.raises(ValueError, match="reference_kwargs"):
         gym.make(ENV_ID, reference_kwargs={"radiuz": 0.05})
+
+
+def test_registry_is_derived_from_supports() -> None:
+    """No env-name table: each baseline's classes say which envs they drive."""
+    from baselines.registry import _BASELINES, _class
+
+    expected = {
+        "StewartPosture-v0": ["zero", "joint_pid", "fl_lqr"],
+        "StewartServo-v0": ["zero", "fl_lqr", "servo_ik"],
+        "Puma560Tracking-v0": ["zero", "computed_torque", "computed_torque_kf", "pd_gravity"],
+        "StewartVibration-v0": ["zero", "passive", "iff", "pid_force"],
+    }
+    for name, drivers in expected.items():
+        assert baselines.baselines_for(name) == drivers
+    env = gym.make(ENV_ID)
+    for name, (paths, _) in _BASELINES.items():
+        reasons = [_class(path).supports(env) for path in paths]
+        assert (name in expected["StewartPosture-v0"]) == (None in reasons), name
+    with pytest.raises(ValueError, match="iff does not drive|iff needs a model of type IsolatorModel"):
+        baselines.make("iff", env)
+    env.close()
