@@ -4,14 +4,20 @@ from __future__ import annotations
 
 import gymnasium as gym
 import pytest
+from lag_leg_env import ENV_ID as LAG_LEG_ENV_ID
+from lag_leg_env import register
 
 import stewart_gym
 
 #: Every registered env id; tests parametrized over it cover future envs automatically.
 ENV_IDS: tuple[str, ...] = tuple(stewart_gym.ENV_IDS)
 
+register()
+#: The envs the contract suite checks: the package's and the toy env built from its parts.
+CONTRACT_ENV_IDS: tuple[str, ...] = (*ENV_IDS, LAG_LEG_ENV_ID)
 
-@pytest.fixture(params=ENV_IDS)
+
+@pytest.fixture(params=CONTRACT_ENV_IDS)
 def env_id(request: pytest.FixtureRequest) -> str:
     """Each registered env id in turn."""
     return request.param

@@ -46,7 +46,14 @@ def _env_class(env_id: str) -> type:
 
 
 def _constructor_parameters(env_id: str) -> set[str]:
-    return set(inspect.signature(_env_class(env_id).__init__).parameters)
+    """The constructor's keywords, following ``**kwargs`` that pass through to a base class."""
+    names: set[str] = set()
+    for cls in _env_class(env_id).__mro__:
+        parameters = inspect.signature(cls.__init__).parameters
+        names |= {n for n, p in parameters.items() if p.kind is not inspect.Parameter.VAR_KEYWORD}
+        if not any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters.values()):
+            break
+    return names
 
 
 def _task_keyword(env_id: str) -> str:

@@ -9,6 +9,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
+from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import (
@@ -266,7 +267,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
         truth_scale = 1.0 if chosen.truth is None else chosen.truth.scale
         sim = UPSPlatformSim(
             model,
-            IdealForceActuator(force_limit, actuator_time_constant),
+            self._actuator(force_limit, actuator_time_constant),
             platform_mass=platform_mass * truth_scale,
             platform_inertia=model.platform_inertia * truth_scale,
             solver_iterations=int(solver_iterations),
@@ -303,6 +304,10 @@ class StewartPostureEnv(SimEnv, EzPickle):
 
     def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u, self.model.substeps)
+
+    def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
+        """The six leg actuators (an env with other force legs overrides this)."""
+        return IdealForceActuator(force_limit, time_constant)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""

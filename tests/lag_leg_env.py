@@ -1,0 +1,73 @@
+"""A sixth env built from the package's parts, the proof of the README's "Adding an env".
+
+``StewartLagLeg-v0`` is StewartPosture-v0's platform, simulator, pose-tracking task and scenarios
+with another force leg: a first-order lag declared here, Euler-integrated at the physics rate
+(``f += dt/τ (F_max u - f)``). The env is the leg, one hook and a registration line.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.utils import EzPickle
+
+from stewart_gym.actuators.base import FloatArray, LegActuator
+from stewart_gym.envs.stewart_posture import StewartPostureEnv
+from stewart_gym.validation import positive
+
+ENV_ID = "stewart_gym_tests/StewartLagLeg-v0"
+
+
+class LagLeg(LegActuator):
+    """Six force legs behind a first-order lag of time constant ``time_constant`` (s)."""
+
+    def __init__(self, force_limit: float, time_constant: float) -> None:
+        self.force_limit = positive("force_limit", force_limit)
+        self.time_constant = positive("leg_lag", time_constant)
+        self._target, self._force = np.zeros(6), np.zeros(6)
+
+    def reset(self, initial_force: FloatArray | None = None) -> None:
+        self._force = np.zeros(6) if initial_force is None else np.array(initial_force, dtype=float)
+        self._target = self._force.copy()
+
+    def set_command(self, command: FloatArray) -> None:
+        self._target = self.force_limit * np.asarray(command, dtype=float)
+
+    def step(self, dt: float, leg_lengths: FloatArray, leg_rates: FloatArray) -> FloatArray:
+        self._force = self._force + (dt / self.time_constant) * (self._target - self._force)
+        return self._force
+
+    def get_state(self) -> FloatArray:
+        return np.concatenate((self._target, self._force))
+
+    def set_state(self, state: FloatArray) -> None:
+        self._target, self._force = np.array(state[:6], dtype=float), np.array(state[6:], dtype=float)
+
+
+class StewartLagLegEnv(StewartPostureEnv):
+    """StewartPosture-v0 with :class:`LagLeg` legs of lag ``leg_lag`` (s, default 5 ms). Episodes
+    start with the legs settled at the static forces of the initial pose; the rest is
+    StewartPosture-v0's documentation."""
+
+    env_name = "StewartLagLeg-v0"
+
+    def __init__(self, leg_lag: float = 0.005, **kwargs: Any) -> None:
+        self.leg_lag = positive("leg_lag", leg_lag)
+        super().__init__(**kwargs)
+        EzPickle.__init__(self, leg_lag=leg_lag, **kwargs)
+
+    def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
+        return LagLeg(force_limit, self.leg_lag)
+
+    def _begin_episode(self, options: dict[str, Any]) -> None:
+        super()._begin_episode(options)
+        state = self.sim.state
+        self.sim.actuator.reset(self.model.gravity_leg_forces(state.position, state.rotation))
+
+
+def register() -> None:
+    """Register the env with Gymnasium (idempotent)."""
+    if ENV_ID not in gym.registry:
+        gym.register(id=ENV_ID, entry_point="lag_leg_env:StewartLagLegEnv", max_episode_steps=1000)
