@@ -142,6 +142,10 @@ class MassScale:
         positive("mass scale", self.scale)
 
 
+def _scaled(inertia: tuple[float, float, float], factor: float) -> tuple[float, float, float]:
+    return (inertia[0] * factor, inertia[1] * factor, inertia[2] * factor)
+
+
 @dataclass(frozen=True)
 class LinkMassError:
     """A serial arm whose links 2-6 have masses and inertias off by (+, -, +, -, +) ``mass_error``
@@ -156,7 +160,7 @@ class LinkMassError:
         """The perturbed PUMA 560 links."""
         e = self.mass_error
         return tuple(
-            replace(link, mass=link.mass * (1 + s * e), inertia=tuple(i * (1 + s * e) for i in link.inertia))
+            replace(link, mass=link.mass * (1 + s * e), inertia=_scaled(link.inertia, 1 + s * e))
             for link, s in zip(VALID_LINKS, self.signs, strict=True)
         )
 

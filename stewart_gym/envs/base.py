@@ -44,7 +44,7 @@ class SimEnv(gym.Env):
     :meth:`_observe`.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
+    metadata: dict[str, Any] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
     #: the options ``reset(options=...)`` accepts
     reset_option_names: ClassVar[tuple[str, ...]] = ()
     #: the ``info`` keys whose sum is the reward, in the order they are added
@@ -55,6 +55,7 @@ class SimEnv(gym.Env):
     scenario: Scenario
     render_mode: str | None
     _steps: int = 0
+    _action_size: int = 0
     _running: bool = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
@@ -80,8 +81,12 @@ class SimEnv(gym.Env):
 
     # ------------------------------------------------------------------ composition
     def _compose(self, model: Any, sim: Any, scenario: Scenario) -> None:
-        """Set the env's parts; ``metadata["render_fps"]`` follows the control rate."""
+        """Set the env's parts (after ``action_space``); ``metadata["render_fps"]`` follows the
+        control rate."""
         self.model, self.sim, self.scenario = model, sim, scenario
+        shape = self.action_space.shape
+        assert shape is not None and len(shape) == 1, "SimEnv actions are one vector"
+        self._action_size = shape[0]
         self.metadata = {**type(self).metadata, "render_fps": round(1.0 / model.control_dt)}
 
     # ------------------------------------------------------------------ the loop
@@ -100,12 +105,12 @@ class SimEnv(gym.Env):
         self._begin_episode(reset_options(options, self.reset_option_names))
         self._steps = 0
         self._running = True
-        return self._observe(np.zeros(self.action_space.shape[0]))
+        return self._observe(np.zeros(self._action_size))
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if not self._running:
             raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, self.action_space.shape[0])
+        u = normalized_action(action, self._action_size)
         disturbance = self.scenario.disturbance
         if disturbance is not None:
             disturbance.apply(self.sim, self.time)
