@@ -27,6 +27,7 @@ from stewart_gym.tasks.joint_references import (
     SetPoint,
     make_joint_reference,
 )
+from stewart_gym.tasks.layout import observation_box
 from stewart_gym.validation import ConfigurationError
 
 _REFERENCE_BLOCK = {
@@ -61,13 +62,6 @@ DISTURBANCE_EVENTS: tuple[tuple[float, float, tuple[float, ...]], ...] = (
     (3.0, 0.02, (30.0, 50.0, 25.0, 3.0, 3.0, 3.0)),  # a knock: 20 ms impulse
 )
 _LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
-
-
-def _box(layout: dict[str, slice]) -> spaces.Box:
-    high = np.empty(max(s.stop for s in layout.values()), dtype=np.float32)
-    for name, part in layout.items():
-        high[part] = _BOUNDS[name]
-    return spaces.Box(low=-high, high=high, dtype=np.float32)
 
 
 def disturbance_torques(t: float) -> np.ndarray:
@@ -213,7 +207,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
         self.observation_mode = observation
         self.observation_layout = STATE_LAYOUT if self.observation_mode == "state" else POSITIONS_LAYOUT
-        self.observation_space = _box(self.observation_layout)
+        self.observation_space = observation_box(self.observation_layout, _BOUNDS)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.max_joint_velocity = float(max_joint_velocity)

@@ -30,58 +30,11 @@ from stewart_gym.scenarios import (
     select_scenario,
 )
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.pose_tracking import PoseTrackingTask
+from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
+from stewart_gym.tasks.pose_tracking import POSE_RESET_OPTIONS, POSE_REWARD_TERMS, PoseTrackingTask
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
-
-POSE_LAYOUT: dict[str, slice] = {
-    "position_error": slice(0, 3),
-    "orientation_error": slice(3, 6),
-    "velocity": slice(6, 9),
-    "angular_velocity": slice(9, 12),
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
-    "leg_lengths": slice(30, 36),
-}
-LEG_LAYOUT: dict[str, slice] = {
-    "leg_lengths": slice(0, 6),
-    "leg_rates": slice(6, 12),
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
-}
-_BOUNDS: dict[str, float] = {
-    "position_error": 1.0,
-    "orientation_error": math.pi,
-    "velocity": 5.0,
-    "angular_velocity": 10.0,
-    "reference_position": 3.0,
-    "reference_rpy": math.pi,
-    "reference_velocity": 5.0,
-    "reference_angular_velocity": 10.0,
-    "reference_acceleration": 50.0,
-    "reference_angular_acceleration": 100.0,
-    "leg_lengths": 3.0,
-    "leg_rates": 5.0,
-}
-
-
-def _box(layout: dict[str, slice]) -> spaces.Box:
-    size = max(s.stop for s in layout.values())
-    high = np.empty(size, dtype=np.float32)
-    for name, part in layout.items():
-        high[part] = _BOUNDS[name]
-    low = -high
-    for name in ("leg_lengths",):
-        low[layout[name]] = 0.0
-    return spaces.Box(low=low, high=high, dtype=np.float32)
 
 
 class StewartPostureEnv(SimEnv, EzPickle):
@@ -173,14 +126,8 @@ class StewartPostureEnv(SimEnv, EzPickle):
     """
 
     env_name = "StewartPosture-v0"
-    reset_option_names = (
-        "reference",
-        "initial_position",
-        "initial_rpy",
-        "initial_velocity",
-        "initial_angular_velocity",
-    )
-    reward_terms = ("reward_alive", "reward_position", "reward_orientation", "reward_effort")
+    reset_option_names = POSE_RESET_OPTIONS
+    reward_terms = POSE_REWARD_TERMS
     #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
     #: steps a failed episode did not live at this bound)
     failure_bounds: ClassVar[dict[str, float]] = {
@@ -237,7 +184,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
         )
         self.observation_mode = observation
         self.observation_layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
-        self.observation_space = _box(self.observation_layout)
+        self.observation_space = observation_box(self.observation_layout, POSE_BOUNDS, ("leg_lengths",))
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
@@ -288,9 +235,9 @@ class StewartPostureEnv(SimEnv, EzPickle):
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(options, "initial_rpy", None)
         rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
-        velocity = vector_option(options, "initial_velocity", None, _BOUNDS["velocity"])
+        velocity = vector_option(options, "initial_velocity", None, POSE_BOUNDS["velocity"])
         angular_velocity = vector_option(
-            options, "initial_angular_velocity", None, _BOUNDS["angular_velocity"]
+            options, "initial_angular_velocity", None, POSE_BOUNDS["angular_velocity"]
         )
         lengths = self.model.geometry.leg_lengths(position, rotation)
         low, high = self.model.stroke

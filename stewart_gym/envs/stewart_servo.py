@@ -27,7 +27,14 @@ from stewart_gym.scenarios import (
     select_scenario,
 )
 from stewart_gym.sim.rss_platform import RSSPlatformSim
-from stewart_gym.tasks.pose_tracking import REGULATION, PoseTrackingTask
+from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
+from stewart_gym.tasks.pose_tracking import (
+    POSE_RESET_OPTIONS,
+    POSE_REWARD_TERMS,
+    REGULATION,
+    PoseTrackingTask,
+)
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
 
@@ -46,45 +53,6 @@ SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
 #: "Initial orientation, top platform" is empty in our copy; this is our stand-in.
 REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.0))
 
-SERVO_LAYOUT: dict[str, slice] = {
-    "position": slice(0, 3),
-    "quaternion": slice(3, 7),
-    "velocity": slice(7, 10),
-    "angular_velocity": slice(10, 13),
-    "reference_position": slice(13, 16),
-    "reference_quaternion": slice(16, 20),
-    "reference_velocity": slice(20, 23),
-    "reference_angular_velocity": slice(23, 26),
-    "reference_acceleration": slice(26, 29),
-    "reference_angular_acceleration": slice(29, 32),
-    "servo_angles": slice(32, 38),
-    "servo_rates": slice(38, 44),
-}
-#: ``observation="servo_angles"``: joint-space sensors only (what the servos' potentiometers give).
-SERVO_JOINT_LAYOUT: dict[str, slice] = {
-    "servo_angles": slice(0, 6),
-    "servo_rates": slice(6, 12),
-    "reference_position": slice(12, 15),
-    "reference_quaternion": slice(15, 19),
-    "reference_velocity": slice(19, 22),
-    "reference_angular_velocity": slice(22, 25),
-    "reference_acceleration": slice(25, 28),
-    "reference_angular_acceleration": slice(28, 31),
-}
-_BOUNDS = {
-    "position": 1.0,
-    "quaternion": 1.0,
-    "velocity": 5.0,
-    "angular_velocity": 50.0,
-    "reference_position": 1.0,
-    "reference_quaternion": 1.0,
-    "reference_velocity": 5.0,
-    "reference_angular_velocity": 50.0,
-    "reference_acceleration": 50.0,
-    "reference_angular_acceleration": 500.0,
-    "servo_angles": math.pi,
-    "servo_rates": 100.0,
-}
 _MAX_INITIAL_SPEED = 2.0  # m/s
 _MAX_INITIAL_RATE = 50.0  # rad/s
 
@@ -105,13 +73,6 @@ def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
             WrenchEvent(8.0, 0.05, (0.0, 0.0, 0.0), (0.0, 0.0, 0.007 * wr)),
         )
     )
-
-
-def _box(layout: dict[str, slice]) -> spaces.Box:
-    high = np.empty(max(s.stop for s in layout.values()), dtype=np.float32)
-    for name, part in layout.items():
-        high[part] = _BOUNDS[name]
-    return spaces.Box(low=-high, high=high, dtype=np.float32)
 
 
 class StewartServoEnv(SimEnv, EzPickle):
@@ -204,14 +165,8 @@ class StewartServoEnv(SimEnv, EzPickle):
     """
 
     env_name = "StewartServo-v0"
-    reset_option_names = (
-        "reference",
-        "initial_position",
-        "initial_rpy",
-        "initial_velocity",
-        "initial_angular_velocity",
-    )
-    reward_terms = ("reward_alive", "reward_position", "reward_orientation", "reward_effort")
+    reset_option_names = POSE_RESET_OPTIONS
+    reward_terms = POSE_REWARD_TERMS
     #: info key -> the error norm at which an episode terminates (failure-aware metrics)
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.05,
@@ -280,7 +235,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         self.observation_mode = observation
         self.action_mode = action_mode
         self.observation_layout = dict(SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT)
-        self.observation_space = _box(self.observation_layout)
+        self.observation_space = observation_box(self.observation_layout, SERVO_BOUNDS)
         self._pick = None
         if observation != "pose":
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])

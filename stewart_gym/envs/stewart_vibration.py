@@ -32,6 +32,7 @@ from stewart_gym.scenarios import (
 )
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
+from stewart_gym.tasks.layout import observation_box
 from stewart_gym.validation import ConfigurationError
 
 _BOUNDS = {
@@ -217,12 +218,9 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         )
         self.observation_mode = observation
         self.observation_layout = _LAYOUTS[observation]
-        size = max(s.stop for s in self.observation_layout.values())
-        high = np.empty(size, dtype=np.float32)
-        for name, part in self.observation_layout.items():
-            high[part] = _BOUNDS[name]
-        self.observation_space = spaces.Box(-high, high, dtype=np.float32)
-        self._obs_low, self._obs_high = -high.astype(np.float64), high.astype(np.float64)
+        self.observation_space = observation_box(self.observation_layout, _BOUNDS)
+        self._obs_low = self.observation_space.low.astype(np.float64)
+        self._obs_high = self.observation_space.high.astype(np.float64)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self._default_excitation, self._default_axis = excitation, axis

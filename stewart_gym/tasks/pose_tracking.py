@@ -23,6 +23,22 @@ from stewart_gym.validation import one_of
 
 #: Name of the reference that holds the home pose (a step of zero size).
 REGULATION = "regulation"
+#: The reset options of a pose-tracking env: the reference (a name or a ``PoseReference``) and the
+#: initial pose and twist.
+POSE_RESET_OPTIONS: tuple[str, ...] = (
+    "reference",
+    "initial_position",
+    "initial_rpy",
+    "initial_velocity",
+    "initial_angular_velocity",
+)
+#: The reward terms of a pose-tracking env, in the order they are summed.
+POSE_REWARD_TERMS: tuple[str, ...] = (
+    "reward_alive",
+    "reward_position",
+    "reward_orientation",
+    "reward_effort",
+)
 
 #: Reference-block names an observation layout may hold, and what each one writes.
 _REFERENCE_BLOCKS = {
