@@ -11,12 +11,13 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.base import SimEnv, constructor_keywords
+from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import (
     common_keywords,
     non_negative,
     vector_option,
 )
+from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
@@ -32,12 +33,12 @@ from stewart_gym.scenarios import (
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
-from stewart_gym.tasks.pose_tracking import POSE_RESET_OPTIONS, POSE_REWARD_TERMS, PoseTrackingTask
+from stewart_gym.tasks.pose_tracking import PoseTrackingTask
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
 
 
-class StewartPostureEnv(SimEnv, EzPickle):
+class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform driven by six force legs.
 
     ## Description
@@ -126,16 +127,10 @@ class StewartPostureEnv(SimEnv, EzPickle):
     """
 
     env_name = "StewartPosture-v0"
-    reset_option_names = POSE_RESET_OPTIONS
-    reward_terms = POSE_REWARD_TERMS
-    #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
-    #: steps a failed episode did not live at this bound)
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.3,
         "orientation_error": math.radians(30.0),
     }
-    #: constructor keywords that make every episode a seeded random task (used for training)
-    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
 
     def __init__(
         self,
@@ -223,7 +218,6 @@ class StewartPostureEnv(SimEnv, EzPickle):
         self._compose(model, sim, chosen)
         self._obs_low = self.observation_space.low
         self._obs_high = self.observation_space.high
-        self.reference: PoseReference | None = None
         self._estimate: tuple[np.ndarray, np.ndarray] | None = None
 
     # ------------------------------------------------------------------ SimEnv hooks

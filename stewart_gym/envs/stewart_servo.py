@@ -10,8 +10,9 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
-from stewart_gym.envs.base import SimEnv, constructor_keywords
+from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
@@ -30,8 +31,6 @@ from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
 from stewart_gym.tasks.pose_tracking import (
-    POSE_RESET_OPTIONS,
-    POSE_REWARD_TERMS,
     REGULATION,
     PoseTrackingTask,
 )
@@ -75,7 +74,7 @@ def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
     )
 
 
-class StewartServoEnv(SimEnv, EzPickle):
+class StewartServoEnv(PoseTrackingEnv, EzPickle):
     """Pose regulation and tracking with a 6-RSS Stewart platform driven by six rotary servos.
 
     ## Description
@@ -165,15 +164,10 @@ class StewartServoEnv(SimEnv, EzPickle):
     """
 
     env_name = "StewartServo-v0"
-    reset_option_names = POSE_RESET_OPTIONS
-    reward_terms = POSE_REWARD_TERMS
-    #: info key -> the error norm at which an episode terminates (failure-aware metrics)
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.05,
         "orientation_error": math.radians(30.0),
     }
-    #: constructor keywords that make every episode a seeded random task (used for training)
-    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
     table_metrics = (
         "rmse_position_mm",
         "max_position_error_mm",
@@ -273,7 +267,6 @@ class StewartServoEnv(SimEnv, EzPickle):
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._sin_singular = math.sin(math.radians(5.0))
         self._cos_joint = math.cos(model.ball_joint_limit)
-        self.reference: PoseReference | None = None
         self.task = PoseTrackingTask(
             home=model.home_position,
             reference_names=SERVO_REFERENCE_NAMES,
