@@ -156,8 +156,12 @@ class ComputedTorque(BaselinePolicy):
 class ComputedTorqueKF(ComputedTorque):
     """Computed torque fed by a per-joint steady-state Kalman filter (seed 004 Eqs. 28-35).
 
-    Parameters (besides :class:`ComputedTorque`'s)
-    ----------------------------------------------
+    Parameters
+    ----------
+    env
+        The env to drive: an arm (``Puma560Model``) observing joint angles and the reference.
+    **kwargs
+        :class:`ComputedTorque`'s gains and options (its velocity source is the filter's estimate).
     acceleration_noise
         Process noise, rad/s² (model error and loads the filter must follow).
     position_noise, velocity_noise

@@ -75,7 +75,15 @@ def force_feedback_tf(
 
 
 class DecentralizedForceFeedback(BaselinePolicy):
-    """The same discrete filter ``H(z)`` from each leg's force sensor to its actuator."""
+    """The same discrete filter ``H(z)`` from each leg's force sensor to its actuator.
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``) observing its leg forces.
+    p, i, d_ms
+        Proportional (-), integral (1/s) and derivative (ms) gains of ``H`` (default 0).
+    """
 
     name = "force_feedback"
     model_types = (IsolatorModel,)
@@ -108,7 +116,13 @@ class DecentralizedForceFeedback(BaselinePolicy):
 
 
 class PassiveIsolator(BaselinePolicy):
-    """No actuation: the springs and structural damping alone (seed 003 §5.1)."""
+    """No actuation: the springs and structural damping alone (seed 003 §5.1).
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``).
+    """
 
     name = "passive"
     model_types = (IsolatorModel,)
@@ -121,8 +135,15 @@ class PassiveIsolator(BaselinePolicy):
 
 
 class IntegralForceFeedback(DecentralizedForceFeedback):
-    """Decentralized IFF with one gain for all legs (seed 003 §5.3.1): ``u = (I/(s + ω_h)) y``,
-    ``I = -gain`` (1/s). Default gain 200/s (the paper's I)."""
+    """Decentralized IFF with one gain for all legs (seed 003 §5.3.1): ``u = (I/(s + ω_h)) y``.
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``) observing its leg forces.
+    gain
+        ``I = -gain``, 1/s (default 200, the paper's I).
+    """
 
     name = "iff"
 
@@ -133,8 +154,17 @@ class IntegralForceFeedback(DecentralizedForceFeedback):
 
 
 class PIDForceFeedback(DecentralizedForceFeedback):
-    """Decentralized PID force feedback with the paper's gains I = -200, D = -2, P = -2.5 (§5.3.3),
-    in the convention of the module docstring."""
+    """Decentralized PID force feedback (seed 003 §5.3.3), in the convention of the module
+    docstring.
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``) observing its leg forces.
+    p, i, d_ms
+        Proportional (-), integral (1/s) and derivative (ms) gains; default the paper's
+        P = -2.5, I = -200, D = -2.
+    """
 
     name = "pid_force"
 

@@ -75,6 +75,14 @@ class JointPID(BaselinePolicy):
     which costs a large transient at every start. Gains: :func:`leg_pid_gains` with the leg-space
     effective mass at home and a 15 rad/s triple pole (at the 100 Hz control rate, 20 rad/s
     already rings into saturation: the sample-and-hold delay eats the phase margin).
+
+    Parameters
+    ----------
+    env
+        The env to drive: a force-leg platform (``StewartPlatformModel``) observing leg lengths
+        and the reference pose.
+    bandwidth
+        The PID's triple closed-loop pole, rad/s (default 15).
     """
 
     name = "joint_pid"

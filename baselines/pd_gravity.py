@@ -18,7 +18,15 @@ from stewart_gym.validation import ConfigurationError
 
 
 class PDGravity(BaselinePolicy):
-    """PD plus gravity compensation from the measured state (differenced angles without rates)."""
+    """PD plus gravity compensation from the measured state (differenced angles without rates).
+
+    Parameters
+    ----------
+    env
+        The env to drive: an arm (``Puma560Model``) observing joint angles and the reference.
+    natural_frequency, damping_ratio
+        Per-joint error dynamics on the diagonal of the home inertia, rad/s and - (default 8, 1).
+    """
 
     name = "pd_gravity"
     model_types = (Puma560Model,)

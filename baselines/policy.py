@@ -107,7 +107,13 @@ class BaselinePolicy(ABC):
 
 
 class ZeroPolicy(BaselinePolicy):
-    """No action at all: the floor every controller must clear."""
+    """No action at all: the floor every controller must clear.
+
+    Parameters
+    ----------
+    env
+        Any env of the package.
+    """
 
     name = "zero"
 

@@ -81,3 +81,18 @@ def test_kalman_design_and_paper_matrices() -> None:
     assert np.array_equal(paper[:2, :2], [[0, 1], [-1, -1]]) and np.count_nonzero(paper) == 18
     with pytest.raises(ValueError, match="position_noise"):
         design_joint_kalman(0.01, 3.0, 0.0, None)
+
+
+def test_kalman_design_follows_the_env_sensor_noise() -> None:
+    """The filter is designed for the sensors the env declares (env.unwrapped.position_noise)."""
+    import gymnasium as gym
+
+    import baselines
+
+    designs = {}
+    for noise in (1e-3, 2e-3):
+        env = gym.make("stewart_gym/Puma560Tracking-v0", position_noise=noise)
+        assert env.unwrapped.position_noise == noise
+        designs[noise] = repr(baselines.make("computed_torque_kf", env).design)
+        env.close()
+    assert designs[1e-3] != designs[2e-3]

@@ -210,6 +210,8 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         self.observation_space = observation_box(self.observation_layout, _BOUNDS)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
+        self.position_noise = float(position_noise)  # the sensors' standard deviations (baselines
+        self.velocity_noise = float(velocity_noise)  # size their filters from them)
         self.max_joint_velocity = float(max_joint_velocity)
         self.max_joint_error = float(max_joint_error)
         self._default_reference = reference

@@ -183,6 +183,8 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
+        self.leg_length_noise = float(leg_length_noise)
+        self.leg_rate_noise = float(leg_rate_noise)
         self._default_reference = reference
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
         self.task = PoseTrackingTask(
