@@ -87,6 +87,8 @@ class SimEnv(gym.Env):
         shape = self.action_space.shape
         assert shape is not None and len(shape) == 1, "SimEnv actions are one vector"
         self._action_size = shape[0]
+        #: physics steps per control step (the model checks the ratio once, here)
+        self.substeps: int = model.substeps
         self.metadata = {**type(self).metadata, "render_fps": round(1.0 / model.control_dt)}
 
     # ------------------------------------------------------------------ the loop

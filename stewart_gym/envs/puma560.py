@@ -266,7 +266,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         return value.copy()
 
     def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u * self._limit, self.model.substeps)
+        self.sim.step(u * self._limit, self.substeps)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal arm still at qz against gravity (benchmarks)."""

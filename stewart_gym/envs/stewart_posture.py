@@ -246,7 +246,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         self._estimate = (position.copy(), rotation.copy())
 
     def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u, self.model.substeps)
+        self.sim.step(u, self.substeps)
 
     def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
         """The six leg actuators (an env with other force legs overrides this)."""

@@ -304,7 +304,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
 
     def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u, self.model.substeps)
+        self.sim.step(u, self.substeps)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""

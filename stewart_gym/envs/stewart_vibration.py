@@ -286,7 +286,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
 
     def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u * self.model.force_limit, self.model.substeps)
+        self.sim.step(u * self.model.force_limit, self.substeps)
 
     def hold_action(self) -> np.ndarray:
         """The passive action (zero actuator force): the springs hold the payload."""
