@@ -38,10 +38,10 @@ def constructor_keywords(arguments: dict[str, Any]) -> dict[str, Any]:
 class SimEnv(gym.Env):
     """Base of the envs (see the module docstring).
 
-    Subclasses set ``model``, ``sim``, ``scenario``, ``render_mode``, ``action_space`` and
-    ``observation_space`` in their constructor, list :attr:`reset_option_names` and
-    :attr:`reward_terms`, and implement :meth:`_begin_episode`, :meth:`_advance` and
-    :meth:`_observe`.
+    A subclass's constructor sets ``render_mode``, ``action_space`` and ``observation_space`` and
+    then calls :meth:`_compose` with its model, simulator and scenario; the class lists
+    :attr:`reset_option_names` and :attr:`reward_terms` and implements :meth:`_begin_episode`,
+    :meth:`_advance` and :meth:`_observe`.
     """
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
