@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from stewart_gym.validation import ConfigurationError
+
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 WRAPPER = "agents.wrappers.LearningWrapper"
 _ZOO_ONLY = ("n_timesteps", "policy", "normalize", "env_wrapper", "n_envs")
@@ -44,7 +46,7 @@ def _policy_kwargs(text: str) -> dict[str, Any]:
     )
     for node in ast.walk(tree):
         if not isinstance(node, allowed):
-            raise ValueError(f"policy_kwargs: {type(node).__name__} is not allowed in {text!r}")
+            raise ConfigurationError(f"policy_kwargs: {type(node).__name__} is not allowed in {text!r}")
     return eval(compile(tree, "policy_kwargs", "eval"), {"__builtins__": {}, "dict": dict, "nn": nn})  # noqa: S307
 
 
@@ -52,18 +54,18 @@ def load_hyperparameters(
     env_id: str, algorithm: str, residual: bool = False, path: str | Path | None = None
 ) -> Hyperparameters:
     """The entry of ``env_id`` in the YAML for ``algorithm`` (``residual_<algo>.yml`` for a
-    residual agent); ``ValueError`` if the file or entry is missing."""
+    residual agent); ``ConfigurationError`` if the file or entry is missing."""
     import yaml
 
     name = f"{'residual_' if residual else ''}{algorithm.lower()}.yml"
     source = Path(path) if path is not None else HYPERPARAMS_DIR / name
     if not source.is_file():
-        raise ValueError(f"no hyperparameter file {str(source)!r}")
+        raise ConfigurationError(f"no hyperparameter file {str(source)!r}")
     with open(source, encoding="utf-8") as f:
         table = yaml.safe_load(f) or {}
     key = env_id if env_id in table else env_id.split("/", 1)[-1]
     if key not in table:
-        raise ValueError(f"{source.name} has no entry for {env_id}")
+        raise ConfigurationError(f"{source.name} has no entry for {env_id}")
     entry = dict(table[key])
     wrapper: dict[str, Any] = {}
     for item in entry.get("env_wrapper", []) or []:
@@ -82,7 +84,9 @@ def load_hyperparameters(
     noise_type, noise_std = parameters.pop("noise_type", None), parameters.pop("noise_std", None)
     if noise_type is not None:
         if noise_type != "normal":
-            raise ValueError(f"{source.name}: only noise_type 'normal' is supported, got {noise_type!r}")
+            raise ConfigurationError(
+                f"{source.name}: only noise_type 'normal' is supported, got {noise_type!r}"
+            )
         parameters["action_noise_std"] = float(noise_std if noise_std is not None else 0.1)
     if isinstance(parameters.get("train_freq"), list):
         parameters["train_freq"] = tuple(parameters["train_freq"])
@@ -90,7 +94,7 @@ def load_hyperparameters(
     if isinstance(normalize, str):
         normalize = ast.literal_eval(normalize)
     if not isinstance(normalize, dict) or set(normalize) - {"norm_obs", "norm_reward"}:
-        raise ValueError(
+        raise ConfigurationError(
             f"{source.name}: normalize must be a dict of norm_obs/norm_reward, got {normalize!r}"
         )
     return Hyperparameters(

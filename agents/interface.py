@@ -11,7 +11,8 @@ A learned policy therefore acts through an interface, the same in training and i
   the isolator's integral force feedback); for the isolator, also a 1 Hz high-pass of the force
   sensors that removes the preload, as the IFF baseline does;
 - **action**: ``u = clip(prior(obs) + scale · a)`` with ``a`` in [-1, 1] (or, with
-  ``task_space=True`` on the platforms, ``a`` a platform wrench in units of ``wrench_scale``,
+  ``task_space=True`` on the platforms, ``a`` a platform wrench in units of ``scale`` times
+  ``wrench_scale``,
   turned into leg forces or servo torques through the nominal Jacobian at the measured pose, the
   operational-space action of robot learning). The prior is ``"hold"``
   (the holding effort: gravity compensation at home on the platforms, g(q) of the measured pose on
@@ -31,6 +32,7 @@ import gymnasium as gym
 import numpy as np
 
 from stewart_gym.models.rotations import quaternion_to_matrix, so3_log
+from stewart_gym.validation import ConfigurationError
 
 FEATURE_CLIP = 10.0
 
@@ -78,16 +80,16 @@ class Interface:
         base = env.unwrapped
         mode = getattr(base, "observation_mode", None)
         if self.observation_modes and mode not in self.observation_modes:
-            raise ValueError(
+            raise ConfigurationError(
                 f"{type(self).__name__} reads observation={'/'.join(self.observation_modes)}, "
                 f"the env has observation={mode!r}"
             )
         if not (math.isfinite(action_scale) and 0.0 < action_scale <= 2.0):
-            raise ValueError(f"action_scale must be in (0, 2], got {action_scale}")
+            raise ConfigurationError(f"action_scale must be in (0, 2], got {action_scale}")
         if not (math.isfinite(leak_time) and leak_time > 0.0):
-            raise ValueError(f"leak_time must be positive, got {leak_time}")
+            raise ConfigurationError(f"leak_time must be positive, got {leak_time}")
         if task_space and self.wrench_scale is None:
-            raise ValueError(f"{type(self).__name__} has no task-space (wrench) actions")
+            raise ConfigurationError(f"{type(self).__name__} has no task-space (wrench) actions")
         self.task_space = bool(task_space)
         self.env = env
         self.model = base.model
@@ -155,7 +157,7 @@ class Interface:
         if self.task_space:
             assert self.wrench_scale is not None
             force, torque = self.wrench_scale
-            wrench = np.concatenate((force * a[:3], torque * a[3:]))
+            wrench = self.action_scale * np.concatenate((force * a[:3], torque * a[3:]))
             delta = self.wrench_action(np.asarray(obs, dtype=np.float64), wrench)
         else:
             delta = self.action_scale * a
@@ -340,8 +342,8 @@ def make_interface(
     leak_time: float = 2.0,
     task_space: bool = False,
 ) -> Interface:
-    """The interface of ``env``'s family; ``ValueError`` for an env without one."""
+    """The interface of ``env``'s family; ``ConfigurationError`` for an env without one."""
     name = env_name(env)
     if name not in INTERFACES:
-        raise ValueError(f"no learning interface for {name}; known: {', '.join(INTERFACES)}")
+        raise ConfigurationError(f"no learning interface for {name}; known: {', '.join(INTERFACES)}")
     return INTERFACES[name](env, prior, action_scale, leak_time, task_space)

@@ -17,6 +17,7 @@ from typing import Any
 import gymnasium as gym
 
 from agents.interface import env_name
+from stewart_gym.validation import ConfigurationError
 
 ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG")
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
@@ -40,7 +41,9 @@ def _sb3() -> Any:
     try:
         import stable_baselines3 as sb3
     except ImportError as error:
-        raise ValueError("loading agents needs stable-baselines3: pip install 'stewart-gym[rl]'") from error
+        raise ConfigurationError(
+            "loading agents needs stable-baselines3: pip install 'stewart-gym[rl]'"
+        ) from error
     return sb3
 
 
@@ -53,31 +56,31 @@ def _load_model(path: Path, algorithm: str | None = None) -> Any:
             return getattr(sb3, name).load(str(path), env=None, device="cpu")
         except Exception as error:  # noqa: BLE001 - the next algorithm may be the right one
             errors.append(f"{name}: {type(error).__name__}")
-    raise ValueError(f"{str(path)!r} is not a saved SB3 agent ({'; '.join(errors)})")
+    raise ConfigurationError(f"{str(path)!r} is not a saved SB3 agent ({'; '.join(errors)})")
 
 
 def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
     """The agent saved at ``path`` (a folder with metadata, or a bare SB3 ``.zip``) as a policy
-    for ``env``; ``ValueError`` if it does not fit ``env``."""
+    for ``env``; ``ConfigurationError`` if it does not fit ``env``."""
     path = Path(path)
     if not path.exists():
-        raise ValueError(f"no saved agent at {str(path)!r}")
+        raise ConfigurationError(f"no saved agent at {str(path)!r}")
     if path.is_file():
         model = _load_model(path)
         if model.observation_space.shape != env.observation_space.shape:
-            raise ValueError(
+            raise ConfigurationError(
                 f"agent {str(path)!r} expects observations of shape {model.observation_space.shape}, "
                 f"the env gives {env.observation_space.shape}"
             )
         if model.action_space.shape != env.action_space.shape:
-            raise ValueError(f"agent {str(path)!r} acts with shape {model.action_space.shape}")
+            raise ConfigurationError(f"agent {str(path)!r} acts with shape {model.action_space.shape}")
         return model
     from agents.policy import AgentPolicy
 
     meta = read_metadata(path)
     trained_on = meta["env_id"].split("/", 1)[-1]
     if trained_on != env_name(env):
-        raise ValueError(f"agent {str(path)!r} was trained on {trained_on}, not {env_name(env)}")
+        raise ConfigurationError(f"agent {str(path)!r} was trained on {trained_on}, not {env_name(env)}")
     _warn_keyword_mismatch(path, meta, env)
     model = _load_model(path / MODEL_FILE, meta.get("algorithm"))
     normalizer = None

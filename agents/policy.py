@@ -13,6 +13,7 @@ import gymnasium as gym
 import numpy as np
 
 from agents.interface import Interface, make_interface
+from stewart_gym.validation import ConfigurationError
 
 
 class AgentPolicy:
@@ -49,12 +50,12 @@ class AgentPolicy:
         self.name = name
         expected = model.observation_space.shape
         if expected != (self.interface.size,):
-            raise ValueError(
+            raise ConfigurationError(
                 f"agent {name!r} expects observations of shape {expected}, its interface on "
                 f"{type(env.unwrapped).__name__} gives ({self.interface.size},)"
             )
         if model.action_space.shape != env.action_space.shape:
-            raise ValueError(
+            raise ConfigurationError(
                 f"agent {name!r} acts with shape {model.action_space.shape}, "
                 f"the env takes {env.action_space.shape}"
             )
@@ -80,7 +81,7 @@ class AgentPolicy:
         """SB3-style call on one raw observation (not a batch)."""
         obs = np.asarray(observation)
         if obs.ndim != 1:
-            raise ValueError(f"AgentPolicy takes one observation at a time, got shape {obs.shape}")
+            raise ConfigurationError(f"AgentPolicy takes one observation at a time, got shape {obs.shape}")
         if episode_start is not None and bool(np.atleast_1d(episode_start)[0]):
             self.reset()
         correction, _ = self.model.predict(self.features(obs), deterministic=deterministic)

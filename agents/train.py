@@ -30,6 +30,7 @@ import numpy as np
 from agents.hyperparameters import load_hyperparameters
 from agents.loading import METADATA_FILE, MODEL_FILE, NORMALIZER_FILE
 from agents.wrappers import LearningWrapper
+from stewart_gym.validation import ConfigurationError
 
 ALGORITHMS = ("SAC", "TD3", "PPO")
 EVAL_SEED = 1_000_000  # evaluation episodes are seeded apart from training ones
@@ -264,9 +265,9 @@ def train_agent(
     torch.set_num_threads(1)
     algorithm = algorithm.upper()
     if algorithm not in ALGORITHMS:
-        raise ValueError(f"algorithm must be one of {', '.join(ALGORITHMS)}, got {algorithm!r}")
+        raise ConfigurationError(f"algorithm must be one of {', '.join(ALGORITHMS)}, got {algorithm!r}")
     if timesteps < 1:
-        raise ValueError(f"timesteps must be >= 1, got {timesteps}")
+        raise ConfigurationError(f"timesteps must be >= 1, got {timesteps}")
     import stable_baselines3 as sb3
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 

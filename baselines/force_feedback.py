@@ -31,6 +31,8 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.isolator import IsolatorModel
+from stewart_gym.validation import ConfigurationError
 
 HIGH_PASS_HZ = 1.0
 DERIVATIVE_TAU = 1.0e-3
@@ -60,11 +62,11 @@ def force_feedback_tf(
     """
     for name, value in (("p", p), ("i", i), ("d_ms", d_ms)):
         if not math.isfinite(value):
-            raise ValueError(f"{name} must be finite, got {value}")
+            raise ConfigurationError(f"{name} must be finite, got {value}")
     if not (math.isfinite(high_pass_hz) and high_pass_hz > 0):
-        raise ValueError(f"high_pass_hz must be > 0, got {high_pass_hz}")
+        raise ConfigurationError(f"high_pass_hz must be > 0, got {high_pass_hz}")
     if not (math.isfinite(tau) and tau > 0):
-        raise ValueError(f"tau must be > 0, got {tau}")
+        raise ConfigurationError(f"tau must be > 0, got {tau}")
     s = control.tf("s")
     wh = 2.0 * math.pi * high_pass_hz
     # (P + I/s + D s/(tau s + 1)) * (s/(s + wh))^2, written without the cancelling s
@@ -73,14 +75,22 @@ def force_feedback_tf(
 
 
 class DecentralizedForceFeedback(BaselinePolicy):
-    """The same discrete filter ``H(z)`` from each leg's force sensor to its actuator."""
+    """The same discrete filter ``H(z)`` from each leg's force sensor to its actuator.
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``) observing its leg forces.
+    p, i, d_ms
+        Proportional (-), integral (1/s) and derivative (ms) gains of ``H`` (default 0).
+    """
 
     name = "force_feedback"
+    model_types = (IsolatorModel,)
+    observation_blocks = ("leg_forces",)
 
     def __init__(self, env: gym.Env, p: float = 0.0, i: float = 0.0, d_ms: float = 0.0) -> None:
         super().__init__(env)
-        if "leg_forces" not in self.observation_layout:
-            raise ValueError("force feedback needs the leg_forces observation")
         self.gains = (float(p), float(i), float(d_ms))
         self.tf = force_feedback_tf(p, i, d_ms)
         passive_tf = control.minreal(control.feedback(self.tf, 1, sign=1), verbose=False)  # H / (1 - H)
@@ -106,9 +116,16 @@ class DecentralizedForceFeedback(BaselinePolicy):
 
 
 class PassiveIsolator(BaselinePolicy):
-    """No actuation: the springs and structural damping alone (seed 003 §5.1)."""
+    """No actuation: the springs and structural damping alone (seed 003 §5.1).
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``).
+    """
 
     name = "passive"
+    model_types = (IsolatorModel,)
 
     def initial_memory(self) -> dict[str, Any]:
         return {}
@@ -118,20 +135,36 @@ class PassiveIsolator(BaselinePolicy):
 
 
 class IntegralForceFeedback(DecentralizedForceFeedback):
-    """Decentralized IFF with one gain for all legs (seed 003 §5.3.1): ``u = (I/(s + ω_h)) y``,
-    ``I = -gain`` (1/s). Default gain 200/s (the paper's I)."""
+    """Decentralized IFF with one gain for all legs (seed 003 §5.3.1): ``u = (I/(s + ω_h)) y``.
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``) observing its leg forces.
+    gain
+        ``I = -gain``, 1/s (default 200, the paper's I).
+    """
 
     name = "iff"
 
     def __init__(self, env: gym.Env, gain: float = 200.0) -> None:
         if not (math.isfinite(gain) and gain >= 0):
-            raise ValueError(f"gain must be finite and >= 0, got {gain}")
+            raise ConfigurationError(f"gain must be finite and >= 0, got {gain}")
         super().__init__(env, i=-float(gain))
 
 
 class PIDForceFeedback(DecentralizedForceFeedback):
-    """Decentralized PID force feedback with the paper's gains I = -200, D = -2, P = -2.5 (§5.3.3),
-    in the convention of the module docstring."""
+    """Decentralized PID force feedback (seed 003 §5.3.3), in the convention of the module
+    docstring.
+
+    Parameters
+    ----------
+    env
+        The env to drive: an isolator (``IsolatorModel``) observing its leg forces.
+    p, i, d_ms
+        Proportional (-), integral (1/s) and derivative (ms) gains; default the paper's
+        P = -2.5, I = -200, D = -2.
+    """
 
     name = "pid_force"
 

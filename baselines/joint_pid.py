@@ -11,7 +11,9 @@ import numpy as np
 
 from baselines.platform_state import read_platform_state
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.validation import ConfigurationError
 
 
 def leg_pid_gains(effective_mass: float, bandwidth: float) -> tuple[float, float, float, np.ndarray]:
@@ -47,7 +49,7 @@ def leg_pid_gains(effective_mass: float, bandwidth: float) -> tuple[float, float
     """
     for name, value in (("effective_mass", effective_mass), ("bandwidth", bandwidth)):
         if not (np.isfinite(value) and value > 0.0):
-            raise ValueError(f"{name} must be positive and finite, got {value}")
+            raise ConfigurationError(f"{name} must be positive and finite, got {value}")
     m, w = float(effective_mass), float(bandwidth)
     kp, ki, kd = 3.0 * m * w**2, m * w**3, 3.0 * m * w
     plant = control.tf([1.0], [m, 0.0, 0.0])
@@ -73,9 +75,25 @@ class JointPID(BaselinePolicy):
     which costs a large transient at every start. Gains: :func:`leg_pid_gains` with the leg-space
     effective mass at home and a 15 rad/s triple pole (at the 100 Hz control rate, 20 rad/s
     already rings into saturation: the sample-and-hold delay eats the phase margin).
+
+    Parameters
+    ----------
+    env
+        The env to drive: a force-leg platform (``StewartPlatformModel``) observing leg lengths
+        and the reference pose.
+    bandwidth
+        The PID's triple closed-loop pole, rad/s (default 15).
     """
 
     name = "joint_pid"
+    model_types = (StewartPlatformModel,)
+    observation_blocks = (
+        "leg_lengths",
+        "reference_position",
+        "reference_rpy",
+        "reference_velocity",
+        "reference_angular_velocity",
+    )
 
     def __init__(self, env: gym.Env, bandwidth: float = 15.0) -> None:
         super().__init__(env)

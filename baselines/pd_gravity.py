@@ -13,19 +13,31 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.puma560 import Puma560Model
+from stewart_gym.validation import ConfigurationError
 
 
 class PDGravity(BaselinePolicy):
-    """PD plus gravity compensation from the measured state (differenced angles without rates)."""
+    """PD plus gravity compensation from the measured state (differenced angles without rates).
+
+    Parameters
+    ----------
+    env
+        The env to drive: an arm (``Puma560Model``) observing joint angles and the reference.
+    natural_frequency, damping_ratio
+        Per-joint error dynamics on the diagonal of the home inertia, rad/s and - (default 8, 1).
+    """
 
     name = "pd_gravity"
+    model_types = (Puma560Model,)
+    observation_blocks = ("positions", "reference_positions", "reference_velocities")
 
     def __init__(self, env: gym.Env, natural_frequency: float = 8.0, damping_ratio: float = 1.0) -> None:
         super().__init__(env)
         if not (np.isfinite(natural_frequency) and natural_frequency > 0):
-            raise ValueError(f"natural_frequency must be > 0 rad/s, got {natural_frequency}")
+            raise ConfigurationError(f"natural_frequency must be > 0 rad/s, got {natural_frequency}")
         if not (np.isfinite(damping_ratio) and damping_ratio > 0):
-            raise ValueError(f"damping_ratio must be > 0, got {damping_ratio}")
+            raise ConfigurationError(f"damping_ratio must be > 0, got {damping_ratio}")
         inertia = np.diag(self.model.total_mass_matrix(self.model.home_position))
         self.kp = inertia * natural_frequency**2
         self.kd = inertia * 2 * damping_ratio * natural_frequency

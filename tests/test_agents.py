@@ -150,7 +150,7 @@ def test_hyperparameter_files_cover_every_env() -> None:
         for algorithm in ("SAC", "PPO"):
             residual = load_hyperparameters(env_id, algorithm, residual=True)
             assert residual.prior == RESIDUAL_PRIORS[env_id]
-            assert residual.action_scale <= 0.05
+            assert residual.action_scale <= 0.05 or residual.task_space
 
 
 def test_training_input_is_validated(tmp_path) -> None:

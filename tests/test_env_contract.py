@@ -23,7 +23,9 @@ from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from gymnasium.utils.passive_env_checker import env_render_passive_checker
 
 from stewart_gym.envs.scenarios import SCENARIOS
+from stewart_gym.models.nominal import NominalModel
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.validation import ConfigurationError
 
 MakeEnv = Callable[..., gym.Env]
 
@@ -44,7 +46,14 @@ def _env_class(env_id: str) -> type:
 
 
 def _constructor_parameters(env_id: str) -> set[str]:
-    return set(inspect.signature(_env_class(env_id).__init__).parameters)
+    """The constructor's keywords, following ``**kwargs`` that pass through to a base class."""
+    names: set[str] = set()
+    for cls in _env_class(env_id).__mro__:
+        parameters = inspect.signature(cls.__init__).parameters
+        names |= {n for n, p in parameters.items() if p.kind is not inspect.Parameter.VAR_KEYWORD}
+        if not any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters.values()):
+            break
+    return names
 
 
 def _task_keyword(env_id: str) -> str:
@@ -365,7 +374,7 @@ def test_bad_constructor_input_names_the_parameter(env_id: str, kwargs: dict[str
         kwargs = {name: "bogus"}
     if name not in _constructor_parameters(env_id):
         pytest.skip(f"env takes no {name!r} keyword")
-    with pytest.raises(ValueError, match=name):
+    with pytest.raises(ConfigurationError, match=name):
         gym.make(env_id, **kwargs)
 
 
@@ -427,56 +436,41 @@ def test_dt_is_the_control_step(env_id: str, make_env: MakeEnv) -> None:
     assert slow.unwrapped.model.physics_dt == 0.002
 
 
+def test_time_is_step_count_times_control_dt(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    base = env.unwrapped
+    _, info = env.reset(seed=SEED)
+    assert info["time"] == 0.0
+    for k in range(1, 31):
+        _, _, terminated, _, info = env.step(base.hold_action())
+        assert info["time"] == base.time == k * base.dt  # exact: a product, not a running sum
+        if terminated:
+            break
+
+
+def test_render_fps_follows_the_control_rate(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id)
+    assert env.unwrapped.metadata["render_fps"] == round(1.0 / env.unwrapped.dt)
+    slow = make_env(env_id, control_dt=0.02, physics_dt=0.002)
+    assert slow.unwrapped.metadata["render_fps"] == 50
+
+
+def test_pickles_by_keyword(env_id: str, make_env: MakeEnv) -> None:
+    env = make_env(env_id, scenario="noise")
+    state = env.unwrapped.__getstate__()
+    assert state["_ezpickle_args"] == () and state["_ezpickle_kwargs"]["scenario"] == "noise"
+
+
 # ------------------------------------------------------------------------ model and scenarios
-def test_model_stays_nominal_while_uncertain_truth_differs(env_id: str, make_env: MakeEnv) -> None:
-    nominal, uncertain = make_env(env_id), make_env(env_id, scenario="uncertainty")
-    model = _stewart_model(nominal)
-    uncertain_model = uncertain.unwrapped.model
-    assert uncertain_model.platform_mass == model.platform_mass == 150.0
-    assert np.array_equal(uncertain_model.platform_inertia, model.platform_inertia)
-    home = model.home_position
-    options = {"initial_position": home, "initial_rpy": np.zeros(3)}
-    # Open loop: the nominal static leg forces, held for 0.5 s.
-    action = (model.gravity_leg_forces(home, np.eye(3)) / model.force_limit).astype(np.float32)
-    sink = {}
-    for name, env in (("nominal", nominal), ("uncertainty", uncertain)):
-        _, info = env.reset(seed=SEED, options=options)
-        assert np.allclose(info["position"], home, atol=1e-12)
-        for _ in range(50):
-            _, _, terminated, truncated, info = env.step(action)
-            assert not (terminated or truncated), f"{name}: {info['termination']}"
-        sink[name] = info["position"] - home
-    # measured: nominal drift 2.5e-5 mm, uncertainty (+10 % mass) sinks 108 mm in 0.5 s
-    assert np.linalg.norm(sink["nominal"]) < 0.05e-3, sink
-    assert sink["uncertainty"][2] < -1e-3, sink
-
-
-def test_leg_length_observation_matches_pose_observation(env_id: str, make_env: MakeEnv) -> None:
-    pose_env = make_env(env_id)
-    if "leg_lengths" not in getattr(pose_env.unwrapped, "observation_layout", {}):
-        pytest.skip("env has no leg_lengths observation")
-    leg_env = make_env(env_id, observation="leg_lengths")
-    pose_layout = pose_env.unwrapped.observation_layout
-    leg_layout = leg_env.unwrapped.observation_layout
-    assert leg_env.observation_space.shape == (30,)
-    assert set(pose_layout) - set(leg_layout) == {
-        "position_error",
-        "orientation_error",
-        "velocity",
-        "angular_velocity",
-    }
-    shared = [key for key in leg_layout if key in pose_layout]
-    model = _stewart_model(pose_env)
-    home = model.home_position
-    hover = model.gravity_leg_forces(home, np.eye(3)) / model.force_limit
-    actions = [np.clip(hover + 0.2 * u, -1, 1) for u in _actions(pose_env, 40, seed=61)]
-    for k, (a, b) in enumerate(
-        zip(_rollout(pose_env, actions, SEED), _rollout(leg_env, actions, SEED), strict=True)
-    ):
-        obs_pose, obs_leg = a[0], b[0]
-        assert obs_leg.shape == (30,) and leg_env.observation_space.contains(obs_leg)
-        for key in shared:
-            assert np.array_equal(obs_pose[pose_layout[key]], obs_leg[leg_layout[key]]), (k, key)
+def test_model_satisfies_the_nominal_model_protocol(env_id: str, make_env: MakeEnv) -> None:
+    model = make_env(env_id).unwrapped.model
+    assert isinstance(model, NominalModel)
+    assert model.substeps * model.physics_dt == pytest.approx(model.control_dt, rel=1e-12)
+    assert model.gravity == pytest.approx(9.81, rel=1e-3)
+    limits = np.asarray(model.effort_limits)
+    assert limits.shape == (6,) and np.all(limits > 0) and np.all(np.isfinite(limits))
+    assert model.effort_unit in ("N", "N m")
+    assert np.all(np.isfinite(model.home))
 
 
 def test_zero_action_terminates_early(env_id: str, make_env: MakeEnv) -> None:

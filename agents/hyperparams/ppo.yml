@@ -18,7 +18,7 @@ stewart_gym/StewartPosture-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
-        action_scale: 0.1
+        action_scale: 1.0
         leak_time: 2.0
         randomize_task: true
         task_space: true
@@ -38,7 +38,7 @@ stewart_gym/StewartServo-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
-        action_scale: 0.15
+        action_scale: 1.0
         leak_time: 2.0
         randomize_task: true
         task_space: true

@@ -20,9 +20,10 @@ stewart_gym/StewartPosture-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'fl_lqr'
-        action_scale: 0.01
+        action_scale: 0.25
         leak_time: 2.0
         randomize_task: true
+        task_space: true
 
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'

@@ -20,7 +20,7 @@ stewart_gym/StewartPosture-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
-        action_scale: 0.1
+        action_scale: 1.0
         leak_time: 2.0
         randomize_task: true
         task_space: true
@@ -42,7 +42,7 @@ stewart_gym/StewartServo-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
-        action_scale: 0.15
+        action_scale: 1.0
         leak_time: 2.0
         randomize_task: true
         task_space: true

@@ -9,74 +9,36 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
+from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import (
     common_keywords,
     non_negative,
-    normalized_action,
-    reset_options,
     vector_option,
 )
-from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.envs.scenarios import check_scenario, platform_disturbance
+from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
-from stewart_gym.models.rotations import rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.models.rotations import rpy_to_matrix, so3_exp
+from stewart_gym.scenarios import (
+    MassScale,
+    SensorNoise,
+    WrenchDisturbance,
+    check_scenario,
+    platform_disturbance,
+    select_scenario,
+)
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, make_reference
-
-POSE_LAYOUT: dict[str, slice] = {
-    "position_error": slice(0, 3),
-    "orientation_error": slice(3, 6),
-    "velocity": slice(6, 9),
-    "angular_velocity": slice(9, 12),
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
-    "leg_lengths": slice(30, 36),
-}
-LEG_LAYOUT: dict[str, slice] = {
-    "leg_lengths": slice(0, 6),
-    "leg_rates": slice(6, 12),
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
-}
-_BOUNDS: dict[str, float] = {
-    "position_error": 1.0,
-    "orientation_error": math.pi,
-    "velocity": 5.0,
-    "angular_velocity": 10.0,
-    "reference_position": 3.0,
-    "reference_rpy": math.pi,
-    "reference_velocity": 5.0,
-    "reference_angular_velocity": 10.0,
-    "reference_acceleration": 50.0,
-    "reference_angular_acceleration": 100.0,
-    "leg_lengths": 3.0,
-    "leg_rates": 5.0,
-}
+from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
+from stewart_gym.tasks.pose_tracking import PoseTrackingTask
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.validation import ConfigurationError
 
 
-def _box(layout: dict[str, slice]) -> spaces.Box:
-    size = max(s.stop for s in layout.values())
-    high = np.empty(size, dtype=np.float32)
-    for name, part in layout.items():
-        high[part] = _BOUNDS[name]
-    low = -high
-    for name in ("leg_lengths",):
-        low[layout[name]] = 0.0
-    return spaces.Box(low=low, high=high, dtype=np.float32)
-
-
-class StewartPostureEnv(SimEnv, EzPickle):
+class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform driven by six force legs.
 
     ## Description
@@ -158,18 +120,17 @@ class StewartPostureEnv(SimEnv, EzPickle):
       ``exp(-|e_p|/20 mm) + exp(-|e_R|/2°) - 0.05 mean(u²)``, under which dying early cost little);
       ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
       unchanged.
+    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
+      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
+      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
+      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartPosture-v0"
-    #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
-    #: steps a failed episode did not live at this bound)
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.3,
         "orientation_error": math.radians(30.0),
     }
-    #: constructor keywords that make every episode a seeded random task (used for training)
-    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
 
     def __init__(
         self,
@@ -191,31 +152,14 @@ class StewartPostureEnv(SimEnv, EzPickle):
         render_mode: str | None = None,
         reference_kwargs: dict[str, Any] | None = None,
     ) -> None:
-        EzPickle.__init__(
-            self,
-            reference,
-            scenario,
-            observation,
-            control_dt,
-            physics_dt,
-            platform_mass,
-            platform_inertia,
-            force_limit,
-            actuator_time_constant,
-            stroke,
-            solver_iterations,
-            gap_tolerance,
-            mass_error,
-            leg_length_noise,
-            leg_rate_noise,
-            render_mode,
-            reference_kwargs,
-        )
-        self.scenario = check_scenario(scenario)
+        EzPickle.__init__(self, **constructor_keywords(locals()))
+        check_scenario(scenario)
         if observation not in ("pose", "leg_lengths"):
-            raise ValueError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
+            raise ConfigurationError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
         if isinstance(reference, str) and reference not in REFERENCE_NAMES:
-            raise ValueError(f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}")
+            raise ConfigurationError(
+                f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}"
+            )
         for name, value in (
             ("gap_tolerance", gap_tolerance),
             ("leg_length_noise", leg_length_noise),
@@ -223,7 +167,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
         ):
             non_negative(name, value)
         common_keywords(render_mode, mass_error, solver_iterations)
-        self.model = StewartPlatformModel(
+        model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,
             platform_inertia=np.asarray(platform_inertia, dtype=float),
@@ -235,103 +179,78 @@ class StewartPostureEnv(SimEnv, EzPickle):
         )
         self.observation_mode = observation
         self.observation_layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
-        self.observation_space = _box(self.observation_layout)
+        self.observation_space = observation_box(self.observation_layout, POSE_BOUNDS, ("leg_lengths",))
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
         self.leg_length_noise = float(leg_length_noise)
         self.leg_rate_noise = float(leg_rate_noise)
         self._default_reference = reference
-        self._reference_kwargs = dict(reference_kwargs or {})
+        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
+        self.task = PoseTrackingTask(
+            home=model.home_position,
+            reference_names=REFERENCE_NAMES,
+            reference_sizes=sizes,
+            position_kernel=(0.1, 0.001),
+            orientation_kernel=(math.radians(10.0), math.radians(0.1)),
+            failure_bounds=self.failure_bounds,
+        )
         if isinstance(reference, str):  # fail now, not at the first reset, on a bad keyword
             try:
-                make_reference(
-                    reference, self.model.home_position, np.random.default_rng(0), **self._reference_kwargs
-                )
+                self.task.reference(reference, np.random.default_rng(0))
             except TypeError as error:
-                raise ValueError(
+                raise ConfigurationError(
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
                 ) from None
-        truth_scale = 1.0 + mass_error if scenario == "uncertainty" else 1.0
-        self.sim = UPSPlatformSim(
-            self.model,
-            IdealForceActuator(force_limit, actuator_time_constant),
+        chosen = select_scenario(
+            scenario,
+            disturbance=WrenchDisturbance(platform_disturbance(platform_mass * model.gravity)),
+            truth=MassScale(1.0 + mass_error),
+            noise=SensorNoise((("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))),
+        )
+        truth_scale = 1.0 if chosen.truth is None else chosen.truth.scale
+        sim = UPSPlatformSim(
+            model,
+            self._actuator(force_limit, actuator_time_constant),
             platform_mass=platform_mass * truth_scale,
-            platform_inertia=self.model.platform_inertia * truth_scale,
+            platform_inertia=model.platform_inertia * truth_scale,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        weight = platform_mass * self.model.gravity
-        self._schedule = platform_disturbance(weight) if scenario == "disturbance" else None
+        self._compose(model, sim, chosen)
         self._obs_low = self.observation_space.low
         self._obs_high = self.observation_space.high
-        self.reference: PoseReference | None = None
-        self._t = 0.0
         self._estimate: tuple[np.ndarray, np.ndarray] | None = None
 
-    # ------------------------------------------------------------------ gymnasium API
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
-        options = reset_options(
-            options,
-            {
-                "reference",
-                "initial_position",
-                "initial_rpy",
-                "initial_velocity",
-                "initial_angular_velocity",
-            },
+    # ------------------------------------------------------------------ SimEnv hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
+        self.reference = self.task.reference(
+            options.get("reference", self._default_reference), self.np_random
         )
-        reference = options.get("reference", self._default_reference)
-        home = self.model.home_position
-        if isinstance(reference, PoseReference):
-            self.reference = reference
-        else:
-            kwargs = self._reference_kwargs if reference == self._default_reference else {}
-            self.reference = make_reference(str(reference), home, rng=self.np_random, **kwargs)
         start = self.reference.evaluate(0.0)
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(options, "initial_rpy", None)
         rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
-        velocity = vector_option(options, "initial_velocity", None, _BOUNDS["velocity"])
+        velocity = vector_option(options, "initial_velocity", None, POSE_BOUNDS["velocity"])
         angular_velocity = vector_option(
-            options, "initial_angular_velocity", None, _BOUNDS["angular_velocity"]
+            options, "initial_angular_velocity", None, POSE_BOUNDS["angular_velocity"]
         )
         lengths = self.model.geometry.leg_lengths(position, rotation)
         low, high = self.model.stroke
         if not np.all(np.isfinite(lengths)) or np.any(lengths <= low) or np.any(lengths >= high):
-            raise ValueError(
+            raise ConfigurationError(
                 f"initial pose puts leg lengths {np.round(lengths, 4)} outside the stroke {self.model.stroke}"
             )
         self.sim.reset(position, rotation, velocity, angular_velocity)
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-        self._t = 0.0
         self._estimate = (position.copy(), rotation.copy())
-        obs, info = self._observe(np.zeros(6))
-        return obs, info
 
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self.reference is None:
-            raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, 6)
-        if self._schedule is not None:
-            wrench = self._schedule.wrench(self._t)
-            self.sim.set_external_wrench(wrench[:3], wrench[3:])
-        self.sim.step(u, self.model.substeps)
-        self._t += self.model.control_dt
-        obs, info = self._observe(u)
-        reward = (
-            info["reward_alive"]
-            + info["reward_position"]
-            + info["reward_orientation"]
-            + info["reward_effort"]
-        )
-        terminated = info["termination"] is not None
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), bool(terminated), False, info
+    def _advance(self, u: np.ndarray) -> None:
+        self.sim.step(u, self.substeps)
+
+    def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
+        """The six leg actuators (an env with other force legs overrides this)."""
+        return IdealForceActuator(force_limit, time_constant)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
@@ -344,11 +263,12 @@ class StewartPostureEnv(SimEnv, EzPickle):
         lengths, rates = self.sim.leg_lengths(), self.sim.leg_rates()
         position, rotation = self.sim.platform_pose()
         velocity, angular_velocity = self.sim.platform_twist()
-        if self.scenario != "noise":
+        noise = self.scenario.noise
+        if noise is None:
             return lengths, rates, position, rotation, np.concatenate((velocity, angular_velocity))
-        rng = self.np_random
-        lengths = lengths + rng.normal(0.0, self.leg_length_noise, 6)
-        rates = rates + rng.normal(0.0, self.leg_rate_noise, 6)
+        draws = noise.draw(self.np_random)
+        lengths = lengths + draws["leg_lengths"]
+        rates = rates + draws["leg_rates"]
         guess_p, guess_r = self._estimate if self._estimate is not None else (position, rotation)
         try:
             position, rotation = self.model.geometry.forward_kinematics(lengths, guess_p, guess_r)
@@ -360,53 +280,48 @@ class StewartPostureEnv(SimEnv, EzPickle):
 
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
-        ref = self.reference.evaluate(self._t)
+        ref = self.reference.evaluate(self.time)
         sim = self.sim
-        true_p, true_r = sim._position, sim._rotation
-        true_position_error = true_p - ref.position
-        true_orientation_error = so3_log(true_r @ ref.rotation.T)
-        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
-        if self.scenario == "noise":
+        state = sim.state
+        true_p, true_r = state.position, state.rotation
+        true = self.task.errors(true_p, true_r, ref)
+        if self.scenario.noise is not None:
             lengths, rates, position, rotation, twist = self._measure()
-            position_error = position - ref.position
-            orientation_error = so3_log(rotation @ ref.rotation.T)
+            measured = self.task.errors(position, rotation, ref)
+            velocity, angular_velocity = twist[:3], twist[3:]
         else:
-            lengths, rates = sim._lengths, sim._rates
-            position_error, orientation_error = true_position_error, true_orientation_error
-            twist = (sim._velocity, sim._angular_velocity)
-        if self.observation_mode == "pose":
-            obs[0:3] = position_error
-            obs[3:6] = orientation_error
-            obs[6:9] = twist[0] if isinstance(twist, tuple) else twist[:3]
-            obs[9:12] = twist[1] if isinstance(twist, tuple) else twist[3:]
-            obs[30:36] = lengths
-        else:
-            obs[0:6] = lengths
-            obs[6:12] = rates
-        obs[12:15] = ref.position
-        obs[15:18] = ref.rpy
-        obs[18:21] = ref.velocity
-        obs[21:24] = ref.angular_velocity
-        obs[24:27] = ref.acceleration
-        obs[27:30] = ref.angular_acceleration
+            lengths, rates, measured = state.drive_positions, state.drive_rates, true
+            velocity, angular_velocity = state.velocity, state.angular_velocity
+        blocks = {
+            "position_error": measured.position,
+            "orientation_error": measured.orientation,
+            "velocity": velocity,
+            "angular_velocity": angular_velocity,
+            "leg_lengths": lengths,
+            "leg_rates": rates,
+        }
+        layout = self.observation_layout
+        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        for name, part in layout.items():
+            if name in blocks:
+                obs[part] = blocks[name]
+        self.task.write_reference(obs, layout, ref)
         gap = float(sim.loop_closure_gaps().max())
-        position_norm = math.sqrt(float(true_position_error @ true_position_error))
-        orientation_norm = math.sqrt(float(true_orientation_error @ true_orientation_error))
-        termination = self._termination(sim._lengths, gap, position_norm, orientation_norm, obs)
+        position_norm, orientation_norm = true.position_norm, true.orientation_norm
+        termination = self._termination(state.drive_positions, gap, position_norm, orientation_norm, obs)
         if termination == "divergence":
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
             position_norm = position_norm if math.isfinite(position_norm) else 1.0
             orientation_norm = orientation_norm if math.isfinite(orientation_norm) else 1.0
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
         info = {
-            "time": self._t,
+            "time": self.time,
             "reward_alive": ALIVE_BONUS,
-            "reward_position": two_kernel(position_norm, 0.1, 0.001),
-            "reward_orientation": two_kernel(orientation_norm, math.radians(10.0), math.radians(0.1)),
+            **self.task.reward_terms(position_norm, orientation_norm),
             "reward_effort": -0.05 * float(u @ u) / 6.0,
             "termination": termination,
-            "position_error": true_position_error,
-            "orientation_error": true_orientation_error,
+            "position_error": true.position,
+            "orientation_error": true.orientation,
             "reference_position": ref.position,
             "reference_rpy": ref.rpy,
             "position": true_p.copy(),
@@ -418,7 +333,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
                     math.atan2(true_r[1, 0], true_r[0, 0]),
                 )
             ),
-            "leg_forces": sim._efforts.copy(),
+            "leg_forces": state.efforts.copy(),
             "loop_closure_gap": gap,
         }
         return obs, info
@@ -433,7 +348,7 @@ class StewartPostureEnv(SimEnv, EzPickle):
     ) -> str | None:
         if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
-        if position_error > 0.3 or orientation_error > math.radians(30):
+        if self.task.diverged(position_error, orientation_error):
             return "divergence"
         low, high = self.model.stroke
         if float(lengths.min()) <= low or float(lengths.max()) >= high:

@@ -9,18 +9,35 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator, ServoSpec
-from stewart_gym.envs.base import SimEnv
-from stewart_gym.envs.checks import common_keywords, normalized_action, positive, reset_options, vector_option
-from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.envs.scenarios import WrenchEvent, WrenchSchedule, check_scenario
-from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp, so3_log
+from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
+from stewart_gym.envs.base import constructor_keywords
+from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.envs.rewards import ALIVE_BONUS
+from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
+from stewart_gym.models.servo_spec import ServoSpec
+from stewart_gym.scenarios import (
+    MassScale,
+    SensorNoise,
+    WrenchDisturbance,
+    WrenchEvent,
+    WrenchSchedule,
+    check_scenario,
+    select_scenario,
+)
 from stewart_gym.sim.rss_platform import RSSPlatformSim
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference, StepReference, make_reference
+from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
+from stewart_gym.tasks.pose_tracking import (
+    REGULATION,
+    PoseTrackingTask,
+)
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.validation import ConfigurationError
 
-SERVO_REFERENCE_NAMES: tuple[str, ...] = ("regulation", *REFERENCE_NAMES)
+SERVO_REFERENCE_NAMES: tuple[str, ...] = (REGULATION, *REFERENCE_NAMES)
 
 #: Reference sizes for a desk-size platform (the library defaults are for ~1 m legs).
 SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
@@ -35,45 +52,6 @@ SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
 #: "Initial orientation, top platform" is empty in our copy; this is our stand-in.
 REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.0))
 
-SERVO_LAYOUT: dict[str, slice] = {
-    "position": slice(0, 3),
-    "quaternion": slice(3, 7),
-    "velocity": slice(7, 10),
-    "angular_velocity": slice(10, 13),
-    "reference_position": slice(13, 16),
-    "reference_quaternion": slice(16, 20),
-    "reference_velocity": slice(20, 23),
-    "reference_angular_velocity": slice(23, 26),
-    "reference_acceleration": slice(26, 29),
-    "reference_angular_acceleration": slice(29, 32),
-    "servo_angles": slice(32, 38),
-    "servo_rates": slice(38, 44),
-}
-#: ``observation="servo_angles"``: joint-space sensors only (what the servos' potentiometers give).
-SERVO_JOINT_LAYOUT: dict[str, slice] = {
-    "servo_angles": slice(0, 6),
-    "servo_rates": slice(6, 12),
-    "reference_position": slice(12, 15),
-    "reference_quaternion": slice(15, 19),
-    "reference_velocity": slice(19, 22),
-    "reference_angular_velocity": slice(22, 25),
-    "reference_acceleration": slice(25, 28),
-    "reference_angular_acceleration": slice(28, 31),
-}
-_BOUNDS = {
-    "position": 1.0,
-    "quaternion": 1.0,
-    "velocity": 5.0,
-    "angular_velocity": 50.0,
-    "reference_position": 1.0,
-    "reference_quaternion": 1.0,
-    "reference_velocity": 5.0,
-    "reference_angular_velocity": 50.0,
-    "reference_acceleration": 50.0,
-    "reference_angular_acceleration": 500.0,
-    "servo_angles": math.pi,
-    "servo_rates": 100.0,
-}
 _MAX_INITIAL_SPEED = 2.0  # m/s
 _MAX_INITIAL_RATE = 50.0  # rad/s
 
@@ -96,14 +74,7 @@ def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
     )
 
 
-def _box(layout: dict[str, slice]) -> spaces.Box:
-    high = np.empty(max(s.stop for s in layout.values()), dtype=np.float32)
-    for name, part in layout.items():
-        high[part] = _BOUNDS[name]
-    return spaces.Box(low=-high, high=high, dtype=np.float32)
-
-
-class StewartServoEnv(SimEnv, EzPickle):
+class StewartServoEnv(PoseTrackingEnv, EzPickle):
     """Pose regulation and tracking with a 6-RSS Stewart platform driven by six rotary servos.
 
     ## Description
@@ -173,7 +144,10 @@ class StewartServoEnv(SimEnv, EzPickle):
     ``platform_mass`` (1.26 kg), ``platform_inertia`` (1e-4 (1.705, 1.705, 3.408) kg m²),
     ``stall_torque`` (1.079 N m), ``no_load_speed`` (7.48 rad/s), ``servo_armature`` (2e-4 kg m²),
     ``solver_iterations`` (50), ``gap_tolerance`` (0.5 mm), ``mass_error`` (0.2: the ``uncertainty``
-    payload is 20 % heavier, inertia alike), ``render_mode``.
+    payload is 20 % heavier, inertia alike), ``render_mode``; the ``noise`` scenario's standard
+    deviations ``position_noise`` (2e-4 m), ``orientation_noise`` (0.2° as a rotation vector),
+    ``velocity_noise`` (5e-3 m/s), ``angular_velocity_noise`` (0.02 rad/s), ``servo_angle_noise``
+    (0.2°) and ``servo_rate_noise`` (0.05 rad/s).
 
     ## Version History
     - v0: first release.
@@ -181,17 +155,19 @@ class StewartServoEnv(SimEnv, EzPickle):
       ``exp(-|e_p|/5 mm) + exp(-|e_R|/2°) + effort``, flat at the 20-30 mm errors an agent sees);
       ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
       unchanged.
+    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
+      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
+      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
+      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
+      The ``noise`` scenario's levels are keywords (``position_noise`` ... ``servo_rate_noise``; defaults
+      are the former fixed values).
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
     env_name = "StewartServo-v0"
-    #: info key -> the error norm at which an episode terminates (failure-aware metrics)
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.05,
         "orientation_error": math.radians(30.0),
     }
-    #: constructor keywords that make every episode a seeded random task (used for training)
-    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
     table_metrics = (
         "rmse_position_mm",
         "max_position_error_mm",
@@ -213,45 +189,36 @@ class StewartServoEnv(SimEnv, EzPickle):
         physics_dt: float = 0.001,
         platform_mass: float = 1.26,
         platform_inertia: tuple[float, float, float] = (1.705e-4, 1.705e-4, 3.408e-4),
-        stall_torque: float = 11.0 * 9.80665e-2,
+        stall_torque: float = ServoSpec.stall_torque,
         no_load_speed: float = math.radians(60.0) / 0.14,
         servo_armature: float = 2.0e-4,
         solver_iterations: int = 50,
         gap_tolerance: float = 5e-4,
         mass_error: float = 0.2,
         render_mode: str | None = None,
+        position_noise: float = 2e-4,
+        orientation_noise: float = math.radians(0.2),
+        velocity_noise: float = 5e-3,
+        angular_velocity_noise: float = 0.02,
+        servo_angle_noise: float = math.radians(0.2),
+        servo_rate_noise: float = 0.05,
     ) -> None:
-        EzPickle.__init__(
-            self,
-            reference,
-            scenario,
-            observation,
-            action_mode,
-            control_dt,
-            physics_dt,
-            platform_mass,
-            platform_inertia,
-            stall_torque,
-            no_load_speed,
-            servo_armature,
-            solver_iterations,
-            gap_tolerance,
-            mass_error,
-            render_mode,
-        )
-        self.scenario = check_scenario(scenario)
+        EzPickle.__init__(self, **constructor_keywords(locals()))
+        check_scenario(scenario)
         if observation not in ("pose", "servo_angles"):
-            raise ValueError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
+            raise ConfigurationError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
         if action_mode not in ACTION_MODES:
-            raise ValueError(f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}")
+            raise ConfigurationError(
+                f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}"
+            )
         if isinstance(reference, str) and reference not in SERVO_REFERENCE_NAMES:
-            raise ValueError(
+            raise ConfigurationError(
                 f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
             )
         positive("gap_tolerance", gap_tolerance)
         common_keywords(render_mode, mass_error, solver_iterations)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
-        self.model = ServoPlatformModel(
+        model = ServoPlatformModel(
             geometry=RSSGeometry.seed000_hobby(),
             platform_mass=platform_mass,
             platform_inertia=np.asarray(platform_inertia, dtype=float),
@@ -262,7 +229,7 @@ class StewartServoEnv(SimEnv, EzPickle):
         self.observation_mode = observation
         self.action_mode = action_mode
         self.observation_layout = dict(SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT)
-        self.observation_space = _box(self.observation_layout)
+        self.observation_space = observation_box(self.observation_layout, SERVO_BOUNDS)
         self._pick = None
         if observation != "pose":
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
@@ -270,55 +237,49 @@ class StewartServoEnv(SimEnv, EzPickle):
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
         self._default_reference = reference
-        truth = 1.0 + mass_error if scenario == "uncertainty" else 1.0
+        radius = float(np.linalg.norm(model.geometry.platform_points[0, :2]))
+        chosen = select_scenario(
+            scenario,
+            disturbance=WrenchDisturbance(servo_disturbance(platform_mass * model.gravity, radius)),
+            truth=MassScale(1.0 + mass_error),
+            noise=SensorNoise(
+                (
+                    ("position", position_noise, 3),
+                    ("orientation", orientation_noise, 3),
+                    ("velocity", velocity_noise, 3),
+                    ("angular_velocity", angular_velocity_noise, 3),
+                    ("servo_angles", servo_angle_noise, 6),
+                    ("servo_rates", servo_rate_noise, 6),
+                )
+            ),
+        )
+        truth = 1.0 if chosen.truth is None else chosen.truth.scale
         self.actuator = ServoActuator(servo, action_mode)
-        self.sim = RSSPlatformSim(
-            self.model,
+        sim = RSSPlatformSim(
+            model,
             self.actuator,
             platform_mass=platform_mass * truth,
-            platform_inertia=self.model.platform_inertia * truth,
+            platform_inertia=model.platform_inertia * truth,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        radius = float(np.linalg.norm(self.model.geometry.platform_points[0, :2]))
-        weight = platform_mass * self.model.gravity
-        self._schedule = servo_disturbance(weight, radius) if scenario == "disturbance" else None
-        self._noise = np.array([2e-4, math.radians(0.2), 5e-3, 0.02, math.radians(0.2), 0.05])
+        self._compose(model, sim, chosen)
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._sin_singular = math.sin(math.radians(5.0))
-        self._cos_joint = math.cos(self.model.ball_joint_limit)
-        self.reference: PoseReference | None = None
-        self._t = 0.0
-
-    # ------------------------------------------------------------------ gymnasium API
-    def _make_reference(self, reference: Any) -> PoseReference:
-        if isinstance(reference, PoseReference):
-            return reference
-        home = self.model.home_position
-        if reference == "regulation":
-            return StepReference(home)
-        if reference not in REFERENCE_NAMES:
-            raise ValueError(
-                f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
-            )
-        return make_reference(reference, home, rng=self.np_random, **SERVO_REFERENCE_KWARGS[reference])
-
-    def reset(
-        self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
-        options = reset_options(
-            options,
-            {
-                "reference",
-                "initial_position",
-                "initial_rpy",
-                "initial_velocity",
-                "initial_angular_velocity",
-            },
+        self._cos_joint = math.cos(model.ball_joint_limit)
+        self.task = PoseTrackingTask(
+            home=model.home_position,
+            reference_names=SERVO_REFERENCE_NAMES,
+            reference_sizes=SERVO_REFERENCE_KWARGS,
+            position_kernel=(0.02, 0.0002),
+            orientation_kernel=(math.radians(10.0), math.radians(0.1)),
+            failure_bounds=self.failure_bounds,
         )
+
+    # ------------------------------------------------------------------ SimEnv hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
         name = options.get("reference", self._default_reference)
-        reference = self._make_reference(name)
+        reference = self.task.reference(name, self.np_random)
         start = reference.evaluate(0.0)
         default_rpy = np.array(REGULATION_INITIAL_RPY) if name == "regulation" else start.rpy
         position = vector_option(options, "initial_position", start.position)
@@ -326,41 +287,24 @@ class StewartServoEnv(SimEnv, EzPickle):
         velocity = vector_option(options, "initial_velocity", np.zeros(3))
         angular_velocity = vector_option(options, "initial_angular_velocity", np.zeros(3))
         if np.linalg.norm(velocity) > _MAX_INITIAL_SPEED:
-            raise ValueError(f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}")
+            raise ConfigurationError(
+                f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}"
+            )
         if np.linalg.norm(angular_velocity) > _MAX_INITIAL_RATE:
-            raise ValueError(
+            raise ConfigurationError(
                 f"initial_angular_velocity must be at most {_MAX_INITIAL_RATE} rad/s, got {angular_velocity}"
             )
         try:
             self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)
         except ReachError as error:
-            raise ValueError(
+            raise ConfigurationError(
                 f"initial pose (initial_position, initial_rpy) is out of reach: {error}"
             ) from None
         self.reference = reference
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-        self._t = 0.0
-        return self._observe()
 
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self.reference is None:
-            raise RuntimeError("call reset() before step()")
-        u = normalized_action(action, 6)
-        if self._schedule is not None:
-            wrench = self._schedule.wrench(self._t)
-            self.sim.set_external_wrench(wrench[:3], wrench[3:])
-        self.sim.step(u, self.model.substeps)
-        self._t += self.model.control_dt
-        obs, info = self._observe()
-        reward = (
-            info["reward_alive"]
-            + info["reward_position"]
-            + info["reward_orientation"]
-            + info["reward_effort"]
-        )
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), info["termination"] is not None, False, info
+    def _advance(self, u: np.ndarray) -> None:
+        self.sim.step(u, self.substeps)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
@@ -369,50 +313,47 @@ class StewartServoEnv(SimEnv, EzPickle):
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
 
     # ------------------------------------------------------------------ internals
-    def _observe(self) -> tuple[np.ndarray, dict[str, Any]]:
+    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
-        ref = self.reference.evaluate(self._t)
+        ref = self.reference.evaluate(self.time)
         sim = self.sim
-        p, R = sim._position, sim._rotation
-        position_error = p - ref.position
-        orientation_error = so3_log(R @ ref.rotation.T)
+        state = sim.state
+        p, R = state.position, state.rotation
+        errors = self.task.errors(p, R, ref)
         quaternion = matrix_to_quaternion(R)
-        obs = np.empty(44, dtype=np.float64)
-        obs[0:3] = p
-        obs[3:7] = quaternion
-        obs[7:10] = sim._velocity
-        obs[10:13] = sim._angular_velocity
-        obs[32:38] = sim._servo_angles
-        obs[38:44] = sim._servo_rates
-        if self.scenario == "noise":
-            self._add_noise(obs, R)
-        obs[13:16] = ref.position
-        obs[16:20] = matrix_to_quaternion(ref.rotation)
-        obs[20:23] = ref.velocity
-        obs[23:26] = ref.angular_velocity
-        obs[26:29] = ref.acceleration
-        obs[29:32] = ref.angular_acceleration
+        measured = {
+            "position": p,
+            "quaternion": quaternion,
+            "velocity": state.velocity,
+            "angular_velocity": state.angular_velocity,
+            "servo_angles": state.drive_positions,
+            "servo_rates": state.drive_rates,
+        }
+        obs = np.empty(44, dtype=np.float64)  # the pose layout; the servo_angles one is a pick of it
+        for name, value in measured.items():
+            obs[SERVO_LAYOUT[name]] = value
+        if self.scenario.noise is not None:
+            self._add_noise(obs, R, self.scenario.noise.draw(self.np_random))
+        self.task.write_reference(obs, SERVO_LAYOUT, ref)
         gap = float(sim.loop_closure_gaps().max())
-        position_norm = math.sqrt(float(position_error @ position_error))
-        orientation_norm = math.sqrt(float(orientation_error @ orientation_error))
+        position_norm, orientation_norm = errors.position_norm, errors.orientation_norm
         termination = self._termination(gap, position_norm, orientation_norm, obs)
-        torques = sim._efforts
+        torques = state.efforts
         stall = self.model.servo.stall_torque
         info = {
-            "time": self._t,
+            "time": self.time,
             "reward_alive": ALIVE_BONUS,
-            "reward_position": two_kernel(position_norm, 0.02, 0.0002),
-            "reward_orientation": two_kernel(orientation_norm, math.radians(10.0), math.radians(0.1)),
+            **self.task.reward_terms(position_norm, orientation_norm),
             "reward_effort": -0.05 * float(torques @ torques) / (6.0 * stall * stall),
             "termination": termination,
-            "position_error": position_error,
-            "orientation_error": orientation_error,
+            "position_error": errors.position,
+            "orientation_error": errors.orientation,
             "reference_position": ref.position,
             "reference_rpy": ref.rpy,
             "position": p.copy(),
             "rpy": matrix_to_rpy(R),
             "quaternion": quaternion,
-            "servo_angles": sim._servo_angles.copy(),
+            "servo_angles": state.drive_positions.copy(),
             "servo_torques": torques.copy(),
             "joint_torques": torques.copy(),
             "loop_closure_gap": gap,
@@ -421,31 +362,29 @@ class StewartServoEnv(SimEnv, EzPickle):
             obs = obs[self._pick]
         return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32), info
 
-    def _add_noise(self, obs: np.ndarray, rotation: np.ndarray) -> None:
-        rng, sigma = self.np_random, self._noise
-        obs[0:3] += rng.normal(0.0, sigma[0], 3)
-        obs[3:7] = matrix_to_quaternion(so3_exp(rng.normal(0.0, sigma[1], 3)) @ rotation)
-        obs[7:10] += rng.normal(0.0, sigma[2], 3)
-        obs[10:13] += rng.normal(0.0, sigma[3], 3)
-        obs[32:38] += rng.normal(0.0, sigma[4], 6)
-        obs[38:44] += rng.normal(0.0, sigma[5], 6)
+    @staticmethod
+    def _add_noise(obs: np.ndarray, rotation: np.ndarray, noise: dict[str, np.ndarray]) -> None:
+        layout = SERVO_LAYOUT
+        obs[layout["quaternion"]] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ rotation)
+        for name in ("position", "velocity", "angular_velocity", "servo_angles", "servo_rates"):
+            obs[layout[name]] += noise[name]
 
     def _termination(
         self, gap: float, position_error: float, orientation_error: float, obs: np.ndarray
     ) -> str | None:
-        sim = self.sim
+        state = self.sim.state
         if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
-        if position_error > 0.05 or orientation_error > math.radians(30.0):
+        if self.task.diverged(position_error, orientation_error):
             return "divergence"
-        if float(np.abs(sim._servo_angles).max()) > self.model.servo.angle_range:
+        if float(np.abs(state.drive_positions).max()) > self.model.servo.angle_range:
             return "stroke_limit"
         geometry = self.model.geometry
-        rods = geometry.rod_vectors(sim._position, sim._rotation, sim._servo_angles)
+        rods = geometry.rod_vectors(state.position, state.rotation, state.drive_positions)
         rods /= np.linalg.norm(rods, axis=1)[:, None]
-        if float((rods @ sim._rotation[:, 2]).min()) < self._cos_joint:
+        if float((rods @ state.rotation[:, 2]).min()) < self._cos_joint:
             return "joint_limit"
-        theta = sim._servo_angles[:, None]
+        theta = state.drive_positions[:, None]
         tangent = -np.sin(theta) * geometry.arm_directions + np.cos(theta) * np.array([0.0, 0.0, 1.0])
         if float(np.abs(np.einsum("ij,ij->i", rods, tangent)).min()) < self._sin_singular:
             return "singularity"
