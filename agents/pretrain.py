@@ -1,7 +1,9 @@
-"""Recipes of the shipped agents: ``python -m agents.pretrain [NAME ...]`` retrains them into
+"""Recipes of the agents: ``python -m agents.pretrain [NAME ...]`` (re)trains them into
 ``agents/pretrained/<env>/<agent>/`` (one after the other, one core each; run two processes with
 different names to use both cores). ``NAME`` is ``<env>/<agent>``, e.g.
-``StewartPosture-v0/residual_sac``; no name trains every recipe.
+``Puma560Tracking-v0/residual_sac``; no name trains the shipped ones. Recipes that were tried and
+did not learn enough to ship stay here, with ``not_shipped`` saying what they reached, so that
+anyone with a larger budget can pick them up.
 """
 
 from __future__ import annotations
@@ -22,24 +24,42 @@ class Recipe:
     scenarios: tuple[str, ...] = ("nominal",)
     seed: int = 0
     actor_warmup: int = 0
+    #: None for a shipped agent; else why it is not shipped (what the last training reached)
+    not_shipped: str | None = None
 
 
 WARMUP = 10_000
+_PLATFORM_RESIDUAL = "its evaluation return fell below its baseline's after the warm-up and never recovered"
 
 RECIPES: tuple[Recipe, ...] = (
-    Recipe("StewartPosture-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
-    Recipe(
-        "StewartPosture-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",), actor_warmup=10_000
-    ),
-    Recipe("StewartServo-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
-    Recipe("StewartServo-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP),
-    Recipe("Puma560Tracking-v0", "sac", "SAC", 120_000, actor_warmup=WARMUP),
     Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     Recipe(
-        "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=10_000
+        "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=WARMUP,
+        not_shipped="stopped at 80k steps: evaluation return 826-848 against iff's own 938 (disturbance)",
     ),
-)
+    Recipe(
+        "StewartPosture-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP,
+        not_shipped="never stabilised the open-loop-unstable platform: best evaluation was the holding prior",
+    ),
+    Recipe(
+        "StewartPosture-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP,
+        not_shipped=_PLATFORM_RESIDUAL,
+    ),
+    Recipe(
+        "StewartServo-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP,
+        not_shipped="not trained to the end: SAC, TD3 and PPO runs of 30-70k steps never outlived the prior",
+    ),
+    Recipe(
+        "StewartServo-v0", "residual_sac", "SAC", 60_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP,
+        not_shipped=_PLATFORM_RESIDUAL,
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "sac", "SAC", 120_000, actor_warmup=WARMUP,
+        not_shipped="best evaluation 546.7 against the gravity-hold prior's 543.6: it did not learn to move",
+    ),
+)  # fmt: skip
+SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 
 
 def command(recipe: Recipe) -> list[str]:
@@ -65,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"unknown recipes {unknown}; known: {', '.join(known)}", file=sys.stderr)
         return 2
-    for recipe in [known[n] for n in names] if names else RECIPES:
+    for recipe in [known[n] for n in names] if names else SHIPPED:
         print(f"[pretrain] stewart-gym {' '.join(command(recipe))}", file=sys.stderr, flush=True)
         code = cli(command(recipe))
         if code:

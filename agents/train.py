@@ -156,7 +156,7 @@ def _callback(
             if now - self.last_print > progress_s:
                 self.last_print = now
                 self._print(n, now)
-            if eval_env is not None and n >= self.next_eval:
+            if eval_env is not None and eval_every > 0 and n >= self.next_eval:
                 self.next_eval += eval_every
                 self._evaluate(n, now)
             if checkpoint_every and n >= self.next_checkpoint:
@@ -248,7 +248,8 @@ def train_agent(
         rl-zoo3-style YAML (default ``agents/hyperparams/<algo>.yml``, or ``residual_<algo>.yml``
         for a residual prior).
     eval_every, eval_episodes, checkpoint_every, progress_s
-        Evaluation, checkpoint and progress periods.
+        Evaluation, checkpoint and progress periods (``eval_every=0``: no evaluation during
+        training, one at the end; ``checkpoint_every=0``: no checkpoints).
     actor_warmup : int
         Off-policy algorithms: steps during which only the critic learns (the actor, and so the
         exploration about the prior, stays as initialised), so that the first actor updates

@@ -7,7 +7,8 @@ through the same harness as ``stewart-gym compare`` (same seeds, failure-aware m
 writes ``<out>/rl_vs_paper.json`` (all metrics), ``<out>/rl_vs_paper.md`` (the main metric as
 mean ± std over episodes, with the failure rate and each agent's training budget) and
 ``<out>/learning_curves.png`` (each agent's evaluation return against training steps), and
-replaces the table between the ``rl-vs-paper`` markers of the README.
+replaces the table between the ``rl-vs-paper`` markers of the README. With ``--envs``, only those
+envs are rerun; the other envs' rows come from the last ``rl_vs_paper.json``.
 """
 
 from __future__ import annotations
@@ -76,13 +77,13 @@ def evaluate_env(env_id: str, episodes: int, seed: int) -> list[Evaluation]:
     return rows
 
 
-def markdown(env_id: str, rows: list[Evaluation]) -> str:
+def markdown(env_id: str, rows: list[dict[str, Any]]) -> str:
+    """The env's table from its JSON rows (``Evaluation.row()``)."""
     metric, label = MAIN_METRIC[env_id]
     agents = set(pretrained_agents(env_id))
     cells: dict[tuple[str, str], tuple[float, str]] = {}
     for r in rows:
-        s = r.summary()
-        mean, std, fail = s[metric]["mean"], s[metric]["std"], s["failure_rate"]["mean"]
+        mean, std, fail = r[metric]["mean"], r[metric]["std"], r["failure_rate"]["mean"]
         text = (
             f"{format_value(mean)} ± {format_value(std)}"
             if std > 1e-9 * max(abs(mean), 1e-12)
@@ -90,12 +91,12 @@ def markdown(env_id: str, rows: list[Evaluation]) -> str:
         )
         if fail > 0:
             text += f" (fails {fail:.0%})"
-        cells[(r.policy, r.scenario)] = (mean if fail == 0 else float("inf"), text)
+        cells[(r["policy"], r["scenario"])] = (mean if fail == 0 else float("inf"), text)
     best = {
         sc: min((v[0], p) for (p, s), v in cells.items() if s == sc and p not in agents and p != "zero")[1]
         for sc in SCENARIOS
     }
-    policies = list(dict.fromkeys(r.policy for r in rows))
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
     lines = [
         f"**{env_id.split('/')[-1]}**: {label} (failure-aware), mean ± std over seeded episodes",
         "",
@@ -116,7 +117,18 @@ def markdown(env_id: str, rows: list[Evaluation]) -> str:
     return "\n".join(lines)
 
 
+ATTEMPTS_DIR = Path("docs/attempts")
+
+
+def _read_curve(path: Path) -> tuple[list[float], list[float]]:
+    with open(path, encoding="utf-8") as f:
+        data = list(csv.DictReader(f))
+    return [float(d["timesteps"]) for d in data], [float(d["mean_return"]) for d in data]
+
+
 def plot_learning_curves(path: Path) -> None:
+    """Evaluation return against training steps: shipped agents solid, the recorded attempts
+    that were not shipped (``docs/attempts/<env>/<agent>/evaluations.csv``) dashed."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -124,20 +136,19 @@ def plot_learning_curves(path: Path) -> None:
 
     fig, axes = plt.subplots(2, 2, figsize=(11, 7))
     for ax, env_id in zip(axes.flat, ENV_IDS, strict=False):
-        for name, folder in pretrained_agents(env_id).items():
-            curve = folder / "evaluations.csv"
-            if not curve.is_file():
-                continue
-            with open(curve, encoding="utf-8") as f:
-                data = list(csv.DictReader(f))
-            steps = [float(d["timesteps"]) for d in data]
-            returns = [float(d["mean_return"]) for d in data]
-            ax.plot(steps, returns, marker="o", label=name)
-        ax.set_title(env_id.split("/")[-1])
+        name = env_id.split("/")[-1]
+        for agent, folder in pretrained_agents(env_id).items():
+            if (folder / "evaluations.csv").is_file():
+                ax.plot(*_read_curve(folder / "evaluations.csv"), marker="o", label=agent)
+        for curve in sorted((ATTEMPTS_DIR / name).glob("*/evaluations.csv")):
+            ax.plot(
+                *_read_curve(curve), marker=".", linestyle="--", label=f"{curve.parent.name} (not shipped)"
+            )
+        ax.set_title(name)
         ax.set_xlabel("training steps")
-        ax.set_ylabel("evaluation return")
+        ax.set_ylabel("evaluation return (first point: the prior)")
         ax.grid(alpha=0.3)
-        ax.legend()
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -167,20 +178,24 @@ def main(argv: list[str] | None = None) -> int:
     )
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    results: dict[str, Any] = {}
-    tables = []
+    saved = out / "rl_vs_paper.json"
+    # an env subset replaces those envs' rows and keeps the others' from the last full run
+    results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     for env_id in env_ids:
-        rows = evaluate_env(env_id, args.episodes, args.seed)
-        results[env_id] = [r.row() for r in rows]
-        tables.append(markdown(env_id, rows))
+        results[env_id] = [r.row() for r in evaluate_env(env_id, args.episodes, args.seed)]
+    tables = [markdown(env_id, results[env_id]) for env_id in ENV_IDS if env_id in results]
     table = (
         f"Regenerate: `python -m benchmarks.rl_vs_paper --episodes {args.episodes} --seed {args.seed}`\n\n"
         + "\n\n".join(tables)
     )
-    (out / "rl_vs_paper.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
+    saved.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
     (out / "rl_vs_paper.md").write_text(table + "\n", encoding="utf-8")
     plot_learning_curves(out / "learning_curves.png")
-    if args.readme and not args.envs:
+    print(
+        f"[rl-vs-paper] wrote {saved}, {out / 'rl_vs_paper.md'}, {out / 'learning_curves.png'}",
+        file=sys.stderr,
+    )
+    if args.readme:
         update_readme(Path(args.readme), table)
     print(table)
     return 0

@@ -42,10 +42,11 @@ def _train_steps_per_s(env_id: str, algorithm: str, steps: int) -> float:
     warmup = 0 if algorithm == "PPO" else 1000
     with tempfile.TemporaryDirectory() as folder:
         result = train_agent(
-            env_id, algorithm, timesteps=warmup + steps, path=folder, eval_every=10**9,
+            env_id, algorithm, timesteps=warmup + steps, path=folder, eval_every=0,
             eval_episodes=1, checkpoint_every=0, progress_s=1e9,
         )  # fmt: skip
-        # the timer includes the warm-up; subtract it at the env-only rate
+        # the time includes the off-policy warm-up (env steps without gradient steps) and one
+        # final evaluation episode, so the rate is a little optimistic for SAC/TD3
         return result.timesteps / result.seconds
 
 

@@ -182,15 +182,15 @@ def _shipped() -> list[tuple[str, str]]:
     return [(env_id, name) for env_id in ENV_IDS for name in pretrained_agents(env_id)]
 
 
-def test_every_env_ships_a_pure_and_a_residual_agent() -> None:
-    from agents.loading import pretrained_agents, read_metadata
+def test_the_shipped_agents_are_the_shipped_recipes() -> None:
+    from agents.loading import pretrained_agents
+    from agents.pretrain import SHIPPED
 
-    for env_id in ENV_IDS:
-        priors = {
-            read_metadata(folder)["interface"]["prior"] for folder in pretrained_agents(env_id).values()
-        }
-        assert "hold" in priors, f"{env_id}: no pure-RL agent shipped"
-        assert priors - {"hold"}, f"{env_id}: no residual agent shipped"
+    shipped = {(f"stewart_gym/{r.env}", r.agent) for r in SHIPPED}
+    assert set(_shipped()) == shipped
+    assert any(r.residual for r in SHIPPED) and any(r.residual is None for r in SHIPPED)
+    for env_id, name in shipped:
+        assert (pretrained_agents(env_id)[name] / "model.zip").stat().st_size < 2_000_000
 
 
 @pytest.mark.parametrize(("env_id", "name"), _shipped())
