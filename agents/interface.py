@@ -77,7 +77,7 @@ class Interface:
         leak_time: float = 2.0,
         task_space: bool = False,
     ):
-        base = env.unwrapped
+        base: Any = env.unwrapped  # a stewart_gym env: model, layout, dt, hold_action
         mode = getattr(base, "observation_mode", None)
         if self.observation_modes and mode not in self.observation_modes:
             raise ConfigurationError(
@@ -92,6 +92,7 @@ class Interface:
             raise ConfigurationError(f"{type(self).__name__} has no task-space (wrench) actions")
         self.task_space = bool(task_space)
         self.env = env
+        self.base = base
         self.model = base.model
         self.layout: dict[str, slice] = dict(base.observation_layout)
         self.dt = float(base.dt)
@@ -99,14 +100,16 @@ class Interface:
         self.action_scale = float(action_scale)
         self.leak_time = float(leak_time)
         self._leak = math.exp(-self.dt / self.leak_time)
-        self.action_size = int(env.action_space.shape[0])
+        self.action_size = int(np.prod(env.action_space.shape or (0,)))
         self._baseline: Any = None
         if prior != "hold":
             import baselines
 
             self._baseline = baselines.make(prior, env)
         self._memory: dict[str, np.ndarray] = {}
-        self.size = int(self.observe(np.zeros(base.observation_space.shape, dtype=np.float32)).shape[0])
+        self.size = int(
+            self.observe(np.zeros(base.observation_space.shape or (0,), dtype=np.float32)).shape[0]
+        )
         self.reset()
 
     # -------------------------------------------------------------- what subclasses provide
@@ -209,7 +212,7 @@ class PostureInterface(Interface):
         )
 
     def hold(self, obs: np.ndarray) -> np.ndarray:
-        return np.asarray(self.env.unwrapped.hold_action(), dtype=np.float64)
+        return np.asarray(self.base.hold_action(), dtype=np.float64)
 
 
 class ServoInterface(Interface):
@@ -256,7 +259,7 @@ class ServoInterface(Interface):
         )
 
     def hold(self, obs: np.ndarray) -> np.ndarray:
-        return np.asarray(self.env.unwrapped.hold_action(), dtype=np.float64)
+        return np.asarray(self.base.hold_action(), dtype=np.float64)
 
 
 class PumaInterface(Interface):

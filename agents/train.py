@@ -19,7 +19,7 @@ import math
 import pickle
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -179,6 +179,7 @@ def _callback(
 
         def _evaluate(self, n: int, now: float) -> None:
             normalizer = self.model.get_vec_normalize_env()
+            assert eval_env is not None
             mean_return, failure_rate, length = evaluate_features(
                 self.model, eval_env, normalizer, eval_episodes, EVAL_SEED
             )
@@ -279,17 +280,18 @@ def train_agent(
         env_id, algorithm, residual=prior not in (None, "hold"), path=hyperparameter_file
     )
     prior = prior or config.prior
-    interface = {
+    interface: dict[str, Any] = {
         "prior": prior,
         "action_scale": float(action_scale if action_scale is not None else config.action_scale),
         "leak_time": config.leak_time,
         "task_space": config.task_space,
     }
     kwargs = {**(baselines.env_kwargs_for(prior, env_id) if prior != "hold" else {}), **(env_kwargs or {})}
-    factories = [
-        (lambda s=s: _make_training_env(env_id, kwargs, s, interface, randomize=config.randomize_task))
-        for s in scenarios
-    ]
+
+    def factory(scenario: str) -> Callable[[], gym.Env]:
+        return lambda: _make_training_env(env_id, kwargs, scenario, interface, config.randomize_task)
+
+    factories = [factory(s) for s in scenarios]
     gamma = float(config.parameters.get("gamma", 0.99))
     venv = VecNormalize(DummyVecEnv(factories), **config.normalize, clip_obs=10.0, gamma=gamma)
     venv.seed(seed)
@@ -298,7 +300,7 @@ def train_agent(
     if noise_std is not None:
         from stable_baselines3.common.noise import NormalActionNoise
 
-        size = venv.action_space.shape[0]
+        size = int(np.prod(venv.action_space.shape or (0,)))
         params["action_noise"] = NormalActionNoise(np.zeros(size), np.full(size, float(noise_std)))
     if algorithm in ("SAC", "TD3") and len(scenarios) > 1:
         params.setdefault("train_freq", 1)
@@ -342,7 +344,11 @@ def train_agent(
             finally:
                 normalizer.venv = venv_ref
         elapsed = time.perf_counter() - start
-        meta = {**base_meta, "timesteps_done": int(model.num_timesteps), "wall_time_s": round(elapsed, 1)}
+        meta: dict[str, Any] = {
+            **base_meta,
+            "timesteps_done": int(model.num_timesteps),
+            "wall_time_s": round(elapsed, 1),
+        }
         previous = folder / METADATA_FILE
         if previous.is_file():
             old = json.loads(previous.read_text(encoding="utf-8"))

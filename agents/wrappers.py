@@ -96,7 +96,7 @@ class LearningWrapper(gym.Wrapper):
         u = self.interface.action(self._obs, action)
         obs, reward, terminated, truncated, info = self.env.step(u)
         self._obs = obs
-        return self.interface.observe(obs), reward, terminated, truncated, info
+        return self.interface.observe(obs), float(reward), terminated, truncated, info
 
     def _training_options(self, seed: int | None) -> dict[str, Any] | None:
         rng = self._task_rng
@@ -104,9 +104,7 @@ class LearningWrapper(gym.Wrapper):
         if name == "Puma560Tracking-v0":
             options = _puma_options(rng)
             if "initial_position" in options:
-                options["initial_position"] = (
-                    self.env.unwrapped.model.home_position + options["initial_position"]
-                )
+                options["initial_position"] = self.interface.model.home_position + options["initial_position"]
             return options or None
         if name in ("StewartPosture-v0", "StewartServo-v0"):
             reach, tilt = (
@@ -122,7 +120,7 @@ class LearningWrapper(gym.Wrapper):
 
         offset, tilt = options.pop("initial_offset")
         self.env.reset(seed=seed, options=options)
-        reference = self.env.unwrapped.reference
+        reference = self.interface.base.reference
         start = reference.evaluate(0.0)
         return {
             "reference": reference,
