@@ -24,6 +24,7 @@ class Recipe:
     scenarios: tuple[str, ...] = ("nominal",)
     seed: int = 0
     actor_warmup: int = 0
+    eval_every: int = 10_000
     #: None for a shipped agent; else why it is not shipped (what the last training reached)
     not_shipped: str | None = None
 
@@ -32,6 +33,7 @@ WARMUP = 10_000
 _PLATFORM_RESIDUAL = "its evaluation return fell below its baseline's after the warm-up and never recovered"
 
 RECIPES: tuple[Recipe, ...] = (
+    Recipe("StewartPosture-v0", "ppo", "PPO", 1_000_000, eval_every=50_000),
     Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     Recipe(
@@ -67,7 +69,7 @@ def command(recipe: Recipe) -> list[str]:
     args = [
         "train", recipe.env, "--algo", recipe.algorithm, "--timesteps", str(recipe.timesteps),
         "--seed", str(recipe.seed), "--out", str(PRETRAINED_DIR / recipe.env / recipe.agent),
-        "--scenarios", ",".join(recipe.scenarios), "--eval-every", "10000",
+        "--scenarios", ",".join(recipe.scenarios), "--eval-every", str(recipe.eval_every),
     ]  # fmt: skip
     if recipe.residual:
         args += ["--residual", recipe.residual]

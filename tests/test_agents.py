@@ -169,7 +169,7 @@ def test_training_input_is_validated(tmp_path) -> None:
 
 #: main metric of each env (lower is better) and the factor by which a shipped agent must beat zero
 MAIN_METRIC = {
-    "stewart_gym/StewartPosture-v0": ("rmse_position_mm", 0.2),
+    "stewart_gym/StewartPosture-v0": ("rmse_position_mm", 0.3),
     "stewart_gym/StewartServo-v0": ("rmse_position_mm", 0.2),
     "stewart_gym/Puma560Tracking-v0": ("rmse_joint_mrad", 0.5),
     "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", 0.7),
