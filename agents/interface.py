@@ -25,6 +25,7 @@ episode's observations and its network.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -121,6 +122,16 @@ class Interface:
         """The memoryless scaled features besides the errors."""
         raise NotImplementedError
 
+    @functools.cached_property
+    def _env_hold_action(self) -> np.ndarray:
+        """The env's own constant holding action (``hold_action()``), read once."""
+        return np.asarray(self.base.hold_action(), dtype=np.float64)
+
+    @functools.cached_property
+    def _home(self) -> np.ndarray:
+        """The nominal home position (constant: read once, not every step)."""
+        return np.asarray(self.model.home_position, dtype=np.float64)
+
     def hold(self, obs: np.ndarray) -> np.ndarray:
         """The normalised holding action for this observation."""
         return np.zeros(self.action_size)
@@ -193,10 +204,13 @@ class PostureInterface(Interface):
             )
         )
 
+    @functools.cached_property
+    def _home_lengths(self) -> np.ndarray:
+        return self.model.geometry.leg_lengths(self._home, np.eye(3))
+
     def states(self, obs: np.ndarray) -> np.ndarray:
         b = lambda name: _block(obs, self.layout, name)  # noqa: E731
-        home = np.asarray(self.model.home_position)
-        home_lengths = self.model.geometry.leg_lengths(home, np.eye(3))
+        home, home_lengths = self._home, self._home_lengths
         return np.concatenate(
             (
                 b("velocity") / 0.1,
@@ -212,7 +226,7 @@ class PostureInterface(Interface):
         )
 
     def hold(self, obs: np.ndarray) -> np.ndarray:
-        return np.asarray(self.base.hold_action(), dtype=np.float64)
+        return self._env_hold_action
 
 
 class ServoInterface(Interface):
@@ -243,7 +257,7 @@ class ServoInterface(Interface):
 
     def states(self, obs: np.ndarray) -> np.ndarray:
         b = lambda name: _block(obs, self.layout, name)  # noqa: E731
-        home = np.asarray(self.model.home_position)
+        home = self._home
         return np.concatenate(
             (
                 b("velocity") / 0.05,
@@ -259,7 +273,7 @@ class ServoInterface(Interface):
         )
 
     def hold(self, obs: np.ndarray) -> np.ndarray:
-        return np.asarray(self.base.hold_action(), dtype=np.float64)
+        return self._env_hold_action
 
 
 class PumaInterface(Interface):
