@@ -1,7 +1,7 @@
 """Per-env hyperparameters, kept as rl-zoo3 YAML (``agents/hyperparams/<algo>.yml``).
 
 Each entry is keyed by the env id and holds SB3 constructor keywords plus the zoo's own keys:
-``n_timesteps``, ``policy``, ``normalize`` and ``env_wrapper`` (our :class:`LearningWrapper`
+``n_timesteps``, ``policy``, ``normalize``, ``env_kwargs`` and ``env_wrapper`` (our :class:`LearningWrapper`
 with its ``prior``, ``action_scale``, ``leak_time`` and ``randomize_task``), so that
 ``python -m rl_zoo3.train --algo sac --env stewart_gym/StewartPosture-v0 --gym-packages stewart_gym
 --conf-file agents/hyperparams/sac.yml`` reads the same file. ``policy_kwargs`` is a Python
@@ -19,7 +19,7 @@ from stewart_gym.validation import ConfigurationError
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 WRAPPER = "agents.wrappers.LearningWrapper"
-_ZOO_ONLY = ("n_timesteps", "policy", "normalize", "env_wrapper", "n_envs")
+_ZOO_ONLY = ("n_timesteps", "policy", "normalize", "env_wrapper", "n_envs", "env_kwargs")
 
 
 @dataclass
@@ -33,6 +33,8 @@ class Hyperparameters:
     randomize_task: bool = True
     task_space: bool = False
     normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": False})
+    #: env constructor keywords of the entry (rl-zoo3's ``env_kwargs``), e.g. ``action_mode``
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
     extra: dict[str, Any] = field(default_factory=dict)
 
 
@@ -97,8 +99,14 @@ def load_hyperparameters(
         raise ConfigurationError(
             f"{source.name}: normalize must be a dict of norm_obs/norm_reward, got {normalize!r}"
         )
+    env_kwargs = entry.get("env_kwargs", {}) or {}
+    if isinstance(env_kwargs, str):
+        env_kwargs = ast.literal_eval(env_kwargs)
+    if not isinstance(env_kwargs, dict):
+        raise ConfigurationError(f"{source.name}: env_kwargs must be a dict, got {env_kwargs!r}")
     return Hyperparameters(
         source=source,
+        env_kwargs=dict(env_kwargs),
         normalize={"norm_obs": True, "norm_reward": False, **normalize},
         parameters=parameters,
         n_timesteps=int(float(entry.get("n_timesteps", 50_000))),

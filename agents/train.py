@@ -236,7 +236,8 @@ def train_agent(
     seed : int
         Seed of the networks, the training episodes and the task draws.
     env_kwargs : dict, optional
-        Env keywords (the prior's, e.g. ``action_mode="angle"`` for ``servo_ik``, are added).
+        Env keywords; they override the hyperparameter entry's ``env_kwargs``, which override the
+        prior's (e.g. ``action_mode="angle"`` for ``servo_ik``).
     path : str or Path
         Folder the agent is saved to.
     scenarios : sequence of str
@@ -286,7 +287,11 @@ def train_agent(
         "leak_time": config.leak_time,
         "task_space": config.task_space,
     }
-    kwargs = {**(baselines.env_kwargs_for(prior, env_id) if prior != "hold" else {}), **(env_kwargs or {})}
+    kwargs = {
+        **(baselines.env_kwargs_for(prior, env_id) if prior != "hold" else {}),
+        **config.env_kwargs,
+        **(env_kwargs or {}),
+    }
 
     def factory(scenario: str) -> Callable[[], gym.Env]:
         return lambda: _make_training_env(env_id, kwargs, scenario, interface, config.randomize_task)

@@ -17,7 +17,7 @@ from stewart_gym.evaluation import run_episode
 pytest.importorskip("stable_baselines3")
 
 from agents.hyperparameters import load_hyperparameters  # noqa: E402
-from agents.loading import load_agent  # noqa: E402
+from agents.loading import agent_env_kwargs, load_agent  # noqa: E402
 from agents.train import train_agent  # noqa: E402
 
 POSTURE = "stewart_gym/StewartPosture-v0"
@@ -153,6 +153,25 @@ def test_hyperparameter_files_cover_every_env() -> None:
             assert residual.action_scale <= 0.05 or residual.task_space
 
 
+def test_hyperparameter_env_kwargs_reach_the_env(tmp_path) -> None:
+    source = tmp_path / "sac.yml"
+    source.write_text(
+        "StewartServo-v0:\n  policy: 'MlpPolicy'\n  n_timesteps: 300\n"
+        '  policy_kwargs: "dict(net_arch=[8])"\n  learning_starts: 100\n'
+        "  env_kwargs: \"{'action_mode': 'angle'}\"\n"
+    )
+    config = load_hyperparameters("stewart_gym/StewartServo-v0", "SAC", path=source)
+    assert config.env_kwargs == {"action_mode": "angle"} and "env_kwargs" not in config.parameters
+    result = train_agent(
+        "stewart_gym/StewartServo-v0", "SAC", 300, path=tmp_path / "a", hyperparameter_file=str(source),
+        eval_every=0, progress_s=1e9,
+    )  # fmt: skip
+    assert agent_env_kwargs(result.path)["action_mode"] == "angle"
+    source.write_text(source.read_text().replace("\"{'action_mode': 'angle'}\"", "[1, 2]"))
+    with pytest.raises(ValueError, match="env_kwargs"):
+        load_hyperparameters("stewart_gym/StewartServo-v0", "SAC", path=source)
+
+
 def test_training_input_is_validated(tmp_path) -> None:
     with pytest.raises(ValueError, match="algorithm"):
         train_agent(POSTURE, "DQNX", timesteps=10, path=tmp_path)
@@ -199,8 +218,6 @@ def test_every_shipped_agent_loads_and_beats_zero(env_id: str, name: str) -> Non
 
     metric, factor = MAIN_METRIC[env_id]
     folder = pretrained_agents(env_id)[name]
-    from agents.loading import agent_env_kwargs
-
     env = gym.make(env_id, **agent_env_kwargs(folder))
     agent = run_episode(env, load_agent(folder, env), seed=0)
     zero = run_episode(env, baselines.make("zero", env), seed=0)
