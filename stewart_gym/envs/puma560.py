@@ -11,7 +11,6 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import non_negative, one_of, positive
-from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
 from stewart_gym.scenarios import (
     JointTorqueDisturbance,
@@ -28,6 +27,7 @@ from stewart_gym.tasks.joint_references import (
     make_joint_reference,
 )
 from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.validation import ConfigurationError
 
 _REFERENCE_BLOCK = {
@@ -110,7 +110,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
 
     ## Rewards
     ``r = reward_alive + reward_tracking + reward_effort``, each term in ``info``
-    (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
+    (:mod:`stewart_gym.tasks.rewards`): ``reward_alive = 1``,
     ``reward_tracking = K(|q - q_d|; 0.5 rad, 0.02 rad)`` with ``K(e; w, n) = 0.5 exp(-e/w) +
     0.5 exp(-e/n)`` (true angles; the wide kernel still has a slope at the 0.87 rad start of the
     set-point task) and ``reward_effort = -0.05 mean(u²)``. Every step earns at least 0.95, so

@@ -18,7 +18,6 @@ from stewart_gym.envs.checks import (
     vector_option,
 )
 from stewart_gym.envs.pose_env import PoseTrackingEnv
-from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix, so3_exp
@@ -35,6 +34,7 @@ from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
 from stewart_gym.tasks.pose_tracking import PoseTrackingTask
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.tasks.rewards import ALIVE_BONUS
 from stewart_gym.validation import ConfigurationError
 
 
@@ -84,7 +84,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
 
     ## Rewards
     ``r = reward_alive + reward_position + reward_orientation + reward_effort``, each term in
-    ``info`` (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
+    ``info`` (:mod:`stewart_gym.tasks.rewards`): ``reward_alive = 1``,
     ``reward_position = K(|e_p|; 100 mm, 1 mm)``, ``reward_orientation = K(|e_R|; 10°, 0.1°)`` with
     ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)`` (true pose errors), and
     ``reward_effort = -0.05 mean(u²)``. Every step earns at least 0.95, so ending an episode early

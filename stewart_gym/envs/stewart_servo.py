@@ -13,7 +13,6 @@ from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
 from stewart_gym.envs.pose_env import PoseTrackingEnv
-from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
@@ -35,6 +34,7 @@ from stewart_gym.tasks.pose_tracking import (
     PoseTrackingTask,
 )
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.tasks.rewards import ALIVE_BONUS
 from stewart_gym.validation import ConfigurationError
 
 SERVO_REFERENCE_NAMES: tuple[str, ...] = (REGULATION, *REFERENCE_NAMES)
@@ -115,7 +115,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
 
     ## Rewards
     ``r = reward_alive + reward_position + reward_orientation + reward_effort``, each term in
-    ``info`` (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``,
+    ``info`` (:mod:`stewart_gym.tasks.rewards`): ``reward_alive = 1``,
     ``reward_position = K(|e_p|; 20 mm, 0.2 mm)``, ``reward_orientation = K(|e_R|; 10°, 0.1°)`` with
     ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)`` (true pose errors), and
     ``reward_effort = -0.05 mean((τ/τ_s)²)`` on the delivered servo torques. Every step earns at

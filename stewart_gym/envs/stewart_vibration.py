@@ -18,7 +18,6 @@ from stewart_gym.envs.checks import (
     positive,
     vector_option,
 )
-from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
 from stewart_gym.scenarios import (
@@ -33,6 +32,7 @@ from stewart_gym.scenarios import (
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
 from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.validation import ConfigurationError
 
 _BOUNDS = {
@@ -102,7 +102,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
 
     ## Rewards
     ``r = reward_alive + reward_linear + reward_angular + reward_effort``, each term in ``info``
-    (:mod:`stewart_gym.envs.rewards`): ``reward_alive = 1``, ``reward_linear = K(|a|; 1, 0.1 m/s²)``
+    (:mod:`stewart_gym.tasks.rewards`): ``reward_alive = 1``, ``reward_linear = K(|a|; 1, 0.1 m/s²)``
     and ``reward_angular = 0.5 K(0.1 m |α|; 1, 0.1 m/s²)`` (a and α the payload's linear and
     angular acceleration; α enters at a 0.1 m lever arm, as in the first release, and weighs half,
     since the paper's figure of merit is the linear isolation) with

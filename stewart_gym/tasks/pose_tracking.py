@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from stewart_gym.envs.rewards import two_kernel
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_log
 from stewart_gym.tasks.references import PoseReference, PoseSample, StepReference, make_reference
+from stewart_gym.tasks.rewards import two_kernel
 from stewart_gym.validation import one_of
 
 #: Name of the reference that holds the home pose (a step of zero size).
