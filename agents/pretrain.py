@@ -35,6 +35,9 @@ _PLATFORM_RESIDUAL = "its evaluation return fell below its baseline's after the 
 RECIPES: tuple[Recipe, ...] = (
     Recipe("StewartPosture-v0", "ppo", "PPO", 1_000_000, eval_every=50_000),
     Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
+    Recipe(
+        "StewartPosture-v0", "residual_td3", "TD3", 100_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP,
+    ),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     Recipe(
         "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=WARMUP,

@@ -227,3 +227,29 @@ def test_every_shipped_agent_loads_and_beats_zero(env_id: str, name: str) -> Non
         agent.metrics[metric],
         zero.metrics[metric],
     )
+
+
+def _shipped_residuals() -> list[tuple[str, str, str, str]]:
+    from agents.pretrain import SHIPPED
+
+    return [
+        (f"stewart_gym/{r.env}", r.agent, r.residual, r.scenarios[0])
+        for r in SHIPPED
+        if r.residual is not None and len(r.scenarios) == 1
+    ]
+
+
+@pytest.mark.parametrize(("env_id", "name", "baseline", "scenario"), _shipped_residuals())
+def test_every_shipped_residual_beats_its_baseline_where_it_was_trained(
+    env_id: str, name: str, baseline: str, scenario: str
+) -> None:
+    from agents.loading import pretrained_agents
+
+    metric, _ = MAIN_METRIC[env_id]
+    folder = pretrained_agents(env_id)[name]
+    env = gym.make(env_id, scenario=scenario, **agent_env_kwargs(folder))
+    agent = run_episode(env, load_agent(folder, env), seed=0)
+    prior = run_episode(env, baselines.make(baseline, env), seed=0)
+    env.close()
+    assert agent.termination is None
+    assert agent.metrics[metric] < 0.9 * prior.metrics[metric], (agent.metrics[metric], prior.metrics[metric])
