@@ -63,12 +63,12 @@ class BaselinePolicy(ABC):
         reason = self.supports(env)
         if reason is not None:
             raise ConfigurationError(reason)
-        base = env.unwrapped
+        base: Any = env.unwrapped  # a stewart_gym env: model, layout and dt
         self.model = base.model
         self.observation_layout: dict[str, slice] = dict(base.observation_layout)
         self.observation_mode: str = getattr(base, "observation_mode", "pose")
         self.dt: float = float(base.dt)
-        self.action_shape = env.action_space.shape
+        self.action_shape: tuple[int, ...] = tuple(env.action_space.shape or ())
         self._memories: list[dict[str, Any]] = []
 
     @abstractmethod
