@@ -21,6 +21,11 @@ class ConfigurationError(ValueError):
     """A parameter, keyword or option outside what it may be; the message names it."""
 
 
+class DisplayError(ConfigurationError):
+    """``render_mode="human"`` where no display can be opened (the message says how to render
+    headless instead)."""
+
+
 def finite(name: str, value: Any) -> float:
     """``value`` as a float; :class:`ConfigurationError` naming ``name`` unless it is a finite real."""
     if isinstance(value, (str, bytes)):

@@ -11,7 +11,10 @@ from __future__ import annotations
 import importlib
 import inspect
 import math
+import os
 import pickle
+import subprocess
+import sys
 import warnings
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -143,8 +146,8 @@ def test_gymnasium_env_checker(env_id: str, make_env: MakeEnv, kwargs: dict[str,
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         # skip_render_check: the checker makes one env per entry of metadata["render_modes"],
-        # and "human" opens the PyBullet GUI, which aborts the whole process on a machine
-        # without a display. rgb_array rendering is checked in test_render_rgb_array.
+        # and "human" needs a display (without one it raises DisplayError, see
+        # test_human_render_without_a_display_raises). rgb_array is checked in test_render_rgb_array.
         gymnasium_check_env(env.unwrapped, skip_render_check=True)
     unexpected = _unexpected(caught)
     assert not unexpected, unexpected
@@ -354,6 +357,49 @@ def test_render_rgb_array(env_id: str, make_env: MakeEnv) -> None:
     plain = make_env(env_id)
     plain.reset(seed=SEED)
     assert plain.render() is None  # no render_mode: render() returns None
+
+
+#: Run in a child process, so that a regression (PyBullet ending the process on "cannot connect to
+#: X server") fails this test instead of killing pytest. argv: env id, DISPLAY value ("" = unset).
+_HUMAN_RENDER_CHILD = """
+import os, sys
+import gymnasium as gym
+from gymnasium.utils.env_checker import check_env
+import stewart_gym
+from lag_leg_env import register
+from stewart_gym.validation import DisplayError
+register()
+env_id, display = sys.argv[1], sys.argv[2]
+os.environ.pop("WAYLAND_DISPLAY", None)
+os.environ.pop("DISPLAY", None)
+if display:
+    os.environ["DISPLAY"] = display
+for attempt in ("make", "check_env"):
+    try:
+        if attempt == "make":
+            gym.make(env_id, render_mode="human")
+        else:
+            check_env(gym.make(env_id).unwrapped)  # its default render check makes a "human" env
+    except DisplayError as error:
+        print(attempt, "DisplayError:", error)
+    else:
+        print(attempt, "no error")
+"""
+
+
+@pytest.mark.parametrize("display", ["", ":917"], ids=["unset", "no_server"])
+def test_human_render_without_a_display_raises(env_id: str, display: str) -> None:
+    tests = os.path.dirname(os.path.abspath(__file__))
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([os.path.dirname(tests), tests])}
+    done = subprocess.run(
+        [sys.executable, "-c", _HUMAN_RENDER_CHILD, env_id, display],
+        capture_output=True, text=True, timeout=120, env=env,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert [line.split(":")[0] for line in lines] == ["make DisplayError", "check_env DisplayError"], lines
+    for line in lines:
+        assert "DISPLAY" in line and "rgb_array" in line and "--video" in line, line
 
 
 # ------------------------------------------------------------------------- constructor, options

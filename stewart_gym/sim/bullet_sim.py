@@ -16,6 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from stewart_gym.sim.display import require_display
 from stewart_gym.sim.quiet import bullet_client, pybullet, quiet_stdout
 
 
@@ -37,13 +38,17 @@ class BulletSim:
     solver_iterations
         Constraint-solver iterations per step (PyBullet's default when None).
     gui
-        Open the PyBullet GUI instead of the headless DIRECT server.
+        Open the PyBullet GUI instead of the headless DIRECT server;
+        :class:`~stewart_gym.validation.DisplayError` where no display can be reached (checked
+        before connecting: PyBullet would end the process).
     """
 
     def __init__(
         self, *, physics_dt: float, gravity: float, solver_iterations: int | None = None, gui: bool = False
     ) -> None:
         self.physics_dt = float(physics_dt)
+        if gui:
+            require_display()
         with quiet_stdout():
             self._client: bullet_client.BulletClient | None = bullet_client.BulletClient(
                 connection_mode=pybullet.GUI if gui else pybullet.DIRECT
