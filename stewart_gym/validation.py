@@ -9,6 +9,8 @@ configuration error: it stays a plain exception and keeps its traceback.
 from __future__ import annotations
 
 import math
+import types
+import typing
 from collections.abc import Sequence
 from typing import Any, TypeVar
 
@@ -74,18 +76,88 @@ def finite_vector(name: str, value: Any, size: int) -> np.ndarray:
     return vector
 
 
+#: the most physics steps one control step may take (the defaults take 4 to 10)
+MAX_SUBSTEPS = 10_000
+
+
 def step_ratio(control_dt: float, physics_dt: float) -> int:
     """Physics steps per control step, ``control_dt / physics_dt`` as an exact integer >= 1.
 
     Raises
     ------
     ConfigurationError
-        When either step is not positive and finite, or the physics step does not divide the
-        control step (to a relative 1e-9).
+        When either step is not positive and finite, the physics step does not divide the
+        control step (to a relative 1e-9), or the ratio exceeds :data:`MAX_SUBSTEPS`.
     """
     control = positive("control_dt", control_dt)
     physics = positive("physics_dt", physics_dt)
     ratio = control / physics
     if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
         raise ConfigurationError(f"physics_dt ({physics_dt}) must divide control_dt ({control_dt}) exactly")
+    if ratio > MAX_SUBSTEPS:  # each env step would take minutes or forever
+        raise ConfigurationError(
+            f"control_dt / physics_dt = {ratio:g} physics steps per control step; at most {MAX_SUBSTEPS}"
+        )
     return int(round(ratio))
+
+
+def _describe(annotation: Any) -> str:
+    """How a message names the values ``annotation`` admits ("an integer", "2 real numbers")."""
+    if annotation is type(None):
+        return "None"
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        return " or ".join(_describe(a) for a in typing.get_args(annotation))
+    if origin is tuple:
+        args = typing.get_args(annotation)
+        if len(args) == 2 and args[1] is Ellipsis:
+            return f"a sequence of {_describe(args[0])}"
+        if len(set(args)) == 1:
+            return f"{len(args)} {_PLURAL.get(args[0], _describe(args[0]))}"
+        return f"a sequence of ({', '.join(_describe(a) for a in args)})"
+    if origin is not None:
+        annotation = origin
+    return _SINGULAR.get(annotation, f"a {getattr(annotation, '__name__', annotation)}")
+
+
+_SINGULAR = {bool: "True or False", int: "an integer", float: "a finite real number", str: "a string"}
+_PLURAL = {int: "integers", float: "finite real numbers", str: "strings"}
+
+
+def _admits(annotation: Any, value: Any) -> bool:
+    if annotation is Any:
+        return True
+    if annotation is type(None):
+        return value is None
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        return any(_admits(a, value) for a in typing.get_args(annotation))
+    if annotation is bool:
+        return isinstance(value, (bool, np.bool_))
+    if annotation is int:
+        return isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+    if annotation is float:  # an int is a float here (PEP 484); a bool or complex is not
+        return (
+            isinstance(value, (int, float, np.integer, np.floating))
+            and not isinstance(value, bool)
+            and math.isfinite(value)
+        )
+    if origin is tuple:
+        args = typing.get_args(annotation)
+        if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+            return False
+        if len(args) == 2 and args[1] is Ellipsis:
+            return all(_admits(args[0], v) for v in value)
+        return len(value) == len(args) and all(_admits(a, v) for a, v in zip(args, value, strict=True))
+    if origin is not None:  # dict[str, Any], Sequence[float]: the container only
+        annotation = origin
+    return isinstance(value, annotation) if isinstance(annotation, type) else True
+
+
+def of_type(name: str, value: T, annotation: Any) -> T:
+    """``value``; :class:`ConfigurationError` naming ``name`` unless it is of the type ``annotation``
+    (a keyword's type hint: ``int`` takes no float, so ``2.5`` is refused rather than truncated;
+    ``float`` takes finite reals, ints included; tuples are checked element by element)."""
+    if not _admits(annotation, value):
+        raise ConfigurationError(f"{name} must be {_describe(annotation)}, got {value!r}")
+    return value

@@ -14,6 +14,7 @@ import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import FloatArray, LegActuator
+from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.stewart_posture import StewartPostureEnv
 from stewart_gym.validation import positive
 
@@ -53,6 +54,7 @@ class StewartLagLegEnv(StewartPostureEnv):
 
     env_name = "StewartLagLeg-v0"
 
+    @typed_keywords
     def __init__(self, leg_lag: float = 0.005, **kwargs: Any) -> None:
         self.leg_lag = positive("leg_lag", leg_lag)
         super().__init__(**kwargs)

@@ -15,6 +15,8 @@ import os
 import pickle
 import subprocess
 import sys
+import types
+import typing
 import warnings
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -25,6 +27,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from gymnasium.utils.passive_env_checker import env_render_passive_checker
 
+from stewart_gym.envs.keywords import env_keywords
 from stewart_gym.envs.scenarios import SCENARIOS
 from stewart_gym.models.nominal import NominalModel
 from stewart_gym.models.rotations import rpy_to_matrix
@@ -270,6 +273,11 @@ BAD_ACTIONS = {
     "column": lambda a: a.reshape(-1, 1),
     "batched": lambda a: a[None, :],
     "scalar": lambda a: np.float32(0.0),
+    "complex": lambda a: a + 0.5j,
+    "complex_real_valued": lambda a: a.astype(np.complex128),  # refused too, not cast
+    "strings": lambda a: a.astype(str),
+    "booleans": lambda a: a > 0,
+    "objects": lambda a: np.array([None] * a.size),
 }
 
 
@@ -277,14 +285,15 @@ def test_invalid_actions_raise_and_leave_env_intact(env_id: str, make_env: MakeE
     env, reference = make_env(env_id), make_env(env_id)
     env.reset(seed=SEED)
     reference.reset(seed=SEED)
-    for k, action in enumerate(_actions(env, 12, seed=21)):
-        name = list(BAD_ACTIONS)[k % len(BAD_ACTIONS)]
-        with pytest.raises(ValueError):
+    for k, action in enumerate(_actions(env, len(BAD_ACTIONS), seed=21)):
+        name = list(BAD_ACTIONS)[k]
+        with pytest.raises(ValueError, match="action"):
             env.step(BAD_ACTIONS[name](action))
         expected = reference.step(action)
         _assert_same_step(env.step(action), expected, f"at step {k}, after a {name} action")
-        if expected[2] or expected[3]:
-            break
+        if expected[2] or expected[3]:  # go on: every bad action is tried
+            env.reset(seed=k)
+            reference.reset(seed=k)
 
 
 def test_out_of_bound_actions_are_clipped(env_id: str, make_env: MakeEnv) -> None:
@@ -422,6 +431,90 @@ def test_bad_constructor_input_names_the_parameter(env_id: str, kwargs: dict[str
         pytest.skip(f"env takes no {name!r} keyword")
     with pytest.raises(ConfigurationError, match=name):
         gym.make(env_id, **kwargs)
+
+
+def _wrong_type_values(hint: Any) -> list[Any]:
+    """Values that a keyword of type ``hint`` must refuse (not cast, truncate or ignore)."""
+    values: list[Any] = [object()]
+    members = (
+        set(typing.get_args(hint)) if typing.get_origin(hint) in (typing.Union, types.UnionType) else {hint}
+    )
+    if members & {int, float}:
+        values += ["3", 1j, True]
+    if int in members and float not in members:
+        values += [2.5, 3.0]  # a float is refused, not truncated
+    if float in members:
+        values += [math.nan, math.inf]
+    if str in members:
+        values += [1, b"bytes"]
+    if type(None) not in members:
+        values.append(None)
+    for member in members:
+        if typing.get_origin(member) is tuple:
+            size = len(typing.get_args(member))
+            values += ["fast", 5.0, (1.0,) * (size - 1), (1.0,) * (size + 1), ("a",) * size]
+        if typing.get_origin(member) is dict:
+            values += [5, "x", [("a", 1)]]
+    return values
+
+
+def test_every_keyword_refuses_values_of_the_wrong_type(env_id: str) -> None:
+    """Each constructor keyword, given several values that are not of its type hint, raises a
+    ConfigurationError naming it (the class is called directly: ``gymnasium.make`` itself chokes
+    on a non-string ``render_mode`` before the env sees it)."""
+    hints = env_keywords(env_id)
+    assert set(hints) == _constructor_parameters(env_id) - {"self"}
+    cls = _env_class(env_id)
+    tried = 0
+    for name, hint in hints.items():
+        for value in _wrong_type_values(hint):
+            with pytest.raises(ConfigurationError, match=name):
+                cls(**{name: value}).close()
+            tried += 1
+    assert tried >= 4 * len(hints)
+
+
+def test_keywords_take_numpy_scalars_and_lists(env_id: str, make_env: MakeEnv) -> None:
+    """The type check admits what a user passes for a number or a tuple: numpy scalars, lists."""
+    defaults: dict[str, Any] = {}
+    for cls in reversed(_env_class(env_id).__mro__):  # a subclass's default wins
+        if "__init__" in cls.__dict__ and issubclass(cls, gym.Env):
+            parameters = inspect.signature(cls.__dict__["__init__"]).parameters
+            defaults |= {n: p.default for n, p in parameters.items() if p.default is not p.empty}
+    given: dict[str, Any] = {}
+    for name, hint in env_keywords(env_id).items():
+        default = defaults.get(name)
+        if hint is int:
+            given[name] = np.int64(default)
+        elif hint is float and isinstance(default, float):
+            given[name] = np.float64(default)
+        elif typing.get_origin(hint) is tuple and isinstance(default, tuple):
+            given[name] = [np.float32(v) for v in default]
+    assert given
+    plain, typed = make_env(env_id), make_env(env_id, **given)
+    assert np.array_equal(plain.reset(seed=SEED)[0], typed.reset(seed=SEED)[0])
+
+
+@pytest.mark.parametrize("options", [5, "reference", [("reference", "step")], 1.0, True])
+def test_reset_options_of_the_wrong_type_raise(env_id: str, make_env: MakeEnv, options: Any) -> None:
+    env = make_env(env_id)
+    env.reset(seed=SEED)
+    with pytest.raises(ConfigurationError, match="options"):
+        env.reset(seed=SEED, options=options)
+    env.reset(seed=SEED, options=None)
+    env.step(env.action_space.sample())
+
+
+def test_use_after_close_says_the_env_is_closed(env_id: str, make_env: MakeEnv) -> None:
+    for mode in (None, "rgb_array"):
+        env = make_env(env_id, render_mode=mode)
+        env.reset(seed=SEED)
+        env.close()
+        action = env.action_space.sample()
+        for call, arguments in ((env.step, (action,)), (env.reset, ()), (env.render, ())):
+            with pytest.raises(RuntimeError, match="closed"):
+                call(*arguments)
+        env.close()  # still idempotent
 
 
 def test_bad_reset_options_raise(env_id: str, make_env: MakeEnv) -> None:

@@ -8,6 +8,7 @@ import re
 import subprocess
 import sys
 import types
+from typing import Any
 
 import numpy as np
 import pytest
@@ -26,6 +27,7 @@ from stewart_gym.validation import (
     finite,
     finite_vector,
     non_negative,
+    of_type,
     one_of,
     positive,
     step_ratio,
@@ -50,11 +52,33 @@ def test_configuration_error_is_a_value_error() -> None:
         (step_ratio, (0.01, 0.003), "physics_dt .* must divide control_dt"),
         (step_ratio, (0.001, 0.01), "must divide"),
         (step_ratio, (0.01, -0.001), "physics_dt must be positive"),
+        (step_ratio, (1e12, 0.001), "physics steps per control step; at most 10000"),
+        (of_type, ("solver_iterations", 2.5, int), "solver_iterations must be an integer, got 2.5"),
+        (of_type, ("n", True, int), "n must be an integer"),
+        (of_type, ("mass", "1.0", float), "mass must be a finite real number"),
+        (of_type, ("mass", 1j, float), "mass must be a finite real number"),
+        (of_type, ("mass", float("inf"), float), "mass must be a finite real number"),
+        (
+            of_type,
+            ("stroke", "fast", tuple[float, float]),
+            "stroke must be 2 finite real numbers, got 'fast'",
+        ),
+        (of_type, ("stroke", (1.0, 2.0, 3.0), tuple[float, float]), "stroke must be 2 finite"),
+        (of_type, ("render_mode", 1, str | None), "render_mode must be a string or None, got 1"),
+        (of_type, ("kwargs", [1], dict[str, float] | None), "kwargs must be a dict or None"),
     ],
 )
 def test_checks_raise_configuration_error_naming_the_parameter(check, args, message) -> None:
     with pytest.raises(ConfigurationError, match=message):
         check(*args)
+
+
+def test_of_type_admits_numpy_scalars_lists_and_ints_for_floats() -> None:
+    assert of_type("n", np.int64(3), int) == 3 and of_type("x", 2, float) == 2
+    assert of_type("x", np.float32(0.5), float | None) == 0.5 and of_type("x", None, float | None) is None
+    assert of_type("t", [1, np.float64(2.0)], tuple[float, float]) == [1, 2.0]
+    assert of_type("t", np.array([1.0, 2.0, 3.0]), tuple[float, float, float]).shape == (3,)
+    assert of_type("d", {"a": 1}, dict[str, Any] | None) == {"a": 1}
 
 
 def test_checks_return_floats_and_the_step_ratio() -> None:

@@ -23,7 +23,7 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from stewart_gym.envs.checks import normalized_action, reset_options
+from stewart_gym.envs.checks import check_open, normalized_action, reset_options
 from stewart_gym.scenarios import Scenario
 
 Observation = tuple[np.ndarray, dict[str, Any]]
@@ -57,6 +57,7 @@ class SimEnv(gym.Env):
     _steps: int = 0
     _action_size: int = 0
     _running: bool = False
+    _closed: bool = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -103,6 +104,7 @@ class SimEnv(gym.Env):
         return self._steps * self.model.control_dt
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> Observation:
+        check_open(self._closed, type(self).__name__)
         super().reset(seed=seed)
         self._begin_episode(reset_options(options, self.reset_option_names))
         self._steps = 0
@@ -110,6 +112,7 @@ class SimEnv(gym.Env):
         return self._observe(np.zeros(self._action_size))
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        check_open(self._closed, type(self).__name__)
         if not self._running:
             raise RuntimeError("call reset() before step()")
         u = normalized_action(action, self._action_size)
@@ -127,9 +130,11 @@ class SimEnv(gym.Env):
         return obs, float(reward), info["termination"] is not None, False, info
 
     def render(self) -> np.ndarray | None:
+        check_open(self._closed, type(self).__name__)
         if self.render_mode == "rgb_array":
             return self.sim.render_rgb()
         return None
 
     def close(self) -> None:
         self.sim.close()
+        self._closed, self._running = True, False

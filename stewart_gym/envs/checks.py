@@ -2,12 +2,13 @@
 
 Bad keywords and reset options raise :class:`~stewart_gym.validation.ConfigurationError`. A bad
 action is a plain ``ValueError``: it comes from a running policy, not from the configuration.
+Use after ``close()`` is a ``RuntimeError`` (:func:`check_open`).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 import numpy as np
@@ -15,6 +16,7 @@ import numpy as np
 from stewart_gym.validation import ConfigurationError, non_negative, one_of, positive
 
 __all__ = [
+    "check_open",
     "common_keywords",
     "non_negative",
     "normalized_action",
@@ -26,9 +28,13 @@ __all__ = [
 
 
 def normalized_action(action: Any, size: int) -> np.ndarray:
-    """The action as float64 clipped to [-1, 1]; ``ValueError`` on a wrong shape or NaN/inf,
+    """The action as float64 clipped to [-1, 1]; ``ValueError`` on a wrong shape, NaN/inf, or
+    values that are not real numbers (a complex action is refused, not cast to its real part),
     before anything reaches PyBullet."""
-    u = np.asarray(action, dtype=np.float64)
+    raw = np.asarray(action)
+    if raw.dtype.kind not in "iuf":  # bool, complex, str, object
+        raise ValueError(f"action must be real numbers, got {raw.dtype} values {action!r}")
+    u = raw.astype(np.float64)
     if u.shape != (size,):
         raise ValueError(f"action must have shape ({size},), got {u.shape}")
     if not np.isfinite(u).all():
@@ -37,13 +43,22 @@ def normalized_action(action: Any, size: int) -> np.ndarray:
 
 
 def reset_options(options: dict[str, Any] | None, known: Iterable[str]) -> dict[str, Any]:
-    """A copy of ``options``; ``ValueError`` naming any key not in ``known``."""
+    """A copy of ``options``; ``ConfigurationError`` unless it is None or a dict whose keys are
+    all in ``known`` (naming the others)."""
+    if options is not None and not isinstance(options, Mapping):
+        raise ConfigurationError(f"reset options must be a dict or None, got {options!r}")
     options = dict(options or {})
     known = set(known)
     unknown = set(options) - known
     if unknown:
         raise ConfigurationError(f"unknown reset options {sorted(unknown)}; valid: {sorted(known)}")
     return options
+
+
+def check_open(closed: bool, name: str) -> None:
+    """``RuntimeError`` once the env ``name`` is closed (its simulator is gone)."""
+    if closed:
+        raise RuntimeError(f"the simulator is closed ({name}.close() was called); make a new env")
 
 
 def common_keywords(render_mode: str | None, mass_error: float, solver_iterations: int) -> None:

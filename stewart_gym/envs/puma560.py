@@ -11,6 +11,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import non_negative, one_of, positive
+from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
 from stewart_gym.scenarios import (
@@ -167,6 +168,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         "return",
     )
 
+    @typed_keywords
     def __init__(
         self,
         reference: str | JointReference = "regulation",

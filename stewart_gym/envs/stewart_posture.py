@@ -17,6 +17,7 @@ from stewart_gym.envs.checks import (
     non_negative,
     vector_option,
 )
+from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
@@ -132,6 +133,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         "orientation_error": math.radians(30.0),
     }
 
+    @typed_keywords
     def __init__(
         self,
         reference: str | PoseReference = "circle",

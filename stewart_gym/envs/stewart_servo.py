@@ -12,6 +12,7 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.envs.rewards import ALIVE_BONUS
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
@@ -179,6 +180,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         "return",
     )
 
+    @typed_keywords
     def __init__(
         self,
         reference: str | PoseReference = "circle",

@@ -18,6 +18,7 @@ from stewart_gym.envs.checks import (
     positive,
     vector_option,
 )
+from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
@@ -169,6 +170,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         "failure_rate",
     )
 
+    @typed_keywords
     def __init__(
         self,
         excitation: str = "random",

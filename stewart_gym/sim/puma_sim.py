@@ -180,6 +180,7 @@ class Puma560Sim(BulletSim):
 
     def step(self, torques: FloatArray, substeps: int) -> None:
         """Hold motor torques (N m, already saturated) for ``substeps`` physics steps."""
+        self.check_open()  # the bound calls below would raise a bare pybullet.error once closed
         tau = np.asarray(torques, dtype=float) + self._disturbance
         dt = self.physics_dt
         for _ in range(substeps):
@@ -191,6 +192,7 @@ class Puma560Sim(BulletSim):
         """The least work any controller of this arm needs: a constant normalised torque command
         through the armature and friction emulation (the plant itself), no observation. The
         benchmark's reference time."""
+        self.check_open()
         tau = self.model.torque_limit * np.asarray(action, dtype=float)
         dt = self.physics_dt
         for _ in range(physics_steps):
