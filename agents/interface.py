@@ -345,6 +345,16 @@ INTERFACES: dict[str, type[Interface]] = {
 }
 
 
+def feature_space(interface: Interface) -> gym.spaces.Box:
+    """The network's observation space: ``interface.size`` features clipped to ±FEATURE_CLIP."""
+    return gym.spaces.Box(-FEATURE_CLIP, FEATURE_CLIP, (interface.size,), np.float32)
+
+
+def correction_space(env: gym.Env) -> gym.spaces.Box:
+    """The network's action space: a correction in [-1, 1] per action of ``env``."""
+    return gym.spaces.Box(-1.0, 1.0, env.action_space.shape, np.float32)
+
+
 def env_name(env: gym.Env) -> str:
     """The registered name (without namespace) of ``env``."""
     base = env.unwrapped

@@ -1,21 +1,22 @@
 """Saved agents: one folder each (``model.zip``, ``vecnormalize.pkl``, ``metadata.json``), the
 shipped ones under ``agents/pretrained/<env name>/<agent name>/``.
 
-``load_agent(path, env)`` checks the agent against the env before it drives it: the env id it was
-trained on, the observation and action shapes, and (with a one-line warning) the env keywords.
-A bare SB3 ``.zip`` without metadata is still accepted and acts on the raw observation.
+``load_agent(path, env)`` checks the agent against the env before it drives it
+(:mod:`agents.compatibility`): the env id it was trained on, the observation and action spaces,
+and (with one warning) the env keywords. A bare SB3 ``.zip`` without metadata is still accepted,
+acts on the raw observation, and must have the env's own spaces.
 """
 
 from __future__ import annotations
 
 import json
 import pickle
-import sys
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 
+from agents.compatibility import check_env_id, check_spaces, warn_keyword_differences
 from agents.interface import env_name
 from stewart_gym.validation import ConfigurationError
 
@@ -61,27 +62,28 @@ def _load_model(path: Path, algorithm: str | None = None) -> Any:
 
 def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
     """The agent saved at ``path`` (a folder with metadata, or a bare SB3 ``.zip``) as a policy
-    for ``env``; ``ConfigurationError`` if it does not fit ``env``."""
+    for ``env``; ``ConfigurationError`` if it does not fit ``env`` (the env it was trained on, its
+    observation and action spaces), an :class:`~agents.compatibility.AgentKeywordWarning` if
+    ``env`` was built with other keywords than its training env."""
     path = Path(path)
     if not path.exists():
         raise ConfigurationError(f"no saved agent at {str(path)!r}")
     if path.is_file():
-        model = _load_model(path)
-        if model.observation_space.shape != env.observation_space.shape:
+        if (path.parent / METADATA_FILE).is_file():
             raise ConfigurationError(
-                f"agent {str(path)!r} expects observations of shape {model.observation_space.shape}, "
-                f"the env gives {env.observation_space.shape}"
+                f"{str(path)!r} is the network of the agent folder {str(path.parent)!r}, which it needs "
+                "(normalisation, interface): load the folder"
             )
-        if model.action_space.shape != env.action_space.shape:
-            raise ConfigurationError(f"agent {str(path)!r} acts with shape {model.action_space.shape}")
+        model = _load_model(path)
+        check_spaces(str(path), model, env.observation_space, env.action_space)
         return model
     from agents.policy import AgentPolicy
 
+    if not (path / METADATA_FILE).is_file():
+        raise ConfigurationError(f"{str(path)!r} is not an agent folder: it has no {METADATA_FILE}")
     meta = read_metadata(path)
-    trained_on = meta["env_id"].split("/", 1)[-1]
-    if trained_on != env_name(env):
-        raise ConfigurationError(f"agent {str(path)!r} was trained on {trained_on}, not {env_name(env)}")
-    _warn_keyword_mismatch(path, meta, env)
+    check_env_id(str(path), meta, env_name(env))
+    warn_keyword_differences(path.name, meta, env)
     model = _load_model(path / MODEL_FILE, meta.get("algorithm"))
     normalizer = None
     if (path / NORMALIZER_FILE).is_file():
@@ -98,19 +100,6 @@ def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
         name=name or path.name,
         task_space=bool(interface.get("task_space", False)),
     )
-
-
-def _warn_keyword_mismatch(path: Path, meta: dict[str, Any], env: gym.Env) -> None:
-    """One line on stderr when the env's interface keywords differ from the agent's."""
-    wanted = meta.get("eval_env_kwargs", {})
-    base = env.unwrapped
-    different = {
-        key: value
-        for key, value in wanted.items()
-        if hasattr(base, key) and getattr(base, key) != value and key != "scenario"
-    }
-    if different:
-        print(f"warning: agent {path.name} was trained with env keywords {different}", file=sys.stderr)
 
 
 def agent_env_kwargs(path: str | Path) -> dict[str, Any]:

@@ -12,7 +12,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from agents.interface import Interface, make_interface
+from agents.compatibility import check_spaces
+from agents.interface import Interface, correction_space, feature_space, make_interface
 from stewart_gym.validation import ConfigurationError
 
 
@@ -48,17 +49,7 @@ class AgentPolicy:
         self.interface: Interface = make_interface(env, prior, action_scale, leak_time, task_space)
         self.normalizer = normalizer
         self.name = name
-        expected = model.observation_space.shape
-        if expected != (self.interface.size,):
-            raise ConfigurationError(
-                f"agent {name!r} expects observations of shape {expected}, its interface on "
-                f"{type(env.unwrapped).__name__} gives ({self.interface.size},)"
-            )
-        if model.action_space.shape != env.action_space.shape:
-            raise ConfigurationError(
-                f"agent {name!r} acts with shape {model.action_space.shape}, "
-                f"the env takes {env.action_space.shape}"
-            )
+        check_spaces(name, model, feature_space(self.interface), correction_space(env))
 
     def reset(self) -> None:
         """Forget the interface memory and the prior's controller state (episode start)."""

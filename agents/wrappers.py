@@ -25,7 +25,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from agents.interface import FEATURE_CLIP, env_name, make_interface
+from agents.interface import correction_space, env_name, feature_space, make_interface
 from stewart_gym.tasks.joint_references import SetPoint
 
 
@@ -70,9 +70,8 @@ class LearningWrapper(gym.Wrapper):
     ) -> None:
         super().__init__(env)
         self.interface = make_interface(env, prior, action_scale, leak_time, task_space)
-        size = self.interface.size
-        self.observation_space = gym.spaces.Box(-FEATURE_CLIP, FEATURE_CLIP, (size,), np.float32)
-        self.action_space = gym.spaces.Box(-1.0, 1.0, env.action_space.shape, np.float32)
+        self.observation_space = feature_space(self.interface)
+        self.action_space = correction_space(env)
         self.randomize_task = bool(randomize_task)
         self._task_rng = np.random.default_rng()
         self._obs: np.ndarray | None = None
