@@ -8,6 +8,7 @@ import csv
 import json
 import sys
 import time
+import warnings
 from collections.abc import Sequence
 from typing import Any, NoReturn
 
@@ -16,8 +17,10 @@ import numpy as np
 
 import stewart_gym
 from stewart_gym.envs import ENV_IDS, canonical_env_id
+from stewart_gym.envs.keywords import check_env_keywords
 from stewart_gym.envs.scenarios import SCENARIOS, check_scenario
 from stewart_gym.evaluation import Evaluation, evaluate, format_value, run_episode
+from stewart_gym.outputs import check_output, check_outputs, check_plot, check_video, write_outputs
 from stewart_gym.validation import ConfigurationError
 
 TABLE_METRICS = (
@@ -41,6 +44,13 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
+def _env_kwargs(env_id: str, pairs: Sequence[str] | None) -> dict[str, Any]:
+    """The ``--env-kwarg`` pairs as keywords of ``env_id``, their names and types checked."""
+    kwargs = _parse_env_kwargs(pairs)
+    check_env_keywords(env_id, kwargs)
+    return kwargs
+
+
 def _parse_env_kwargs(pairs: Sequence[str] | None) -> dict[str, Any]:
     kwargs: dict[str, Any] = {}
     for pair in pairs or ():
@@ -55,10 +65,15 @@ def _parse_env_kwargs(pairs: Sequence[str] | None) -> dict[str, Any]:
 
 
 def _make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
-    try:
-        return gym.make(env_id, **{**env_kwargs, **extra})
-    except TypeError as error:  # an unknown keyword
-        raise UsageError(f"{env_id}: {error}") from None
+    kwargs = {**env_kwargs, **extra}
+    check_env_keywords(env_id, kwargs)  # names and types, before gym.make trips on them
+    return gym.make(env_id, **kwargs)
+
+
+def _at_least(option: str, value: int | float | None, low: float) -> None:
+    """``UsageError`` naming ``option`` unless ``value`` (when given) is >= ``low``."""
+    if value is not None and not value >= low:  # also refuses NaN
+        raise UsageError(f"{option} must be >= {low:g}, got {value}")
 
 
 def _agent_path(name: str, env_id: str) -> str | None:
@@ -141,11 +156,18 @@ def _describe_agent(env_id: str, name: str) -> str:
 
 def cmd_run(args: argparse.Namespace) -> int:
     env_id = canonical_env_id(args.env)
-    kwargs = _parse_env_kwargs(args.env_kwarg)
+    kwargs = _env_kwargs(env_id, args.env_kwarg)
     check_scenario(args.scenario)
-    render = "rgb_array" if args.video else None
+    _at_least("--seed", args.seed, 0)
+    check_outputs([("--plot", args.plot, check_plot), ("--video", args.video, check_video)])
+    if args.video:
+        if kwargs.get("render_mode", "rgb_array") != "rgb_array":
+            raise UsageError(
+                "--video records frames with render_mode='rgb_array'; drop the render_mode keyword"
+            )
+        kwargs["render_mode"] = "rgb_array"
     kwargs = _policy_env_kwargs(args.policy, env_id, kwargs)
-    env = _make_env(env_id, kwargs, scenario=args.scenario, render_mode=render)
+    env = _make_env(env_id, kwargs, scenario=args.scenario)
     try:
         policy = _make_policy(args.policy, env)
         _progress(f"[run] {env_id} policy={args.policy} scenario={args.scenario} seed={args.seed}")
@@ -158,17 +180,21 @@ def cmd_run(args: argparse.Namespace) -> int:
     _progress(f"[run] {steps} steps in {elapsed:.1f} s; termination: {result.termination}")
     width = max(map(len, result.metrics), default=0)
     for name, value in result.metrics.items():
-        print(f"{name:{width}s}  {format_value(value)}")
-    if args.plot:
+        print(f"{name:{width}s}  {format_value(value)}", flush=True)
+
+    def plot(path: str) -> None:
         from stewart_gym.plotting import plot_tracking
 
-        plot_tracking(result.trajectory, args.plot, title=f"{env_id} — {args.policy}")
-        _progress(f"[run] plot written to {args.plot}")
-    if args.video:
+        plot_tracking(result.trajectory, path, title=f"{env_id} — {args.policy}")
+
+    def video(path: str) -> None:
         from stewart_gym.plotting import write_video
 
-        write_video(result.trajectory.frames, args.video, fps=int(round(1.0 / env.unwrapped.dt)))
-        _progress(f"[run] video written to {args.video}")
+        write_video(result.trajectory.frames, path, fps=int(round(1.0 / env.unwrapped.dt)))
+
+    write_outputs(
+        [("--plot", args.plot, plot), ("--video", args.video, video)], lambda line: _progress(f"[run] {line}")
+    )
     return 0
 
 
@@ -221,11 +247,38 @@ def _add_reduction_vs_reference(rows: list[Evaluation], reference: str, metric: 
                 episode[name] = 20.0 * float(np.log10(ref_value / value))
 
 
+def _check_policies(env_id: str, policies: Sequence[str], kwargs: dict[str, Any]) -> None:
+    """Build each policy once on a nominal env: a bad agent path, an agent of another env or a
+    baseline that cannot drive the env fails now, before any episode runs."""
+    for name in policies:
+        env = _make_env(env_id, _policy_env_kwargs(name, env_id, kwargs), scenario="nominal")
+        try:
+            _make_policy(name, env)
+        finally:
+            env.close()
+
+
+def _print_table(env_id: str, args: argparse.Namespace, rows: list[Evaluation]) -> None:
+    print(f"{env_id}: {args.episodes} episode(s) per cell, seed {args.seed}")
+    env_class = gym.spec(env_id).entry_point
+    columns = TABLE_METRICS
+    if isinstance(env_class, str):
+        import importlib
+
+        module, name = env_class.split(":")
+        cls = getattr(importlib.import_module(module), name)
+        columns = getattr(cls, "table_metrics", TABLE_METRICS)
+        reference = getattr(cls, "reference_policy", None)  # e.g. ("passive", "rms_..._mps2")
+        if reference is not None:
+            _add_reduction_vs_reference(rows, *reference)
+    print(_table(rows, columns), flush=True)
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
     import baselines
 
     env_id = canonical_env_id(args.env)
-    kwargs = _parse_env_kwargs(args.env_kwarg)
+    kwargs = _env_kwargs(env_id, args.env_kwarg)
     policies = args.policies.split(",") if args.policies else baselines.baselines_for(env_id)
     scenarios = args.scenarios.split(",") if args.scenarios else list(SCENARIOS)
     for scenario in scenarios:
@@ -240,56 +293,54 @@ def cmd_compare(args: argparse.Namespace) -> int:
                 f"unknown policy {name!r} for {env_id}; baselines: {', '.join(available)}; "
                 f"agents: {', '.join(agents) or 'none'}"
             )
-    if args.episodes < 1:
-        raise UsageError(f"--episodes must be >= 1, got {args.episodes}")
+    _at_least("--episodes", args.episodes, 1)
+    _at_least("--seed", args.seed, 0)
+    check_outputs([("--json", args.json, check_output), ("--csv", args.csv, check_output)])
+    _check_policies(env_id, policies, kwargs)
     rows: list[Evaluation] = []
     total = len(policies) * len(scenarios)
     start = time.perf_counter()
-    for k, (policy, scenario) in enumerate((p, s) for p in policies for s in scenarios):
+    try:
+        for k, (policy, scenario) in enumerate((p, s) for p in policies for s in scenarios):
 
-        def progress(
-            done: int, n: int, result: Any, policy: str = policy, scenario: str = scenario, k: int = k
-        ) -> None:
-            _progress(
-                f"[compare {k + 1}/{total}] {policy}/{scenario} episode {done}/{n}: "
-                f"{int(result.metrics['episode_length'])} steps, "
-                f"termination {result.termination}, {time.perf_counter() - start:.0f} s"
+            def progress(
+                done: int, n: int, result: Any, policy: str = policy, scenario: str = scenario, k: int = k
+            ) -> None:
+                _progress(
+                    f"[compare {k + 1}/{total}] {policy}/{scenario} episode {done}/{n}: "
+                    f"{int(result.metrics['episode_length'])} steps, "
+                    f"termination {result.termination}, {time.perf_counter() - start:.0f} s"
+                )
+
+            rows.append(
+                evaluate(
+                    lambda scenario=scenario, policy=policy: _make_env(
+                        env_id, _policy_env_kwargs(policy, env_id, kwargs), scenario=scenario
+                    ),
+                    lambda env, policy=policy: _make_policy(policy, env),
+                    policy,
+                    scenario,
+                    episodes=args.episodes,
+                    seed=args.seed,
+                    progress=progress,
+                )
             )
-
-        rows.append(
-            evaluate(
-                lambda scenario=scenario, policy=policy: _make_env(
-                    env_id, _policy_env_kwargs(policy, env_id, kwargs), scenario=scenario
-                ),
-                lambda env, policy=policy: _make_policy(policy, env),
-                policy,
-                scenario,
-                episodes=args.episodes,
-                seed=args.seed,
-                progress=progress,
-            )
-        )
-    print(f"{env_id}: {args.episodes} episode(s) per cell, seed {args.seed}")
-    env_class = gym.spec(env_id).entry_point
-    columns = TABLE_METRICS
-    if isinstance(env_class, str):
-        import importlib
-
-        module, name = env_class.split(":")
-        cls = getattr(importlib.import_module(module), name)
-        columns = getattr(cls, "table_metrics", TABLE_METRICS)
-        reference = getattr(cls, "reference_policy", None)  # e.g. ("passive", "rms_..._mps2")
-        if reference is not None:
-            _add_reduction_vs_reference(rows, *reference)
-    print(_table(rows, columns))
+    except BaseException:  # a fault or Ctrl-C in cell k: the cells before it are not lost
+        if rows:
+            _print_table(env_id, args, rows)
+            _progress(f"[compare] stopped after {len(rows)} of {total} cells; the finished ones are above")
+        raise
+    _print_table(env_id, args, rows)
     json_rows = [r.row() for r in rows]
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
+
+    def write_json(path: str) -> None:
+        with open(path, "w", encoding="utf-8") as f:
             json.dump(json_rows, f, indent=2)
-        _progress(f"[compare] JSON written to {args.json}")
-    if args.csv:
-        _write_csv(json_rows, args.csv)
-        _progress(f"[compare] CSV written to {args.csv}")
+
+    write_outputs(
+        [("--json", args.json, write_json), ("--csv", args.csv, lambda path: _write_csv(json_rows, path))],
+        lambda line: _progress(f"[compare] {line}"),
+    )
     return 0
 
 
@@ -297,7 +348,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from stewart_gym.bench import measure_speed
 
     env_id = canonical_env_id(args.env)
-    env = _make_env(env_id, _parse_env_kwargs(args.env_kwarg))
+    _at_least("--steps", args.steps, 1)
+    _at_least("--repeats", args.repeats, 1)
+    env = _make_env(env_id, _env_kwargs(env_id, args.env_kwarg))
     substeps = env.unwrapped.model.substeps
     _progress(
         f"[bench] {env_id}: {args.repeats} x {args.steps} env steps and {args.steps * substeps} bare"
@@ -323,7 +376,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     from agents.train import ALGORITHMS, train_agent
 
     env_id = canonical_env_id(args.env)
-    kwargs = _parse_env_kwargs(args.env_kwarg)
+    kwargs = _env_kwargs(env_id, args.env_kwarg)
     algorithm = args.algo.upper()
     if algorithm not in ALGORITHMS:
         raise UsageError(f"--algo must be one of {', '.join(ALGORITHMS)}, got {args.algo!r}")
@@ -337,9 +390,21 @@ def cmd_train(args: argparse.Namespace) -> int:
         check_scenario(scenario)
     config = load_hyperparameters(env_id, algorithm, args.residual is not None, args.hyperparams)
     timesteps = args.timesteps if args.timesteps is not None else config.n_timesteps
-    if timesteps < 1:
-        raise UsageError(f"--timesteps must be >= 1, got {timesteps}")
+    _at_least("--timesteps", timesteps, 1)
+    for option, value in (
+        ("--seed", args.seed),
+        ("--eval-every", args.eval_every),
+        ("--checkpoint-every", args.checkpoint_every),
+        ("--actor-warmup", args.actor_warmup),
+    ):
+        _at_least(option, value, 0)
+    scale = args.residual_scale
+    if scale is not None and not 0.0 < scale <= 2.0:
+        raise UsageError(f"--residual-scale must be in (0, 2], got {scale}")
+    _check_out_folder(args.out)
     prior = args.residual or "hold"
+    prior_kwargs = baselines.env_kwargs_for(prior, env_id) if args.residual else {}
+    _make_env(env_id, {**prior_kwargs, **kwargs}).close()  # bad keywords fail before training starts
     _progress(
         f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
         f"scenarios {','.join(scenarios)}, hyperparameters {config.source.name}"
@@ -365,6 +430,19 @@ def cmd_train(args: argparse.Namespace) -> int:
     )
     print(f"evaluate it with: stewart-gym compare {env_id} --policies sb3:{result.path}")
     return 0
+
+
+def _check_out_folder(out: str) -> None:
+    """``--out``: not a file, and its nearest existing folder writable (training creates it)."""
+    import os
+    from pathlib import Path
+
+    folder = Path(out)
+    if folder.exists() and not folder.is_dir():
+        raise UsageError(f"--out {out!r} is a file, not a folder")
+    existing = next(p for p in (folder, *folder.parents) if p.exists())
+    if not existing.is_dir() or not os.access(existing, os.W_OK):
+        raise UsageError(f"--out {out!r}: {str(existing)!r} is not a writable folder")
 
 
 # ----------------------------------------------------------------------------- parser
@@ -435,7 +513,9 @@ def build_parser() -> argparse.ArgumentParser:
     def cmd_transmissibility(args: argparse.Namespace) -> int:
         from stewart_gym.transmissibility import cmd_transmissibility as run_transmissibility
 
-        return run_transmissibility(args)
+        env_id = canonical_env_id(args.env)
+        kwargs = _env_kwargs(env_id, args.env_kwarg)
+        return run_transmissibility(args, env_kwargs=kwargs)
 
     trans = sub.add_parser("transmissibility", help="stepped-sine |T(f)| and phase from simulation")
     env_args(trans)
@@ -451,11 +531,22 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line_warning(message: Warning | str, category: type[Warning], *_: Any, **__: Any) -> None:
+    print(f"stewart-gym: warning: {message}", file=sys.stderr, flush=True)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``stewart-gym`` console script."""
+    """Entry point of the ``stewart-gym`` console script.
+
+    Exit codes: 0 done; 2 bad input (an argument, keyword, policy or output path; one line on
+    stderr, and results already computed stay on stdout); 1 a fault in the package (its
+    traceback); 130 interrupted.
+    """
     try:
-        args = build_parser().parse_args(argv)
-        return int(args.func(args))
+        with warnings.catch_warnings():
+            warnings.showwarning = _one_line_warning
+            args = build_parser().parse_args(argv)
+            return int(args.func(args))
     except (UsageError, ConfigurationError) as error:
         # only bad input ends in one line; any other error (a LinAlgError in a run, say) keeps
         # its traceback and exits 1

@@ -19,7 +19,7 @@ import numpy as np
 
 from stewart_gym.models.nominal import GRAVITY
 from stewart_gym.tasks.excitation import make_excitation
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import ConfigurationError, finite, non_negative
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 
@@ -102,6 +102,10 @@ def measure_transmissibility(
         raise ConfigurationError(f"frequencies must be in (0, {nyquist:g}) Hz, got {frequencies_hz}")
     if not (math.isfinite(amplitude) and amplitude > 0):
         raise ConfigurationError(f"amplitude must be > 0, got {amplitude}")
+    non_negative("settle", settle)
+    non_negative("min_measure", min_measure)
+    if isinstance(measure_periods, bool) or not isinstance(measure_periods, int) or measure_periods < 1:
+        raise ConfigurationError(f"measure_periods must be an integer >= 1, got {measure_periods!r}")
     k = AXIS_INDEX[axis]
     result: dict[str, list[float]] = {
         "frequency_hz": [],
@@ -180,6 +184,7 @@ def measure_transmissibility_multisine(
         raise ConfigurationError(f"each frequency must be a multiple of 1/window = {1 / window:g} Hz")
     if not (math.isfinite(amplitude) and amplitude > 0):
         raise ConfigurationError(f"amplitude must be > 0, got {amplitude}")
+    non_negative("settle", settle)
     k = AXIS_INDEX[axis]
     phases = np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi, freqs.size)
     excitation = RandomExcitation(
@@ -241,21 +246,32 @@ def model_feedback(policy: Any) -> Callable[[np.ndarray], np.ndarray] | None:
     return lambda s: np.asarray(tf(s), dtype=complex)
 
 
-def cmd_transmissibility(args: Any) -> int:
-    """``stewart-gym transmissibility``: measure, print a table, write JSON and a Bode plot."""
+def cmd_transmissibility(args: Any, env_kwargs: dict[str, Any] | None = None) -> int:
+    """``stewart-gym transmissibility``: measure, print a table, write JSON and a Bode plot.
+    Every argument is checked before the first frequency runs."""
     import baselines
     from stewart_gym.envs import canonical_env_id
+    from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
 
     env_id = canonical_env_id(args.env)
     if not env_id.endswith("StewartVibration-v0"):
         raise ConfigurationError(f"transmissibility needs StewartVibration-v0, got {env_id}")
+    finite("--fmin", args.fmin)
+    finite("--fmax", args.fmax)
     if not (0 < args.fmin < args.fmax):
         raise ConfigurationError(f"need 0 < --fmin < --fmax, got {args.fmin}, {args.fmax}")
     if args.points < 2:
         raise ConfigurationError(f"--points must be >= 2, got {args.points}")
+    non_negative("--settle", args.settle)
+    check_outputs([("--json", args.json, check_output), ("--plot", args.plot, check_plot)])
     freqs = np.geomspace(args.fmin, args.fmax, args.points)
-    env = gym.make(env_id)
+    env = gym.make(env_id, **(env_kwargs or {}))
     try:
+        nyquist = 0.5 / env.unwrapped.dt
+        if args.fmax >= nyquist:
+            raise ConfigurationError(
+                f"--fmax must be below half the control rate ({nyquist:g} Hz), got {args.fmax}"
+            )
         policy = baselines.make(args.policy, env)
 
         def progress(done: int, total: int, f: float, ratio: complex) -> None:
@@ -278,10 +294,17 @@ def cmd_transmissibility(args: Any) -> int:
     print(f"{'f [Hz]':>9} {'|T| [dB]':>9} {'phase [deg]':>11}")
     for f, m, p in zip(result["frequency_hz"], result["magnitude_db"], result["phase_deg"], strict=True):
         print(f"{f:9.2f} {m:9.2f} {p:11.1f}")
-    print(f"peak {result['magnitude_db'][peak]:.2f} dB at {result['frequency_hz'][peak]:.2f} Hz")
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as fh:
+    print(f"peak {result['magnitude_db'][peak]:.2f} dB at {result['frequency_hz'][peak]:.2f} Hz", flush=True)
+
+    def write_json(path: str) -> None:
+        with open(path, "w", encoding="utf-8") as fh:
             json.dump({"env": env_id, "policy": args.policy, "axis": args.axis, **result}, fh, indent=2)
-    if args.plot:
-        plot_bode(result, curve, args.plot, title=f"{env_id} {args.policy} {args.axis}")
+
+    def plot(path: str) -> None:
+        plot_bode(result, curve, path, title=f"{env_id} {args.policy} {args.axis}")
+
+    write_outputs(
+        [("--json", args.json, write_json), ("--plot", args.plot, plot)],
+        lambda line: print(f"[transmissibility] {line}", file=sys.stderr, flush=True),
+    )
     return 0

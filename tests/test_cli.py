@@ -9,6 +9,7 @@ import sys
 
 import pytest
 
+import stewart_gym
 from stewart_gym.cli import main
 
 
@@ -84,3 +85,20 @@ def test_bad_input_exits_2_with_one_line(args, message) -> None:
     lines = [line for line in done.stderr.splitlines() if line.strip()]
     assert len(lines) == 1, done.stderr
     assert message in lines[0] and "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
+def test_compare_of_every_policy_leaks_no_numpy_warning(env_id: str) -> None:
+    """Every baseline and shipped agent, in the scenarios where episodes fail (disturbance) and
+    where sensors are noisy, with RuntimeWarnings (NumPy's overflow, invalid value, division by
+    zero, complex casts) turned into errors from the first import on."""
+    args = ["compare", env_id, "--policies", "all", "--scenarios", "disturbance,noise", "--episodes", "1"]
+    done = subprocess.run(
+        [sys.executable, "-W", "error::RuntimeWarning", "-m", "stewart_gym.cli", *args],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "Warning" not in done.stderr, done.stderr[-3000:]
+    table = done.stdout.splitlines()[2:]
+    policies = {line.split()[0] for line in table}
+    assert len(table) == 2 * len(policies) and {"zero"} < policies, done.stdout
