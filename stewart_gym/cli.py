@@ -70,6 +70,12 @@ def _make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
     return gym.make(env_id, **kwargs)
 
 
+def _no_scenario_keyword(kwargs: dict[str, Any], option: str) -> None:
+    """``UsageError`` for ``--env-kwarg scenario=...``, which ``option`` would silently override."""
+    if "scenario" in kwargs:
+        raise UsageError(f"choose the scenario with {option}, not --env-kwarg scenario=...")
+
+
 def _at_least(option: str, value: int | float | None, low: float) -> None:
     """``UsageError`` naming ``option`` unless ``value`` (when given) is >= ``low``."""
     if value is not None and not value >= low:  # also refuses NaN
@@ -158,6 +164,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     env_id = canonical_env_id(args.env)
     kwargs = _env_kwargs(env_id, args.env_kwarg)
     check_scenario(args.scenario)
+    _no_scenario_keyword(kwargs, "--scenario")
     _at_least("--seed", args.seed, 0)
     check_outputs([("--plot", args.plot, check_plot), ("--video", args.video, check_video)])
     if args.video:
@@ -279,6 +286,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     env_id = canonical_env_id(args.env)
     kwargs = _env_kwargs(env_id, args.env_kwarg)
+    _no_scenario_keyword(kwargs, "--scenarios")
     policies = args.policies.split(",") if args.policies else baselines.baselines_for(env_id)
     scenarios = args.scenarios.split(",") if args.scenarios else list(SCENARIOS)
     for scenario in scenarios:
@@ -377,6 +385,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     env_id = canonical_env_id(args.env)
     kwargs = _env_kwargs(env_id, args.env_kwarg)
+    _no_scenario_keyword(kwargs, "--scenarios")
     algorithm = args.algo.upper()
     if algorithm not in ALGORITHMS:
         raise UsageError(f"--algo must be one of {', '.join(ALGORITHMS)}, got {args.algo!r}")

@@ -130,6 +130,9 @@ class SimEnv(gym.Env):
         return obs, float(reward), info["termination"] is not None, False, info
 
     def render(self) -> np.ndarray | None:
+        """The ``rgb_array`` image (uint8, H x W x 3); None otherwise. ``human`` draws in the
+        PyBullet GUI opened at construction, which raises
+        :class:`~stewart_gym.validation.DisplayError` where no display can be reached."""
         check_open(self._closed, type(self).__name__)
         if self.render_mode == "rgb_array":
             return self.sim.render_rgb()
