@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -52,8 +53,8 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
     """
     if steps < 1 or repeats < 1 or chunk < 1:
         raise ConfigurationError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
-    base = env.unwrapped
-    hold = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape)
+    base: Any = env.unwrapped  # a stewart_gym env: model, sim, dt
+    hold = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape or ())
     action = np.asarray(hold, dtype=np.float32)
     substeps = base.model.substeps
     chunk = min(chunk, steps)

@@ -162,8 +162,9 @@ def run_episode(
         policy.reset()
     obs, _ = env.reset(seed=seed, options=options)
     trajectory = Trajectory()
+    dt = float(getattr(env.unwrapped, "dt", 0.0))
     if record_frames:
-        trajectory.frames.append(env.render())
+        trajectory.frames.append(np.asarray(env.render()))
     episode_start = np.array([True])
     termination: str | None = None
     while True:
@@ -172,12 +173,12 @@ def run_episode(
         if hasattr(policy, "diagnostics"):
             trajectory.policy_info.append(policy.diagnostics())
         obs, reward, terminated, truncated, info = env.step(action)
-        trajectory.time.append(float(info.get("time", len(trajectory.time) * env.unwrapped.dt)))
+        trajectory.time.append(float(info.get("time", len(trajectory.time) * dt)))
         trajectory.info.append(info)
         trajectory.actions.append(np.asarray(action, dtype=float))
         trajectory.rewards.append(float(reward))
         if record_frames:
-            trajectory.frames.append(env.render())
+            trajectory.frames.append(np.asarray(env.render()))
         if terminated or truncated:
             termination = info.get("termination") if terminated else None
             if terminated and termination is None:

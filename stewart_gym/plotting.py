@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -107,7 +108,7 @@ def write_video(frames: Sequence[np.ndarray], path: str, fps: int = 30, every: i
         import imageio.v2 as imageio
     except ImportError as error:
         raise ConfigurationError("videos need imageio: pip install 'stewart-gym[plot]'") from error
-    chosen = [f for f in frames[::every] if f is not None]
+    chosen: list[Any] = [f for f in frames[::every] if f is not None]
     if not chosen:
         raise ConfigurationError("no frames to write (was the env created with render_mode='rgb_array'?)")
     rate = max(1, round(fps / every))

@@ -64,7 +64,7 @@ def _record(
 def measure_transmissibility(
     env: gym.Env,
     policy: Any,
-    frequencies_hz: Sequence[float],
+    frequencies_hz: Sequence[float] | np.ndarray,
     axis: str = "z",
     amplitude: float = 0.05 * GRAVITY,
     settle: float = 1.5,
@@ -95,7 +95,7 @@ def measure_transmissibility(
     """
     if axis not in AXIS_INDEX:
         raise ConfigurationError(f"axis must be x, y or z; got {axis!r}")
-    base = env.unwrapped
+    base: Any = env.unwrapped  # a stewart_gym env: dt, model
     nyquist = 0.5 / base.dt
     freqs = [float(f) for f in frequencies_hz]
     if not freqs or any(not (math.isfinite(f) and 0.0 < f < nyquist) for f in freqs):
@@ -171,7 +171,7 @@ def measure_transmissibility_multisine(
 
     if axis not in AXIS_INDEX:
         raise ConfigurationError(f"axis must be x, y or z; got {axis!r}")
-    base = env.unwrapped
+    base: Any = env.unwrapped  # a stewart_gym env: dt, model
     nyquist = 0.5 / base.dt
     freqs = np.asarray([float(f) for f in frequencies_hz])
     if freqs.size == 0 or np.any(~np.isfinite(freqs)) or np.any(freqs <= 0) or np.any(freqs >= nyquist):
@@ -267,7 +267,8 @@ def cmd_transmissibility(args: Any, env_kwargs: dict[str, Any] | None = None) ->
     freqs = np.geomspace(args.fmin, args.fmax, args.points)
     env = gym.make(env_id, **(env_kwargs or {}))
     try:
-        nyquist = 0.5 / env.unwrapped.dt
+        base: Any = env.unwrapped
+        nyquist = 0.5 / base.dt
         if args.fmax >= nyquist:
             raise ConfigurationError(
                 f"--fmax must be below half the control rate ({nyquist:g} Hz), got {args.fmax}"
@@ -284,7 +285,7 @@ def cmd_transmissibility(args: Any, env_kwargs: dict[str, Any] | None = None) ->
         result = measure_transmissibility(
             env, policy, freqs, axis=args.axis, settle=args.settle, progress=progress
         )
-        model = env.unwrapped.model
+        model = base.model
         dense = np.geomspace(args.fmin, args.fmax, 400)
         curve = {"frequency_hz": dense, "T": model.transmissibility(dense, args.axis, model_feedback(policy))}
     finally:

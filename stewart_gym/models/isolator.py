@@ -249,7 +249,7 @@ class IsolatorModel:
         """Axial leg forces (N, compression positive) that carry the payload's weight at home."""
         weight = np.zeros(6)
         weight[2] = self.payload.mass * self.gravity
-        return np.linalg.solve(self.jacobian().T, weight)
+        return np.asarray(np.linalg.solve(self.jacobian().T, weight), dtype=np.float64)
 
     def quasi_static_deformation(self, base_acceleration: ArrayLike) -> FloatArray:
         """Leg extensions (m) under a constant base acceleration (m/s², world), gravity excluded.
@@ -259,7 +259,7 @@ class IsolatorModel:
         """
         a = np.asarray(base_acceleration, dtype=float)
         if a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise ConfigurationError(f"base_acceleration must be 3 finite values, got {base_acceleration}")
+            raise ConfigurationError(f"base_acceleration must be 3 finite values, got {base_acceleration!r}")
         load = np.concatenate((-self.payload.mass * a, np.zeros(3)))
         x = np.linalg.solve(self.stiffness_matrix(), load)
         return self.jacobian() @ x
@@ -318,7 +318,7 @@ class IsolatorModel:
         The eigenvalues of :meth:`state_matrix`.
         """
         A = self.state_matrix(feedback_tf)
-        return np.linalg.eigvals(A)
+        return np.asarray(np.linalg.eigvals(A), dtype=np.complex128)
 
     def state_matrix(self, feedback_tf: tuple[ArrayLike, ArrayLike] | None = None) -> FloatArray:
         """Closed-loop state matrix, states ``[x, x', z_1..z_6]`` (z: controller states)."""

@@ -122,6 +122,9 @@ class StewartGeometry:
     """
 
     __slots__ = ("base_points", "platform_points", "home_position")
+    base_points: FloatArray
+    platform_points: FloatArray
+    home_position: FloatArray
 
     def __init__(
         self,

@@ -58,7 +58,7 @@ class StewartPlatformModel:
     control_dt: float
     physics_dt: float
     gravity: float = GRAVITY
-    home_position: FloatArray = field(default=None)  # type: ignore[assignment]
+    home_position: FloatArray = field(default=None)  # type: ignore[assignment,arg-type]
 
     def __post_init__(self) -> None:
         positive("platform_mass", self.platform_mass)
@@ -114,7 +114,7 @@ class StewartPlatformModel:
         """Leg forces whose resultant on the platform is ``wrench`` = [force, torque about the
         centre of mass] in world axes, by solving ``Jᵀ f = wrench``."""
         J = self.geometry.jacobian(position, rotation)
-        return np.linalg.solve(J.T, wrench)
+        return np.asarray(np.linalg.solve(J.T, wrench), dtype=np.float64)
 
     def leg_gravity_wrench(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
         """Wrench (world axes, about the centre of mass) that the legs' own weight puts on the

@@ -192,11 +192,11 @@ def quaternion_rate_matrix(q: ArrayLike) -> FloatArray:
 
 def xyzw_to_wxyz(q_xyzw: ArrayLike) -> FloatArray:
     """PyBullet's scalar-last quaternion to this package's scalar-first one."""
-    x, y, z, w = q_xyzw
+    x, y, z, w = np.asarray(q_xyzw, dtype=float)
     return np.array([w, x, y, z], dtype=float)
 
 
 def wxyz_to_xyzw(q_wxyz: ArrayLike) -> tuple[float, float, float, float]:
     """This package's scalar-first quaternion to PyBullet's scalar-last tuple."""
-    w, x, y, z = (float(v) for v in q_wxyz)
+    w, x, y, z = (float(v) for v in np.asarray(q_wxyz, dtype=float))
     return (x, y, z, w)

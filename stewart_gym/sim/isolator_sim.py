@@ -270,7 +270,8 @@ class IsolatorSim(BulletSim):
         self._n = 0  # physics steps since reset
         self._t = 0.0
         self._base_reference = np.zeros(6)  # position, velocity of the prescribed base motion
-        self._block_start, self._block = 0, []  # base push feed-forward per physics step
+        self._block_start = 0
+        self._block: list[list[float]] = []  # base push feed-forward per physics step
         self._wrench = np.zeros(6)
         self._command = np.zeros(6)
         self._lengths = lengths
@@ -299,7 +300,7 @@ class IsolatorSim(BulletSim):
         ``v += a dt; p += v dt`` (``np.cumsum`` accumulates in the same order as a loop)."""
         dt = self.physics_dt
         times = (self._n + 0.5 + np.arange(_BLOCK)) * dt
-        acceleration = _sampled_accelerations(self._excitation, times)
+        acceleration = _sampled_accelerations(self._excitation, np.asarray(times, dtype=np.float64))
         reference = self._base_reference
         velocity = np.cumsum(np.vstack((reference[3:], acceleration * dt)), axis=0)
         position = np.cumsum(np.vstack((reference[:3], velocity[1:] * dt)), axis=0)

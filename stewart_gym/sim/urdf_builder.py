@@ -8,14 +8,25 @@ computations at all, which is what a Stewart platform in its workspace needs.
 
 from __future__ import annotations
 
+from typing import Protocol
+
 import numpy as np
 
+from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_rpy
 
 
-def leg_home_frames(model: StewartPlatformModel) -> FloatArray:
-    """Rotation of each leg's universal-joint frame (z along the leg at home), shape (6, 3, 3).
+class _HasHomeGeometry(Protocol):
+    @property
+    def geometry(self) -> StewartGeometry: ...
+    @property
+    def home_position(self) -> FloatArray: ...
+
+
+def leg_home_frames(model: _HasHomeGeometry) -> FloatArray:
+    """Rotation of each leg's universal-joint frame (z along the leg at home), shape (6, 3, 3);
+    ``model`` is anything with a ``geometry`` and a ``home_position`` (a platform model).
 
     Joint 1 turns about that frame's x axis, joint 2 about the rotated y axis; with both at zero
     the leg points along z. The x axis is horizontal, so neither joint starts near a singularity.

@@ -11,6 +11,7 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from stewart_gym.validation import ConfigurationError
 
@@ -23,7 +24,7 @@ JOINT_REFERENCE_NAMES: tuple[str, ...] = ("regulation", "quintic", "sine", "rand
 TABLE2_SET_POINT = np.array([0.5, 0.5, 0.5, 0.0, 0.0, 0.0])
 
 
-def _vector(value: FloatArray, name: str) -> FloatArray:
+def _vector(value: ArrayLike, name: str) -> FloatArray:
     array = np.asarray(value, dtype=float)
     if array.shape != (6,) or not np.all(np.isfinite(array)):
         raise ConfigurationError(f"{name} must be 6 finite values, got {value!r}")
