@@ -71,6 +71,19 @@ class WrenchSchedule:
 
     events: tuple[WrenchEvent, ...]
 
+    def scaled(self, factor: float) -> WrenchSchedule:
+        """The schedule with every force and torque ``factor`` times as large (same timing)."""
+        return WrenchSchedule(
+            tuple(
+                replace(
+                    e,
+                    force=(e.force[0] * factor, e.force[1] * factor, e.force[2] * factor),
+                    torque=(e.torque[0] * factor, e.torque[1] * factor, e.torque[2] * factor),
+                )
+                for e in self.events
+            )
+        )
+
     def wrench(self, t: float) -> FloatArray:
         total = np.zeros(6)
         for event in self.events:
@@ -91,6 +104,9 @@ class Disturbance(Protocol):
     def apply(self, sim: Any, t: float) -> None:
         """Set the load the simulator holds during the control step that starts at ``t`` (s)."""
 
+    def scaled(self, factor: float) -> Disturbance:
+        """The same disturbance with every load ``factor`` times as large."""
+
 
 @dataclass(frozen=True)
 class WrenchDisturbance:
@@ -102,15 +118,24 @@ class WrenchDisturbance:
         wrench = self.schedule.wrench(t)
         sim.set_external_wrench(wrench[:3], wrench[3:])
 
+    def scaled(self, factor: float) -> WrenchDisturbance:
+        return WrenchDisturbance(self.schedule.scaled(factor))
+
 
 @dataclass(frozen=True)
 class JointTorqueDisturbance:
     """Joint torques ``torques(t)`` (N m) through ``sim.set_disturbance``."""
 
     torques: Callable[[float], FloatArray]
+    #: multiplies ``torques(t)``
+    factor: float = 1.0
 
     def apply(self, sim: Any, t: float) -> None:
-        sim.set_disturbance(self.torques(t))
+        torques = self.torques(t)
+        sim.set_disturbance(torques if self.factor == 1.0 else self.factor * torques)
+
+    def scaled(self, factor: float) -> JointTorqueDisturbance:
+        return replace(self, factor=self.factor * factor)
 
 
 def platform_disturbance(platform_weight: float) -> WrenchSchedule:
@@ -150,23 +175,29 @@ def _scaled(inertia: tuple[float, float, float], factor: float) -> tuple[float, 
 class LinkMassError:
     """A serial arm whose links 2-6 have masses and inertias off by (+, -, +, -, +) ``mass_error``
     (link 1 only turns about its fixed axis), carrying a ``payload_mass`` kg point payload 0.05 m
-    out on the flange."""
+    out on the flange; then every link's mass and inertia, and the payload, are ``scale`` times
+    that (the ``mass_scale`` keyword)."""
 
     mass_error: float
     payload_mass: float
     signs: tuple[float, ...] = (0.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    scale: float = 1.0
+
+    def __post_init__(self) -> None:
+        positive("mass scale", self.scale)
 
     def links(self) -> tuple[Any, ...]:
         """The perturbed PUMA 560 links."""
-        e = self.mass_error
+        e, k = self.mass_error, self.scale
         return tuple(
-            replace(link, mass=link.mass * (1 + s * e), inertia=_scaled(link.inertia, 1 + s * e))
+            replace(link, mass=link.mass * (1 + s * e) * k, inertia=_scaled(link.inertia, (1 + s * e) * k))
             for link, s in zip(VALID_LINKS, self.signs, strict=True)
         )
 
     def urdf(self) -> str:
         """URDF text of the perturbed arm and its payload."""
-        return puma560_urdf_text(self.links(), payload_mass=self.payload_mass, payload_com=(0.0, 0.0, 0.05))
+        payload = self.payload_mass * self.scale
+        return puma560_urdf_text(self.links(), payload_mass=payload, payload_com=(0.0, 0.0, 0.05))
 
 
 @dataclass(frozen=True)
@@ -183,6 +214,10 @@ class SensorNoise:
     def __post_init__(self) -> None:
         for name, sigma, _ in self.channels:
             non_negative(f"{name} noise", sigma)
+
+    def scaled(self, factor: float) -> SensorNoise:
+        """The same channels with every standard deviation ``factor`` times as large."""
+        return SensorNoise(tuple((name, sigma * factor, size) for name, sigma, size in self.channels))
 
     def draw(self, rng: np.random.Generator) -> dict[str, FloatArray]:
         """One draw of every channel, by name."""
@@ -201,15 +236,35 @@ class Scenario:
 
 
 def select_scenario(
-    name: str, *, disturbance: Disturbance | None = None, truth: Any = None, noise: SensorNoise | None = None
+    name: str,
+    *,
+    disturbance: Disturbance | None = None,
+    truth: Any = None,
+    noise: SensorNoise | None = None,
+    disturbance_scale: float | None = None,
+    noise_scale: float | None = None,
 ) -> Scenario:
     """The scenario ``name`` of an env whose parts are ``disturbance`` (used by ``disturbance``),
     ``truth`` (by ``uncertainty``) and ``noise`` (by ``noise``); ``ConfigurationError`` on an
-    unknown name."""
+    unknown name.
+
+    ``disturbance_scale`` and ``noise_scale`` (the robustness keywords), when not None, set the
+    level of the disturbance and of the sensor noise in any scenario, as a multiple of the parts
+    given here (0: none); None leaves the choice to the scenario name (1 in its own scenario, 0
+    elsewhere).
+    """
     check_scenario(name)
+    chosen_disturbance = disturbance if name == "disturbance" else None
+    if disturbance_scale is not None and disturbance is not None:
+        scale = non_negative("disturbance_scale", disturbance_scale)
+        chosen_disturbance = None if scale == 0.0 else disturbance.scaled(scale)
+    chosen_noise = noise if name == "noise" else None
+    if noise_scale is not None and noise is not None:
+        scale = non_negative("noise_scale", noise_scale)
+        chosen_noise = None if scale == 0.0 else noise.scaled(scale)
     return Scenario(
         name,
-        disturbance=disturbance if name == "disturbance" else None,
+        disturbance=chosen_disturbance,
         truth=truth if name == "uncertainty" else None,
-        noise=noise if name == "noise" else None,
+        noise=chosen_noise,
     )

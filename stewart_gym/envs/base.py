@@ -8,8 +8,10 @@ subclass supplies those parts and three hooks; this class runs the episode:
 - ``reset``: seeds ``np_random``, checks the options against :attr:`SimEnv.reset_option_names`,
   calls :meth:`SimEnv._begin_episode`, restarts the clock and returns :meth:`SimEnv._observe` of a
   zero action;
-- ``step``: refuses to run before ``reset``, checks and clips the action, lets the scenario's
-  disturbance act at the current time, calls :meth:`SimEnv._advance`, moves the clock, observes,
+- ``step``: refuses to run before ``reset``, checks and clips the action, passes it through the
+  env's :class:`~stewart_gym.envs.action_channel.ActionChannel` (control delay and actuator lag;
+  the identity by default), lets the scenario's disturbance act at the current time, calls
+  :meth:`SimEnv._advance` and :meth:`SimEnv._observe` with the applied action, moves the clock,
   and returns the reward as the sum of the ``reward_*`` terms the observation put in ``info``.
 
 Time is ``step_count * control_dt``: a product, so it does not drift (a running sum ``t += dt``
@@ -23,6 +25,7 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
+from stewart_gym.envs.action_channel import ActionChannel
 from stewart_gym.envs.checks import normalized_action, reset_options
 from stewart_gym.scenarios import Scenario
 
@@ -57,6 +60,7 @@ class SimEnv(gym.Env):
     _steps: int = 0
     _action_size: int = 0
     _running: bool = False
+    _channel: ActionChannel | None = None
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -80,10 +84,14 @@ class SimEnv(gym.Env):
         raise NotImplementedError
 
     # ------------------------------------------------------------------ composition
-    def _compose(self, model: Any, sim: Any, scenario: Scenario) -> None:
+    def _compose(
+        self, model: Any, sim: Any, scenario: Scenario, channel: ActionChannel | None = None
+    ) -> None:
         """Set the env's parts (after ``action_space``); ``metadata["render_fps"]`` follows the
-        control rate."""
+        control rate. ``channel`` (None: the identity) delays and lags actions; it starts each
+        episode at the env's ``hold_action()``."""
         self.model, self.sim, self.scenario = model, sim, scenario
+        self._channel = None if channel is None or channel.identity else channel
         shape = self.action_space.shape
         assert shape is not None and len(shape) == 1, "SimEnv actions are one vector"
         self._action_size = shape[0]
@@ -107,12 +115,16 @@ class SimEnv(gym.Env):
         self._begin_episode(reset_options(options, self.reset_option_names))
         self._steps = 0
         self._running = True
+        if self._channel is not None:
+            self._channel.reset(self.hold_action())
         return self._observe(np.zeros(self._action_size))
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if not self._running:
             raise RuntimeError("call reset() before step()")
         u = normalized_action(action, self._action_size)
+        if self._channel is not None:
+            u = self._channel(u)
         disturbance = self.scenario.disturbance
         if disturbance is not None:
             disturbance.apply(self.sim, self.time)
@@ -125,6 +137,11 @@ class SimEnv(gym.Env):
         if self.render_mode == "human":
             self.render()
         return obs, float(reward), info["termination"] is not None, False, info
+
+    def hold_action(self) -> np.ndarray:
+        """The normalised action that holds the machine still at home (where a delayed or lagged
+        action channel starts); zero unless the env says otherwise."""
+        return np.zeros(self._action_size, dtype=np.float32)
 
     def render(self) -> np.ndarray | None:
         if self.render_mode == "rgb_array":

@@ -11,6 +11,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.base import SimEnv, constructor_keywords
 from stewart_gym.envs.checks import non_negative, one_of, positive
+from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
 from stewart_gym.scenarios import (
     JointTorqueDisturbance,
@@ -139,6 +140,19 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     (1.0 kg), ``position_noise`` (1e-3 rad), ``velocity_noise`` (None: √2·position_noise/control_dt),
     ``max_joint_velocity`` (10 rad/s), ``max_joint_error`` (1 rad), ``render_mode``.
 
+    ## Robustness keywords
+    Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
+    leaves the env as it was. The reward's effort term and the reported efforts are those of the
+    applied (delayed, lagged) action.
+
+    | keyword | default | unit | effect |
+    |---|---|---|---|
+    | ``mass_scale`` | 1 | × nominal | simulated link and payload mass and inertia (× ``uncertainty``) |
+    | ``noise_scale`` | None | × ``noise`` sigmas | sensor noise in any scenario (None: scenario's) |
+    | ``disturbance_scale`` | None | × ``disturbance`` loads | the loads in any scenario (None: scenario's) |
+    | ``actuator_lag`` | 0 | s | first-order lag on the command (:mod:`~stewart_gym.envs.action_channel`) |
+    | ``control_delay`` | 0 | control steps | the action applied is the one sent that many steps before |
+
     ## Version History
     - v0: first release.
     - v0 (learning update): reward with an alive bonus and a wide + narrow kernel (was
@@ -148,9 +162,13 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
       drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
       ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
       for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
+    - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
+      ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
     """
 
     env_name = "Puma560Tracking-v0"
+    #: the failure-aware metric a robustness sweep reports (and its label)
+    main_metric: ClassVar[tuple[str, str]] = ("rmse_joint_mrad", "joint RMSE, mrad")
     reset_option_names = ("reference", "initial_position", "initial_velocity")
     reward_terms = ("reward_alive", "reward_tracking", "reward_effort")
     #: constructor keywords that make every episode a seeded random task (used for training)
@@ -181,6 +199,11 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         max_joint_velocity: float = 10.0,
         max_joint_error: float = 1.0,
         render_mode: str | None = None,
+        mass_scale: float = 1.0,
+        noise_scale: float | None = None,
+        disturbance_scale: float | None = None,
+        actuator_lag: float = 0.0,
+        control_delay: int = 0,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
         check_scenario(scenario)
@@ -204,6 +227,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             non_negative(name, value, low)
         positive("max_joint_velocity", max_joint_velocity)
         positive("max_joint_error", max_joint_error)
+        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
         self.observation_mode = observation
         self.observation_layout = STATE_LAYOUT if self.observation_mode == "state" else POSITIONS_LAYOUT
@@ -218,11 +242,16 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
         chosen = select_scenario(
             scenario,
             disturbance=JointTorqueDisturbance(disturbance_torques),
-            truth=LinkMassError(mass_error, payload_mass),
+            truth=LinkMassError(mass_error, payload_mass, scale=perturbations.mass_scale),
             noise=SensorNoise((("positions", position_noise, 6), ("velocities", velocity_noise, 6))),
+            **perturbations.scenario_levels(),
         )
-        urdf = None if chosen.truth is None else chosen.truth.urdf()
-        self._compose(model, Puma560Sim(model, urdf, gui=render_mode == "human"), chosen)
+        truth = chosen.truth
+        if truth is None and perturbations.mass_scale != 1.0:  # the nominal arm, scaled, no payload
+            truth = LinkMassError(0.0, 0.0, scale=perturbations.mass_scale)
+        urdf = None if truth is None else truth.urdf()
+        sim = Puma560Sim(model, urdf, gui=render_mode == "human")
+        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._limit = model.torque_limit
         #: info key -> the error norm at which an episode terminates (failure-aware metrics)
         self.failure_bounds = {"joint_error": self.max_joint_error}

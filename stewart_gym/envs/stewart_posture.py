@@ -17,6 +17,7 @@ from stewart_gym.envs.checks import (
     non_negative,
     vector_option,
 )
+from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS, Perturbations
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
@@ -114,6 +115,19 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     ``reference_kwargs`` (None: keywords of the default reference, e.g. ``{"radius": 0.05}`` for
     the circle; see :mod:`stewart_gym.tasks.references`).
 
+    ## Robustness keywords
+    Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
+    leaves the env as it was. The reward's effort term and the reported efforts are those of the
+    applied (delayed, lagged) action.
+
+    | keyword | default | unit | effect |
+    |---|---|---|---|
+    | ``mass_scale`` | 1 | × nominal | simulated platform mass and inertia, times the ``uncertainty`` error |
+    | ``noise_scale`` | None | × ``noise`` sigmas | sensor noise in any scenario (None: scenario's) |
+    | ``disturbance_scale`` | None | × ``disturbance`` loads | the loads in any scenario (None: scenario's) |
+    | ``actuator_time_constant`` | 0 | s | the actuator lag: the force legs' own, at the physics rate |
+    | ``control_delay`` | 0 | control steps | the action applied is the one sent that many steps before |
+
     ## Version History
     - v0: first release.
     - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
@@ -124,9 +138,18 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
       drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
       ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
       for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
+    - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
+      ``disturbance_scale``, ``control_delay``); at their defaults no figure moves.
     """
 
     env_name = "StewartPosture-v0"
+    #: the failure-aware metric a robustness sweep reports (and its label)
+    main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
+    #: robustness parameter -> keyword (the legs' own lag is the actuator lag here)
+    robustness_keywords: ClassVar[dict[str, str]] = {
+        **DEFAULT_ROBUSTNESS_KEYWORDS,
+        "actuator_lag": "actuator_time_constant",
+    }
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.3,
         "orientation_error": math.radians(30.0),
@@ -151,6 +174,10 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         leg_rate_noise: float = 2e-3,
         render_mode: str | None = None,
         reference_kwargs: dict[str, Any] | None = None,
+        mass_scale: float = 1.0,
+        noise_scale: float | None = None,
+        disturbance_scale: float | None = None,
+        control_delay: int = 0,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
         check_scenario(scenario)
@@ -164,9 +191,11 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             ("gap_tolerance", gap_tolerance),
             ("leg_length_noise", leg_length_noise),
             ("leg_rate_noise", leg_rate_noise),
+            ("actuator_time_constant", actuator_time_constant),
         ):
             non_negative(name, value)
         common_keywords(render_mode, mass_error, solver_iterations)
+        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, 0.0, control_delay)
         model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,
@@ -207,8 +236,9 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             disturbance=WrenchDisturbance(platform_disturbance(platform_mass * model.gravity)),
             truth=MassScale(1.0 + mass_error),
             noise=SensorNoise((("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))),
+            **perturbations.scenario_levels(),
         )
-        truth_scale = 1.0 if chosen.truth is None else chosen.truth.scale
+        truth_scale = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
         sim = UPSPlatformSim(
             model,
             self._actuator(force_limit, actuator_time_constant),
@@ -217,7 +247,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        self._compose(model, sim, chosen)
+        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._obs_low = self.observation_space.low
         self._obs_high = self.observation_space.high
         self._estimate: tuple[np.ndarray, np.ndarray] | None = None

@@ -12,6 +12,7 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
@@ -149,6 +150,19 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     ``velocity_noise`` (5e-3 m/s), ``angular_velocity_noise`` (0.02 rad/s), ``servo_angle_noise``
     (0.2°) and ``servo_rate_noise`` (0.05 rad/s).
 
+    ## Robustness keywords
+    Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
+    leaves the env as it was. The reward's effort term and the reported efforts are those of the
+    applied (delayed, lagged) action.
+
+    | keyword | default | unit | effect |
+    |---|---|---|---|
+    | ``mass_scale`` | 1 | × nominal | simulated platform mass and inertia, times the ``uncertainty`` error |
+    | ``noise_scale`` | None | × ``noise`` sigmas | sensor noise in any scenario (None: scenario's) |
+    | ``disturbance_scale`` | None | × ``disturbance`` loads | the loads in any scenario (None: scenario's) |
+    | ``actuator_lag`` | 0 | s | first-order lag on the command (:mod:`~stewart_gym.envs.action_channel`) |
+    | ``control_delay`` | 0 | control steps | the action applied is the one sent that many steps before |
+
     ## Version History
     - v0: first release.
     - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
@@ -161,9 +175,13 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
       for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
       The ``noise`` scenario's levels are keywords (``position_noise`` ... ``servo_rate_noise``; defaults
       are the former fixed values).
+    - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
+      ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
     """
 
     env_name = "StewartServo-v0"
+    #: the failure-aware metric a robustness sweep reports (and its label)
+    main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
     failure_bounds: ClassVar[dict[str, float]] = {
         "position_error": 0.05,
         "orientation_error": math.radians(30.0),
@@ -202,6 +220,11 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         angular_velocity_noise: float = 0.02,
         servo_angle_noise: float = math.radians(0.2),
         servo_rate_noise: float = 0.05,
+        mass_scale: float = 1.0,
+        noise_scale: float | None = None,
+        disturbance_scale: float | None = None,
+        actuator_lag: float = 0.0,
+        control_delay: int = 0,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
         check_scenario(scenario)
@@ -217,6 +240,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             )
         positive("gap_tolerance", gap_tolerance)
         common_keywords(render_mode, mass_error, solver_iterations)
+        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
         model = ServoPlatformModel(
             geometry=RSSGeometry.seed000_hobby(),
@@ -252,8 +276,9 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
                     ("servo_rates", servo_rate_noise, 6),
                 )
             ),
+            **perturbations.scenario_levels(),
         )
-        truth = 1.0 if chosen.truth is None else chosen.truth.scale
+        truth = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
         self.actuator = ServoActuator(servo, action_mode)
         sim = RSSPlatformSim(
             model,
@@ -263,7 +288,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        self._compose(model, sim, chosen)
+        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._sin_singular = math.sin(math.radians(5.0))
         self._cos_joint = math.cos(model.ball_joint_limit)

@@ -18,6 +18,7 @@ from stewart_gym.envs.checks import (
     positive,
     vector_option,
 )
+from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
 from stewart_gym.scenarios import (
@@ -132,6 +133,19 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     ``render_mode``. Any other keyword raises ``TypeError``. Scenarios: ``disturbance`` adds force
     pulses on the payload (:func:`payload_pulses`), ``noise`` adds Gaussian sensor noise.
 
+    ## Robustness keywords
+    Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
+    leaves the env as it was. The reward's effort term and the reported efforts are those of the
+    applied (delayed, lagged) action.
+
+    | keyword | default | unit | effect |
+    |---|---|---|---|
+    | ``mass_scale`` | 1 | × nominal | simulated payload mass and inertia, times the ``uncertainty`` error |
+    | ``noise_scale`` | None | × ``noise`` sigmas | sensor noise in any scenario (None: scenario's) |
+    | ``disturbance_scale`` | None | × ``disturbance`` loads | the loads in any scenario (None: scenario's) |
+    | ``actuator_lag`` | 0 | s | first-order lag on the command (:mod:`~stewart_gym.envs.action_channel`) |
+    | ``control_delay`` | 0 | control steps | the action applied is the one sent that many steps before |
+
     ## Version History
     - v0: first release.
     - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
@@ -143,6 +157,8 @@ class StewartVibrationEnv(SimEnv, EzPickle):
       ``metadata["render_fps"]`` follows the control rate (1000 for the default 1 ms); bad keywords and
       options raise ``ConfigurationError`` (a ``ValueError``). Here the clock was already exact, so no
       figure moves.
+    - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
+      ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
     """
 
     #: info key -> the per-step value at which a failed episode's missing steps are counted
@@ -160,6 +176,11 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     reset_option_names = ("excitation", "axis", *_OPTION_LIMITS)
     reward_terms = ("reward_alive", "reward_linear", "reward_angular", "reward_effort")
     env_name = "StewartVibration-v0"
+    #: the failure-aware metric a robustness sweep reports (and its label)
+    main_metric: ClassVar[tuple[str, str]] = (
+        "rms_payload_acceleration_mps2",
+        "RMS payload acceleration, m/s²",
+    )
     table_metrics = (
         "rms_payload_acceleration_mps2",
         "reduction_vs_passive_db",
@@ -188,6 +209,11 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         gyro_noise: float = 0.002,
         solver_iterations: int = 30,
         render_mode: str | None = None,
+        mass_scale: float = 1.0,
+        noise_scale: float | None = None,
+        disturbance_scale: float | None = None,
+        actuator_lag: float = 0.0,
+        control_delay: int = 0,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
         check_scenario(scenario)
@@ -208,6 +234,7 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         ):
             non_negative(name, value)
         common_keywords(render_mode, mass_error, solver_iterations)
+        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         positive("physics_dt", physics_dt)
         base = IsolatorModel()
         model = IsolatorModel(
@@ -237,15 +264,16 @@ class StewartVibrationEnv(SimEnv, EzPickle):
                     ("payload_angular_velocity", gyro_noise, 3),
                 )
             ),
+            **perturbations.scenario_levels(),
         )
-        scale = 1.0 if chosen.truth is None else chosen.truth.scale
+        scale = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
         sim = IsolatorSim(
             model,
             payload_mass_scale=scale,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
-        self._compose(model, sim, chosen)
+        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self.excitation: BaseExcitation | None = None
 
     def _make_excitation(self, name: str, axis: str) -> BaseExcitation:
