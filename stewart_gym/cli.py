@@ -9,15 +9,18 @@ import json
 import sys
 import time
 from collections.abc import Sequence
+from functools import partial
 from typing import Any, NoReturn
 
 import gymnasium as gym
 import numpy as np
 
 import stewart_gym
+from stewart_gym.cells import EvaluationCell, report_failures, run_evaluations
 from stewart_gym.envs import ENV_IDS, canonical_env_id
 from stewart_gym.envs.scenarios import SCENARIOS, check_scenario
-from stewart_gym.evaluation import Evaluation, evaluate, format_value, run_episode
+from stewart_gym.evaluation import Evaluation, format_value, run_episode
+from stewart_gym.parallel import Executor
 from stewart_gym.validation import ConfigurationError
 
 TABLE_METRICS = (
@@ -242,33 +245,23 @@ def cmd_compare(args: argparse.Namespace) -> int:
             )
     if args.episodes < 1:
         raise UsageError(f"--episodes must be >= 1, got {args.episodes}")
-    rows: list[Evaluation] = []
-    total = len(policies) * len(scenarios)
-    start = time.perf_counter()
-    for k, (policy, scenario) in enumerate((p, s) for p in policies for s in scenarios):
-
-        def progress(
-            done: int, n: int, result: Any, policy: str = policy, scenario: str = scenario, k: int = k
-        ) -> None:
-            _progress(
-                f"[compare {k + 1}/{total}] {policy}/{scenario} episode {done}/{n}: "
-                f"{int(result.metrics['episode_length'])} steps, "
-                f"termination {result.termination}, {time.perf_counter() - start:.0f} s"
-            )
-
-        rows.append(
-            evaluate(
-                lambda scenario=scenario, policy=policy: _make_env(
-                    env_id, _policy_env_kwargs(policy, env_id, kwargs), scenario=scenario
-                ),
-                lambda env, policy=policy: _make_policy(policy, env),
+    cells = [
+        (
+            f"{policy}/{scenario}",
+            EvaluationCell(
+                partial(_make_env, env_id, _policy_env_kwargs(policy, env_id, kwargs), scenario=scenario),
+                partial(_make_policy, policy),
                 policy,
                 scenario,
-                episodes=args.episodes,
-                seed=args.seed,
-                progress=progress,
-            )
+                args.episodes,
+                args.seed,
+            ),
         )
+        for policy in policies
+        for scenario in scenarios
+    ]
+    results, failures = run_evaluations(cells, _executor(args), "compare")
+    rows = [r for r in results if r is not None]
     print(f"{env_id}: {args.episodes} episode(s) per cell, seed {args.seed}")
     env_class = gym.spec(env_id).entry_point
     columns = TABLE_METRICS
@@ -290,7 +283,12 @@ def cmd_compare(args: argparse.Namespace) -> int:
     if args.csv:
         _write_csv(json_rows, args.csv)
         _progress(f"[compare] CSV written to {args.csv}")
-    return 0
+    return report_failures(failures, "compare")
+
+
+def _executor(args: argparse.Namespace) -> Executor:
+    """Where ``--workers`` / ``--ray`` say the cells run."""
+    return Executor(workers=args.workers, ray=args.ray)
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -340,6 +338,24 @@ def cmd_train(args: argparse.Namespace) -> int:
     if timesteps < 1:
         raise UsageError(f"--timesteps must be >= 1, got {timesteps}")
     prior = args.residual or "hold"
+    if args.seeds is not None:
+        from agents.multi_seed import train_seeds
+
+        run = partial(
+            train_agent,
+            env_id,
+            algorithm,
+            timesteps,
+            env_kwargs=kwargs,
+            scenarios=scenarios,
+            prior=prior,
+            action_scale=args.residual_scale,
+            hyperparameter_file=args.hyperparams,
+            eval_every=args.eval_every,
+            checkpoint_every=args.checkpoint_every,
+            actor_warmup=args.actor_warmup,
+        )
+        return train_seeds(run, args.seeds, args.out, _executor(args))
     _progress(
         f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
         f"scenarios {','.join(scenarios)}, hyperparameters {config.source.name}"
@@ -368,6 +384,19 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 # ----------------------------------------------------------------------------- parser
+def _scale_args(p: argparse.ArgumentParser) -> None:
+    """``--workers`` and ``--ray``: where the cells run (results do not depend on it)."""
+    p.add_argument("--workers", type=int, default=1, metavar="N", help="local worker processes (default 1)")
+    p.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        metavar="ADDRESS",
+        help="run the cells as Ray tasks: on the cluster at ADDRESS ('auto', 'ray://HOST:10001'), "
+        "or on a local Ray instance without ADDRESS (needs the ray extra)",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="stewart-gym", description=__doc__)
     parser.add_argument("--version", action="version", version=stewart_gym.__version__)
@@ -403,6 +432,7 @@ def build_parser() -> argparse.ArgumentParser:
     compare.add_argument("--seed", type=int, default=0)
     compare.add_argument("--json", metavar="FILE")
     compare.add_argument("--csv", metavar="FILE")
+    _scale_args(compare)
     compare.set_defaults(func=cmd_compare)
 
     train = sub.add_parser("train", help="train a stable-baselines3 agent (needs the rl extra)")
@@ -410,6 +440,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--algo", default="SAC", help="SAC, TD3 or PPO")
     train.add_argument("--timesteps", type=int, help="env steps (default: the hyperparameter file's)")
     train.add_argument("--seed", type=int, default=0)
+    train.add_argument(
+        "--seeds", metavar="S1,S2,...", help="one agent per seed, into OUT/seed_<S> (with --workers/--ray)"
+    )
     train.add_argument("--out", default="agent", metavar="DIR", help="folder the agent is saved to")
     train.add_argument("--residual", metavar="BASELINE", help="learn a bounded correction to this baseline")
     train.add_argument("--residual-scale", type=float, metavar="S", help="span of the correction (fraction)")
@@ -424,6 +457,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument(
         "--actor-warmup", type=int, default=0, metavar="STEPS", help="SAC/TD3: steps of critic-only learning"
     )
+    _scale_args(train)
     train.set_defaults(func=cmd_train)
 
     bench = sub.add_parser("bench", help="env speed and its ratio to bare physics stepping")
@@ -431,6 +465,27 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--steps", type=int, default=1000)
     bench.add_argument("--repeats", type=int, default=5)
     bench.set_defaults(func=cmd_bench)
+
+    def cmd_robustness(args: argparse.Namespace) -> int:
+        from stewart_gym.sweep import cmd_robustness as run_robustness
+
+        return run_robustness(args)
+
+    robustness = sub.add_parser("robustness", help="failure rate and main metric against one parameter")
+    env_args(robustness)
+    robustness.add_argument(
+        "--policies", help="comma-separated baselines, agents, sb3:PATH, or 'all' (default: the baselines)"
+    )
+    robustness.add_argument("--param", required=True, help="mass_scale, noise_scale, disturbance_scale, ...")
+    robustness.add_argument("--values", required=True, metavar="V1,V2,...", help="the parameter's values")
+    robustness.add_argument("--scenario", default="nominal", help=f"one of {', '.join(SCENARIOS)}")
+    robustness.add_argument("--episodes", type=int, default=3)
+    robustness.add_argument("--seed", type=int, default=0)
+    robustness.add_argument("--json", metavar="FILE")
+    robustness.add_argument("--csv", metavar="FILE")
+    robustness.add_argument("--plot", metavar="FILE", help="metric and failure rate against the parameter")
+    _scale_args(robustness)
+    robustness.set_defaults(func=cmd_robustness)
 
     def cmd_transmissibility(args: argparse.Namespace) -> int:
         from stewart_gym.transmissibility import cmd_transmissibility as run_transmissibility

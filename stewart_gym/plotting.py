@@ -120,3 +120,44 @@ def write_video(frames: Sequence[np.ndarray], path: str, fps: int = 30, every: i
             raise ConfigurationError(
                 f"cannot write {path}: {error}; use a .gif name or install imageio-ffmpeg"
             ) from error
+
+
+def plot_sweep(
+    rows: Sequence[dict],
+    parameter: str,
+    parameter_label: str,
+    metric: str,
+    metric_label: str,
+    path: str,
+    title: str = "",
+) -> None:
+    """A robustness sweep: the main metric (mean, and a band of ± one std over episodes) and the
+    failure rate against the swept parameter, one line per policy."""
+    plt = _pyplot()
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, height_ratios=(2, 1))
+    positive = True
+    for policy in dict.fromkeys(r["policy"] for r in rows):
+        mine = [r for r in rows if r["policy"] == policy]
+        x = np.array([r[parameter] for r in mine], dtype=float)
+        mean = np.array([r[metric]["mean"] for r in mine], dtype=float)
+        std = np.array([r[metric]["std"] for r in mine], dtype=float)
+        fail = np.array([r["failure_rate"]["mean"] for r in mine], dtype=float)
+        (line,) = top.plot(x, mean, marker="o", label=policy)
+        top.fill_between(x, mean - std, mean + std, color=line.get_color(), alpha=0.2)
+        bottom.plot(x, 100.0 * fail, marker="o", color=line.get_color())
+        positive = positive and bool(np.all(mean - std > 0.0))
+    means = [r[metric]["mean"] for r in rows]
+    if positive and means and max(means) > 100.0 * max(min(means), 1e-300):
+        top.set_yscale("log")
+    top.set_ylabel(f"{metric_label}\n(failure-aware)")
+    top.legend(fontsize=8)
+    top.grid(alpha=0.3)
+    bottom.set_ylabel("failure rate, %")
+    bottom.set_ylim(-5.0, 105.0)
+    bottom.set_xlabel(parameter_label)
+    bottom.grid(alpha=0.3)
+    if title:
+        top.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
