@@ -338,6 +338,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     if timesteps < 1:
         raise UsageError(f"--timesteps must be >= 1, got {timesteps}")
     prior = args.residual or "hold"
+    if args.seeds is None and (args.workers != 1 or args.ray is not None):
+        raise UsageError("--workers and --ray fan out over --seeds; give --seeds S1,S2,...")
     if args.seeds is not None:
         from agents.multi_seed import train_seeds
 

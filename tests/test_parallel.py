@@ -149,3 +149,4 @@ def test_multi_seed_train_saves_one_agent_per_seed(tmp_path: Path, workers: str)
     seeds = [json.loads((out / f"seed_{k}" / "metadata.json").read_text())["seed"] for k in (0, 1)]
     assert seeds == [0, 1]
     assert main(["train", "StewartPosture-v0", "--seeds", "0,0", "--out", str(out)]) == 2
+    assert main(["train", "StewartPosture-v0", "--workers", "2", "--out", str(out)]) == 2
