@@ -182,7 +182,10 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     policies = _policies(cli, env_id, args.policies)
     if args.episodes < 1:
         raise ConfigurationError(f"--episodes must be >= 1, got {args.episodes}")
-    metric, label = cls.main_metric
+    main_metric: tuple[str, str] | None = getattr(cls, "main_metric", None)
+    if main_metric is None:
+        raise ConfigurationError(f"{env_id} publishes no main_metric to sweep")
+    metric, label = main_metric
     spec = SweepSpec(env_id, args.param, keyword, tuple(values), args.scenario, metric, label)
     keys = [(policy, value) for policy in policies for value in values]
     cells = [
