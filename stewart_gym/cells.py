@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import gymnasium as gym
 
 from stewart_gym.evaluation import Evaluation, Policy, evaluate
-from stewart_gym.parallel import CellFailure, Executor, ProgressBar, run_cells
+from stewart_gym.parallel import CellFailure, CellOutcome, Executor, ProgressBar, run_cells
 
 __all__ = ["EvaluationCell", "report_failures", "run_evaluations"]
 
@@ -42,9 +42,13 @@ class EvaluationCell:
 
 
 def run_evaluations(
-    cells: Sequence[tuple[str, Callable[[], Evaluation]]], executor: Executor, name: str
+    cells: Sequence[tuple[str, Callable[[], Evaluation]]],
+    executor: Executor,
+    name: str,
+    finished: dict[int, Evaluation] | None = None,
 ) -> tuple[list[Evaluation | None], list[CellFailure]]:
-    """Run the labelled cells on ``executor`` with a progress bar on stderr.
+    """Run the labelled cells on ``executor`` with a progress bar on stderr; ``finished`` (cell
+    index -> result) fills as cells end, so a caller interrupted mid-run still has them.
 
     Returns
     -------
@@ -53,7 +57,13 @@ def run_evaluations(
     failures : list of CellFailure
     """
     bar = ProgressBar(len(cells), name)
-    outcomes = run_cells(cells, executor, progress=bar.update)
+
+    def progress(outcome: CellOutcome) -> None:
+        if finished is not None and outcome.failure is None:
+            finished[outcome.index] = outcome.result
+        bar.update(outcome)
+
+    outcomes = run_cells(cells, executor, progress=progress)
     rows = [o.result if o.failure is None else None for o in outcomes]
     return rows, [o.failure for o in outcomes if o.failure is not None]
 

@@ -44,17 +44,18 @@ class CellFailure:
 
 @dataclass(frozen=True)
 class CellOutcome:
-    """A cell's result, or its failure."""
+    """A cell's result, or its failure; ``index`` is the cell's place in the run."""
 
+    index: int
     label: str
     result: Any = None
     failure: CellFailure | None = None
 
 
-def _run_one(label: str, cell: Callable[[], Any]) -> CellOutcome:
+def _run_one(index: int, label: str, cell: Callable[[], Any]) -> CellOutcome:
     """Run one cell, catching what it raises (the outcome pickles even when the exception would not)."""
     try:
-        return CellOutcome(label, cell())
+        return CellOutcome(index, label, cell())
     except Exception as error:  # noqa: BLE001 - reported with its traceback, the other cells go on
         failure = CellFailure(
             label,
@@ -63,7 +64,7 @@ def _run_one(label: str, cell: Callable[[], Any]) -> CellOutcome:
             traceback.format_exc(),
             configuration=isinstance(error, ConfigurationError),
         )
-        return CellOutcome(label, failure=failure)
+        return CellOutcome(index, label, failure=failure)
 
 
 class ProgressBar:
@@ -122,8 +123,8 @@ def run_cells(
         outcomes = _run_ray(cells, executor, progress)
     elif executor.workers == 1 or len(cells) <= 1:
         outcomes = []
-        for label, cell in cells:
-            outcome = _run_one(label, cell)
+        for k, (label, cell) in enumerate(cells):
+            outcome = _run_one(k, label, cell)
             _check_configuration(outcome)
             outcomes.append(outcome)
             if progress is not None:
@@ -147,7 +148,7 @@ def _run_pool(
     context = multiprocessing.get_context("spawn")
     outcomes: dict[int, CellOutcome] = {}
     with concurrent.futures.ProcessPoolExecutor(min(workers, len(cells)), mp_context=context) as pool:
-        futures = {pool.submit(_run_one, label, cell): k for k, (label, cell) in enumerate(cells)}
+        futures = {pool.submit(_run_one, k, label, cell): k for k, (label, cell) in enumerate(cells)}
         try:
             for future in concurrent.futures.as_completed(futures):
                 k = futures[future]
@@ -155,6 +156,7 @@ def _run_pool(
                     outcome = future.result()
                 except Exception as error:  # noqa: BLE001 - a worker died (BrokenProcessPool)
                     outcome = CellOutcome(
+                        k,
                         cells[k][0],
                         failure=CellFailure(
                             cells[k][0], type(error).__name__, str(error), traceback.format_exc()
@@ -191,7 +193,7 @@ def _run_ray(
             cpus = executor.workers if executor.workers > 1 else None
             ray.init(num_cpus=cpus, include_dashboard=False, log_to_driver=False)
     task = ray.remote(num_cpus=1, max_retries=0)(_run_one)
-    refs = {task.remote(label, cell): k for k, (label, cell) in enumerate(cells)}
+    refs = {task.remote(k, label, cell): k for k, (label, cell) in enumerate(cells)}
     outcomes: dict[int, CellOutcome] = {}
     pending = list(refs)
     try:
@@ -202,6 +204,7 @@ def _run_ray(
                 outcome = ray.get(ready[0])
             except Exception as error:  # noqa: BLE001 - the task's worker died
                 outcome = CellOutcome(
+                    k,
                     cells[k][0],
                     failure=CellFailure(
                         cells[k][0], type(error).__name__, str(error), traceback.format_exc()

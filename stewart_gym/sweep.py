@@ -30,6 +30,7 @@ from stewart_gym.envs.action_channel import check_control_delay
 from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS, robustness_keyword
 from stewart_gym.envs.scenarios import check_scenario
 from stewart_gym.evaluation import Evaluation, format_value
+from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
 from stewart_gym.parallel import Executor
 from stewart_gym.validation import ConfigurationError, finite
 
@@ -172,16 +173,25 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     from stewart_gym import cli
 
     env_id = canonical_env_id(args.env)
-    kwargs = cli._parse_env_kwargs(args.env_kwarg)
+    kwargs = cli._env_kwargs(env_id, args.env_kwarg)
     check_scenario(args.scenario)
     cls = env_class(env_id)
     keyword = robustness_keyword(cls, args.param)
     if keyword in kwargs:
         raise ConfigurationError(f"--param {args.param} sets {keyword}; drop --env-kwarg {keyword}=...")
+    cli._no_scenario_keyword(kwargs, "--scenario")
     values = parse_values(args.values, args.param)
     policies = _policies(cli, env_id, args.policies)
-    if args.episodes < 1:
-        raise ConfigurationError(f"--episodes must be >= 1, got {args.episodes}")
+    cli._at_least("--episodes", args.episodes, 1)
+    cli._at_least("--seed", args.seed, 0)
+    check_outputs(
+        [
+            ("--json", args.json, check_output),
+            ("--csv", args.csv, check_output),
+            ("--plot", args.plot, check_plot),
+        ]
+    )
+    cli._check_policies(env_id, policies, kwargs)
     main_metric: tuple[str, str] | None = getattr(cls, "main_metric", None)
     if main_metric is None:
         raise ConfigurationError(f"{env_id} publishes no main_metric to sweep")
@@ -221,32 +231,38 @@ def cmd_robustness(args: argparse.Namespace) -> int:
             "no failure in the sweep" if value is None else f"first fails at {args.param} = {value} {unit}"
         )
         print(f"  {policy}: {where}")
-    if args.json:
-        document = {
-            "env_id": env_id,
-            "parameter": args.param,
-            "keyword": keyword,
-            "unit": unit,
-            "values": values,
-            "scenario": args.scenario,
-            "metric": metric,
-            "metric_label": label,
-            "episodes": args.episodes,
-            "seed": args.seed,
-            "first_failure": firsts,
-            "rows": rows,
-        }
-        with open(args.json, "w", encoding="utf-8") as f:
+    document = {
+        "env_id": env_id,
+        "parameter": args.param,
+        "keyword": keyword,
+        "unit": unit,
+        "values": values,
+        "scenario": args.scenario,
+        "metric": metric,
+        "metric_label": label,
+        "episodes": args.episodes,
+        "seed": args.seed,
+        "first_failure": firsts,
+        "rows": rows,
+    }
+
+    def write_json(path: str) -> None:
+        with open(path, "w", encoding="utf-8") as f:
             json.dump(document, f, indent=2)
-        _progress(f"[robustness] JSON written to {args.json}")
-    if args.csv:
-        write_csv(spec, rows, args.csv)
-        _progress(f"[robustness] CSV written to {args.csv}")
-    if args.plot:
+
+    def plot(path: str) -> None:
         from stewart_gym.plotting import plot_sweep
 
-        plot_sweep(rows, args.param, f"{args.param} ({unit})", metric, label, args.plot, title=env_id)
-        _progress(f"[robustness] plot written to {args.plot}")
+        plot_sweep(rows, args.param, f"{args.param} ({unit})", metric, label, path, title=env_id)
+
+    write_outputs(
+        [
+            ("--json", args.json, write_json),
+            ("--csv", args.csv, lambda path: write_csv(spec, rows, path)),
+            ("--plot", args.plot, plot),
+        ],
+        lambda line: _progress(f"[robustness] {line}"),
+    )
     return report_failures(failures, "robustness")
 
 
