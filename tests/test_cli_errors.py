@@ -158,19 +158,37 @@ def test_transmissibility_keeps_its_table_when_the_json_cannot_be_written(
     assert "--json" in captured.err.strip().splitlines()[-1]
 
 
-def test_a_fault_mid_compare_prints_the_finished_cells_and_keeps_its_traceback(monkeypatch, capsys) -> None:
-    real = cli.evaluate
+def _failing_second_cell(monkeypatch, error: BaseException) -> None:
+    import stewart_gym.cells
+
+    real = stewart_gym.cells.evaluate
     calls: list[str] = []
 
     def evaluate(*args, **kwargs):
         calls.append(args[2])
         if len(calls) == 2:
-            raise FloatingPointError("a fault inside the package")
+            raise error
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(cli, "evaluate", evaluate)
-    with pytest.raises(FloatingPointError):
-        main(COMPARE[:2] + ["--policies", "zero,joint_pid", "--scenarios", "nominal", "--episodes", "1"])
+    monkeypatch.setattr(stewart_gym.cells, "evaluate", evaluate)
+
+
+def test_a_fault_mid_compare_keeps_the_other_cells_and_reports_the_traceback(monkeypatch, capsys) -> None:
+    _failing_second_cell(monkeypatch, FloatingPointError("a fault inside the package"))
+    argv = COMPARE[:2] + ["--policies", "zero,joint_pid", "--scenarios", "nominal,noise", "--episodes", "1"]
+    assert main(argv) == 1
+    captured = capsys.readouterr()
+    table = [line.split()[:2] for line in captured.out.splitlines()[2:]]
+    assert table == [["zero", "nominal"], ["joint_pid", "nominal"], ["joint_pid", "noise"]]
+    assert "cell zero/noise failed: FloatingPointError: a fault inside the package" in captured.err
+    assert "raise error" in captured.err and "Traceback" in captured.err
+    assert "1 cell(s) failed: zero/noise; the others' results are kept" in captured.err
+
+
+def test_ctrl_c_mid_compare_prints_the_finished_cells(monkeypatch, capsys) -> None:
+    _failing_second_cell(monkeypatch, KeyboardInterrupt())
+    argv = COMPARE[:2] + ["--policies", "zero,joint_pid", "--scenarios", "nominal", "--episodes", "1"]
+    assert main(argv) == 130
     captured = capsys.readouterr()
     assert "zero" in captured.out and "joint_pid" not in captured.out
     assert "stopped after 1 of 2 cells" in captured.err
