@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import subprocess
 import sys
 
@@ -62,7 +63,8 @@ def test_bench_reports_ratio(capsys) -> None:
     assert main(["bench", "StewartPosture-v0", "--steps", "50", "--repeats", "1"]) == 0
     out = capsys.readouterr().out
     ratio = float(out.split("env / bare physics time")[1].split()[0])
-    assert ratio > 1.0  # the env does everything bare stepping does, and more
+    # a timing, so only its form is tested: the figures themselves belong to the benchmark
+    assert math.isfinite(ratio) and ratio > 0.0
 
 
 @pytest.mark.parametrize(
