@@ -178,6 +178,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         kwargs["render_mode"] = "rgb_array"
     kwargs = _policy_env_kwargs(args.policy, env_id, kwargs)
     env = _make_env(env_id, kwargs, scenario=args.scenario)
+    base: Any = env.unwrapped
     try:
         policy = _make_policy(args.policy, env)
         _progress(f"[run] {env_id} policy={args.policy} scenario={args.scenario} seed={args.seed}")
@@ -200,7 +201,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     def video(path: str) -> None:
         from stewart_gym.plotting import write_video
 
-        write_video(result.trajectory.frames, path, fps=int(round(1.0 / env.unwrapped.dt)))
+        write_video(result.trajectory.frames, path, fps=int(round(1.0 / base.dt)))
 
     write_outputs(
         [("--plot", args.plot, plot), ("--video", args.video, video)], lambda line: _progress(f"[run] {line}")
@@ -360,7 +361,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     _at_least("--steps", args.steps, 1)
     _at_least("--repeats", args.repeats, 1)
     env = _make_env(env_id, _env_kwargs(env_id, args.env_kwarg))
-    substeps = env.unwrapped.model.substeps
+    base: Any = env.unwrapped
+    substeps = base.model.substeps
     _progress(
         f"[bench] {env_id}: {args.repeats} x {args.steps} env steps and {args.steps * substeps} bare"
         " physics steps each, interleaved in chunks, 1 core"

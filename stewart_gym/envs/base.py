@@ -107,6 +107,12 @@ class SimEnv(gym.Env):
         return self.model.control_dt
 
     @property
+    def _observation_size(self) -> int:
+        shape = self.observation_space.shape
+        assert shape is not None  # every env's observation is a Box
+        return int(shape[0])
+
+    @property
     def time(self) -> float:
         """Time since the last reset, ``step_count * control_dt``, s."""
         return self._steps * self.model.control_dt

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
@@ -73,6 +73,14 @@ def common_keywords(render_mode: str | None, mass_error: float, solver_iteration
         raise ConfigurationError(f"solver_iterations must be >= 1, got {solver_iterations}")
 
 
+@overload
+def vector_option(
+    options: dict[str, Any], name: str, default: np.ndarray, bound: float = ...
+) -> np.ndarray: ...
+@overload
+def vector_option(
+    options: dict[str, Any], name: str, default: None, bound: float = ...
+) -> np.ndarray | None: ...
 def vector_option(
     options: dict[str, Any], name: str, default: np.ndarray | None, bound: float = math.inf
 ) -> np.ndarray | None:

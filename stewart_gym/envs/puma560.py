@@ -315,7 +315,7 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
             q_meas = q + noise["positions"]
             qd_meas = qd + noise["velocities"]
         layout = self.observation_layout
-        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        obs = np.empty(self._observation_size, dtype=np.float64)
         obs[layout["positions"]] = q_meas
         obs[layout["reference_positions"]] = q_d
         obs[layout["reference_velocities"]] = qd_d

@@ -333,7 +333,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             "leg_rates": rates,
         }
         layout = self.observation_layout
-        obs = np.empty(self.observation_space.shape[0], dtype=np.float64)
+        obs = np.empty(self._observation_size, dtype=np.float64)
         for name, part in layout.items():
             if name in blocks:
                 obs[part] = blocks[name]

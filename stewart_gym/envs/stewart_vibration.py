@@ -300,7 +300,8 @@ class StewartVibrationEnv(SimEnv, EzPickle):
         if values["initial_position"] is not None:
             values["initial_position"] = values["initial_position"] - home
         for name, limit in _OPTION_LIMITS.items():
-            if values[name] is not None and np.abs(values[name]).max() > limit:
+            value = values[name]
+            if value is not None and np.abs(value).max() > limit:
                 raise ConfigurationError(
                     f"{name} must stay within {limit} of home/rest, got {options[name]!r}"
                 )
