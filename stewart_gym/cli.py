@@ -419,35 +419,12 @@ def cmd_train(args: argparse.Namespace) -> int:
     _make_env(env_id, {**prior_kwargs, **kwargs}).close()  # bad keywords fail before training starts
     if args.seeds is None and (args.workers != 1 or args.ray is not None):
         raise UsageError("--workers and --ray fan out over --seeds; give --seeds S1,S2,...")
-    if args.seeds is not None:
-        from agents.multi_seed import train_seeds
-
-        run = partial(
-            train_agent,
-            env_id,
-            algorithm,
-            timesteps,
-            env_kwargs=kwargs,
-            scenarios=scenarios,
-            prior=prior,
-            action_scale=args.residual_scale,
-            hyperparameter_file=args.hyperparams,
-            eval_every=args.eval_every,
-            checkpoint_every=args.checkpoint_every,
-            actor_warmup=args.actor_warmup,
-        )
-        return train_seeds(run, args.seeds, args.out, _executor(args))
-    _progress(
-        f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
-        f"scenarios {','.join(scenarios)}, hyperparameters {config.source.name}"
-    )
-    result = train_agent(
+    run = partial(
+        train_agent,
         env_id,
         algorithm,
         timesteps,
-        args.seed,
-        kwargs,
-        args.out,
+        env_kwargs=kwargs,
         scenarios=scenarios,
         prior=prior,
         action_scale=args.residual_scale,
@@ -456,6 +433,15 @@ def cmd_train(args: argparse.Namespace) -> int:
         checkpoint_every=args.checkpoint_every,
         actor_warmup=args.actor_warmup,
     )
+    if args.seeds is not None:
+        from agents.multi_seed import train_seeds
+
+        return train_seeds(run, args.seeds, args.out, _executor(args))
+    _progress(
+        f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
+        f"scenarios {','.join(scenarios)}, hyperparameters {config.source.name}"
+    )
+    result = run(seed=args.seed, path=args.out)
     print(
         f"saved {result.path} after {result.timesteps} steps in {result.seconds:.1f} s "
         f"(best evaluation: return {result.best_return:.1f}, failure rate {result.best_failure_rate:.2f})"

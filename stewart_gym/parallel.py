@@ -155,13 +155,7 @@ def _run_pool(
                 try:
                     outcome = future.result()
                 except Exception as error:  # noqa: BLE001 - a worker died (BrokenProcessPool)
-                    outcome = CellOutcome(
-                        k,
-                        cells[k][0],
-                        failure=CellFailure(
-                            cells[k][0], type(error).__name__, str(error), traceback.format_exc()
-                        ),
-                    )
+                    outcome = _crashed(k, cells[k][0], error)
                 _check_configuration(outcome)
                 outcomes[k] = outcome
                 if progress is not None:
@@ -170,6 +164,12 @@ def _run_pool(
             pool.shutdown(wait=True, cancel_futures=True)
             raise
     return [outcomes[k] for k in range(len(cells))]
+
+
+def _crashed(index: int, label: str, error: BaseException) -> CellOutcome:
+    """The outcome of a cell whose worker died before it could report (call inside ``except``)."""
+    failure = CellFailure(label, type(error).__name__, str(error), traceback.format_exc())
+    return CellOutcome(index, label, failure=failure)
 
 
 def _ray() -> Any:
@@ -203,13 +203,7 @@ def _run_ray(
             try:
                 outcome = ray.get(ready[0])
             except Exception as error:  # noqa: BLE001 - the task's worker died
-                outcome = CellOutcome(
-                    k,
-                    cells[k][0],
-                    failure=CellFailure(
-                        cells[k][0], type(error).__name__, str(error), traceback.format_exc()
-                    ),
-                )
+                outcome = _crashed(k, cells[k][0], error)
             _check_configuration(outcome)
             outcomes[k] = outcome
             if progress is not None:
