@@ -11,6 +11,7 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass
 
+from agents.hyperparameters import HYPERPARAMS_DIR
 from agents.loading import PRETRAINED_DIR
 
 
@@ -25,6 +26,8 @@ class Recipe:
     seed: int = 0
     actor_warmup: int = 0
     eval_every: int = 10_000
+    #: the hyperparameter file, relative to ``agents/hyperparams`` (None: the algorithm's default)
+    hyperparams: str | None = None
     #: None for a shipped agent; else why it is not shipped (what the last training reached)
     not_shipped: str | None = None
 
@@ -63,6 +66,43 @@ RECIPES: tuple[Recipe, ...] = (
         "Puma560Tracking-v0", "sac", "SAC", 120_000, actor_warmup=WARMUP,
         not_shipped="best evaluation 546.7 against the gravity-hold prior's 543.6: it did not learn to move",
     ),
+    # tried in the second session; their hyperparameter files are in agents/hyperparams/attempts/
+    Recipe(
+        "StewartServo-v0", "residual_td3_on_servo_ik", "TD3", 80_000, "servo_ik", actor_warmup=30_000,
+        eval_every=5_000, hyperparams="attempts/servo_residual_td3_on_servo_ik.yml",
+        not_shipped="20k uniform-random steps and a 30k critic warm-up first; the return fell from "
+        "servo_ik's 2684 to 2196 at the first actor updates and climbed back only to 2447 by 55k",
+    ),
+    Recipe(
+        "StewartServo-v0", "residual_td3_on_fl_lqr", "TD3", 100_000, "fl_lqr", ("uncertainty",),
+        actor_warmup=WARMUP, hyperparams="attempts/servo_residual_td3_on_fl_lqr.yml",
+        not_shipped="best evaluation was fl_lqr's own 2351 (uncertainty); the runs fell to 1832-2336",
+    ),
+    Recipe(
+        "StewartServo-v0", "td3", "TD3", 150_000, actor_warmup=WARMUP,
+        hyperparams="attempts/servo_td3_angle.yml",
+        not_shipped="angle mode: fell from the holding prior's 2277 to 2156-2182 and stayed there",
+    ),
+    Recipe(
+        "StewartServo-v0", "ppo", "PPO", 1_000_000, eval_every=50_000,
+        hyperparams="attempts/servo_ppo_angle.yml",
+        not_shipped="angle mode, stopped at 150k steps: evaluation return 1776-1812 against the prior's 2277",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "td3", "TD3", 100_000, actor_warmup=WARMUP,
+        hyperparams="attempts/puma_td3.yml",
+        not_shipped="stopped at 50k steps: the arm diverged in every evaluation after the actor moved",
+    ),
+    Recipe(
+        "StewartVibration-v0", "residual_td3", "TD3", 100_000, "iff", ("uncertainty",), actor_warmup=WARMUP,
+        hyperparams="attempts/vibration_residual_td3.yml",
+        not_shipped="stopped at 80k steps: evaluation return 932-954 against iff's own 992.6 (uncertainty)",
+    ),
+    Recipe(
+        "StewartPosture-v0", "residual_ppo", "PPO", 300_000, "fl_lqr", ("uncertainty",),
+        eval_every=20_000, hyperparams="attempts/posture_residual_ppo_sde.yml",
+        not_shipped="stopped at 40k steps: the deterministic return drifted from 2530 to 2337",
+    ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 
@@ -78,6 +118,8 @@ def command(recipe: Recipe) -> list[str]:
         args += ["--residual", recipe.residual]
     if recipe.actor_warmup:
         args += ["--actor-warmup", str(recipe.actor_warmup)]
+    if recipe.hyperparams:
+        args += ["--hyperparams", str(HYPERPARAMS_DIR / recipe.hyperparams)]
     return args
 
 

@@ -253,3 +253,16 @@ def test_every_shipped_residual_beats_its_baseline_where_it_was_trained(
     env.close()
     assert agent.termination is None
     assert agent.metrics[metric] < 0.9 * prior.metrics[metric], (agent.metrics[metric], prior.metrics[metric])
+
+
+def test_every_recipe_reads_a_hyperparameter_entry_with_its_prior() -> None:
+    from agents.pretrain import RECIPES, command
+
+    for recipe in RECIPES:
+        args = command(recipe)
+        path = args[args.index("--hyperparams") + 1] if "--hyperparams" in args else None
+        config = load_hyperparameters(
+            f"stewart_gym/{recipe.env}", recipe.algorithm, recipe.residual is not None, path
+        )
+        assert config.prior == (recipe.residual or "hold"), recipe
+    assert len({(r.env, r.agent) for r in RECIPES}) == len(RECIPES)
