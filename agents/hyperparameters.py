@@ -32,6 +32,7 @@ class Hyperparameters:
     leak_time: float = 2.0
     randomize_task: bool = True
     task_space: bool = False
+    correction_cost: float = 0.0
     normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": False})
     #: env constructor keywords of the entry (rl-zoo3's ``env_kwargs``), e.g. ``action_mode``
     env_kwargs: dict[str, Any] = field(default_factory=dict)
@@ -115,4 +116,5 @@ def load_hyperparameters(
         leak_time=float(wrapper.get("leak_time", 2.0)),
         randomize_task=bool(wrapper.get("randomize_task", True)),
         task_space=bool(wrapper.get("task_space", False)),
+        correction_cost=float(wrapper.get("correction_cost", 0.0)),
     )

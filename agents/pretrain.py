@@ -70,8 +70,8 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartServo-v0", "residual_td3_on_servo_ik", "TD3", 80_000, "servo_ik", actor_warmup=30_000,
         eval_every=5_000, hyperparams="attempts/servo_residual_td3_on_servo_ik.yml",
-        not_shipped="20k uniform-random steps and a 30k critic warm-up first; the return fell from "
-        "servo_ik's 2684 to 2196 at the first actor updates and climbed back only to 2447 by 55k",
+        not_shipped="20k uniform-random steps and a 30k critic warm-up first; stopped at 60k: the return "
+        "fell from servo_ik's 2684 to 2196 at the first actor updates, rose to 2447, fell to 2157",
     ),
     Recipe(
         "StewartServo-v0", "residual_td3_on_fl_lqr", "TD3", 100_000, "fl_lqr", ("uncertainty",),
@@ -92,6 +92,12 @@ RECIPES: tuple[Recipe, ...] = (
         "Puma560Tracking-v0", "td3", "TD3", 100_000, actor_warmup=WARMUP,
         hyperparams="attempts/puma_td3.yml",
         not_shipped="stopped at 50k steps: the arm diverged in every evaluation after the actor moved",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "sac_wide", "SAC", 100_000, actor_warmup=30_000,
+        hyperparams="attempts/puma_sac.yml",
+        not_shipped="20k uniform-random steps first; best evaluation the gravity-hold prior's 543.6, the "
+        "runs after the actor moved diverged in 4 of 7 evaluations",
     ),
     Recipe(
         "StewartVibration-v0", "residual_td3", "TD3", 100_000, "iff", ("uncertainty",), actor_warmup=WARMUP,

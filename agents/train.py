@@ -46,12 +46,18 @@ class TrainingResult:
 
 
 def _make_training_env(
-    env_id: str, env_kwargs: dict[str, Any], scenario: str, interface: dict[str, Any], randomize: bool
+    env_id: str,
+    env_kwargs: dict[str, Any],
+    scenario: str,
+    interface: dict[str, Any],
+    randomize: bool,
+    correction_cost: float = 0.0,
 ) -> gym.Env:
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
-    return Monitor(LearningWrapper(env, randomize_task=randomize, **interface))
+    wrapper = LearningWrapper(env, randomize_task=randomize, correction_cost=correction_cost, **interface)
+    return Monitor(wrapper)
 
 
 def _last_linear(module: Any) -> Any:
@@ -294,7 +300,9 @@ def train_agent(
     }
 
     def factory(scenario: str) -> Callable[[], gym.Env]:
-        return lambda: _make_training_env(env_id, kwargs, scenario, interface, config.randomize_task)
+        return lambda: _make_training_env(
+            env_id, kwargs, scenario, interface, config.randomize_task, config.correction_cost
+        )
 
     factories = [factory(s) for s in scenarios]
     gamma = float(config.parameters.get("gamma", 0.99))
@@ -324,6 +332,7 @@ def train_agent(
         "eval_env_kwargs": kwargs,
         "training_scenarios": list(scenarios),
         "training_tasks": "randomized" if config.randomize_task else "default",
+        "correction_cost": config.correction_cost,
         "algorithm": algorithm,
         "hyperparameters": {
             k: repr(v) if not isinstance(v, (int, float, str)) else v for k, v in params.items()

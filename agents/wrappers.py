@@ -27,6 +27,7 @@ import numpy as np
 
 from agents.interface import correction_space, env_name, feature_space, make_interface
 from stewart_gym.tasks.joint_references import SetPoint
+from stewart_gym.validation import ConfigurationError
 
 
 def _platform_options(rng: np.random.Generator, reach: float, tilt: float) -> dict[str, Any]:
@@ -57,6 +58,11 @@ class LearningWrapper(gym.Wrapper):
         As for :func:`agents.interface.make_interface`.
     randomize_task : bool
         Draw the training tasks described in the module docstring at every reset.
+    correction_cost : float
+        Training only: subtract ``correction_cost · mean(a²)`` of the correction ``a`` from each
+        step's reward, an exactly known cost of moving away from the prior that a critic learns
+        at once and that holds a residual near its baseline until the task's reward pays for the
+        move (evaluation scores the env's own reward).
     """
 
     def __init__(
@@ -67,8 +73,12 @@ class LearningWrapper(gym.Wrapper):
         leak_time: float = 2.0,
         randomize_task: bool = False,
         task_space: bool = False,
+        correction_cost: float = 0.0,
     ) -> None:
         super().__init__(env)
+        if not (math.isfinite(correction_cost) and correction_cost >= 0.0):
+            raise ConfigurationError(f"correction_cost must be >= 0, got {correction_cost}")
+        self.correction_cost = float(correction_cost)
         self.interface = make_interface(env, prior, action_scale, leak_time, task_space)
         self.observation_space = feature_space(self.interface)
         self.action_space = correction_space(env)
@@ -95,6 +105,9 @@ class LearningWrapper(gym.Wrapper):
         u = self.interface.action(self._obs, action)
         obs, reward, terminated, truncated, info = self.env.step(u)
         self._obs = obs
+        if self.correction_cost:
+            a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
+            reward = float(reward) - self.correction_cost * float(np.mean(a * a))
         return self.interface.observe(obs), float(reward), terminated, truncated, info
 
     def _training_options(self, seed: int | None) -> dict[str, Any] | None:

@@ -266,3 +266,18 @@ def test_every_recipe_reads_a_hyperparameter_entry_with_its_prior() -> None:
         )
         assert config.prior == (recipe.residual or "hold"), recipe
     assert len({(r.env, r.agent) for r in RECIPES}) == len(RECIPES)
+
+
+def test_correction_cost_is_subtracted_from_the_training_reward_only() -> None:
+    from agents.wrappers import LearningWrapper
+
+    rewards = []
+    for cost in (0.0, 0.5):
+        env = LearningWrapper(gym.make(POSTURE), prior="fl_lqr", action_scale=0.01, correction_cost=cost)
+        env.reset(seed=3)
+        correction = np.full(env.action_space.shape, 0.6, dtype=np.float32)
+        rewards.append([env.step(correction)[1] for _ in range(3)])
+        env.close()
+    np.testing.assert_allclose(np.array(rewards[0]) - np.array(rewards[1]), 0.5 * 0.36, rtol=1e-6)
+    with pytest.raises(ValueError, match="correction_cost"):
+        LearningWrapper(gym.make(POSTURE), correction_cost=-1.0)

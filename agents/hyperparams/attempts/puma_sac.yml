@@ -2,7 +2,7 @@
 
 stewart_gym/Puma560Tracking-v0:
   policy: 'MlpPolicy'
-  n_timesteps: !!float 1.5e5
+  n_timesteps: !!float 1e5
   policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.5)"
   learning_rate: !!float 7.3e-4
   buffer_size: 200000
