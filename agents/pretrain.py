@@ -41,6 +41,9 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartPosture-v0", "residual_td3", "TD3", 100_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP,
     ),
+    Recipe(
+        "StewartServo-v0", "residual_td3", "TD3", 100_000, "servo_ik", actor_warmup=WARMUP, eval_every=5_000,
+    ),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     Recipe(
         "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=WARMUP,
@@ -72,6 +75,12 @@ RECIPES: tuple[Recipe, ...] = (
         eval_every=5_000, hyperparams="attempts/servo_residual_td3_on_servo_ik.yml",
         not_shipped="20k uniform-random steps and a 30k critic warm-up first; stopped at 60k: the return "
         "fell from servo_ik's 2684 to 2196 at the first actor updates, rose to 2447, fell to 2157",
+    ),
+    Recipe(
+        "StewartServo-v0", "residual_td3_cost_0.2", "TD3", 100_000, "servo_ik", actor_warmup=WARMUP,
+        eval_every=5_000, hyperparams="attempts/servo_residual_td3_cost_0.2.yml",
+        not_shipped="stopped at 55k steps: below servo_ik's 2684 after the first actor updates (2116), "
+        "climbing (2467), where the shipped cost of 1 had passed it at 35k",
     ),
     Recipe(
         "StewartServo-v0", "residual_td3_on_fl_lqr", "TD3", 100_000, "fl_lqr", ("uncertainty",),
