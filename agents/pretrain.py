@@ -109,6 +109,12 @@ RECIPES: tuple[Recipe, ...] = (
         "runs after the actor moved diverged in 4 of 7 evaluations",
     ),
     Recipe(
+        "Puma560Tracking-v0", "td3_cost", "TD3", 100_000, actor_warmup=WARMUP,
+        hyperparams="attempts/puma_td3_cost.yml",
+        not_shipped="scale 0.5 and correction_cost 0.2; stopped at 30k steps: diverged in every "
+        "evaluation after the actor moved, like the runs without the cost",
+    ),
+    Recipe(
         "StewartVibration-v0", "residual_td3", "TD3", 100_000, "iff", ("uncertainty",), actor_warmup=WARMUP,
         hyperparams="attempts/vibration_residual_td3.yml",
         not_shipped="stopped at 80k steps: evaluation return 932-954 against iff's own 992.6 (uncertainty)",
