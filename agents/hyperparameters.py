@@ -53,6 +53,16 @@ def _policy_kwargs(text: str) -> dict[str, Any]:
     return eval(compile(tree, "policy_kwargs", "eval"), {"__builtins__": {}, "dict": dict, "nn": nn})  # noqa: S307
 
 
+def _literal_dict(entry: dict[str, Any], key: str, source: Path) -> dict[str, Any]:
+    """``entry[key]``, a dict or the zoo's string form of one (``"{'a': 1}"``); {} when absent."""
+    value = entry.get(key) or {}
+    if isinstance(value, str):
+        value = ast.literal_eval(value)
+    if not isinstance(value, dict):
+        raise ConfigurationError(f"{source.name}: {key} must be a dict, got {value!r}")
+    return dict(value)
+
+
 def load_hyperparameters(
     env_id: str, algorithm: str, residual: bool = False, path: str | Path | None = None
 ) -> Hyperparameters:
@@ -93,21 +103,15 @@ def load_hyperparameters(
         parameters["action_noise_std"] = float(noise_std if noise_std is not None else 0.1)
     if isinstance(parameters.get("train_freq"), list):
         parameters["train_freq"] = tuple(parameters["train_freq"])
-    normalize = entry.get("normalize", {"norm_obs": True, "norm_reward": False})
-    if isinstance(normalize, str):
-        normalize = ast.literal_eval(normalize)
-    if not isinstance(normalize, dict) or set(normalize) - {"norm_obs", "norm_reward"}:
+    normalize = _literal_dict(entry, "normalize", source)
+    if set(normalize) - {"norm_obs", "norm_reward"}:
         raise ConfigurationError(
             f"{source.name}: normalize must be a dict of norm_obs/norm_reward, got {normalize!r}"
         )
-    env_kwargs = entry.get("env_kwargs", {}) or {}
-    if isinstance(env_kwargs, str):
-        env_kwargs = ast.literal_eval(env_kwargs)
-    if not isinstance(env_kwargs, dict):
-        raise ConfigurationError(f"{source.name}: env_kwargs must be a dict, got {env_kwargs!r}")
+    env_kwargs = _literal_dict(entry, "env_kwargs", source)
     return Hyperparameters(
         source=source,
-        env_kwargs=dict(env_kwargs),
+        env_kwargs=env_kwargs,
         normalize={"norm_obs": True, "norm_reward": False, **normalize},
         parameters=parameters,
         n_timesteps=int(float(entry.get("n_timesteps", 50_000))),

@@ -27,7 +27,7 @@ import numpy as np
 
 from agents.interface import correction_space, env_name, feature_space, make_interface
 from stewart_gym.tasks.joint_references import SetPoint
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import non_negative
 
 
 def _platform_options(rng: np.random.Generator, reach: float, tilt: float) -> dict[str, Any]:
@@ -76,9 +76,7 @@ class LearningWrapper(gym.Wrapper):
         correction_cost: float = 0.0,
     ) -> None:
         super().__init__(env)
-        if not (math.isfinite(correction_cost) and correction_cost >= 0.0):
-            raise ConfigurationError(f"correction_cost must be >= 0, got {correction_cost}")
-        self.correction_cost = float(correction_cost)
+        self.correction_cost = non_negative("correction_cost", correction_cost)
         self.interface = make_interface(env, prior, action_scale, leak_time, task_space)
         self.observation_space = feature_space(self.interface)
         self.action_space = correction_space(env)

@@ -124,19 +124,19 @@ def run_cells(
     elif executor.workers == 1 or len(cells) <= 1:
         outcomes = []
         for k, (label, cell) in enumerate(cells):
-            outcome = _run_one(k, label, cell)
-            _check_configuration(outcome)
-            outcomes.append(outcome)
-            if progress is not None:
-                progress(outcome)
+            outcomes.append(_accept(_run_one(k, label, cell), progress))
     else:
         outcomes = _run_pool(cells, executor.workers, progress)
     return outcomes
 
 
-def _check_configuration(outcome: CellOutcome) -> None:
+def _accept(outcome: CellOutcome, progress: Callable[[CellOutcome], None] | None) -> CellOutcome:
+    """``outcome`` once reported to ``progress``; a bad-input failure raises instead."""
     if outcome.failure is not None and outcome.failure.configuration:
         raise ConfigurationError(outcome.failure.message)
+    if progress is not None:
+        progress(outcome)
+    return outcome
 
 
 def _run_pool(
@@ -156,10 +156,7 @@ def _run_pool(
                     outcome = future.result()
                 except Exception as error:  # noqa: BLE001 - a worker died (BrokenProcessPool)
                     outcome = _crashed(k, cells[k][0], error)
-                _check_configuration(outcome)
-                outcomes[k] = outcome
-                if progress is not None:
-                    progress(outcome)
+                outcomes[k] = _accept(outcome, progress)
         except BaseException:
             pool.shutdown(wait=True, cancel_futures=True)
             raise
@@ -204,10 +201,7 @@ def _run_ray(
                 outcome = ray.get(ready[0])
             except Exception as error:  # noqa: BLE001 - the task's worker died
                 outcome = _crashed(k, cells[k][0], error)
-            _check_configuration(outcome)
-            outcomes[k] = outcome
-            if progress is not None:
-                progress(outcome)
+            outcomes[k] = _accept(outcome, progress)
     except BaseException:
         for ref in pending:
             ray.cancel(ref)
