@@ -33,6 +33,7 @@ class Hyperparameters:
     randomize_task: bool = True
     task_space: bool = False
     correction_cost: float = 0.0
+    error_cost: float = 0.0
     normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": False})
     #: env constructor keywords of the entry (rl-zoo3's ``env_kwargs``), e.g. ``action_mode``
     env_kwargs: dict[str, Any] = field(default_factory=dict)
@@ -121,4 +122,5 @@ def load_hyperparameters(
         randomize_task=bool(wrapper.get("randomize_task", True)),
         task_space=bool(wrapper.get("task_space", False)),
         correction_cost=float(wrapper.get("correction_cost", 0.0)),
+        error_cost=float(wrapper.get("error_cost", 0.0)),
     )

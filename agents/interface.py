@@ -108,6 +108,8 @@ class Interface:
 
             self._baseline = baselines.make(prior, env)
         self._memory: dict[str, np.ndarray] = {}
+        #: the scaled errors of the latest observation (before clipping)
+        self.last_errors = np.zeros(0)
         self.size = int(
             self.observe(np.zeros(base.observation_space.shape or (0,), dtype=np.float32)).shape[0]
         )
@@ -151,6 +153,7 @@ class Interface:
         """Features of one raw observation; advances the memory by one control step."""
         obs = np.asarray(obs, dtype=np.float64)
         errors = self.errors(obs)
+        self.last_errors = errors
         integral = self._memory.get("integral")
         integral = np.zeros_like(errors) if integral is None else self._leak * integral + self.dt * errors
         self._memory["integral"] = integral

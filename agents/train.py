@@ -51,12 +51,12 @@ def _make_training_env(
     scenario: str,
     interface: dict[str, Any],
     randomize: bool,
-    correction_cost: float = 0.0,
+    costs: dict[str, float],
 ) -> gym.Env:
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
-    wrapper = LearningWrapper(env, randomize_task=randomize, correction_cost=correction_cost, **interface)
+    wrapper = LearningWrapper(env, randomize_task=randomize, **costs, **interface)
     return Monitor(wrapper)
 
 
@@ -299,10 +299,10 @@ def train_agent(
         **(env_kwargs or {}),
     }
 
+    costs = {"correction_cost": config.correction_cost, "error_cost": config.error_cost}
+
     def factory(scenario: str) -> Callable[[], gym.Env]:
-        return lambda: _make_training_env(
-            env_id, kwargs, scenario, interface, config.randomize_task, config.correction_cost
-        )
+        return lambda: _make_training_env(env_id, kwargs, scenario, interface, config.randomize_task, costs)
 
     factories = [factory(s) for s in scenarios]
     gamma = float(config.parameters.get("gamma", 0.99))
@@ -332,7 +332,7 @@ def train_agent(
         "eval_env_kwargs": kwargs,
         "training_scenarios": list(scenarios),
         "training_tasks": "randomized" if config.randomize_task else "default",
-        "correction_cost": config.correction_cost,
+        **costs,
         "algorithm": algorithm,
         "hyperparameters": {
             k: repr(v) if not isinstance(v, (int, float, str)) else v for k, v in params.items()

@@ -25,9 +25,12 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from agents.interface import correction_space, env_name, feature_space, make_interface
+from agents.interface import FEATURE_CLIP, correction_space, env_name, feature_space, make_interface
 from stewart_gym.tasks.joint_references import SetPoint
-from stewart_gym.validation import non_negative
+from stewart_gym.validation import ConfigurationError, non_negative
+
+#: the largest ``error_cost``: with errors clipped at FEATURE_CLIP, a step still earns 0.9 - 0.9 > 0
+MAX_ERROR_COST = 0.09
 
 
 def _platform_options(rng: np.random.Generator, reach: float, tilt: float) -> dict[str, Any]:
@@ -63,6 +66,12 @@ class LearningWrapper(gym.Wrapper):
         step's reward, an exactly known cost of moving away from the prior that a critic learns
         at once and that holds a residual near its baseline until the task's reward pays for the
         move (evaluation scores the env's own reward).
+    error_cost : float
+        Training only: subtract ``error_cost · mean(|e|)`` of the interface's scaled errors ``e``
+        (each clipped at ``FEATURE_CLIP``) from each step's reward, a slope that reaches the
+        errors where the env's kernels are flat (a PUMA start 0.87 rad off the set point sits on
+        the wide kernel's tail). At most ``MAX_ERROR_COST`` = 0.09, so that every step still pays
+        (the envs' step rewards exceed 0.9) and surviving still beats terminating.
     """
 
     def __init__(
@@ -74,9 +83,15 @@ class LearningWrapper(gym.Wrapper):
         randomize_task: bool = False,
         task_space: bool = False,
         correction_cost: float = 0.0,
+        error_cost: float = 0.0,
     ) -> None:
         super().__init__(env)
         self.correction_cost = non_negative("correction_cost", correction_cost)
+        self.error_cost = non_negative("error_cost", error_cost)
+        if self.error_cost > MAX_ERROR_COST:
+            raise ConfigurationError(
+                f"error_cost must be at most {MAX_ERROR_COST} (every step must still pay), got {error_cost}"
+            )
         self.interface = make_interface(env, prior, action_scale, leak_time, task_space)
         self.observation_space = feature_space(self.interface)
         self.action_space = correction_space(env)
@@ -106,7 +121,11 @@ class LearningWrapper(gym.Wrapper):
         if self.correction_cost:
             a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
             reward = float(reward) - self.correction_cost * float(np.mean(a * a))
-        return self.interface.observe(obs), float(reward), terminated, truncated, info
+        features = self.interface.observe(obs)
+        if self.error_cost:
+            errors = np.minimum(np.abs(self.interface.last_errors), FEATURE_CLIP)
+            reward = float(reward) - self.error_cost * float(np.mean(errors))
+        return features, float(reward), terminated, truncated, info
 
     def _training_options(self, seed: int | None) -> dict[str, Any] | None:
         rng = self._task_rng

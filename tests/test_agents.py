@@ -21,6 +21,7 @@ from agents.loading import agent_env_kwargs, load_agent  # noqa: E402
 from agents.train import train_agent  # noqa: E402
 
 POSTURE = "stewart_gym/StewartPosture-v0"
+PUMA = "stewart_gym/Puma560Tracking-v0"
 #: a learn this short only checks that the pieces fit: a few gradient steps, one evaluation
 SHORT = {
     "SAC": {"learning_starts": 50, "batch_size": 32, "buffer_size": 1000},
@@ -281,3 +282,19 @@ def test_correction_cost_is_subtracted_from_the_training_reward_only() -> None:
     np.testing.assert_allclose(np.array(rewards[0]) - np.array(rewards[1]), 0.5 * 0.36, rtol=1e-6)
     with pytest.raises(ValueError, match="correction_cost"):
         LearningWrapper(gym.make(POSTURE), correction_cost=-1.0)
+
+
+def test_error_cost_is_the_mean_scaled_error_and_is_bounded() -> None:
+    from agents.wrappers import MAX_ERROR_COST, LearningWrapper
+
+    rewards, errors = [], None
+    for cost in (0.0, 0.05):
+        env = LearningWrapper(gym.make(PUMA), action_scale=0.5, error_cost=cost)
+        env.reset(seed=3)
+        rewards.append(env.step(np.zeros(env.action_space.shape, dtype=np.float32))[1])
+        errors = np.minimum(np.abs(env.interface.last_errors), 10.0)
+        env.close()
+    assert errors is not None and float(np.mean(errors)) > 1.0  # the 0.87 rad start, in 0.2 rad units
+    assert rewards[0] - rewards[1] == pytest.approx(0.05 * float(np.mean(errors)), rel=1e-6)
+    with pytest.raises(ValueError, match="error_cost"):
+        LearningWrapper(gym.make(PUMA), error_cost=MAX_ERROR_COST * 1.5)
