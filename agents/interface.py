@@ -193,7 +193,7 @@ class PostureInterface(Interface):
     wrench_scale = (600.0, 100.0)
 
     def wrench_action(self, obs: np.ndarray, wrench: np.ndarray) -> np.ndarray:
-        from stewart_gym.envs.stewart_posture import pose_from_observation
+        from stewart_gym.tasks.pose_tracking import pose_from_observation
 
         position, rotation = pose_from_observation(obs, self.layout)
         jacobian = self.model.geometry.jacobian(position, rotation)

@@ -56,7 +56,13 @@ def _make_training_env(
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
-    wrapper = LearningWrapper(env, randomize_task=randomize, **costs, **interface)
+    wrapper = LearningWrapper(
+        env,
+        randomize_task=randomize,
+        correction_cost=costs["correction_cost"],
+        error_cost=costs["error_cost"],
+        **interface,
+    )
     return Monitor(wrapper)
 
 

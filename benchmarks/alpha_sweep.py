@@ -63,7 +63,7 @@ def run_case(alpha: float, q_weight: float, r_weight: float, duration: float = 3
             action, _ = policy.predict(obs)
             obs, _, terminated, _, info = env.step(action)
             rho.append(matrix_to_quaternion(rpy_to_matrix(*info["rpy"]))[1:])
-            peak_torque = max(peak_torque, float(np.abs(info["servo_torques"]).max()))
+            peak_torque = max(peak_torque, float(np.abs(info["joint_torques"]).max()))
             if terminated:
                 termination = info["termination"]
                 break

@@ -33,6 +33,8 @@ TABLE_METRICS = (
     "max_orientation_error_deg",
     "rms_force_n",
     "peak_force_n",
+    "rms_torque_nm",
+    "peak_torque_nm",
     "failure_rate",
     "return",
 )

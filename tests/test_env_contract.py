@@ -353,6 +353,20 @@ def test_reward_is_exact_sum_of_named_terms(env_id: str, make_env: MakeEnv) -> N
             env.reset()
 
 
+def test_info_keys_are_the_documented_vocabulary(env_id: str, make_env: MakeEnv) -> None:
+    from stewart_gym.info_keys import COMMON_KEYS, undocumented
+
+    env = make_env(env_id, scenario="noise")
+    declared = set(env.unwrapped.info_keys)
+    assert not undocumented(declared), f"not in stewart_gym/info_keys.py: {undocumented(declared)}"
+    assert set(COMMON_KEYS) <= declared
+    _, info = env.reset(seed=SEED)
+    assert set(info) == declared, f"reset: {set(info) ^ declared}"
+    for action in _actions(env, 5, seed=52):
+        info = env.step(action)[4]
+        assert set(info) == declared, f"step: {set(info) ^ declared}"
+
+
 # ---------------------------------------------------------------------------------- rendering
 def test_render_rgb_array(env_id: str, make_env: MakeEnv) -> None:
     env = make_env(env_id, render_mode="rgb_array")

@@ -135,7 +135,7 @@ def test_servo_ik_regulates_and_tracks_with_rmse_floors(
     # regulation 0.73 mm / 0.48 deg (the servos slam at stall torque from the 5 deg tilt)
     assert m["rmse_position_mm"] < position_mm
     assert m["rmse_orientation_deg"] < orientation_deg
-    torques = np.array([i["servo_torques"] for i in result.trajectory.info])
+    torques = np.array([i["joint_torques"] for i in result.trajectory.info])
     assert np.abs(torques).max() <= env_stall() + 1e-9
     assert np.degrees(np.linalg.norm(result.trajectory.info[-1]["orientation_error"])) < 0.3  # measured 0.14
 
@@ -144,7 +144,7 @@ def test_torques_stay_inside_the_servo_envelope_under_disturbance() -> None:
     result = _episode("fl_lqr", "circle", scenario="disturbance")
     assert result.termination is None
     info = result.trajectory.info
-    torques = np.array([i["servo_torques"] for i in info])
+    torques = np.array([i["joint_torques"] for i in info])
     assert np.abs(torques).max() <= env_stall() + 1e-9
     assert result.metrics["max_position_error_mm"] < 10.0
     assert max(i["loop_closure_gap"] for i in info) < 2e-4

@@ -55,10 +55,12 @@ class ServoActuator(LegActuator):
         spec = self.spec
         stall = spec.stall_torque
         emf = spec.back_emf * leg_rates
+        # minimum(maximum(.)) is np.clip's arithmetic without its per-call dispatch (10 calls a step)
+        lower, upper = np.maximum, np.minimum
         if self.mode == "torque":
-            return np.clip(np.clip(self._command, -stall - emf, stall - emf), -stall, stall)
-        duty = np.clip(spec.position_gain * (self._command - leg_lengths), -1.0, 1.0)
-        return np.clip(stall * duty - emf, -stall, stall)
+            return upper(lower(upper(lower(self._command, -stall - emf), stall - emf), -stall), stall)
+        duty = upper(lower(spec.position_gain * (self._command - leg_lengths), -1.0), 1.0)
+        return upper(lower(stall * duty - emf, -stall), stall)
 
     def hold_command(self, torques: FloatArray, angles: FloatArray) -> FloatArray:
         """Normalised command that holds still with static torques ``torques`` at ``angles``."""

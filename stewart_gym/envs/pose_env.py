@@ -1,12 +1,69 @@
-"""``PoseTrackingEnv``: the base of the Stewart-platform envs that follow a pose reference."""
+"""``PoseTrackingEnv``: the base of the Stewart-platform envs that follow a pose reference.
+
+It holds what every pose-tracking platform shares above its mechanism: the episode's reference,
+the observation written block by block through the layout, the divergence test and the ``info``
+of the tracking task (keys of :mod:`stewart_gym.info_keys`). A platform env adds its mechanism:
+the sensors it reads, its own limits (stroke, joint cones) and its effort term.
+"""
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from typing import Any, ClassVar
 
+import numpy as np
+
 from stewart_gym.envs.base import SimEnv
-from stewart_gym.tasks.pose_tracking import POSE_RESET_OPTIONS, POSE_REWARD_TERMS, PoseTrackingTask
-from stewart_gym.tasks.references import PoseReference
+from stewart_gym.envs.checks import common_keywords
+from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.scenarios import (
+    MassScale,
+    Scenario,
+    SensorNoise,
+    WrenchDisturbance,
+    WrenchSchedule,
+    check_scenario,
+    select_scenario,
+)
+from stewart_gym.tasks.pose_tracking import (
+    POSE_RESET_OPTIONS,
+    POSE_REWARD_TERMS,
+    PoseErrors,
+    PoseTrackingTask,
+)
+from stewart_gym.tasks.references import PoseReference, PoseSample
+from stewart_gym.tasks.rewards import ALIVE_BONUS
+from stewart_gym.validation import ConfigurationError, one_of
+
+#: orientation kernel of every platform's reward: wide 10°, narrow 0.1°, rad
+ORIENTATION_KERNEL = (math.radians(10.0), math.radians(0.1))
+
+#: info keys of every pose-tracking env (an env adds its efforts and mechanism keys)
+POSE_INFO_KEYS: tuple[str, ...] = (
+    "time",
+    *POSE_REWARD_TERMS,
+    "termination",
+    "position_error",
+    "orientation_error",
+    "reference_position",
+    "reference_rpy",
+    "position",
+    "rpy",
+    "loop_closure_gap",
+)
+
+
+def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
+    """Roll, pitch, yaw (fixed axes) of a rotation far from gimbal lock (the platforms' tilt is
+    capped at 30 degrees), in closed form."""
+    return np.array(
+        (
+            math.atan2(rotation[2, 1], rotation[2, 2]),
+            -math.asin(max(-1.0, min(1.0, rotation[2, 0]))),
+            math.atan2(rotation[1, 0], rotation[0, 0]),
+        )
+    )
 
 
 class PoseTrackingEnv(SimEnv):
@@ -22,5 +79,137 @@ class PoseTrackingEnv(SimEnv):
     #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
     #: steps a failed episode did not live at this bound)
     failure_bounds: ClassVar[dict[str, float]]
+    info_keys: ClassVar[tuple[str, ...]] = POSE_INFO_KEYS
+    #: the failure-aware metric a robustness sweep reports (and its label)
+    main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
     task: PoseTrackingTask
     reference: PoseReference | None = None
+    _default_reference: str | PoseReference
+    _obs_low: np.ndarray
+    _obs_high: np.ndarray
+
+    # ------------------------------------------------------------------ construction
+    def _check_choices(
+        self,
+        scenario: str,
+        observation: str,
+        observations: tuple[str, ...],
+        reference: str | PoseReference,
+        references: tuple[str, ...],
+        keywords: tuple[str | None, float, int],
+    ) -> None:
+        """Check the scenario, observation mode, reference name and the ``common_keywords``
+        (``render_mode``, ``mass_error``, ``solver_iterations``) before anything is built."""
+        check_scenario(scenario)
+        one_of("observation", observation, observations)
+        if isinstance(reference, str):
+            one_of("reference", reference, references)
+        common_keywords(*keywords)
+
+    def _pose_task(
+        self,
+        home: np.ndarray,
+        reference: str | PoseReference,
+        names: tuple[str, ...],
+        sizes: Mapping[str, Mapping[str, Any]],
+        position_kernel: tuple[float, float],
+    ) -> None:
+        """Set ``self.task`` for this workspace; a bad size keyword of a named default reference
+        fails now, not at the first reset."""
+        self._default_reference = reference
+        self.task = PoseTrackingTask(
+            home=home,
+            reference_names=names,
+            reference_sizes=sizes,
+            position_kernel=position_kernel,
+            orientation_kernel=ORIENTATION_KERNEL,
+            failure_bounds=self.failure_bounds,
+        )
+        if isinstance(reference, str):
+            try:
+                self.task.reference(reference, np.random.default_rng(0))
+            except TypeError as error:
+                raise ConfigurationError(
+                    f"reference_kwargs do not fit the {reference!r} reference: {error}"
+                ) from None
+
+    @staticmethod
+    def _platform_scenario(
+        name: str,
+        perturbations: Perturbations,
+        loads: WrenchSchedule,
+        mass_error: float,
+        noise: tuple[tuple[str, float, int], ...],
+    ) -> tuple[Scenario, float]:
+        """The scenario of a platform (wrench loads, a heavier payload, sensor noise) and the
+        factor on the simulated payload's mass and inertia."""
+        chosen = select_scenario(
+            name,
+            disturbance=WrenchDisturbance(loads),
+            truth=MassScale(1.0 + mass_error),
+            noise=SensorNoise(noise),
+            **perturbations.scenario_levels(),
+        )
+        truth = 1.0 if chosen.truth is None else chosen.truth.scale
+        return chosen, truth * perturbations.mass_scale
+
+    # ------------------------------------------------------------------ per step
+    def _episode_reference(self, options: Mapping[str, Any]) -> PoseReference:
+        """The reference the reset options ask for (the env's default if none)."""
+        return self.task.reference(options.get("reference", self._default_reference), self.np_random)
+
+    def _reference_now(self) -> PoseSample:
+        assert self.reference is not None, "reset() chooses the reference"
+        return self.reference.evaluate(self.time)
+
+    def _write(self, obs: np.ndarray, layout: Mapping[str, slice], blocks: Mapping[str, Any]) -> None:
+        """Write the measured ``blocks`` that ``layout`` holds into ``obs``."""
+        for name, part in layout.items():
+            if name in blocks:
+                obs[part] = blocks[name]
+
+    def _tracking_termination(self, obs: np.ndarray, gap: float, errors: PoseErrors) -> str | None:
+        """``"divergence"`` for a non-finite observation or gap, or a pose error past the task's
+        bounds; None otherwise (the env then checks its mechanism's limits)."""
+        if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
+            return "divergence"
+        if self.task.diverged(errors.position_norm, errors.orientation_norm):
+            return "divergence"
+        return None
+
+    def _tracking_info(
+        self,
+        ref: PoseSample,
+        errors: PoseErrors,
+        position: np.ndarray,
+        rotation: np.ndarray,
+        termination: str | None,
+        gap: float,
+        effort: float,
+    ) -> dict[str, Any]:
+        """The task's part of ``info``: time, reward terms (``effort`` is ``reward_effort``), the
+        termination, true pose errors, reference and pose (:data:`POSE_INFO_KEYS`)."""
+        position_norm, orientation_norm = errors.position_norm, errors.orientation_norm
+        if termination == "divergence":  # a non-finite error scores as a unit error
+            position_norm = position_norm if math.isfinite(position_norm) else 1.0
+            orientation_norm = orientation_norm if math.isfinite(orientation_norm) else 1.0
+        return {
+            "time": self.time,
+            "reward_alive": ALIVE_BONUS,
+            **self.task.reward_terms(position_norm, orientation_norm),
+            "reward_effort": effort,
+            "termination": termination,
+            "position_error": errors.position,
+            "orientation_error": errors.orientation,
+            "reference_position": ref.position,
+            "reference_rpy": ref.rpy,
+            "position": position.copy(),
+            "rpy": tilted_rpy(rotation),
+            "loop_closure_gap": gap,
+        }
+
+    def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
+        """The float32 observation, clipped to the space (NaN/inf zeroed on divergence)."""
+        if termination == "divergence":
+            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
+        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)

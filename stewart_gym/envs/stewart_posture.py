@@ -12,31 +12,21 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.base import constructor_keywords
-from stewart_gym.envs.checks import (
-    common_keywords,
-    non_negative,
-    vector_option,
-)
+from stewart_gym.envs.checks import non_negative, vector_option
 from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS, Perturbations
-from stewart_gym.envs.pose_env import PoseTrackingEnv
-from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
-from stewart_gym.models.rotations import rpy_to_matrix, so3_exp
+from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.scenarios import (
-    MassScale,
-    SensorNoise,
-    WrenchDisturbance,
-    check_scenario,
     platform_disturbance,
-    select_scenario,
 )
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
-from stewart_gym.tasks.pose_tracking import PoseTrackingTask
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
-from stewart_gym.tasks.rewards import ALIVE_BONUS
 from stewart_gym.validation import ConfigurationError
 
 
@@ -117,17 +107,12 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     the circle; see :mod:`stewart_gym.tasks.references`).
 
     ## Robustness keywords
-    Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
-    leaves the env as it was. The reward's effort term and the reported efforts are those of the
-    applied (delayed, lagged) action.
-
-    | keyword | default | unit | effect |
-    |---|---|---|---|
-    | ``mass_scale`` | 1 | × nominal | simulated platform mass and inertia, times the ``uncertainty`` error |
-    | ``noise_scale`` | None | × ``noise`` sigmas | sensor noise in any scenario (None: scenario's) |
-    | ``disturbance_scale`` | None | × ``disturbance`` loads | the loads in any scenario (None: scenario's) |
-    | ``actuator_time_constant`` | 0 | s | the actuator lag: the force legs' own, at the physics rate |
-    | ``control_delay`` | 0 | control steps | the action applied is the one sent that many steps before |
+    ``mass_scale`` (1: × the simulated platform mass and inertia, on top of ``uncertainty``),
+    ``noise_scale`` and ``disturbance_scale`` (None: the scenario's own levels),
+    ``actuator_time_constant`` (the legs' own lag, s, at the physics rate) and ``control_delay``
+    (0 control steps), swept by ``stewart-gym robustness`` (table in
+    :mod:`stewart_gym.envs.perturbations`). Every default leaves the env as it was; the effort
+    term and efforts are those of the applied action.
 
     ## Version History
     - v0: first release.
@@ -144,17 +129,13 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     """
 
     env_name = "StewartPosture-v0"
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
+    info_keys = (*POSE_INFO_KEYS, "leg_forces")
     #: robustness parameter -> keyword (the legs' own lag is the actuator lag here)
     robustness_keywords: ClassVar[dict[str, str]] = {
         **DEFAULT_ROBUSTNESS_KEYWORDS,
         "actuator_lag": "actuator_time_constant",
     }
-    failure_bounds: ClassVar[dict[str, float]] = {
-        "position_error": 0.3,
-        "orientation_error": math.radians(30.0),
-    }
+    failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
 
     @typed_keywords
     def __init__(
@@ -182,13 +163,10 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         control_delay: int = 0,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
-        check_scenario(scenario)
-        if observation not in ("pose", "leg_lengths"):
-            raise ConfigurationError(f"observation must be 'pose' or 'leg_lengths', got {observation!r}")
-        if isinstance(reference, str) and reference not in REFERENCE_NAMES:
-            raise ConfigurationError(
-                f"reference must be one of {', '.join(REFERENCE_NAMES)}; got {reference!r}"
-            )
+        keywords = (render_mode, mass_error, solver_iterations)
+        self._check_choices(
+            scenario, observation, ("pose", "leg_lengths"), reference, REFERENCE_NAMES, keywords
+        )
         for name, value in (
             ("gap_tolerance", gap_tolerance),
             ("leg_length_noise", leg_length_noise),
@@ -196,7 +174,6 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             ("actuator_time_constant", actuator_time_constant),
         ):
             non_negative(name, value)
-        common_keywords(render_mode, mass_error, solver_iterations)
         perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, 0.0, control_delay)
         model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
@@ -214,51 +191,27 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
-        self.leg_length_noise = float(leg_length_noise)
-        self.leg_rate_noise = float(leg_rate_noise)
-        self._default_reference = reference
+        self.leg_length_noise, self.leg_rate_noise = float(leg_length_noise), float(leg_rate_noise)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
-        self.task = PoseTrackingTask(
-            home=model.home_position,
-            reference_names=REFERENCE_NAMES,
-            reference_sizes=sizes,
-            position_kernel=(0.1, 0.001),
-            orientation_kernel=(math.radians(10.0), math.radians(0.1)),
-            failure_bounds=self.failure_bounds,
-        )
-        if isinstance(reference, str):  # fail now, not at the first reset, on a bad keyword
-            try:
-                self.task.reference(reference, np.random.default_rng(0))
-            except TypeError as error:
-                raise ConfigurationError(
-                    f"reference_kwargs do not fit the {reference!r} reference: {error}"
-                ) from None
-        chosen = select_scenario(
-            scenario,
-            disturbance=WrenchDisturbance(platform_disturbance(platform_mass * model.gravity)),
-            truth=MassScale(1.0 + mass_error),
-            noise=SensorNoise((("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))),
-            **perturbations.scenario_levels(),
-        )
-        truth_scale = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
+        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
+        noise = (("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))
+        loads = platform_disturbance(platform_mass * model.gravity)
+        chosen, truth = self._platform_scenario(scenario, perturbations, loads, mass_error, noise)
         sim = UPSPlatformSim(
             model,
             self._actuator(force_limit, actuator_time_constant),
-            platform_mass=platform_mass * truth_scale,
-            platform_inertia=model.platform_inertia * truth_scale,
+            platform_mass=platform_mass * truth,
+            platform_inertia=model.platform_inertia * truth,
             solver_iterations=int(solver_iterations),
             gui=render_mode == "human",
         )
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
-        self._obs_low = self.observation_space.low
-        self._obs_high = self.observation_space.high
-        self._estimate: tuple[np.ndarray, np.ndarray] | None = None
+        self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
+        self._leg_pose = LegSensorPose(model.geometry)
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        self.reference = self.task.reference(
-            options.get("reference", self._default_reference), self.np_random
-        )
+        self.reference = self._episode_reference(options)
         start = self.reference.evaluate(0.0)
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(options, "initial_rpy", None)
@@ -275,7 +228,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             )
         self.sim.reset(position, rotation, velocity, angular_velocity)
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-        self._estimate = (position.copy(), rotation.copy())
+        self._leg_pose.reset(position, rotation)
 
     def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u, self.substeps)
@@ -289,41 +242,20 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         forces = self.model.gravity_leg_forces(self.model.home_position, np.eye(3))
         return (forces / self.model.force_limit).astype(np.float32)
 
-    # ------------------------------------------------------------------ internals
-    def _measure(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Measured leg lengths and rates, and the pose and twist a controller would compute."""
-        lengths, rates = self.sim.leg_lengths(), self.sim.leg_rates()
-        position, rotation = self.sim.platform_pose()
-        velocity, angular_velocity = self.sim.platform_twist()
-        noise = self.scenario.noise
-        if noise is None:
-            return lengths, rates, position, rotation, np.concatenate((velocity, angular_velocity))
-        draws = noise.draw(self.np_random)
-        lengths = lengths + draws["leg_lengths"]
-        rates = rates + draws["leg_rates"]
-        guess_p, guess_r = self._estimate if self._estimate is not None else (position, rotation)
-        try:
-            position, rotation = self.model.geometry.forward_kinematics(lengths, guess_p, guess_r)
-        except (ForwardKinematicsError, ValueError):
-            pass  # keep the true pose; the divergence check below ends such an episode
-        self._estimate = (position, rotation)
-        twist = np.linalg.solve(self.model.geometry.jacobian(position, rotation), rates)
-        return lengths, rates, position, rotation, twist
-
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        assert self.reference is not None
-        ref = self.reference.evaluate(self.time)
-        sim = self.sim
-        state = sim.state
-        true_p, true_r = state.position, state.rotation
-        true = self.task.errors(true_p, true_r, ref)
-        if self.scenario.noise is not None:
-            lengths, rates, position, rotation, twist = self._measure()
+        ref = self._reference_now()
+        state = self.sim.state
+        true = self.task.errors(state.position, state.rotation, ref)
+        lengths, rates, measured = state.drive_positions, state.drive_rates, true
+        velocity, angular_velocity = state.velocity, state.angular_velocity
+        if self.scenario.noise is not None:  # the pose and twist a platform computes from its legs
+            draws = self.scenario.noise.draw(self.np_random)
+            lengths, rates = lengths + draws["leg_lengths"], rates + draws["leg_rates"]
+            position, rotation, twist = self._leg_pose.estimate(
+                lengths, rates, state.position, state.rotation
+            )
             measured = self.task.errors(position, rotation, ref)
             velocity, angular_velocity = twist[:3], twist[3:]
-        else:
-            lengths, rates, measured = state.drive_positions, state.drive_rates, true
-            velocity, angular_velocity = state.velocity, state.angular_velocity
         blocks = {
             "position_error": measured.position,
             "orientation_error": measured.orientation,
@@ -332,68 +264,22 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             "leg_lengths": lengths,
             "leg_rates": rates,
         }
-        layout = self.observation_layout
         obs = np.empty(self._observation_size, dtype=np.float64)
-        for name, part in layout.items():
-            if name in blocks:
-                obs[part] = blocks[name]
-        self.task.write_reference(obs, layout, ref)
-        gap = float(sim.loop_closure_gaps().max())
-        position_norm, orientation_norm = true.position_norm, true.orientation_norm
-        termination = self._termination(state.drive_positions, gap, position_norm, orientation_norm, obs)
-        if termination == "divergence":
-            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
-            position_norm = position_norm if math.isfinite(position_norm) else 1.0
-            orientation_norm = orientation_norm if math.isfinite(orientation_norm) else 1.0
-        obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
-        info = {
-            "time": self.time,
-            "reward_alive": ALIVE_BONUS,
-            **self.task.reward_terms(position_norm, orientation_norm),
-            "reward_effort": -0.05 * float(u @ u) / 6.0,
-            "termination": termination,
-            "position_error": true.position,
-            "orientation_error": true.orientation,
-            "reference_position": ref.position,
-            "reference_rpy": ref.rpy,
-            "position": true_p.copy(),
-            # the platform never nears gimbal lock (tilt is capped at 30 degrees)
-            "rpy": np.array(
-                (
-                    math.atan2(true_r[2, 1], true_r[2, 2]),
-                    -math.asin(max(-1.0, min(1.0, true_r[2, 0]))),
-                    math.atan2(true_r[1, 0], true_r[0, 0]),
-                )
-            ),
-            "leg_forces": state.efforts.copy(),
-            "loop_closure_gap": gap,
-        }
-        return obs, info
+        self._write(obs, self.observation_layout, blocks)
+        self.task.write_reference(obs, self.observation_layout, ref)
+        gap = float(self.sim.loop_closure_gaps().max())
+        termination = self._tracking_termination(obs, gap, true) or self._mechanism_limit(state, gap)
+        info = self._tracking_info(
+            ref, true, state.position, state.rotation, termination, gap, -0.05 * float(u @ u) / 6.0
+        )
+        info["leg_forces"] = state.efforts.copy()
+        return self._finish(obs, termination), info
 
-    def _termination(
-        self,
-        lengths: np.ndarray,
-        gap: float,
-        position_error: float,
-        orientation_error: float,
-        obs: np.ndarray,
-    ) -> str | None:
-        if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
-            return "divergence"
-        if self.task.diverged(position_error, orientation_error):
-            return "divergence"
+    def _mechanism_limit(self, state: Any, gap: float) -> str | None:
         low, high = self.model.stroke
+        lengths = state.drive_positions
         if float(lengths.min()) <= low or float(lengths.max()) >= high:
             return "stroke_limit"
         if gap > self.gap_tolerance:
             return "loop_closure"
         return None
-
-
-def pose_from_observation(obs: np.ndarray, layout: dict[str, slice]) -> tuple[np.ndarray, np.ndarray]:
-    """Measured platform position and rotation recovered from a ``pose`` observation."""
-    ref_p = obs[layout["reference_position"]].astype(float)
-    ref_r = rpy_to_matrix(*obs[layout["reference_rpy"]].astype(float))
-    position = ref_p + obs[layout["position_error"]]
-    rotation = so3_exp(obs[layout["orientation_error"]].astype(float)) @ ref_r
-    return position, rotation

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 from gymnasium import spaces
@@ -11,69 +11,29 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import constructor_keywords
-from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.checks import positive, vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
-from stewart_gym.envs.pose_env import PoseTrackingEnv
-from stewart_gym.models.rotations import matrix_to_quaternion, matrix_to_rpy, rpy_to_matrix, so3_exp
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.envs.servo_limits import LinkageLimits
+from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so3_exp
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
-from stewart_gym.scenarios import (
-    MassScale,
-    SensorNoise,
-    WrenchDisturbance,
-    WrenchEvent,
-    WrenchSchedule,
-    check_scenario,
-    select_scenario,
-)
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
-from stewart_gym.tasks.pose_tracking import (
-    REGULATION,
-    PoseTrackingTask,
+from stewart_gym.tasks.references import PoseReference
+from stewart_gym.tasks.servo_workspace import (
+    REGULATION_INITIAL_RPY,
+    SERVO_REFERENCE_KWARGS,
+    SERVO_REFERENCE_NAMES,
+    servo_disturbance,
 )
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
-from stewart_gym.tasks.rewards import ALIVE_BONUS
-from stewart_gym.validation import ConfigurationError
-
-SERVO_REFERENCE_NAMES: tuple[str, ...] = (REGULATION, *REFERENCE_NAMES)
-
-#: Reference sizes for a desk-size platform (the library defaults are for ~1 m legs).
-SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
-    "step": {"position_offset": (0.01, 0.0, 0.01), "rpy_offset": (0.0, math.radians(3.0), 0.0)},
-    "sine": {"axis": "z", "amplitude": 0.01, "frequency_hz": 0.5},
-    "circle": {"radius": 0.01, "period": 4.0},
-    "rotation": {"amplitudes_rad": (math.radians(5.0),) * 3, "frequencies_hz": (0.25, 0.2, 0.15)},
-    "random": {"max_translation": 0.006, "max_rotation": math.radians(3.0)},
-}
-
-#: Initial orientation of the ``regulation`` task (roll, pitch, yaw), rad. Seed 000's Table 2 row
-#: "Initial orientation, top platform" is empty in our copy; this is our stand-in.
-REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.0))
+from stewart_gym.validation import ConfigurationError, one_of
 
 _MAX_INITIAL_SPEED = 2.0  # m/s
 _MAX_INITIAL_RATE = 50.0  # rad/s
-
-
-def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
-    """The ``disturbance`` scenario sized for a desk platform of weight ``W`` and radius ``r``.
-
-    - a step load from 2 s to 5 s: force (0.05 W, -0.025 W, -0.04 W) and torque (0, 0.003 W r, 0)
-      (a 50 g weight set 12 mm off centre, and a light sideways push);
-    - a lateral knock at 6 s: 0.5 W for 20 ms (0.12 N s);
-    - a yaw torque impulse at 8 s: 0.007 W r for 50 ms.
-    """
-    w, wr = weight, weight * radius
-    return WrenchSchedule(
-        (
-            WrenchEvent(2.0, 3.0, (0.05 * w, -0.025 * w, -0.04 * w), (0.0, 0.003 * wr, 0.0)),
-            WrenchEvent(6.0, 0.02, (0.0, 0.5 * w, 0.0), (0.0, 0.0, 0.0)),
-            WrenchEvent(8.0, 0.05, (0.0, 0.0, 0.0), (0.0, 0.0, 0.007 * wr)),
-        )
-    )
 
 
 class StewartServoEnv(PoseTrackingEnv, EzPickle):
@@ -152,17 +112,11 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     (0.2°) and ``servo_rate_noise`` (0.05 rad/s).
 
     ## Robustness keywords
-    Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
-    leaves the env as it was. The reward's effort term and the reported efforts are those of the
-    applied (delayed, lagged) action.
-
-    | keyword | default | unit | effect |
-    |---|---|---|---|
-    | ``mass_scale`` | 1 | × nominal | simulated platform mass and inertia, times the ``uncertainty`` error |
-    | ``noise_scale`` | None | × ``noise`` sigmas | sensor noise in any scenario (None: scenario's) |
-    | ``disturbance_scale`` | None | × ``disturbance`` loads | the loads in any scenario (None: scenario's) |
-    | ``actuator_lag`` | 0 | s | first-order lag on the command (:mod:`~stewart_gym.envs.action_channel`) |
-    | ``control_delay`` | 0 | control steps | the action applied is the one sent that many steps before |
+    ``mass_scale`` (1: × the simulated platform mass and inertia, on top of ``uncertainty``),
+    ``noise_scale`` and ``disturbance_scale`` (None: the scenario's own levels), ``actuator_lag``
+    (s, a first-order lag on the command) and ``control_delay`` (0 control steps), swept by
+    ``stewart-gym robustness`` (table in :mod:`stewart_gym.envs.perturbations`). Every default
+    leaves the env as it was; the effort term and efforts are those of the applied action.
 
     ## Version History
     - v0: first release.
@@ -181,22 +135,8 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     """
 
     env_name = "StewartServo-v0"
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
-    failure_bounds: ClassVar[dict[str, float]] = {
-        "position_error": 0.05,
-        "orientation_error": math.radians(30.0),
-    }
-    table_metrics = (
-        "rmse_position_mm",
-        "max_position_error_mm",
-        "rmse_orientation_deg",
-        "max_orientation_error_deg",
-        "rms_torque_nm",
-        "peak_torque_nm",
-        "failure_rate",
-        "return",
-    )
+    info_keys = (*POSE_INFO_KEYS, "quaternion", "servo_angles", "joint_torques")
+    failure_bounds = {"position_error": 0.05, "orientation_error": math.radians(30)}
 
     @typed_keywords
     def __init__(
@@ -229,19 +169,10 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         control_delay: int = 0,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
-        check_scenario(scenario)
-        if observation not in ("pose", "servo_angles"):
-            raise ConfigurationError(f"observation must be 'pose' or 'servo_angles', got {observation!r}")
-        if action_mode not in ACTION_MODES:
-            raise ConfigurationError(
-                f"action_mode must be one of {', '.join(ACTION_MODES)}; got {action_mode!r}"
-            )
-        if isinstance(reference, str) and reference not in SERVO_REFERENCE_NAMES:
-            raise ConfigurationError(
-                f"reference must be one of {', '.join(SERVO_REFERENCE_NAMES)}; got {reference!r}"
-            )
+        modes, keywords = ("pose", "servo_angles"), (render_mode, mass_error, solver_iterations)
+        self._check_choices(scenario, observation, modes, reference, SERVO_REFERENCE_NAMES, keywords)
+        one_of("action_mode", action_mode, ACTION_MODES)
         positive("gap_tolerance", gap_tolerance)
-        common_keywords(render_mode, mass_error, solver_iterations)
         perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
         model = ServoPlatformModel(
@@ -262,25 +193,20 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
-        self._default_reference = reference
-        radius = float(np.linalg.norm(model.geometry.platform_points[0, :2]))
-        chosen = select_scenario(
-            scenario,
-            disturbance=WrenchDisturbance(servo_disturbance(platform_mass * model.gravity, radius)),
-            truth=MassScale(1.0 + mass_error),
-            noise=SensorNoise(
-                (
-                    ("position", position_noise, 3),
-                    ("orientation", orientation_noise, 3),
-                    ("velocity", velocity_noise, 3),
-                    ("angular_velocity", angular_velocity_noise, 3),
-                    ("servo_angles", servo_angle_noise, 6),
-                    ("servo_rates", servo_rate_noise, 6),
-                )
-            ),
-            **perturbations.scenario_levels(),
+        self._pose_task(
+            model.home_position, reference, SERVO_REFERENCE_NAMES, SERVO_REFERENCE_KWARGS, (0.02, 2e-4)
         )
-        truth = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
+        noise = (
+            ("position", position_noise, 3),
+            ("orientation", orientation_noise, 3),
+            ("velocity", velocity_noise, 3),
+            ("angular_velocity", angular_velocity_noise, 3),
+            ("servo_angles", servo_angle_noise, 6),
+            ("servo_rates", servo_rate_noise, 6),
+        )
+        radius = float(np.linalg.norm(model.geometry.platform_points[0, :2]))
+        loads = servo_disturbance(platform_mass * model.gravity, radius)
+        chosen, truth = self._platform_scenario(scenario, perturbations, loads, mass_error, noise)
         self.actuator = ServoActuator(servo, action_mode)
         sim = RSSPlatformSim(
             model,
@@ -292,35 +218,25 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         )
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
-        self._sin_singular = math.sin(math.radians(5.0))
-        self._cos_joint = math.cos(model.ball_joint_limit)
-        self.task = PoseTrackingTask(
-            home=model.home_position,
-            reference_names=SERVO_REFERENCE_NAMES,
-            reference_sizes=SERVO_REFERENCE_KWARGS,
-            position_kernel=(0.02, 0.0002),
-            orientation_kernel=(math.radians(10.0), math.radians(0.1)),
-            failure_bounds=self.failure_bounds,
-        )
+        self._limits = LinkageLimits(model)
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        name = options.get("reference", self._default_reference)
-        reference = self.task.reference(name, self.np_random)
+        reference = self._episode_reference(options)
         start = reference.evaluate(0.0)
-        default_rpy = np.array(REGULATION_INITIAL_RPY) if name == "regulation" else start.rpy
+        regulation = options.get("reference", self._default_reference) == "regulation"
         position = vector_option(options, "initial_position", start.position)
-        rpy = vector_option(options, "initial_rpy", default_rpy)
+        rpy = vector_option(
+            options, "initial_rpy", np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy
+        )
         velocity = vector_option(options, "initial_velocity", np.zeros(3))
         angular_velocity = vector_option(options, "initial_angular_velocity", np.zeros(3))
-        if np.linalg.norm(velocity) > _MAX_INITIAL_SPEED:
-            raise ConfigurationError(
-                f"initial_velocity must be at most {_MAX_INITIAL_SPEED} m/s, got {velocity}"
-            )
-        if np.linalg.norm(angular_velocity) > _MAX_INITIAL_RATE:
-            raise ConfigurationError(
-                f"initial_angular_velocity must be at most {_MAX_INITIAL_RATE} rad/s, got {angular_velocity}"
-            )
+        for name, value, bound in (
+            ("initial_velocity", velocity, _MAX_INITIAL_SPEED),
+            ("initial_angular_velocity", angular_velocity, _MAX_INITIAL_RATE),
+        ):
+            if np.linalg.norm(value) > bound:
+                raise ConfigurationError(f"{name} must be at most {bound} in norm, got {value}")
         try:
             self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)
         except ReachError as error:
@@ -339,12 +255,9 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         torques = self.model.gravity_servo_torques(home, np.eye(3))
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
 
-    # ------------------------------------------------------------------ internals
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        assert self.reference is not None
-        ref = self.reference.evaluate(self.time)
-        sim = self.sim
-        state = sim.state
+        ref = self._reference_now()
+        state = self.sim.state
         p, R = state.position, state.rotation
         errors = self.task.errors(p, R, ref)
         quaternion = matrix_to_quaternion(R)
@@ -357,64 +270,23 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             "servo_rates": state.drive_rates,
         }
         obs = np.empty(44, dtype=np.float64)  # the pose layout; the servo_angles one is a pick of it
-        for name, value in measured.items():
-            obs[SERVO_LAYOUT[name]] = value
+        self._write(obs, SERVO_LAYOUT, measured)
         if self.scenario.noise is not None:
-            self._add_noise(obs, R, self.scenario.noise.draw(self.np_random))
+            noise = self.scenario.noise.draw(self.np_random)
+            obs[SERVO_LAYOUT["quaternion"]] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ R)
+            for name in ("position", "velocity", "angular_velocity", "servo_angles", "servo_rates"):
+                obs[SERVO_LAYOUT[name]] += noise[name]
         self.task.write_reference(obs, SERVO_LAYOUT, ref)
-        gap = float(sim.loop_closure_gaps().max())
-        position_norm, orientation_norm = errors.position_norm, errors.orientation_norm
-        termination = self._termination(gap, position_norm, orientation_norm, obs)
+        gap = float(self.sim.loop_closure_gaps().max())
+        termination = self._tracking_termination(obs, gap, errors) or self._limits.violated(state)
+        if termination is None and gap > self.gap_tolerance:
+            termination = "loop_closure"
         torques = state.efforts
-        stall = self.model.servo.stall_torque
-        info = {
-            "time": self.time,
-            "reward_alive": ALIVE_BONUS,
-            **self.task.reward_terms(position_norm, orientation_norm),
-            "reward_effort": -0.05 * float(torques @ torques) / (6.0 * stall * stall),
-            "termination": termination,
-            "position_error": errors.position,
-            "orientation_error": errors.orientation,
-            "reference_position": ref.position,
-            "reference_rpy": ref.rpy,
-            "position": p.copy(),
-            "rpy": matrix_to_rpy(R),
-            "quaternion": quaternion,
-            "servo_angles": state.drive_positions.copy(),
-            "servo_torques": torques.copy(),
-            "joint_torques": torques.copy(),
-            "loop_closure_gap": gap,
-        }
+        effort = -0.05 * float(torques @ torques) / (6.0 * self.model.servo.stall_torque**2)
+        info = self._tracking_info(ref, errors, p, R, termination, gap, effort)
+        info.update(
+            quaternion=quaternion, servo_angles=state.drive_positions.copy(), joint_torques=torques.copy()
+        )
         if self._pick is not None:
             obs = obs[self._pick]
-        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32), info
-
-    @staticmethod
-    def _add_noise(obs: np.ndarray, rotation: np.ndarray, noise: dict[str, np.ndarray]) -> None:
-        layout = SERVO_LAYOUT
-        obs[layout["quaternion"]] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ rotation)
-        for name in ("position", "velocity", "angular_velocity", "servo_angles", "servo_rates"):
-            obs[layout[name]] += noise[name]
-
-    def _termination(
-        self, gap: float, position_error: float, orientation_error: float, obs: np.ndarray
-    ) -> str | None:
-        state = self.sim.state
-        if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
-            return "divergence"
-        if self.task.diverged(position_error, orientation_error):
-            return "divergence"
-        if float(np.abs(state.drive_positions).max()) > self.model.servo.angle_range:
-            return "stroke_limit"
-        geometry = self.model.geometry
-        rods = geometry.rod_vectors(state.position, state.rotation, state.drive_positions)
-        rods /= np.linalg.norm(rods, axis=1)[:, None]
-        if float((rods @ state.rotation[:, 2]).min()) < self._cos_joint:
-            return "joint_limit"
-        theta = state.drive_positions[:, None]
-        tangent = -np.sin(theta) * geometry.arm_directions + np.cos(theta) * np.array([0.0, 0.0, 1.0])
-        if float(np.abs(np.einsum("ij,ij->i", rods, tangent)).min()) < self._sin_singular:
-            return "singularity"
-        if gap > self.gap_tolerance:
-            return "loop_closure"
-        return None
+        return self._finish(obs, termination), info

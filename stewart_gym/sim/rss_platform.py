@@ -10,10 +10,12 @@ them).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from stewart_gym.actuators.servo import ServoActuator
-from stewart_gym.models.rotations import FloatArray, rot_z
+from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.sim.closed_chain import ClosedChainPlatformSim
 from stewart_gym.sim.quiet import pybullet
@@ -69,7 +71,13 @@ class RSSPlatformSim(ClosedChainPlatformSim):
 
     # ----------------------------------------------------------------- kinematics of the chains
     def _arm_rotations(self, angles: FloatArray) -> FloatArray:
-        return np.stack([frame @ rot_z(a) for frame, a in zip(self._servo_frames, angles, strict=True)])
+        """Each arm's frame: its servo frame turned by the servo angle about the shaft (z)."""
+        c = np.array([math.cos(a) for a in angles])  # math, as rot_z: the same bits at reset
+        s = np.array([math.sin(a) for a in angles])
+        turns = np.zeros((len(angles), 3, 3))
+        turns[:, 0, 0], turns[:, 0, 1], turns[:, 1, 0], turns[:, 1, 1] = c, -s, s, c
+        turns[:, 2, 2] = 1.0
+        return self._servo_frames @ turns
 
     def chain_joint_angles(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
         """Servo and universal-joint angles (6, 3) of a pose (raises ``ReachError`` out of reach)."""

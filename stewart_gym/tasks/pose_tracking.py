@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_log
+from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.tasks.references import PoseReference, PoseSample, StepReference, make_reference
 from stewart_gym.tasks.rewards import two_kernel
 from stewart_gym.validation import one_of
@@ -131,3 +131,13 @@ class PoseTrackingTask:
             part = layout.get(name)
             if part is not None:
                 obs[part] = value(ref)
+
+
+def pose_from_observation(obs: np.ndarray, layout: Mapping[str, slice]) -> tuple[np.ndarray, np.ndarray]:
+    """Measured platform position and rotation recovered from an observation with error and
+    reference blocks (``StewartPosture-v0``'s ``pose``)."""
+    ref_p = obs[layout["reference_position"]].astype(float)
+    ref_r = rpy_to_matrix(*obs[layout["reference_rpy"]].astype(float))
+    position = ref_p + obs[layout["position_error"]]
+    rotation = so3_exp(obs[layout["orientation_error"]].astype(float)) @ ref_r
+    return position, rotation

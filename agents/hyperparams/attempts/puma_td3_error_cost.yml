@@ -1,0 +1,24 @@
+# A recipe that was tried; rl-zoo3 format. TD3 with the training-only error_cost slope, a
+# smaller learning rate and a longer budget than puma_td3.yml.
+
+stewart_gym/Puma560Tracking-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 3e-4
+  buffer_size: 300000
+  batch_size: 256
+  learning_starts: 2000
+  train_freq: 1
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.1
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.5
+        leak_time: 2.0
+        randomize_task: true
+        error_cost: 0.08

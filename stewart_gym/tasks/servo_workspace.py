@@ -1,0 +1,48 @@
+"""The pose-tracking task sized for seed 000's desk-size servo platform.
+
+The reference library's defaults are for ~1 m legs; these sizes keep every built-in reference
+inside the 6-RSS platform's reach (about ±15 mm and ±10°), and the ``regulation`` case starts
+tilted as seed 000's does.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from stewart_gym.scenarios import WrenchEvent, WrenchSchedule
+from stewart_gym.tasks.pose_tracking import REGULATION
+from stewart_gym.tasks.references import REFERENCE_NAMES
+
+SERVO_REFERENCE_NAMES: tuple[str, ...] = (REGULATION, *REFERENCE_NAMES)
+
+#: Reference sizes for a desk-size platform.
+SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
+    "step": {"position_offset": (0.01, 0.0, 0.01), "rpy_offset": (0.0, math.radians(3.0), 0.0)},
+    "sine": {"axis": "z", "amplitude": 0.01, "frequency_hz": 0.5},
+    "circle": {"radius": 0.01, "period": 4.0},
+    "rotation": {"amplitudes_rad": (math.radians(5.0),) * 3, "frequencies_hz": (0.25, 0.2, 0.15)},
+    "random": {"max_translation": 0.006, "max_rotation": math.radians(3.0)},
+}
+
+#: Initial orientation of the ``regulation`` task (roll, pitch, yaw), rad. Seed 000's Table 2 row
+#: "Initial orientation, top platform" is empty in our copy; this is our stand-in.
+REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.0))
+
+
+def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
+    """The ``disturbance`` scenario sized for a desk platform of weight ``W`` and radius ``r``.
+
+    - a step load from 2 s to 5 s: force (0.05 W, -0.025 W, -0.04 W) and torque (0, 0.003 W r, 0)
+      (a 50 g weight set 12 mm off centre, and a light sideways push);
+    - a lateral knock at 6 s: 0.5 W for 20 ms (0.12 N s);
+    - a yaw torque impulse at 8 s: 0.007 W r for 50 ms.
+    """
+    w, wr = weight, weight * radius
+    return WrenchSchedule(
+        (
+            WrenchEvent(2.0, 3.0, (0.05 * w, -0.025 * w, -0.04 * w), (0.0, 0.003 * wr, 0.0)),
+            WrenchEvent(6.0, 0.02, (0.0, 0.5 * w, 0.0), (0.0, 0.0, 0.0)),
+            WrenchEvent(8.0, 0.05, (0.0, 0.0, 0.0), (0.0, 0.0, 0.007 * wr)),
+        )
+    )
