@@ -27,8 +27,8 @@ def plot_joint_tracking(trajectory: Trajectory, path: str, title: str = "", join
     (sensor reading) and, when the policy reports one, estimated."""
     plt = _pyplot()
     t = np.asarray(trajectory.time)
-    ref = np.degrees(trajectory.stack("reference_positions"))
-    measured = np.degrees(trajectory.stack("measured_positions"))
+    ref = np.degrees(trajectory.stack("reference_joint_positions"))
+    measured = np.degrees(trajectory.stack("measured_joint_positions"))
     estimates = [p.get("estimated_positions") for p in trajectory.policy_info]
     has_estimate = bool(estimates) and all(e is not None for e in estimates)
     dt = t[1] - t[0] if len(t) > 1 else 0.0
@@ -73,8 +73,8 @@ def plot_isolation(trajectory: Trajectory, path: str, title: str = "") -> None:
 
 def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
     """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response.
-    Joint-space envs (info key ``reference_positions``) get :func:`plot_joint_tracking`."""
-    if trajectory.info and "reference_positions" in trajectory.info[0]:
+    Joint-space envs (info key ``reference_joint_positions``) get :func:`plot_joint_tracking`."""
+    if trajectory.info and "reference_joint_positions" in trajectory.info[0]:
         plot_joint_tracking(trajectory, path, title)
         return
     if trajectory.info and "base_acceleration" in trajectory.info[0]:  # vibration isolation

@@ -8,6 +8,7 @@ import pytest
 
 import stewart_gym  # noqa: F401  (registers the envs)
 from stewart_gym.envs.puma560 import disturbance_torques
+from stewart_gym.info_keys import undocumented
 from stewart_gym.models.puma560 import VALID_LINKS
 from stewart_gym.tasks.joint_references import QuinticMove, default_sines
 
@@ -145,3 +146,31 @@ def test_reference_derivatives_are_consistent(reference) -> None:
         _, qd, qdd = reference.evaluate(t)
         assert np.allclose((q_plus - q_minus) / (2 * h), qd, atol=1e-6)
         assert np.allclose((qd_plus - qd_minus) / (2 * h), qdd, atol=1e-4)
+
+
+def test_info_holds_exactly_the_declared_documented_keys() -> None:
+    env = gym.make(ENV_ID, scenario="noise")
+    base = env.unwrapped
+    _, info = env.reset(seed=0)
+    assert sorted(info) == sorted(base.info_keys)
+    assert undocumented(info) == []
+    _, _, _, _, info = env.step(np.zeros(6, np.float32))
+    assert sorted(info) == sorted(base.info_keys)
+    assert np.array_equal(info["joint_error"], info["joint_positions"] - info["reference_joint_positions"])
+    noise = info["measured_joint_positions"] - info["joint_positions"]
+    assert 0.0 < np.abs(noise).max() < 0.01  # the noise scenario's 1 mrad sensors
+    env.close()
+
+
+def test_tracking_plot_draws_the_joint_panels(tmp_path) -> None:
+    pytest.importorskip("matplotlib")
+    import baselines
+    from stewart_gym.evaluation import run_episode
+    from stewart_gym.plotting import plot_tracking
+
+    env = gym.make(ENV_ID, max_episode_steps=5)
+    trajectory = run_episode(env, baselines.make("zero", env), seed=0).trajectory
+    env.close()
+    path = tmp_path / "joints.png"
+    plot_tracking(trajectory, str(path))  # reads the joint info keys; the pose plot would fail
+    assert path.stat().st_size > 0

@@ -2,80 +2,36 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.base import SimEnv, constructor_keywords
-from stewart_gym.envs.checks import non_negative, one_of, positive
+from stewart_gym.envs.base import constructor_keywords
+from stewart_gym.envs.checks import one_of, positive
+from stewart_gym.envs.joint_env import JointTrackingEnv
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.envs.puma_scenario import (
+    DISTURBANCE_EVENTS,
+    disturbance_torques,
+    puma_scenario,
+    scenario_keywords,
+)
 from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
-from stewart_gym.scenarios import (
-    JointTorqueDisturbance,
-    LinkMassError,
-    SensorNoise,
-    check_scenario,
-    select_scenario,
-)
+from stewart_gym.scenarios import check_scenario
 from stewart_gym.sim.puma_sim import Puma560Sim
-from stewart_gym.tasks.joint_references import (
-    JOINT_REFERENCE_NAMES,
-    JointReference,
-    SetPoint,
-    make_joint_reference,
-)
+from stewart_gym.tasks.joint_layouts import JOINT_BOUNDS, JOINT_LAYOUTS
+from stewart_gym.tasks.joint_references import JointReference
+from stewart_gym.tasks.joint_tracking import JointTrackingTask, check_reference
 from stewart_gym.tasks.layout import observation_box
-from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.validation import ConfigurationError
 
-_REFERENCE_BLOCK = {
-    "reference_positions": slice(12, 18),
-    "reference_velocities": slice(18, 24),
-    "reference_accelerations": slice(24, 30),
-    "position_error": slice(30, 36),
-    "velocity_error": slice(36, 42),
-}
-STATE_LAYOUT: dict[str, slice] = {"positions": slice(0, 6), "velocities": slice(6, 12), **_REFERENCE_BLOCK}
-POSITIONS_LAYOUT: dict[str, slice] = {
-    "positions": slice(0, 6),
-    "reference_positions": slice(6, 12),
-    "reference_velocities": slice(12, 18),
-    "reference_accelerations": slice(18, 24),
-    "position_error": slice(24, 30),
-}
-_BOUNDS = {
-    "positions": 5.0,
-    "velocities": 20.0,
-    "reference_positions": 5.0,
-    "reference_velocities": 10.0,
-    "reference_accelerations": 100.0,
-    "position_error": 10.0,
-    "velocity_error": 30.0,
-}
-#: Observation modes: full measured state, or encoders only (output feedback).
-OBSERVATION_MODES = ("state", "positions")
-#: The ``disturbance`` scenario: joint torques (N m) as (start s, duration s, torques).
-DISTURBANCE_EVENTS: tuple[tuple[float, float, tuple[float, ...]], ...] = (
-    (1.5, 1.0, (4.0, 8.0, 4.0, 0.3, 0.3, 0.3)),  # a load step, about 8 % of the arm's limits
-    (3.0, 0.02, (30.0, 50.0, 25.0, 3.0, 3.0, 3.0)),  # a knock: 20 ms impulse
-)
 _LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
 
 
-def disturbance_torques(t: float) -> np.ndarray:
-    """Total ``disturbance``-scenario joint torque at time ``t``, N m."""
-    total = np.zeros(6)
-    for start, duration, torques in DISTURBANCE_EVENTS:
-        if start <= t < start + duration:
-            total += torques
-    return total
-
-
-class Puma560TrackingEnv(SimEnv, EzPickle):
+class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
     """Joint regulation and tracking with a PUMA 560 driven by its six joint torques (seed 004).
 
     ## Description
@@ -165,25 +121,17 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
       for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
     - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
       ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
+    - v0 (info vocabulary): the info keys of :mod:`stewart_gym.info_keys` (``measured_positions``,
+      ``reference_positions``, ``reference_velocities`` are now ``measured_joint_positions``,
+      ``reference_joint_positions``, ``reference_joint_velocities``); observation blocks unchanged.
     """
 
     env_name = "Puma560Tracking-v0"
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = ("rmse_joint_mrad", "joint RMSE, mrad")
-    reset_option_names = ("reference", "initial_position", "initial_velocity")
-    reward_terms = ("reward_alive", "reward_tracking", "reward_effort")
-    #: constructor keywords that make every episode a seeded random task (used for training)
-    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
-    table_metrics: tuple[str, ...] = (
-        "rmse_joint_mrad",
-        "max_joint_error_mrad",
-        "rmse_q1_mrad",
-        "rmse_q2_mrad",
-        "rmse_q3_mrad",
-        "rms_torque_nm",
-        "peak_torque_nm",
-        "failure_rate",
-        "return",
+    info_keys: ClassVar[tuple[str, ...]] = (
+        *JointTrackingEnv.info_keys,
+        "joint_torques",
+        "joint_positions",
+        "joint_velocities",
     )
 
     @typed_keywords
@@ -209,76 +157,47 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
         check_scenario(scenario)
-        if observation not in OBSERVATION_MODES:
-            raise ConfigurationError(
-                f"observation must be one of {', '.join(OBSERVATION_MODES)}; got {observation!r}"
-            )
+        one_of("observation", observation, tuple(JOINT_LAYOUTS))
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
-        if isinstance(reference, str) and reference not in JOINT_REFERENCE_NAMES:
-            raise ConfigurationError(
-                f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
-            )
-        if velocity_noise is None:
-            velocity_noise = math.sqrt(2.0) * position_noise / control_dt if control_dt > 0 else 0.0
-        for name, value, low in (
-            ("mass_error", mass_error, -0.9),
-            ("payload_mass", payload_mass, 0.0),
-            ("position_noise", position_noise, 0.0),
-            ("velocity_noise", velocity_noise, 0.0),
-        ):
-            non_negative(name, value, low)
+        check_reference(reference)
+        velocity_noise = scenario_keywords(
+            mass_error, payload_mass, position_noise, velocity_noise, control_dt
+        )
         positive("max_joint_velocity", max_joint_velocity)
         positive("max_joint_error", max_joint_error)
         perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
         self.observation_mode = observation
-        self.observation_layout = STATE_LAYOUT if self.observation_mode == "state" else POSITIONS_LAYOUT
-        self.observation_space = observation_box(self.observation_layout, _BOUNDS)
+        self.observation_layout = JOINT_LAYOUTS[observation]
+        self.observation_space = observation_box(self.observation_layout, JOINT_BOUNDS)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
         self.position_noise = float(position_noise)  # the sensors' standard deviations (baselines
         self.velocity_noise = float(velocity_noise)  # size their filters from them)
         self.max_joint_velocity = float(max_joint_velocity)
         self.max_joint_error = float(max_joint_error)
-        self._default_reference = reference
-        chosen = select_scenario(
-            scenario,
-            disturbance=JointTorqueDisturbance(disturbance_torques),
-            truth=LinkMassError(mass_error, payload_mass, scale=perturbations.mass_scale),
-            noise=SensorNoise((("positions", position_noise, 6), ("velocities", velocity_noise, 6))),
-            **perturbations.scenario_levels(),
+        self.task = JointTrackingTask(
+            model.home_position, model.joint_limits, self.max_joint_error, self.max_joint_velocity
         )
-        truth = chosen.truth
-        if truth is None and perturbations.mass_scale != 1.0:  # the nominal arm, scaled, no payload
-            truth = LinkMassError(0.0, 0.0, scale=perturbations.mass_scale)
-        urdf = None if truth is None else truth.urdf()
+        self._default_reference = reference
+        chosen, urdf = puma_scenario(
+            scenario, perturbations, mass_error, payload_mass, position_noise, velocity_noise
+        )
         sim = Puma560Sim(model, urdf, gui=render_mode == "human")
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._limit = model.torque_limit
-        #: info key -> the error norm at which an episode terminates (failure-aware metrics)
-        self.failure_bounds = {"joint_error": self.max_joint_error}
+        self.failure_bounds = self.task.failure_bounds
         self._low = model.joint_limits[:, 0] + _LIMIT_MARGIN
         self._high = model.joint_limits[:, 1] - _LIMIT_MARGIN
         self._obs_low = self.observation_space.low
         self._obs_high = self.observation_space.high
-        self.reference: JointReference | None = None
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        reference = options.get("reference", self._default_reference)
-        home = self.model.home_position
-        if isinstance(reference, JointReference):
-            self.reference = reference
-        elif isinstance(reference, str) and reference in JOINT_REFERENCE_NAMES:
-            self.reference = make_joint_reference(reference, home, self.model.joint_limits, self.np_random)
-        else:
-            raise ConfigurationError(
-                f"reference must be one of {', '.join(JOINT_REFERENCE_NAMES)}; got {reference!r}"
-            )
-        q_d, qd_d, _ = self.reference.evaluate(0.0)
-        default_q, default_qd = (home, np.zeros(6)) if isinstance(self.reference, SetPoint) else (q_d, qd_d)
-        q = self._option(options, "initial_position", default_q)
-        qd = self._option(options, "initial_velocity", default_qd)
+        self.reference = self.task.reference(
+            options.get("reference", self._default_reference), self.np_random
+        )
+        q, qd = self.task.initial_state(self.reference, options)
         if np.any(q <= self._low) or np.any(q >= self._high):
             raise ConfigurationError(f"initial_position {np.round(q, 4)} is outside the joint limits")
         if np.any(np.abs(qd) > self.max_joint_velocity):
@@ -286,15 +205,6 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
                 f"initial_velocity {qd} exceeds max_joint_velocity {self.max_joint_velocity}"
             )
         self.sim.reset(q, qd)
-
-    @staticmethod
-    def _option(options: dict[str, Any], name: str, default: np.ndarray) -> np.ndarray:
-        if name not in options:
-            return np.array(default, dtype=float)
-        value = np.asarray(options[name], dtype=float)
-        if value.shape != (6,) or not np.all(np.isfinite(value)):
-            raise ConfigurationError(f"{name} must be 6 finite values, got {options[name]!r}")
-        return value.copy()
 
     def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u * self._limit, self.substeps)
@@ -306,54 +216,33 @@ class Puma560TrackingEnv(SimEnv, EzPickle):
     # ------------------------------------------------------------------ internals
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
-        q_d, qd_d, qdd_d = self.reference.evaluate(self.time)
+        sample = self.reference.evaluate(self.time)
         state = self.sim.state
         q, qd = state.joint_positions, state.joint_velocities
         q_meas, qd_meas = q, qd
         if self.scenario.noise is not None:
             noise = self.scenario.noise.draw(self.np_random)
-            q_meas = q + noise["positions"]
-            qd_meas = qd + noise["velocities"]
+            q_meas, qd_meas = q + noise["positions"], qd + noise["velocities"]
         layout = self.observation_layout
         obs = np.empty(self._observation_size, dtype=np.float64)
         obs[layout["positions"]] = q_meas
-        obs[layout["reference_positions"]] = q_d
-        obs[layout["reference_velocities"]] = qd_d
-        obs[layout["reference_accelerations"]] = qdd_d
-        obs[layout["position_error"]] = q_d - q_meas
-        if self.observation_mode == "state":
+        if "velocities" in layout:
             obs[layout["velocities"]] = qd_meas
-            obs[layout["velocity_error"]] = qd_d - qd_meas
-        error = q - q_d
-        error_norm = math.sqrt(float(error @ error))
-        termination = None
-        if not (
-            math.isfinite(float(obs.sum())) and math.isfinite(error_norm) and math.isfinite(float(qd.sum()))
-        ):
-            termination = "divergence"
-        elif (
-            float(np.abs(qd).max()) > self.max_joint_velocity
-            or float(np.abs(error).max()) > self.max_joint_error
-        ):
-            termination = "divergence"
-        elif np.any(q <= self._low) or np.any(q >= self._high):
+        self.task.write_observation(obs, layout, sample, q_meas, qd_meas)
+        errors = self.task.errors(q, sample[0])
+        termination = "divergence" if self.task.diverged(errors, qd, obs) else None
+        if termination is None and (np.any(q <= self._low) or np.any(q >= self._high)):
             termination = "joint_limit"
         obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
-        info = {
+        return obs, {
             "time": self.time,
-            "reward_alive": ALIVE_BONUS,
-            "reward_tracking": two_kernel(error_norm, 0.5, 0.02),
-            "reward_effort": -0.05 * float(u @ u) / 6.0,
+            **self.task.reward_terms(errors.norm, u),
             "termination": termination,
-            "joint_error": error,
+            **self.task.info(errors, sample, q_meas),
             "joint_torques": u * self._limit,
             "joint_positions": q.copy(),
             "joint_velocities": qd.copy(),
-            "measured_positions": np.array(q_meas, dtype=float),
-            "reference_positions": q_d,
-            "reference_velocities": qd_d,
         }
-        return obs, info
 
 
 __all__ = ["DISTURBANCE_EVENTS", "TORQUE_LIMITS", "Puma560TrackingEnv", "disturbance_torques"]

@@ -1,0 +1,77 @@
+"""The scenarios of ``Puma560Tracking-v0``: its disturbance loads, mass errors and sensor noise,
+from the env's keywords (see the env's docstring for the figures)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.scenarios import (
+    JointTorqueDisturbance,
+    LinkMassError,
+    Scenario,
+    SensorNoise,
+    select_scenario,
+)
+from stewart_gym.validation import non_negative
+
+#: The ``disturbance`` scenario: joint torques (N m) as (start s, duration s, torques).
+DISTURBANCE_EVENTS: tuple[tuple[float, float, tuple[float, ...]], ...] = (
+    (1.5, 1.0, (4.0, 8.0, 4.0, 0.3, 0.3, 0.3)),  # a load step, about 8 % of the arm's limits
+    (3.0, 0.02, (30.0, 50.0, 25.0, 3.0, 3.0, 3.0)),  # a knock: 20 ms impulse
+)
+
+
+def disturbance_torques(t: float) -> np.ndarray:
+    """Total ``disturbance``-scenario joint torque at time ``t``, N m."""
+    total = np.zeros(6)
+    for start, duration, torques in DISTURBANCE_EVENTS:
+        if start <= t < start + duration:
+            total += torques
+    return total
+
+
+def scenario_keywords(
+    mass_error: float,
+    payload_mass: float,
+    position_noise: float,
+    velocity_noise: float | None,
+    control_dt: float,
+) -> float:
+    """Check the scenario keywords (``ConfigurationError`` naming the keyword) and return the rate
+    noise, rad/s: ``velocity_noise``, or by default √2·position_noise/control_dt (the noise of a
+    rate differenced from two encoder readings one control step apart)."""
+    if velocity_noise is None:
+        velocity_noise = math.sqrt(2.0) * position_noise / control_dt if control_dt > 0 else 0.0
+    for name, value, low in (
+        ("mass_error", mass_error, -0.9),
+        ("payload_mass", payload_mass, 0.0),
+        ("position_noise", position_noise, 0.0),
+        ("velocity_noise", velocity_noise, 0.0),
+    ):
+        non_negative(name, value, low)
+    return velocity_noise
+
+
+def puma_scenario(
+    name: str,
+    perturbations: Perturbations,
+    mass_error: float,
+    payload_mass: float,
+    position_noise: float,
+    velocity_noise: float,
+) -> tuple[Scenario, str | None]:
+    """The scenario ``name`` and the URDF text of its simulated arm (None: the nominal arm)."""
+    chosen = select_scenario(
+        name,
+        disturbance=JointTorqueDisturbance(disturbance_torques),
+        truth=LinkMassError(mass_error, payload_mass, scale=perturbations.mass_scale),
+        noise=SensorNoise((("positions", position_noise, 6), ("velocities", velocity_noise, 6))),
+        **perturbations.scenario_levels(),
+    )
+    truth = chosen.truth
+    if truth is None and perturbations.mass_scale != 1.0:  # the nominal arm, scaled, no payload
+        truth = LinkMassError(0.0, 0.0, scale=perturbations.mass_scale)
+    return chosen, None if truth is None else truth.urdf()
