@@ -174,7 +174,7 @@ def test_control_delay_applies_the_action_sent_that_many_steps_before(env_id: st
     np.testing.assert_array_equal(delayed_effort, plain_effort)
 
 
-@pytest.mark.parametrize("env_id", sorted(set(stewart_gym.ENV_IDS) - {"stewart_gym/StewartPosture-v0"}))
+@pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
 def test_actuator_lag_applies_the_lagged_command(env_id: str) -> None:
     tau, steps = 0.02, 25
     rng = np.random.default_rng(1)

@@ -27,6 +27,8 @@ import numpy as np
 
 from stewart_gym.envs.action_channel import ActionChannel
 from stewart_gym.envs.checks import check_open, normalized_action, reset_options
+from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.scenarios import Scenario
 
 Observation = tuple[np.ndarray, dict[str, Any]]
@@ -34,8 +36,10 @@ Observation = tuple[np.ndarray, dict[str, Any]]
 
 def constructor_keywords(arguments: dict[str, Any]) -> dict[str, Any]:
     """The constructor's arguments from its ``locals()`` taken on its first line, for
-    ``EzPickle.__init__(self, **constructor_keywords(locals()))`` (pickling by keyword)."""
-    return {name: value for name, value in arguments.items() if name not in ("self", "__class__")}
+    ``EzPickle.__init__(self, **constructor_keywords(locals()))`` (pickling by keyword); the
+    ``**robustness`` keywords an env passes on to :class:`SimEnv` are flattened in."""
+    keywords = {n: v for n, v in arguments.items() if n not in ("self", "__class__", "robustness")}
+    return {**keywords, **arguments.get("robustness", {})}
 
 
 class SimEnv(gym.Env):
@@ -68,6 +72,22 @@ class SimEnv(gym.Env):
         for term in cls.reward_terms:
             if not term.startswith("reward_"):
                 raise TypeError(f"{cls.__name__}.reward_terms: {term!r} does not start with 'reward_'")
+
+    @typed_keywords
+    def __init__(
+        self,
+        mass_scale: float = 1.0,
+        noise_scale: float | None = None,
+        disturbance_scale: float | None = None,
+        actuator_lag: float = 0.0,
+        control_delay: int = 0,
+    ) -> None:
+        """Take the robustness keywords every env has (:mod:`stewart_gym.envs.perturbations`);
+        an env's constructor passes its ``**robustness`` here first, so they are checked before
+        anything is built, and reads them back as ``self.perturbations``."""
+        self.perturbations = Perturbations(
+            mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay
+        )
 
     # ------------------------------------------------------------------ hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:

@@ -12,7 +12,6 @@ from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import one_of, positive
 from stewart_gym.envs.joint_env import JointTrackingEnv
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.envs.puma_scenario import (
     DISTURBANCE_EVENTS,
     disturbance_torques,
@@ -149,13 +148,11 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         max_joint_velocity: float = 10.0,
         max_joint_error: float = 1.0,
         render_mode: str | None = None,
-        mass_scale: float = 1.0,
-        noise_scale: float | None = None,
-        disturbance_scale: float | None = None,
-        actuator_lag: float = 0.0,
-        control_delay: int = 0,
+        **robustness: Any,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
+        super().__init__(**robustness)
+        perturbations = self.perturbations
         check_scenario(scenario)
         one_of("observation", observation, tuple(JOINT_LAYOUTS))
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
@@ -165,7 +162,6 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         )
         positive("max_joint_velocity", max_joint_velocity)
         positive("max_joint_error", max_joint_error)
-        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
         self.observation_mode = observation
         self.observation_layout = JOINT_LAYOUTS[observation]

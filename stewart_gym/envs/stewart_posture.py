@@ -15,14 +15,12 @@ from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import non_negative, vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_sensing import LegSensorPose
-from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS, Perturbations
+from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
-from stewart_gym.scenarios import (
-    platform_disturbance,
-)
+from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
@@ -109,8 +107,9 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     ## Robustness keywords
     ``mass_scale`` (1: × the simulated platform mass and inertia, on top of ``uncertainty``),
     ``noise_scale`` and ``disturbance_scale`` (None: the scenario's own levels),
-    ``actuator_time_constant`` (the legs' own lag, s, at the physics rate) and ``control_delay``
-    (0 control steps), swept by ``stewart-gym robustness`` (table in
+    ``actuator_time_constant`` (the legs' own lag, s, at the physics rate; what the sweep's
+    actuator lag sets), ``actuator_lag`` (0 s, a first-order lag on the command at the control
+    rate) and ``control_delay`` (0 control steps), swept by ``stewart-gym robustness`` (table in
     :mod:`stewart_gym.envs.perturbations`). Every default leaves the env as it was; the effort
     term and efforts are those of the applied action.
 
@@ -125,7 +124,8 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
       ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
       for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
     - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
-      ``disturbance_scale``, ``control_delay``); at their defaults no figure moves.
+      ``disturbance_scale``, ``control_delay``; ``actuator_lag`` since the recomposition, which
+      gave every env the same ones); at their defaults no figure moves.
     """
 
     env_name = "StewartPosture-v0"
@@ -157,12 +157,11 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         leg_rate_noise: float = 2e-3,
         render_mode: str | None = None,
         reference_kwargs: dict[str, Any] | None = None,
-        mass_scale: float = 1.0,
-        noise_scale: float | None = None,
-        disturbance_scale: float | None = None,
-        control_delay: int = 0,
+        **robustness: Any,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
+        super().__init__(**robustness)
+        perturbations = self.perturbations
         keywords = (render_mode, mass_error, solver_iterations)
         self._check_choices(
             scenario, observation, ("pose", "leg_lengths"), reference, REFERENCE_NAMES, keywords
@@ -174,7 +173,6 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             ("actuator_time_constant", actuator_time_constant),
         ):
             non_negative(name, value)
-        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, 0.0, control_delay)
         model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,

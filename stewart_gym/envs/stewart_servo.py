@@ -13,7 +13,6 @@ from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import positive, vector_option
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.envs.servo_limits import LinkageLimits
 from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so3_exp
@@ -162,18 +161,15 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         angular_velocity_noise: float = 0.02,
         servo_angle_noise: float = math.radians(0.2),
         servo_rate_noise: float = 0.05,
-        mass_scale: float = 1.0,
-        noise_scale: float | None = None,
-        disturbance_scale: float | None = None,
-        actuator_lag: float = 0.0,
-        control_delay: int = 0,
+        **robustness: Any,
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
+        super().__init__(**robustness)
+        perturbations = self.perturbations
         modes, keywords = ("pose", "servo_angles"), (render_mode, mass_error, solver_iterations)
         self._check_choices(scenario, observation, modes, reference, SERVO_REFERENCE_NAMES, keywords)
         one_of("action_mode", action_mode, ACTION_MODES)
         positive("gap_tolerance", gap_tolerance)
-        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
         model = ServoPlatformModel(
             geometry=RSSGeometry.seed000_hobby(),
