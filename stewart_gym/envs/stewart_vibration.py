@@ -10,68 +10,25 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.base import SimEnv, constructor_keywords
-from stewart_gym.envs.checks import (
-    common_keywords,
-    non_negative,
-    one_of,
-    positive,
-    vector_option,
-)
+from stewart_gym.envs.base import constructor_keywords
+from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.isolation_env import IsolationEnv
+from stewart_gym.envs.isolator_scenario import isolator_scenario, sensor_noise
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
-from stewart_gym.scenarios import (
-    MassScale,
-    SensorNoise,
-    WrenchDisturbance,
-    WrenchEvent,
-    WrenchSchedule,
-    check_scenario,
-    select_scenario,
-)
+from stewart_gym.scenarios import check_scenario
 from stewart_gym.sim.isolator_sim import IsolatorSim
-from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
+from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
 from stewart_gym.tasks.layout import observation_box
-from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.tasks.rewards import ALIVE_BONUS
 
-_BOUNDS = {
-    "leg_forces": 5000.0,
-    "payload_acceleration": 2000.0,
-    "payload_angular_velocity": 100.0,
-    "leg_deformations": 0.05,
-}
-_LAYOUTS = {
-    "forces": {
-        "leg_forces": slice(0, 6),
-        "payload_acceleration": slice(6, 9),
-        "payload_angular_velocity": slice(9, 12),
-    },
-}
-_LAYOUTS["forces_deformations"] = {**_LAYOUTS["forces"], "leg_deformations": slice(12, 18)}
-_OPTION_LIMITS = {
-    "initial_position": 0.005,
-    "initial_rpy": 0.05,
-    "initial_velocity": 1.0,
-    "initial_angular_velocity": 10.0,
-}
+#: the largest gap of a payload joint before the episode ends (``"loop_closure"``), m
+LOOP_CLOSURE_LIMIT = 1e-3
 
 
-def payload_pulses(weight: float) -> WrenchSchedule:
-    """``disturbance`` scenario: force pulses on the payload, scaled by its weight W: 2 W up for
-    5 ms at 0.1 s, 1 W along x for 5 ms at 0.25 s, 0.05 W m about z for 10 ms at 0.35 s."""
-    return WrenchSchedule(
-        (
-            WrenchEvent(0.1, 0.005, (0.0, 0.0, 2.0 * weight), (0.0, 0.0, 0.0)),
-            WrenchEvent(0.25, 0.005, (weight, 0.0, 0.0), (0.0, 0.0, 0.0)),
-            WrenchEvent(0.35, 0.01, (0.0, 0.0, 0.0), (0.0, 0.0, 0.05 * weight)),
-        )
-    )
-
-
-class StewartVibrationEnv(SimEnv, EzPickle):
+class StewartVibrationEnv(IsolationEnv, EzPickle):
     """Active vibration isolation of a payload on a hexapod whose base shakes (seed 003).
 
     ## Description
@@ -132,7 +89,8 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     ``uncertainty`` payload is 20 % heavier, inertia alike), ``force_noise`` (0.5 N),
     ``acceleration_noise`` (0.05 m/s²), ``gyro_noise`` (0.002 rad/s), ``solver_iterations`` (30),
     ``render_mode``. Any other keyword raises ``TypeError``. Scenarios: ``disturbance`` adds force
-    pulses on the payload (:func:`payload_pulses`), ``noise`` adds Gaussian sensor noise.
+    pulses on the payload (:func:`~stewart_gym.envs.isolator_scenario.payload_pulses`), ``noise`` adds
+    Gaussian sensor noise.
 
     ## Robustness keywords
     Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
@@ -162,34 +120,16 @@ class StewartVibrationEnv(SimEnv, EzPickle):
       ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
     """
 
-    #: info key -> the per-step value at which a failed episode's missing steps are counted
-    #: (failure-aware metrics): a payload acceleration of norm 50 m/s², 100x the excitation
-    failure_bounds: ClassVar[dict[str, float]] = {"isolation_accelerations": 50.0}
-
     #: The springs carry the payload: a zero-action episode runs to truncation.
     zero_action_is_stable: ClassVar[bool] = True
-    #: Constructor keywords that make each episode a seeded random task (contract tests).
-    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"excitation": "random"}
-    #: ``stewart-gym compare`` reports ``reduction_vs_passive_db`` = 20 log10(passive / policy) of
-    #: this metric, episode by episode (same seeds, same excitation).
-    reference_policy: ClassVar[tuple[str, str]] = ("passive", "rms_payload_acceleration_mps2")
-
-    reset_option_names = ("excitation", "axis", *_OPTION_LIMITS)
-    reward_terms = ("reward_alive", "reward_linear", "reward_angular", "reward_effort")
     env_name = "StewartVibration-v0"
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = (
-        "rms_payload_acceleration_mps2",
-        "RMS payload acceleration, m/s²",
-    )
-    table_metrics = (
-        "rms_payload_acceleration_mps2",
-        "reduction_vs_passive_db",
-        "isolation_db",
-        "peak_force_n",
-        "rms_force_n",
-        "failure_rate",
-    )
+    #: the keys of every ``info`` this env returns (:mod:`stewart_gym.info_keys`)
+    info_keys: ClassVar[tuple[str, ...]] = (
+        "time", "reward_alive", "reward_linear", "reward_angular", "reward_effort", "termination",
+        "leg_forces", "sensor_forces", "leg_deformations", "payload_acceleration", "base_acceleration",
+        "isolation_accelerations", "payload_angular_velocity", "payload_offset", "payload_rpy",
+        "loop_closure_gap",
+    )  # fmt: skip
 
     @typed_keywords
     def __init__(
@@ -219,22 +159,11 @@ class StewartVibrationEnv(SimEnv, EzPickle):
     ) -> None:
         EzPickle.__init__(self, **constructor_keywords(locals()))
         check_scenario(scenario)
-        if observation not in _LAYOUTS:
-            raise ConfigurationError(f"observation must be one of {', '.join(_LAYOUTS)}; got {observation!r}")
-        one_of("excitation", excitation, EXCITATION_NAMES)
-        one_of("axis", axis, AXIS_NAMES)
-        for name, value in (
-            ("excitation_level", excitation_level),
-            ("sine_frequency", sine_frequency),
-            ("leg_stroke", leg_stroke),
-        ):
-            positive(name, value)
-        for name, value in (
-            ("force_noise", force_noise),
-            ("acceleration_noise", acceleration_noise),
-            ("gyro_noise", gyro_noise),
-        ):
-            non_negative(name, value)
+        self.observation_mode = observation
+        self.observation_layout = sensor_layout(observation)
+        self.task = IsolationTask(excitation, axis, float(excitation_level), float(sine_frequency))
+        self.leg_stroke = positive("leg_stroke", leg_stroke)
+        noise = sensor_noise(force_noise, acceleration_noise, gyro_noise)
         common_keywords(render_mode, mass_error, solver_iterations)
         perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         positive("physics_dt", physics_dt)
@@ -245,29 +174,13 @@ class StewartVibrationEnv(SimEnv, EzPickle):
             control_dt=float(control_dt),
             physics_dt=float(physics_dt),
         )
-        self.observation_mode = observation
-        self.observation_layout = _LAYOUTS[observation]
-        self.observation_space = observation_box(self.observation_layout, _BOUNDS)
+        self.observation_space = observation_box(self.observation_layout, SENSOR_BOUNDS)
         self._obs_low = self.observation_space.low.astype(np.float64)
         self._obs_high = self.observation_space.high.astype(np.float64)
+        self._raw = np.zeros(self._obs_low.shape)  # the unclipped float64 observation
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
         self.render_mode = render_mode
-        self._default_excitation, self._default_axis = excitation, axis
-        self._level, self._sine_frequency = float(excitation_level), float(sine_frequency)
-        self.leg_stroke = float(leg_stroke)
-        chosen = select_scenario(
-            scenario,
-            disturbance=WrenchDisturbance(payload_pulses(model.payload.mass * model.gravity)),
-            truth=MassScale(1.0 + mass_error),
-            noise=SensorNoise(
-                (
-                    ("leg_forces", force_noise, 6),
-                    ("payload_acceleration", acceleration_noise, 3),
-                    ("payload_angular_velocity", gyro_noise, 3),
-                )
-            ),
-            **perturbations.scenario_levels(),
-        )
+        chosen = isolator_scenario(scenario, model, mass_error, noise, perturbations.scenario_levels())
         scale = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
         sim = IsolatorSim(
             model,
@@ -276,104 +189,59 @@ class StewartVibrationEnv(SimEnv, EzPickle):
             gui=render_mode == "human",
         )
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
-        self.excitation: BaseExcitation | None = None
-
-    def _make_excitation(self, name: str, axis: str) -> BaseExcitation:
-        params: dict[str, float] = {}
-        if name == "random":
-            params = {"rms": self._level}
-        elif name == "sine":
-            params = {"amplitude": self._level, "frequency": self._sine_frequency}
-        return make_excitation(name, axis, rng=self.np_random, **params)
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        chosen = options.get("excitation", self._default_excitation)
-        if isinstance(chosen, BaseExcitation):
-            excitation = chosen
-        else:
-            one_of("excitation", chosen, EXCITATION_NAMES)
-            axis = one_of("axis", options.get("axis", self._default_axis), AXIS_NAMES)
-            excitation = self._make_excitation(str(chosen), str(axis))
-        values = {name: vector_option(options, name, None) for name in _OPTION_LIMITS}
-        home = self.model.home_position
-        if values["initial_position"] is not None:
-            values["initial_position"] = values["initial_position"] - home
-        for name, limit in _OPTION_LIMITS.items():
-            value = values[name]
-            if value is not None and np.abs(value).max() > limit:
-                raise ConfigurationError(
-                    f"{name} must stay within {limit} of home/rest, got {options[name]!r}"
-                )
-        rpy = values["initial_rpy"]
+        excitation = self.task.base_excitation(options, self.np_random)
+        start = {name: vector_option(options, name, None) for name in START_LIMITS}
+        if start["initial_position"] is not None:
+            start["initial_position"] = start["initial_position"] - self.model.home_position
+        self.task.check_start(start, options)
+        rpy = start["initial_rpy"]
         self.excitation = excitation
         self.sim.reset(
             excitation,
-            values["initial_position"],
+            start["initial_position"],
             None if rpy is None else rpy_to_matrix(*rpy),
-            values["initial_velocity"],
-            values["initial_angular_velocity"],
+            start["initial_velocity"],
+            start["initial_angular_velocity"],
         )
         self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
 
     def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u * self.model.force_limit, self.substeps)
 
-    def hold_action(self) -> np.ndarray:
-        """The passive action (zero actuator force): the springs hold the payload."""
-        return np.zeros(6, dtype=np.float32)
-
-    # ------------------------------------------------------------------ internals
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        sim = self.sim
-        state = sim.state
-        forces = state.leg_forces
-        acceleration = state.payload_acceleration
-        rate = state.payload_angular_velocity
-        deformation = state.leg_deformations
-        angular_acceleration = state.payload_angular_acceleration
-        base_acceleration = state.base_acceleration
-        measured = [forces, acceleration, rate]
-        if self.scenario.noise is not None:
-            noise = self.scenario.noise.draw(self.np_random)
-            measured = [forces + noise["leg_forces"], acceleration + noise["payload_acceleration"],
-                        rate + noise["payload_angular_velocity"]]  # fmt: skip
-        obs = np.concatenate(
-            [*measured, deformation] if self.observation_mode == "forces_deformations" else measured
-        )
-        offset, rotation = state.payload_offset, state.payload_rotation
-        gap = float(sim.loop_closure_gaps().max())
-        finite = bool(np.isfinite(obs).all()) and math.isfinite(gap)
+        state, noise = self.sim.state, self.scenario.noise
+        draw = None if noise is None else noise.draw(self.np_random)
+        layout, low, high = self.observation_layout, self._obs_low, self._obs_high
+        obs, finite = self.task.observation(self._raw, layout, state, draw, low, high)
+        gap = float(self.sim.loop_closure_gaps().max())
+        deformation, offset = state.leg_deformations, state.payload_offset
         termination = None
-        if not finite or float(offset @ offset) > 0.05**2:
+        if self.task.diverged(finite and math.isfinite(gap), offset):
             termination = "divergence"
         elif max(deformation.max(), -deformation.min()) > self.leg_stroke:
             termination = "stroke_limit"
-        elif gap > 1e-3:
+        elif gap > LOOP_CLOSURE_LIMIT:
             termination = "loop_closure"
-        if not finite:
-            obs = np.nan_to_num(obs)
-        obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
-        a_sq = float(acceleration @ acceleration)
-        alpha_sq = float(angular_acceleration @ angular_acceleration)
-        a_norm = math.sqrt(a_sq) if math.isfinite(a_sq) else 1e6
-        alpha = math.sqrt(alpha_sq) if math.isfinite(alpha_sq) else 1e6
-        info = {
+        acceleration, base_acceleration = state.payload_acceleration, state.base_acceleration
+        linear, angular, effort = self.task.reward_terms(acceleration, state.payload_angular_acceleration, u)
+        return obs, {
             "time": self.time,
             "reward_alive": ALIVE_BONUS,
-            "reward_linear": two_kernel(a_norm, 1.0, 0.1),
-            "reward_angular": 0.5 * two_kernel(0.1 * alpha, 1.0, 0.1),
-            "reward_effort": -0.01 * float(u @ u) / 6.0,
+            "reward_linear": linear,
+            "reward_angular": angular,
+            "reward_effort": effort,
             "termination": termination,
             "leg_forces": u * self.model.force_limit,
-            "sensor_forces": forces,
+            "sensor_forces": state.leg_forces,
             "leg_deformations": deformation,
             "payload_acceleration": acceleration,
             "base_acceleration": base_acceleration,
             "isolation_accelerations": np.concatenate((acceleration, base_acceleration)),
-            "payload_angular_velocity": rate,
+            "payload_angular_velocity": state.payload_angular_velocity,
             "payload_offset": offset,
-            "payload_rpy": matrix_to_rpy(rotation),
+            "payload_rpy": matrix_to_rpy(state.payload_rotation),
             "loop_closure_gap": gap,
         }
-        return obs, info

@@ -1,0 +1,42 @@
+"""``IsolationEnv``: the base of the envs whose task is vibration isolation."""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+from stewart_gym.envs.base import SimEnv
+from stewart_gym.tasks.excitation import BaseExcitation
+from stewart_gym.tasks.isolation import ISOLATION_RESET_OPTIONS, ISOLATION_REWARD_TERMS, IsolationTask
+
+
+class IsolationEnv(SimEnv):
+    """A :class:`~stewart_gym.envs.base.SimEnv` whose task is an
+    :class:`~stewart_gym.tasks.isolation.IsolationTask` (``self.task``): its reset options, reward
+    terms, seeded random task, failure bound and metrics, and the episode's excitation
+    (``self.excitation``, the current ``BaseExcitation`` after a reset)."""
+
+    reset_option_names = ISOLATION_RESET_OPTIONS
+    reward_terms = ISOLATION_REWARD_TERMS
+    #: Constructor keywords that make each episode a seeded random task (contract tests).
+    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"excitation": "random"}
+    #: info key -> the per-step value at which a failed episode's missing steps are counted
+    #: (failure-aware metrics): a payload acceleration of norm 50 m/s², 100x the excitation
+    failure_bounds: ClassVar[dict[str, float]] = {"isolation_accelerations": 50.0}
+    #: ``stewart-gym compare`` reports ``reduction_vs_passive_db`` = 20 log10(passive / policy) of
+    #: this metric, episode by episode (same seeds, same excitation).
+    reference_policy: ClassVar[tuple[str, str]] = ("passive", "rms_payload_acceleration_mps2")
+    #: the failure-aware metric a robustness sweep reports (and its label)
+    main_metric: ClassVar[tuple[str, str]] = (
+        "rms_payload_acceleration_mps2",
+        "RMS payload acceleration, m/s²",
+    )
+    table_metrics = (
+        "rms_payload_acceleration_mps2",
+        "reduction_vs_passive_db",
+        "isolation_db",
+        "peak_force_n",
+        "rms_force_n",
+        "failure_rate",
+    )
+    task: IsolationTask
+    excitation: BaseExcitation | None = None

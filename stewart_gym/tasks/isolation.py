@@ -1,0 +1,189 @@
+"""The vibration-isolation task: keep a payload still while the base under it shakes (seed 003).
+
+The task knows what is asked of the isolator, not how the mechanism does it: which base
+excitation an episode follows (:mod:`stewart_gym.tasks.excitation`) and how strong it is, the
+sensor blocks of the observation (written through the env's observation layout), the reward terms
+on the payload's accelerations and on the effort, how far the starting state may be from rest,
+and the payload drift past which an episode has diverged. Mechanism limits (leg stroke, loop
+closure) stay with the env.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from stewart_gym.models.rotations import FloatArray
+from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
+from stewart_gym.tasks.rewards import two_kernel
+from stewart_gym.validation import ConfigurationError, one_of, positive
+
+#: The reward terms of an isolation env, in the order they are summed.
+ISOLATION_REWARD_TERMS: tuple[str, ...] = (
+    "reward_alive",
+    "reward_linear",
+    "reward_angular",
+    "reward_effort",
+)
+#: The largest start offset from rest of each initial-state reset option (m, rad, m/s, rad/s).
+START_LIMITS: dict[str, float] = {
+    "initial_position": 0.005,
+    "initial_rpy": 0.05,
+    "initial_velocity": 1.0,
+    "initial_angular_velocity": 10.0,
+}
+#: The reset options of an isolation env: the excitation (a name or a ``BaseExcitation``), its
+#: axis, and the initial state.
+ISOLATION_RESET_OPTIONS: tuple[str, ...] = ("excitation", "axis", *START_LIMITS)
+
+#: Sensor-block bounds: leg forces N, payload acceleration m/s², angular rate rad/s, deformation m.
+SENSOR_BOUNDS: dict[str, float] = {
+    "leg_forces": 5000.0,
+    "payload_acceleration": 2000.0,
+    "payload_angular_velocity": 100.0,
+    "leg_deformations": 0.05,
+}
+_FORCES_LAYOUT: dict[str, slice] = {
+    "leg_forces": slice(0, 6),
+    "payload_acceleration": slice(6, 9),
+    "payload_angular_velocity": slice(9, 12),
+}
+#: Observation layouts by ``observation`` keyword; each block is named after the sensor state
+#: field it holds (:class:`~stewart_gym.sim.isolator_sim.IsolatorState`).
+SENSOR_LAYOUTS: dict[str, dict[str, slice]] = {
+    "forces": _FORCES_LAYOUT,
+    "forces_deformations": {**_FORCES_LAYOUT, "leg_deformations": slice(12, 18)},
+}
+
+
+def sensor_layout(observation: str) -> dict[str, slice]:
+    """A copy of the layout of the ``observation`` mode; ``ConfigurationError`` for an unknown one."""
+    if observation not in SENSOR_LAYOUTS:
+        raise ConfigurationError(
+            f"observation must be one of {', '.join(SENSOR_LAYOUTS)}; got {observation!r}"
+        )
+    return dict(SENSOR_LAYOUTS[observation])
+
+
+class SensorState(Protocol):
+    """What the task reads of the simulator's state (``IsolatorState`` provides it)."""
+
+    leg_forces: FloatArray
+    leg_deformations: FloatArray
+    payload_acceleration: FloatArray
+    payload_angular_velocity: FloatArray
+
+
+@dataclass(frozen=True)
+class IsolationTask:
+    """Isolate the payload from the base excitation (see the module docstring).
+
+    Parameters
+    ----------
+    excitation, axis
+        The default excitation name (:data:`~stewart_gym.tasks.excitation.EXCITATION_NAMES`) and
+        axis (x, y, z, xyz) of an episode; ``reset`` options may choose others.
+    level
+        ``random``: RMS base acceleration; ``sine``: its amplitude, m/s².
+    sine_frequency
+        Frequency of ``sine``, Hz.
+    divergence_offset
+        Payload distance from home past which the episode has diverged, m.
+    linear_kernel, angular_kernel
+        Wide and narrow scales of the acceleration reward kernels, m/s² (the angular one applies
+        to the angular acceleration at ``angular_lever``).
+    angular_lever
+        Lever arm that turns the angular acceleration into a linear one, m.
+    angular_weight
+        Weight of ``reward_angular`` against ``reward_linear``.
+    effort_weight
+        ``reward_effort = -effort_weight mean(u²)`` on the normalised action.
+    """
+
+    excitation: str = "random"
+    axis: str = "xyz"
+    level: float = 0.5
+    sine_frequency: float = 20.0
+    divergence_offset: float = 0.05
+    linear_kernel: tuple[float, float] = (1.0, 0.1)
+    angular_kernel: tuple[float, float] = (1.0, 0.1)
+    angular_lever: float = 0.1
+    angular_weight: float = 0.5
+    effort_weight: float = 0.01
+
+    def __post_init__(self) -> None:
+        one_of("excitation", self.excitation, EXCITATION_NAMES)
+        one_of("axis", self.axis, AXIS_NAMES)
+        positive("excitation_level", self.level)
+        positive("sine_frequency", self.sine_frequency)
+
+    def base_excitation(self, options: Mapping[str, Any], rng: np.random.Generator) -> BaseExcitation:
+        """The episode's excitation from the reset ``options``: their ``excitation`` itself if it
+        is an excitation object, else the named one (default: the task's) along their ``axis``
+        (default: the task's), with random phases drawn from ``rng``."""
+        choice = options.get("excitation", self.excitation)
+        if isinstance(choice, BaseExcitation):
+            return choice
+        one_of("excitation", choice, EXCITATION_NAMES)
+        axis = one_of("axis", options.get("axis", self.axis), AXIS_NAMES)
+        params: dict[str, float] = {}
+        if choice == "random":
+            params = {"rms": self.level}
+        elif choice == "sine":
+            params = {"amplitude": self.level, "frequency": self.sine_frequency}
+        return make_excitation(str(choice), str(axis), rng=rng, **params)
+
+    @staticmethod
+    def check_start(start: Mapping[str, FloatArray | None], given: Mapping[str, Any]) -> None:
+        """``ConfigurationError`` unless each initial-state offset from home or rest in ``start``
+        (None: not given) is within its :data:`START_LIMITS`; ``given`` holds the options as passed."""
+        for name, limit in START_LIMITS.items():
+            value = start.get(name)
+            if value is not None and np.abs(value).max() > limit:
+                raise ConfigurationError(f"{name} must stay within {limit} of home/rest, got {given[name]!r}")
+
+    @staticmethod
+    def observation(
+        raw: FloatArray,
+        layout: Mapping[str, slice],
+        state: SensorState,
+        noise: Mapping[str, FloatArray] | None,
+        low: FloatArray,
+        high: FloatArray,
+    ) -> tuple[np.ndarray, bool]:
+        """The float32 observation and whether it was finite: the sensor blocks that ``layout``
+        holds, plus the ``noise`` draw of each block it names, written into the float64 buffer
+        ``raw``; non-finite values are replaced (``np.nan_to_num``) and all clipped to ``[low, high]``."""
+        for name, part in layout.items():
+            value = getattr(state, name)
+            if noise is not None and name in noise:
+                np.add(value, noise[name], out=raw[part])
+            else:
+                raw[part] = value
+        finite = bool(np.isfinite(raw).all())
+        if not finite:
+            np.nan_to_num(raw, copy=False)
+        return np.minimum(np.maximum(raw, low, out=raw), high, out=raw).astype(np.float32), finite
+
+    def diverged(self, finite: bool, offset: FloatArray) -> bool:
+        """True when a value is non-finite or the payload is past ``divergence_offset`` from home."""
+        return not finite or float(offset @ offset) > self.divergence_offset**2
+
+    def reward_terms(
+        self, acceleration: FloatArray, angular_acceleration: FloatArray, u: FloatArray
+    ) -> tuple[float, float, float]:
+        """``reward_linear``, ``reward_angular`` and ``reward_effort`` of the payload's linear and
+        angular accelerations and the normalised action ``u`` (a non-finite norm counts as 1e6)."""
+        a_sq = float(acceleration @ acceleration)
+        alpha_sq = float(angular_acceleration @ angular_acceleration)
+        a_norm = math.sqrt(a_sq) if math.isfinite(a_sq) else 1e6
+        alpha = math.sqrt(alpha_sq) if math.isfinite(alpha_sq) else 1e6
+        return (
+            two_kernel(a_norm, *self.linear_kernel),
+            self.angular_weight * two_kernel(self.angular_lever * alpha, *self.angular_kernel),
+            -self.effort_weight * float(u @ u) / len(u),
+        )
