@@ -216,12 +216,12 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
         draw = None if noise is None else noise.draw(self.np_random)
         layout, low, high = self.observation_layout, self._obs_low, self._obs_high
         obs, finite = self.task.observation(self._raw, layout, state, draw, low, high)
-        gap = float(self.sim.loop_closure_gaps().max())
+        gap = self.sim.loop_closure_gap()
         deformation, offset = state.leg_deformations, state.payload_offset
         termination = None
         if self.task.diverged(finite and math.isfinite(gap), offset):
             termination = "divergence"
-        elif max(deformation.max(), -deformation.min()) > self.leg_stroke:
+        elif np.maximum.reduce(np.abs(deformation)) > self.leg_stroke:
             termination = "stroke_limit"
         elif gap > LOOP_CLOSURE_LIMIT:
             termination = "loop_closure"

@@ -19,6 +19,7 @@ numbers as step by step), so the per-physics-step Python is the leg elements and
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from types import SimpleNamespace
@@ -220,9 +221,15 @@ class IsolatorSim(BulletSim):
         self._base_velocity = c.getBaseVelocity
         self._quaternion_matrix = c.getMatrixFromQuaternion
         self._link_states = c.getLinkStates
+        self._joint_states = c.getJointStates
+        self._set_motors = c.setJointMotorControlArray
+        self._step_simulation = c.stepSimulation
+        self._apply_force = c.applyExternalForce
+        self._apply_torque = c.applyExternalTorque
         self._joint_arms = model.geometry.platform_points - model.com_offset
         self._rest_list = self._rest.tolist()
         self._wrench = np.zeros(6)
+        self._wrench_on = False
         self._command = np.zeros(6)
         self.reset()
 
@@ -273,22 +280,21 @@ class IsolatorSim(BulletSim):
         self._block_start = 0
         self._block: list[list[float]] = []  # base push feed-forward per physics step
         self._wrench = np.zeros(6)
+        self._wrench_on = False
         self._command = np.zeros(6)
         self._lengths = lengths
         self._rates = rates
         self._forces = self._leg_forces(lengths, rates, np.zeros(6))
         self._last_forces = self._forces.tolist()
         self._read_bodies()
-        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity_now.copy())
-        self._last_angular = self._payload_angular_velocity.copy()
-        self._payload_acc = np.zeros(3)
-        self._base_acc = np.zeros(3)
-        self._payload_angular_acc = np.zeros(3)
+        self._last_velocities = self._velocities
+        self._accelerations = readonly(np.zeros(9))
         self._publish()
 
     def set_external_wrench(self, force: FloatArray, torque: FloatArray) -> None:
         """Force (N) and torque (N m), world axes, at the payload's centre of mass, every physics step."""
         self._wrench = np.concatenate((np.asarray(force, float), np.asarray(torque, float)))
+        self._wrench_on = bool(self._wrench.any())
 
     def _leg_forces(self, lengths: FloatArray, rates: FloatArray, command: FloatArray) -> FloatArray:
         return self._preload - self._k * (lengths - self._rest) - self._c * rates + command
@@ -313,15 +319,14 @@ class IsolatorSim(BulletSim):
     def _physics_steps(self, command: list[float], steps: int, wrench: bool) -> list:
         """``steps`` physics steps: leg elements (spring, damper, actuator ``command``) and the base
         push, both from one state read each step; returns the last leg states read."""
-        c = self.client
+        self.check_open()
         legs, slides, control, world = self._legs, self._slides, pybullet.TORQUE_CONTROL, pybullet.WORLD_FRAME
-        get_states, set_motors, step_physics = c.getJointStates, c.setJointMotorControlArray, c.stepSimulation
-        apply_force, base_velocity = c.applyExternalForce, c.getBaseVelocity
-        base_pose = c.getBasePositionAndOrientation
+        get_states, set_motors, step_physics = self._joint_states, self._set_motors, self._step_simulation
+        apply_force, base_velocity, base_pose = self._apply_force, self._base_velocity, self._base_pose
         preload, rest, k, damping = self._preload_list, self._rest_list, self._k, self._c
         kp, kd = self._kp, self._kd
         legs_input = tuple(zip(preload, rest, command, strict=True))
-        load = self._wrench[:3].tolist(), self._wrench[3:].tolist()
+        load = (self._wrench[:3].tolist(), self._wrench[3:].tolist()) if wrench else ([], [])
         states: list = []
         for _ in range(steps):
             index = self._n - self._block_start
@@ -342,7 +347,7 @@ class IsolatorSim(BulletSim):
             if wrench:
                 com = base_pose(self._payload)[0]
                 apply_force(self._payload, -1, load[0], com, world)
-                c.applyExternalTorque(self._payload, -1, load[1], world)
+                self._apply_torque(self._payload, -1, load[1], world)
             step_physics()
             self._n += 1
         self._t = self._n * self.physics_dt
@@ -352,11 +357,11 @@ class IsolatorSim(BulletSim):
     def step(self, actuator_forces: FloatArray, substeps: int) -> None:
         """Hold the actuator forces (N, extension positive) for ``substeps`` physics steps."""
         command = np.asarray(actuator_forces, dtype=float).tolist()
-        states = self._physics_steps(command, substeps, bool(np.any(self._wrench)))
+        states = self._physics_steps(command, substeps, self._wrench_on)
         if states:
-            self._lengths = np.array([s[0] for s in states])
-            self._rates = np.array([s[1] for s in states])
-            self._forces = np.array(self._last_forces)
+            self._lengths, self._rates, self._forces = np.array(
+                ([s[0] for s in states], [s[1] for s in states], self._last_forces)
+            )
         self._finish_control_step(substeps * self.physics_dt)
 
     def step_bare(self, actuator_forces: FloatArray, physics_steps: int) -> None:
@@ -368,37 +373,42 @@ class IsolatorSim(BulletSim):
         self._physics_steps(command, physics_steps, False)
 
     def _read_bodies(self) -> None:
+        # One read-only buffer of everything read, and views of it: the snapshot needs no copies.
         self.check_open()
         position, orientation = self._base_pose(self._payload)
         velocity, angular_velocity = self._base_velocity(self._payload)
-        self._payload_position = np.array(position)
-        self._payload_rotation = np.array(self._quaternion_matrix(orientation)).reshape(3, 3)
-        self._payload_velocity = np.array(velocity)
-        self._payload_angular_velocity = np.array(angular_velocity)
-        self._base_position = np.array(self._base_pose(self._legs)[0])
-        self._base_velocity_now = np.array(self._base_velocity(self._legs)[0])
+        base_position = self._base_pose(self._legs)[0]
+        base_velocity = self._base_velocity(self._legs)[0]
+        rotation = self._quaternion_matrix(orientation)
+        read = readonly(
+            np.array((*velocity, *angular_velocity, *base_velocity, *position, *base_position, *rotation))
+        )
+        self._velocities = read[0:9]  # payload linear, payload angular, base linear
+        self._payload_velocity = read[0:3]
+        self._payload_angular_velocity = read[3:6]
+        self._base_velocity_now = read[6:9]
+        self._payload_position = read[9:12]
+        self._base_position = read[12:15]
+        self._payload_rotation = read[15:24].reshape(3, 3)
 
     def _finish_control_step(self, interval: float) -> None:
         self._read_bodies()
-        last_payload, last_base = self._last_velocities
-        self._payload_acc = (self._payload_velocity - last_payload) / interval
-        self._base_acc = (self._base_velocity_now - last_base) / interval
-        self._payload_angular_acc = (self._payload_angular_velocity - self._last_angular) / interval
-        self._last_velocities = (self._payload_velocity.copy(), self._base_velocity_now.copy())
-        self._last_angular = self._payload_angular_velocity.copy()
+        self._accelerations = readonly((self._velocities - self._last_velocities) / interval)
+        self._last_velocities = self._velocities
         self._publish()
 
     def _publish(self) -> None:
+        accelerations = self._accelerations
         self.state = IsolatorState(
             time=self._t,
-            leg_forces=readonly(self._forces.copy()),
+            leg_forces=readonly(self._forces),
             leg_deformations=readonly(self._lengths - self._rest),
-            payload_acceleration=readonly(self._payload_acc.copy()),
-            base_acceleration=readonly(self._base_acc.copy()),
-            payload_angular_acceleration=readonly(self._payload_angular_acc.copy()),
-            payload_angular_velocity=readonly(self._payload_angular_velocity.copy()),
+            payload_acceleration=accelerations[0:3],
+            base_acceleration=accelerations[6:9],
+            payload_angular_acceleration=accelerations[3:6],
+            payload_angular_velocity=self._payload_angular_velocity,
             payload_offset=readonly(self._payload_position - self._base_position - self._home),
-            payload_rotation=readonly(self._payload_rotation.copy()),
+            payload_rotation=self._payload_rotation,
         )
 
     # ----------------------------------------------------------------- accessors
@@ -438,10 +448,17 @@ class IsolatorSim(BulletSim):
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each upper leg's end and its payload joint, m."""
+        return np.sqrt(self._squared_gaps())
+
+    def loop_closure_gap(self) -> float:
+        """The largest of :meth:`loop_closure_gaps` (NaN if one is), m."""
+        return math.sqrt(np.maximum.reduce(self._squared_gaps()))
+
+    def _squared_gaps(self) -> FloatArray:
         self.check_open()
         ends = np.array([s[4] for s in self._link_states(self._legs, self._slides)])
         gaps = ends - (self._payload_position + self._joint_arms @ self._payload_rotation.T)
-        return np.sqrt(np.einsum("ij,ij->i", gaps, gaps))
+        return np.einsum("ij,ij->i", gaps, gaps)
 
     # ----------------------------------------------------------------- snapshots, rendering
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
