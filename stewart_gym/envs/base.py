@@ -24,12 +24,13 @@ from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
+from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.action_channel import ActionChannel
 from stewart_gym.envs.checks import check_open, normalized_action, reset_options
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
-from stewart_gym.scenarios import Scenario
+from stewart_gym.scenarios import Scenario, check_scenario
 
 Observation = tuple[np.ndarray, dict[str, Any]]
 
@@ -88,6 +89,16 @@ class SimEnv(gym.Env):
         self.perturbations = Perturbations(
             mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay
         )
+
+    def _take_keywords(self, arguments: dict[str, Any]) -> Perturbations:
+        """The first line of an env's constructor, ``self._take_keywords(locals())``: record the
+        keywords for pickling (``EzPickle``), check the robustness keywords and the scenario
+        name, and return the checked :class:`Perturbations`."""
+        if isinstance(self, EzPickle):
+            EzPickle.__init__(self, **constructor_keywords(arguments))
+        SimEnv.__init__(self, **arguments.get("robustness", {}))
+        check_scenario(arguments["scenario"])
+        return self.perturbations
 
     # ------------------------------------------------------------------ hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:

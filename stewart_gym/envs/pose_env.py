@@ -23,7 +23,6 @@ from stewart_gym.scenarios import (
     SensorNoise,
     WrenchDisturbance,
     WrenchSchedule,
-    check_scenario,
     select_scenario,
 )
 from stewart_gym.tasks.pose_tracking import (
@@ -91,16 +90,14 @@ class PoseTrackingEnv(SimEnv):
     # ------------------------------------------------------------------ construction
     def _check_choices(
         self,
-        scenario: str,
         observation: str,
         observations: tuple[str, ...],
         reference: str | PoseReference,
         references: tuple[str, ...],
         keywords: tuple[str | None, float, int],
     ) -> None:
-        """Check the scenario, observation mode, reference name and the ``common_keywords``
+        """Check the observation mode, reference name and the ``common_keywords``
         (``render_mode``, ``mass_error``, ``solver_iterations``) before anything is built."""
-        check_scenario(scenario)
         one_of("observation", observation, observations)
         if isinstance(reference, str):
             one_of("reference", reference, references)

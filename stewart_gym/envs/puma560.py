@@ -8,7 +8,6 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import one_of, positive
 from stewart_gym.envs.joint_env import JointTrackingEnv
 from stewart_gym.envs.keywords import typed_keywords
@@ -19,7 +18,6 @@ from stewart_gym.envs.puma_scenario import (
     scenario_keywords,
 )
 from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
-from stewart_gym.scenarios import check_scenario
 from stewart_gym.sim.puma_sim import Puma560Sim
 from stewart_gym.tasks.joint_layouts import JOINT_BOUNDS, JOINT_LAYOUTS
 from stewart_gym.tasks.joint_references import JointReference
@@ -150,10 +148,7 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         render_mode: str | None = None,
         **robustness: Any,
     ) -> None:
-        EzPickle.__init__(self, **constructor_keywords(locals()))
-        super().__init__(**robustness)
-        perturbations = self.perturbations
-        check_scenario(scenario)
+        perturbations = self._take_keywords(locals())
         one_of("observation", observation, tuple(JOINT_LAYOUTS))
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
         check_reference(reference)

@@ -11,7 +11,6 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import non_negative, vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_sensing import LegSensorPose
@@ -159,13 +158,9 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         reference_kwargs: dict[str, Any] | None = None,
         **robustness: Any,
     ) -> None:
-        EzPickle.__init__(self, **constructor_keywords(locals()))
-        super().__init__(**robustness)
-        perturbations = self.perturbations
-        keywords = (render_mode, mass_error, solver_iterations)
-        self._check_choices(
-            scenario, observation, ("pose", "leg_lengths"), reference, REFERENCE_NAMES, keywords
-        )
+        perturbations = self._take_keywords(locals())
+        modes, keywords = ("pose", "leg_lengths"), (render_mode, mass_error, solver_iterations)
+        self._check_choices(observation, modes, reference, REFERENCE_NAMES, keywords)
         for name, value in (
             ("gap_tolerance", gap_tolerance),
             ("leg_length_noise", leg_length_noise),

@@ -10,7 +10,6 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
-from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import positive, vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
@@ -163,11 +162,9 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         servo_rate_noise: float = 0.05,
         **robustness: Any,
     ) -> None:
-        EzPickle.__init__(self, **constructor_keywords(locals()))
-        super().__init__(**robustness)
-        perturbations = self.perturbations
+        perturbations = self._take_keywords(locals())
         modes, keywords = ("pose", "servo_angles"), (render_mode, mass_error, solver_iterations)
-        self._check_choices(scenario, observation, modes, reference, SERVO_REFERENCE_NAMES, keywords)
+        self._check_choices(observation, modes, reference, SERVO_REFERENCE_NAMES, keywords)
         one_of("action_mode", action_mode, ACTION_MODES)
         positive("gap_tolerance", gap_tolerance)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)

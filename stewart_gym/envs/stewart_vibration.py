@@ -10,15 +10,12 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.base import constructor_keywords
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
 from stewart_gym.envs.isolation_env import IsolationEnv
 from stewart_gym.envs.isolator_scenario import isolator_scenario, sensor_noise
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
-from stewart_gym.scenarios import check_scenario
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
 from stewart_gym.tasks.layout import observation_box
@@ -151,21 +148,15 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
         gyro_noise: float = 0.002,
         solver_iterations: int = 30,
         render_mode: str | None = None,
-        mass_scale: float = 1.0,
-        noise_scale: float | None = None,
-        disturbance_scale: float | None = None,
-        actuator_lag: float = 0.0,
-        control_delay: int = 0,
+        **robustness: Any,
     ) -> None:
-        EzPickle.__init__(self, **constructor_keywords(locals()))
-        check_scenario(scenario)
+        perturbations = self._take_keywords(locals())
         self.observation_mode = observation
         self.observation_layout = sensor_layout(observation)
         self.task = IsolationTask(excitation, axis, float(excitation_level), float(sine_frequency))
         self.leg_stroke = positive("leg_stroke", leg_stroke)
         noise = sensor_noise(force_noise, acceleration_noise, gyro_noise)
         common_keywords(render_mode, mass_error, solver_iterations)
-        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
         positive("physics_dt", physics_dt)
         base = IsolatorModel()
         model = IsolatorModel(
