@@ -19,8 +19,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from baselines.lqr_design import alpha_lqr, double_integrator
-from baselines.platform_state import PlatformState, read_platform_state
+from baselines.lqr_design import three_axis_alpha_lqr
+from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_quaternion, skew
@@ -64,8 +64,10 @@ def attitude_feedback_linearization(
     return inertia_body * omega_dot + np.cross(omega, inertia_body * omega)
 
 
-class FeedbackLinearizationLQR(BaselinePolicy):
-    """Seed 000's controller: feedback linearization plus α-LQR on both subsystems.
+class FeedbackLinearizedPlatform(BaselinePolicy):
+    """Base of seed 000's controller on any platform: the α-LQR gains (one design for the
+    translation and attitude double integrators, as seed 000 uses one Q, R for both) and the
+    feedback-linearised platform wrench. A subclass maps the wrench to its actuators.
 
     Parameters
     ----------
@@ -74,8 +76,50 @@ class FeedbackLinearizationLQR(BaselinePolicy):
     alpha
         Prescribed degree of stability, 1/s (default 10, seed 000 Eq. 31).
     q_weight, r_weight
-        LQR weights ``Q = q I₆``, ``R = r I₃`` (default 1 and 1, seed 000 Eq. 31).
-    compensate_leg_gravity
+        LQR weights ``Q = q I₆``, ``R = r I₃`` on each unit double integrator (default 1 and 1,
+        seed 000 Eq. 31).
+    compensate_legs
+        Also compensate the legs' own dynamics (each subclass says how).
+    """
+
+    def __init__(
+        self,
+        env: gym.Env,
+        alpha: float = 10.0,
+        q_weight: float = 1.0,
+        r_weight: float = 1.0,
+        compensate_legs: bool = True,
+    ) -> None:
+        super().__init__(env)
+        gain, poles = three_axis_alpha_lqr(alpha, q_weight, r_weight)
+        self.translation_gain, self.translation_poles = gain, poles
+        self.attitude_gain, self.attitude_poles = gain, poles
+        self.alpha = float(alpha)
+        self.compensate_legs = compensate_legs
+
+    def initial_memory(self) -> dict[str, Any]:
+        return {}
+
+    def platform_wrench(self, state: PlatformState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Commanded linear acceleration, body torque and world wrench ``[F; R τ]`` for ``state``."""
+        model = self.model
+        error = np.concatenate(
+            (state.position - state.reference_position, state.velocity - state.reference_velocity)
+        )
+        acceleration = state.reference_acceleration - self.translation_gain @ error
+        force = model.platform_mass * (acceleration + np.array([0.0, 0.0, model.gravity]))
+        torque_body = attitude_feedback_linearization(state, model.platform_inertia, self.attitude_gain)
+        return acceleration, torque_body, np.concatenate((force, state.rotation @ torque_body))
+
+
+class FeedbackLinearizationLQR(FeedbackLinearizedPlatform):
+    """Seed 000's controller: feedback linearization plus α-LQR on both subsystems.
+
+    Parameters
+    ----------
+    env, alpha, q_weight, r_weight
+        As for :class:`FeedbackLinearizedPlatform`.
+    compensate_legs
         Add the legs' own weight to the force mapping
         (:meth:`~stewart_gym.models.platform_model.StewartPlatformModel.wrench_to_leg_forces_with_legs`).
         Seed 000 models the platform only; without this the 11.5 kg legs sag the platform by
@@ -86,44 +130,16 @@ class FeedbackLinearizationLQR(BaselinePolicy):
     model_types = (StewartPlatformModel,)
     observation_blocks = (
         "leg_lengths",
-        "reference_position",
-        "reference_rpy",
-        "reference_velocity",
-        "reference_angular_velocity",
+        *REFERENCE_BLOCKS,
         "reference_acceleration",
         "reference_angular_acceleration",
     )
 
-    def __init__(
-        self,
-        env: gym.Env,
-        alpha: float = 10.0,
-        q_weight: float = 1.0,
-        r_weight: float = 1.0,
-        compensate_leg_gravity: bool = True,
-    ) -> None:
-        super().__init__(env)
-        A, B = double_integrator(3)
-        Q, R = q_weight * np.eye(6), r_weight * np.eye(3)
-        self.translation_gain, _, self.translation_poles = alpha_lqr(A, B, Q, R, alpha)
-        self.attitude_gain, _, self.attitude_poles = alpha_lqr(A, B, Q, R, alpha)
-        self.alpha = alpha
-        self.compensate_leg_gravity = compensate_leg_gravity
-
-    def initial_memory(self) -> dict[str, Any]:
-        return {}
-
     def act(self, observation: np.ndarray, memory: dict[str, Any]) -> np.ndarray:
         model = self.model
         state = read_platform_state(observation, self.observation_layout, model, memory)
-        error = np.concatenate(
-            (state.position - state.reference_position, state.velocity - state.reference_velocity)
-        )
-        acceleration = state.reference_acceleration - self.translation_gain @ error
-        force = model.platform_mass * (acceleration + np.array([0.0, 0.0, model.gravity]))
-        torque_body = attitude_feedback_linearization(state, model.platform_inertia, self.attitude_gain)
-        wrench = np.concatenate((force, state.rotation @ torque_body))
-        if self.compensate_leg_gravity:
+        _, _, wrench = self.platform_wrench(state)
+        if self.compensate_legs:
             leg_forces = model.wrench_to_leg_forces_with_legs(state.position, state.rotation, wrench)
         else:
             leg_forces = model.wrench_to_leg_forces(state.position, state.rotation, wrench)

@@ -9,7 +9,7 @@ import control
 import gymnasium as gym
 import numpy as np
 
-from baselines.platform_state import read_platform_state
+from baselines.platform_state import REFERENCE_BLOCKS, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
@@ -87,13 +87,7 @@ class JointPID(BaselinePolicy):
 
     name = "joint_pid"
     model_types = (StewartPlatformModel,)
-    observation_blocks = (
-        "leg_lengths",
-        "reference_position",
-        "reference_rpy",
-        "reference_velocity",
-        "reference_angular_velocity",
-    )
+    observation_blocks = ("leg_lengths", *REFERENCE_BLOCKS)
 
     def __init__(self, env: gym.Env, bandwidth: float = 15.0) -> None:
         super().__init__(env)

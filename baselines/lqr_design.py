@@ -296,6 +296,30 @@ def alpha_lqr(
     return K, S, poles[np.argsort(poles.real, kind="stable")]
 
 
+def three_axis_alpha_lqr(
+    alpha: float, q_weight: float = 1.0, r_weight: float = 1.0
+) -> tuple[FloatArray, ComplexArray]:
+    """Seed 000's design for one feedback-linearised platform channel (translation or attitude).
+
+    Parameters
+    ----------
+    alpha : float
+        Prescribed degree of stability, 1/s (see :func:`alpha_lqr`).
+    q_weight, r_weight : float
+        ``Q = q_weight I₆`` on the error and its rate, ``R = r_weight I₃`` on the acceleration.
+
+    Returns
+    -------
+    K : ndarray, shape (3, 6)
+        The gain of three decoupled unit double integrators, ``a = -K [e; ė]``.
+    poles : ndarray, shape (6,)
+        Closed-loop poles, sorted by real part.
+    """
+    A, B = double_integrator(3)
+    K, _, poles = alpha_lqr(A, B, q_weight * np.eye(6), r_weight * np.eye(3), alpha)
+    return K, poles
+
+
 def double_integrator(n_axes: int = 1, mass: float = 1.0) -> tuple[FloatArray, FloatArray]:
     """State-space model of ``n_axes`` decoupled double integrators ``x'' = u / mass``.
 

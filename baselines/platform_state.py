@@ -10,6 +10,15 @@ import numpy as np
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix, so3_exp
 
+#: the pose reference and its rates: blocks of every pose-tracking observation a platform
+#: controller reads (``read_platform_state`` decodes them)
+REFERENCE_BLOCKS: tuple[str, ...] = (
+    "reference_position",
+    "reference_rpy",
+    "reference_velocity",
+    "reference_angular_velocity",
+)
+
 
 @dataclass
 class PlatformState:

@@ -19,8 +19,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from baselines.fl_lqr import attitude_feedback_linearization
-from baselines.lqr_design import alpha_lqr, double_integrator
+from baselines.fl_lqr import FeedbackLinearizedPlatform
 from baselines.platform_state import PlatformState
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.rotations import quaternion_to_matrix
@@ -48,17 +47,15 @@ def servo_platform_state(observation: np.ndarray, layout: dict[str, slice]) -> P
     )
 
 
-class ServoFeedbackLinearizationLQR(BaselinePolicy):
+class ServoFeedbackLinearizationLQR(FeedbackLinearizedPlatform):
     """Seed 000's feedback linearization + α-LQR for the servo platform (torque mode).
 
     Parameters
     ----------
     env
         A ``StewartServo-v0`` env with ``action_mode="torque"``.
-    alpha
-        Prescribed degree of stability, 1/s (default 10, seed 000 Eq. 31).
-    q_weight, r_weight
-        ``Q = q I₆``, ``R = r I₃`` on each unit double integrator (default 1, 1: Eq. 31).
+    alpha, q_weight, r_weight
+        As for :class:`~baselines.fl_lqr.FeedbackLinearizedPlatform`.
     compensate_legs
         Feed forward the legs' weight and the arm + rotor inertia ``J_a θ̈`` with
         ``θ̈ ≈ J [a; ω̇]`` (the ``J̇`` term is left out).
@@ -70,36 +67,12 @@ class ServoFeedbackLinearizationLQR(BaselinePolicy):
     # it feeds back the measured pose and twist, and sets torques
     env_attributes = {"action_mode": "torque", "observation_mode": "pose"}
 
-    def __init__(
-        self,
-        env: gym.Env,
-        alpha: float = 10.0,
-        q_weight: float = 1.0,
-        r_weight: float = 1.0,
-        compensate_legs: bool = True,
-    ) -> None:
-        super().__init__(env)
-        A, B = double_integrator(3)
-        Q, R = q_weight * np.eye(6), r_weight * np.eye(3)
-        self.translation_gain, _, self.translation_poles = alpha_lqr(A, B, Q, R, alpha)
-        self.attitude_gain, _, self.attitude_poles = alpha_lqr(A, B, Q, R, alpha)
-        self.alpha = float(alpha)
-        self.compensate_legs = compensate_legs
-
-    def initial_memory(self) -> dict[str, Any]:
-        return {}
-
     def servo_torques(self, observation: np.ndarray) -> np.ndarray:
         """Servo torques (N m) before normalisation and clipping."""
         model = self.model
         state = servo_platform_state(observation, self.observation_layout)
-        p, R = state.position, state.rotation
-        error = np.concatenate((p - state.reference_position, state.velocity - state.reference_velocity))
-        acceleration = state.reference_acceleration - self.translation_gain @ error
-        force = model.platform_mass * (acceleration + np.array([0.0, 0.0, model.gravity]))
-        inertia = model.platform_inertia
-        torque_body = attitude_feedback_linearization(state, inertia, self.attitude_gain)
-        wrench = np.concatenate((force, R @ torque_body))
+        p, R, inertia = state.position, state.rotation, model.platform_inertia
+        acceleration, torque_body, wrench = self.platform_wrench(state)
         geometry = model.geometry
         try:
             torques = geometry.wrench_to_servo_torques(p, R, wrench)
