@@ -46,6 +46,11 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     Recipe(
+        "Puma560Tracking-v0", "td3", "TD3", 200_000, actor_warmup=WARMUP,
+        not_shipped="the first pure agent that moved the arm: 541 mrad in every scenario, no failure, "
+        "from the gravity-hold prior's 866; short of the shipping bar of half zero's 1000 mrad",
+    ),
+    Recipe(
         "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=WARMUP,
         not_shipped="stopped at 80k steps: evaluation return 826-848 against iff's own 938 (disturbance)",
     ),
@@ -98,7 +103,7 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="angle mode, stopped at 150k steps: evaluation return 1776-1812 against the prior's 2277",
     ),
     Recipe(
-        "Puma560Tracking-v0", "td3", "TD3", 100_000, actor_warmup=WARMUP,
+        "Puma560Tracking-v0", "td3_first", "TD3", 100_000, actor_warmup=WARMUP,
         hyperparams="attempts/puma_td3.yml",
         not_shipped="stopped at 50k steps: the arm diverged in every evaluation after the actor moved",
     ),
@@ -123,6 +128,32 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartPosture-v0", "residual_ppo", "PPO", 300_000, "fl_lqr", ("uncertainty",),
         eval_every=20_000, hyperparams="attempts/posture_residual_ppo_sde.yml",
         not_shipped="stopped at 40k steps: the deterministic return drifted from 2530 to 2337",
+    ),
+    # tried in the third session
+    Recipe(
+        "StewartVibration-v0", "residual_td3_cost", "TD3", 100_000, "iff", ("uncertainty",),
+        actor_warmup=WARMUP, hyperparams="attempts/vibration_residual_td3_cost.yml",
+        not_shipped="correction_cost 1 (what made the servo residual learn): evaluation return 948-957 "
+        "against iff's own 992.6 (uncertainty) from the first actor updates to 100k steps",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "ppo_error_cost", "PPO", 400_000, eval_every=20_000,
+        hyperparams="attempts/puma_ppo_error_cost.yml",
+        not_shipped="error_cost 0.08; stopped at 140k steps: the deterministic return stayed at the "
+        "gravity-hold prior's 543.6 (541.7-543.6), the arm never moved to the set point",
+    ),
+    Recipe(
+        "StewartServo-v0", "td3_angle_error_cost", "TD3", 150_000, actor_warmup=WARMUP,
+        hyperparams="attempts/servo_td3_angle_error_cost.yml",
+        not_shipped="angle mode, error_cost 0.08; stopped at 80k steps: fell from the holding prior's "
+        "2277 to 1527 at the first actor updates and stayed near 1600",
+    ),
+    Recipe(
+        "StewartServo-v0", "td3_angle_costs", "TD3", 150_000, actor_warmup=WARMUP,
+        hyperparams="attempts/servo_td3_angle_costs.yml",
+        not_shipped="angle mode, error_cost 0.08 and correction_cost 0.3; stopped at 45k steps near "
+        "1600: its corrections (rms 0.5-0.75 of the span) are uncorrelated with the ones servo_ik "
+        "needs (rms 0.24-0.38, correlation 0.1 or less), 18.5 mm of tracking error",
     ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)

@@ -17,7 +17,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.tasks.excitation import make_excitation
 from stewart_gym.validation import ConfigurationError, finite, non_negative
 
@@ -66,7 +66,7 @@ def measure_transmissibility(
     policy: Any,
     frequencies_hz: Sequence[float] | np.ndarray,
     axis: str = "z",
-    amplitude: float = 0.05 * GRAVITY,
+    amplitude: float = 0.05 * STANDARD_GRAVITY,
     settle: float = 1.5,
     measure_periods: int = 10,
     min_measure: float = 0.2,
@@ -136,7 +136,7 @@ def measure_transmissibility_multisine(
     policy: Any,
     frequencies_hz: Sequence[float],
     axis: str = "z",
-    amplitude: float = 0.05 * GRAVITY,
+    amplitude: float = 0.05 * STANDARD_GRAVITY,
     settle: float = 1.5,
     window: float = 2.0,
     seed: int = 0,

@@ -80,6 +80,20 @@ def finite_vector(name: str, value: Any, size: int) -> np.ndarray:
 MAX_SUBSTEPS = 10_000
 
 
+def principal_inertia(name: str, value: Any) -> np.ndarray:
+    """``value`` as 3 positive, finite principal moments of inertia that a rigid body can have
+    (none exceeds the sum of the other two), or ``ConfigurationError`` naming ``name``."""
+    inertia = np.asarray(value, dtype=float)
+    if inertia.shape != (3,) or not np.all(np.isfinite(inertia)) or np.any(inertia <= 0):
+        raise ConfigurationError(f"{name} must be 3 positive principal moments, got {inertia}")
+    if 2.0 * inertia.max() > inertia.sum() * (1.0 + 1e-9):
+        raise ConfigurationError(
+            f"{name} breaks the triangle inequality (a principal moment exceeds the sum of the "
+            f"other two): {inertia}"
+        )
+    return inertia
+
+
 def step_ratio(control_dt: float, physics_dt: float) -> int:
     """Physics steps per control step, ``control_dt / physics_dt`` as an exact integer >= 1.
 

@@ -77,7 +77,7 @@ def test_fl_lqr_payload_error_matches_closed_form() -> None:
     result = run_episode(env, policy, seed=0, options={"reference": _still(env)})
     env.close()
     sag = result.trajectory.stack("position_error")[-50:, 2].mean()
-    expected = -0.10 * 9.81 / kp
+    expected = -0.10 * env.unwrapped.model.gravity / kp
     assert result.termination is None
     assert sag == pytest.approx(expected, rel=0.05)
 

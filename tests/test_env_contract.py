@@ -29,7 +29,7 @@ from gymnasium.utils.passive_env_checker import env_render_passive_checker
 
 from stewart_gym.envs.keywords import env_keywords
 from stewart_gym.envs.scenarios import SCENARIOS
-from stewart_gym.models.nominal import NominalModel
+from stewart_gym.models.nominal import STANDARD_GRAVITY, NominalModel
 from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.validation import ConfigurationError
 
@@ -619,7 +619,7 @@ def test_model_satisfies_the_nominal_model_protocol(env_id: str, make_env: MakeE
     model = make_env(env_id).unwrapped.model
     assert isinstance(model, NominalModel)
     assert model.substeps * model.physics_dt == pytest.approx(model.control_dt, rel=1e-12)
-    assert model.gravity == pytest.approx(9.81, rel=1e-3)
+    assert model.gravity == STANDARD_GRAVITY  # one gravity for the whole package
     limits = np.asarray(model.effort_limits)
     assert limits.shape == (6,) and np.all(limits > 0) and np.all(np.isfinite(limits))
     assert model.effort_unit in ("N", "N m")

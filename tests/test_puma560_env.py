@@ -9,6 +9,7 @@ import pytest
 import stewart_gym  # noqa: F401  (registers the envs)
 from stewart_gym.envs.puma560 import disturbance_torques
 from stewart_gym.info_keys import undocumented
+from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.models.puma560 import VALID_LINKS
 from stewart_gym.tasks.joint_references import QuinticMove, default_sines
 
@@ -22,6 +23,7 @@ def _rtb_accel():
     robot = rtb.models.DH.Puma560()
     for link, ours in zip(robot.links, VALID_LINKS, strict=True):
         link.d, link.I = ours.d, np.diag(ours.inertia)
+    robot.gravity = [0.0, 0.0, -STANDARD_GRAVITY]  # the toolbox's default is 9.81
     return lambda q, qd: robot.accel(q, qd, np.zeros(6))  # armature and friction included
 
 
@@ -89,7 +91,7 @@ def test_partial_stiction_stops_the_stuck_joint_and_respects_coulomb() -> None:
     sim.reset(q0, qd0)
     tau = model.gravity_torques(q0)
     sim.step(tau, 1)
-    friction, qd = sim.friction_torques(), sim.joint_velocities()
+    friction, qd = sim.friction_torques(), sim.state.joint_velocities
     env.close()
     assert np.abs(qd[3:]).max() < 1e-9, qd
     assert np.all(-model.coulomb_positive[3:] - 1e-12 <= friction[3:])

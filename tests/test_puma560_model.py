@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from stewart_gym.assets import puma560_urdf
+from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.models.puma560 import (
     PUBLISHED_LINKS,
     QN,
@@ -19,8 +20,9 @@ from stewart_gym.models.puma560 import (
 from stewart_gym.models.puma560_urdf import puma560_urdf_text
 from stewart_gym.sim.puma_sim import Puma560Sim
 
-# roboticstoolbox-python's own regression values (with armature), NOTES-physics.md "PUMA 560"
-PUBLISHED_GRAVITY_QN = np.array([0.0, 31.6399, 6.0351, 0.0, 0.0283, 0.0])
+# roboticstoolbox-python's own regression values (with armature), NOTES-physics.md "PUMA 560";
+# its gravity torques are for g = 9.81, rescaled here to the package's standard gravity
+PUBLISHED_GRAVITY_QN = np.array([0.0, 31.6399, 6.0351, 0.0, 0.0283, 0.0]) * (STANDARD_GRAVITY / 9.81)
 PUBLISHED_INERTIA_DIAGONAL_QN = np.array([3.6594, 4.4137, 0.9378, 0.1925, 0.1713, 0.1941])
 
 
@@ -31,6 +33,7 @@ def _rtb(links=VALID_LINKS, rigid_only: bool = False):
         link.d, link.I = ours.d, np.diag(ours.inertia)
         if rigid_only:
             link.Jm, link.B, link.Tc = 0.0, 0.0, np.zeros(2)
+    robot.gravity = [0.0, 0.0, -STANDARD_GRAVITY]  # the toolbox's default is 9.81
     return robot
 
 
@@ -103,7 +106,7 @@ def test_payload_is_lumped_into_link_six() -> None:
     point = flange[:3, :3] @ np.array([0.0, 0.0, 0.05]) + flange[:3, 3]
     axis2 = plain.forward_kinematics(q)[0]
     reach = np.cross(axis2[:3, 2], point - axis2[:3, 3])
-    assert extra[1] == pytest.approx(9.81 * 1.0 * reach[2], rel=1e-9)
+    assert extra[1] == pytest.approx(STANDARD_GRAVITY * 1.0 * reach[2], rel=1e-9)
 
 
 def test_bad_inputs_name_the_parameter() -> None:

@@ -124,7 +124,7 @@ def test_observed_servo_angles_match_the_inverse_kinematics_of_the_platform() ->
         )
         if terminated:
             break
-        p, R = env.unwrapped.sim.platform_pose()
+        p, R = (env.unwrapped.sim.state.position, env.unwrapped.sim.state.rotation)
         ik = geometry.servo_angles(p, R)
         assert np.abs(ik - obs[layout["servo_angles"]]).max() < 2e-3  # measured < 5e-4 rad
     env.close()

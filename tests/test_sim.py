@@ -96,7 +96,7 @@ def _effective_mass(
 
 
 def _drift(sim: UPSPlatformSim, position: np.ndarray, rotation: np.ndarray) -> tuple[float, float]:
-    p, R = sim.platform_pose()
+    p, R = (sim.state.position, sim.state.rotation)
     return float(np.linalg.norm(p - position)), float(np.linalg.norm(so3_log(R @ rotation.T)))
 
 
@@ -125,14 +125,14 @@ def test_reset_closes_the_loop_at_random_poses(sim: UPSPlatformSim, model: Stewa
         sim.reset(position, rotation, twist[:3], twist[3:])
         # measured: lengths 2e-16 m, rates 2e-10 m/s (central difference), gaps 4e-16 m
         np.testing.assert_allclose(
-            sim.leg_lengths(), geometry.leg_lengths(position, rotation), rtol=0, atol=1e-9
+            sim.state.drive_positions, geometry.leg_lengths(position, rotation), rtol=0, atol=1e-9
         )
         np.testing.assert_allclose(
-            sim.leg_rates(), geometry.jacobian(position, rotation) @ twist, rtol=0, atol=1e-6
+            sim.state.drive_rates, geometry.jacobian(position, rotation) @ twist, rtol=0, atol=1e-6
         )
         assert sim.loop_closure_gaps().max() < 1e-12
-        p, R = sim.platform_pose()
-        v, w = sim.platform_twist()
+        p, R = (sim.state.position, sim.state.rotation)
+        v, w = (sim.state.velocity, sim.state.angular_velocity)
         np.testing.assert_allclose(p, position, rtol=0, atol=1e-12)
         np.testing.assert_allclose(R, rotation, rtol=0, atol=1e-12)
         np.testing.assert_allclose(np.concatenate((v, w)), twist, rtol=0, atol=1e-12)
@@ -142,11 +142,11 @@ def _leg_pd(
     sim: UPSPlatformSim, model: StewartPlatformModel, position: np.ndarray, rotation: np.ndarray
 ) -> np.ndarray:
     """Normalised leg-length PD (about 10 Hz) with gravity feed-forward at the measured pose."""
-    p, R = sim.platform_pose()
+    p, R = (sim.state.position, sim.state.rotation)
     force = (
         model.gravity_leg_forces(p, R)
-        + 1.6e5 * (model.geometry.leg_lengths(position, rotation) - sim.leg_lengths())
-        - 3.5e3 * sim.leg_rates()
+        + 1.6e5 * (model.geometry.leg_lengths(position, rotation) - sim.state.drive_positions)
+        - 3.5e3 * sim.state.drive_rates
     )
     return force / model.force_limit
 
@@ -168,8 +168,8 @@ def test_loop_closure_gap_stays_small_in_aggressive_motion(
         assert np.all(np.abs(command) <= 1.0), "the test motion must not saturate the legs"
         sim.step(command, model.substeps)
         worst_gap = max(worst_gap, float(sim.loop_closure_gaps().max()))
-        fastest = max(fastest, float(np.abs(sim.leg_rates()).max()))
-        lengths.append(sim.leg_lengths())
+        fastest = max(fastest, float(np.abs(sim.state.drive_rates).max()))
+        lengths.append(sim.state.drive_positions)
     low, high = model.stroke
     assert low < np.min(lengths) and np.max(lengths) < high
     assert fastest > 0.5, f"the motion is not aggressive: legs at most {fastest:.2f} m/s"
@@ -230,7 +230,7 @@ def _one_step_acceleration(
     forces = model.gravity_leg_forces(home, EYE) + model.wrench_to_leg_forces(home, EYE, wrench)
     sim.reset(home, EYE)
     sim.step(forces / model.force_limit, model.substeps)
-    return np.concatenate(sim.platform_twist()) / model.control_dt
+    return np.concatenate((sim.state.velocity, sim.state.angular_velocity)) / model.control_dt
 
 
 @pytest.mark.parametrize("axis", list(ACCELERATIONS))
@@ -287,7 +287,7 @@ def test_env_simulates_the_scenario_mass(scenario: str) -> None:
         assert model.platform_mass == 150.0
         env.reset(seed=0, options={"initial_position": home, "initial_rpy": np.zeros(3)})
         env.step((model.gravity_leg_forces(home, EYE) / model.force_limit).astype(np.float32))
-        v, w = unwrapped.sim.platform_twist()
+        v, w = (unwrapped.sim.state.velocity, unwrapped.sim.state.angular_velocity)
         measured = np.concatenate((v, w)) / model.control_dt
         truth = 1.1 if scenario == "uncertainty" else 1.0
         # The nominal holding forces leave the extra payload weight unbalanced.
@@ -302,14 +302,14 @@ def test_env_simulates_the_scenario_mass(scenario: str) -> None:
 
 # --------------------------------------------------------------------------- snapshots, close
 def _state(sim: UPSPlatformSim) -> list[np.ndarray]:
-    position, rotation = sim.platform_pose()
+    position, rotation = (sim.state.position, sim.state.rotation)
     return [
         position,
         rotation,
-        *sim.platform_twist(),
-        sim.leg_lengths(),
-        sim.leg_rates(),
-        sim.leg_forces(),
+        *(sim.state.velocity, sim.state.angular_velocity),
+        sim.state.drive_positions,
+        sim.state.drive_rates,
+        sim.state.efforts,
         sim.loop_closure_gaps(),
     ]
 
@@ -374,7 +374,7 @@ def test_restore_state_restores_the_reported_leg_forces(
     # leg_forces() is "the forces applied during the last physics step"; after restore_state
     # that step is the snapshot's, so it must read what it read when the snapshot was taken.
     snapshot, saved, _, _ = _save_wander_restore(snapshot_sim, model)
-    np.testing.assert_array_equal(snapshot_sim.leg_forces(), saved[6])
+    np.testing.assert_array_equal(snapshot_sim.state.efforts, saved[6])
     snapshot_sim.discard_state(snapshot)
 
 

@@ -46,14 +46,16 @@ stewart_gym/StewartServo-v0:
         randomize_task: true
 
 stewart_gym/Puma560Tracking-v0:
+  # the pure-RL `td3` recipe (agents/pretrain.py): error_cost, a training-only slope on the
+  # scaled joint errors, made the first actor that moved the arm toward the set point
   policy: 'MlpPolicy'
-  n_timesteps: !!float 6e4
+  n_timesteps: !!float 2e5
   policy_kwargs: "dict(net_arch=[64, 64])"
-  learning_rate: !!float 1e-3
-  buffer_size: 200000
+  learning_rate: !!float 3e-4
+  buffer_size: 300000
   batch_size: 256
-  learning_starts: 1000
-  train_freq: 2
+  learning_starts: 2000
+  train_freq: 1
   gradient_steps: 1
   gamma: 0.98
   noise_type: 'normal'
@@ -62,9 +64,10 @@ stewart_gym/Puma560Tracking-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'hold'
-        action_scale: 0.3
+        action_scale: 0.5
         leak_time: 2.0
         randomize_task: true
+        error_cost: 0.08
 
 stewart_gym/StewartVibration-v0:
   policy: 'MlpPolicy'

@@ -33,7 +33,7 @@ import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
 from stewart_gym.models.kinematics import StewartGeometry
-from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.models.nominal import STANDARD_GRAVITY, PlatformTiming
 from stewart_gym.validation import ConfigurationError, positive, step_ratio
 
 FloatArray = NDArray[np.float64]
@@ -129,7 +129,7 @@ class LegProperties:
 
 
 @dataclass(frozen=True)
-class IsolatorModel:
+class IsolatorModel(PlatformTiming):
     """Nominal model of the hexapod isolator that a controller designer knows.
 
     Published as ``env.unwrapped.model`` by ``StewartVibration-v0``. Units: m, kg, N, s.
@@ -142,7 +142,7 @@ class IsolatorModel:
     force_limit: float = 500.0
     control_dt: float = 0.001
     physics_dt: float = 0.00025
-    gravity: float = GRAVITY
+    gravity: float = STANDARD_GRAVITY
 
     def __post_init__(self) -> None:
         positive("base_mass", self.base_mass)
@@ -152,16 +152,6 @@ class IsolatorModel:
             raise ConfigurationError(f"gravity must be finite and >= 0, got {self.gravity}")
 
     # ----------------------------------------------------------------- geometry at equilibrium
-    @property
-    def substeps(self) -> int:
-        """Physics steps per control step."""
-        return step_ratio(self.control_dt, self.physics_dt)
-
-    @property
-    def home(self) -> FloatArray:
-        """Home position of the payload's centre of mass, m (the nominal-model protocol's name)."""
-        return self.home_position
-
     @property
     def effort_limits(self) -> FloatArray:
         """Actuator force of ``u = ±1`` per leg, N."""

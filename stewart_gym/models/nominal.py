@@ -12,17 +12,18 @@ A controller designer, a baseline or an agent can rely on these members of any e
 
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
 
-#: Standard gravity (CGPM 1901), m/s²; also the kilogram-force: 1 kgf = STANDARD_GRAVITY N.
+from stewart_gym.validation import step_ratio
+
+#: Standard gravity (CGPM 1901), m/s², the gravity of every model and simulator of the package;
+#: also the kilogram-force: 1 kgf = STANDARD_GRAVITY N. (Until the recomposition the force-leg,
+#: isolator and PUMA models used 9.81; published tables computed with 9.81, such as the PUMA's
+#: gravity torques, are rescaled where a test compares with them.)
 STANDARD_GRAVITY = 9.80665
-#: The gravity of the force-leg, isolator and PUMA models, m/s². Their published figures (tracking
-#: RMSEs, modal frequencies, regulation) were measured with it; moving them to STANDARD_GRAVITY
-#: would shift those figures by about 0.03 %.
-GRAVITY = 9.81
 
 
 @runtime_checkable
@@ -49,3 +50,26 @@ class NominalModel(Protocol):
 
     @property
     def effort_unit(self) -> str: ...
+
+
+class PlatformTiming:
+    """What the platform models (dataclasses with ``control_dt``, ``physics_dt`` and
+    ``home_position``) share of the protocol: ``substeps`` and ``home``."""
+
+    control_dt: float
+    physics_dt: float
+
+    if TYPE_CHECKING:  # a field of some models, a property of others
+
+        @property
+        def home_position(self) -> NDArray[np.float64]: ...
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control step."""
+        return step_ratio(self.control_dt, self.physics_dt)
+
+    @property
+    def home(self) -> NDArray[np.float64]:
+        """Home position of the platform's (payload's) centre of mass, m (the protocol's name)."""
+        return self.home_position

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from stewart_gym.models.kinematics import StewartGeometry
-from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.models.nominal import STANDARD_GRAVITY, PlatformTiming
 from stewart_gym.models.rotations import FloatArray
-from stewart_gym.validation import ConfigurationError, positive, step_ratio
+from stewart_gym.validation import ConfigurationError, positive, principal_inertia, step_ratio
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,7 @@ class LegMassProperties:
 
 
 @dataclass(frozen=True)
-class StewartPlatformModel:
+class StewartPlatformModel(PlatformTiming):
     """Nominal geometry, mass properties, limits and time steps of a force-driven Stewart platform.
 
     The platform frame has its origin at the moving body's centre of mass (platform plus payload)
@@ -57,19 +57,12 @@ class StewartPlatformModel:
     force_limit: float
     control_dt: float
     physics_dt: float
-    gravity: float = GRAVITY
+    gravity: float = STANDARD_GRAVITY
     home_position: FloatArray = field(default=None)  # type: ignore[assignment,arg-type]
 
     def __post_init__(self) -> None:
         positive("platform_mass", self.platform_mass)
-        inertia = np.asarray(self.platform_inertia, dtype=float)
-        if inertia.shape != (3,) or not np.all(np.isfinite(inertia)) or np.any(inertia <= 0):
-            raise ConfigurationError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
-        if 2.0 * inertia.max() > inertia.sum() * (1.0 + 1e-9):
-            raise ConfigurationError(
-                "platform_inertia breaks the triangle inequality (a principal moment exceeds the "
-                f"sum of the other two): {inertia}"
-            )
+        inertia = principal_inertia("platform_inertia", self.platform_inertia)
         object.__setattr__(self, "platform_inertia", inertia)
         low, high = self.stroke
         if not (0.0 < low < high and math.isfinite(high)):
@@ -86,16 +79,6 @@ class StewartPlatformModel:
             raise ConfigurationError(
                 f"home pose leg lengths {np.round(home_lengths, 4)} are outside the stroke {self.stroke}"
             )
-
-    @property
-    def substeps(self) -> int:
-        """Physics steps per control step."""
-        return step_ratio(self.control_dt, self.physics_dt)
-
-    @property
-    def home(self) -> FloatArray:
-        """Home position of the platform's centre of mass, m (the nominal-model protocol's name)."""
-        return self.home_position
 
     @property
     def effort_limits(self) -> FloatArray:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.validation import ConfigurationError, step_ratio
 
 FloatArray = np.ndarray
@@ -120,7 +120,7 @@ class Puma560Model:
     payload_mass: float = 0.0
     payload_com: tuple[float, float, float] = (0.0, 0.0, 0.0)
     torque_limits: tuple[float, ...] = TORQUE_LIMITS
-    gravity: float = GRAVITY
+    gravity: float = STANDARD_GRAVITY
     control_dt: float = 0.01
     physics_dt: float = 0.001
     _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)

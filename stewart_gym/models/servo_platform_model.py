@@ -15,11 +15,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from stewart_gym.models.nominal import STANDARD_GRAVITY
+from stewart_gym.models.nominal import STANDARD_GRAVITY, PlatformTiming
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.rss_kinematics import RSSGeometry
 from stewart_gym.models.servo_spec import ServoSpec
-from stewart_gym.validation import ConfigurationError, positive, step_ratio
+from stewart_gym.validation import positive, principal_inertia, step_ratio
 
 
 @dataclass(frozen=True)
@@ -37,7 +37,7 @@ class ServoLegMasses:
 
 
 @dataclass(frozen=True)
-class ServoPlatformModel:
+class ServoPlatformModel(PlatformTiming):
     """Nominal model of the rotary-servo platform (SI units; platform frame at its COM)."""
 
     geometry: RSSGeometry = field(default_factory=RSSGeometry.seed000_hobby)
@@ -52,29 +52,15 @@ class ServoPlatformModel:
 
     def __post_init__(self) -> None:
         positive("platform_mass", self.platform_mass)
-        inertia = np.asarray(self.platform_inertia, dtype=float)
-        if inertia.shape != (3,) or not np.all(np.isfinite(inertia)) or np.any(inertia <= 0):
-            raise ConfigurationError(f"platform_inertia must be 3 positive principal moments, got {inertia}")
-        if 2.0 * inertia.max() > inertia.sum() * (1.0 + 1e-9):
-            raise ConfigurationError(f"platform_inertia breaks the triangle inequality: {inertia}")
+        inertia = principal_inertia("platform_inertia", self.platform_inertia)
         object.__setattr__(self, "platform_inertia", inertia)
         positive("gravity", self.gravity)
         positive("ball_joint_limit", self.ball_joint_limit)
         step_ratio(self.control_dt, self.physics_dt)
 
     @property
-    def substeps(self) -> int:
-        """Physics steps per control step."""
-        return step_ratio(self.control_dt, self.physics_dt)
-
-    @property
     def home_position(self) -> FloatArray:
         return np.array(self.geometry.home_position)
-
-    @property
-    def home(self) -> FloatArray:
-        """Home position of the platform's centre of mass, m (the nominal-model protocol's name)."""
-        return self.home_position
 
     @property
     def effort_limits(self) -> FloatArray:

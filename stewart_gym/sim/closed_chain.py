@@ -249,15 +249,6 @@ class ClosedChainPlatformSim(BulletSim):
             efforts=readonly(np.array(self._efforts, dtype=float)),
         )
 
-    # ----------------------------------------------------------------- accessors
-    def platform_pose(self) -> tuple[FloatArray, FloatArray]:
-        """Platform centre-of-mass position (m, world) and rotation matrix (body to world)."""
-        return self.state.position.copy(), self.state.rotation.copy()
-
-    def platform_twist(self) -> tuple[FloatArray, FloatArray]:
-        """Platform linear velocity (m/s) and angular velocity (rad/s), both in world axes."""
-        return self.state.velocity.copy(), self.state.angular_velocity.copy()
-
     # ----------------------------------------------------------------- snapshots
     def save_state(self) -> PlatformSnapshot:
         """Snapshot of the whole simulation; release it with :meth:`discard_state`."""

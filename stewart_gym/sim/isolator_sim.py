@@ -417,35 +417,6 @@ class IsolatorSim(BulletSim):
         """Simulated time since reset, physics steps times ``physics_dt``, s."""
         return self._t
 
-    def leg_forces(self) -> FloatArray:
-        """Leg forces on the payload along each leg (N, compression positive), preload included:
-        what the collocated force sensors read, at the last physics step."""
-        return self.state.leg_forces.copy()
-
-    def leg_deformations(self) -> FloatArray:
-        """Leg length minus its home length (m, extension positive)."""
-        return self.state.leg_deformations.copy()
-
-    def payload_acceleration(self) -> FloatArray:
-        """Mean payload centre-of-mass acceleration over the last control step (m/s², world)."""
-        return self.state.payload_acceleration.copy()
-
-    def base_acceleration(self) -> FloatArray:
-        """Mean base acceleration over the last control step (m/s², world)."""
-        return self.state.base_acceleration.copy()
-
-    def payload_angular_acceleration(self) -> FloatArray:
-        """Mean payload angular acceleration over the last control step (rad/s², world)."""
-        return self.state.payload_angular_acceleration.copy()
-
-    def payload_angular_velocity(self) -> FloatArray:
-        """Payload angular velocity (rad/s, world), what the IMU's gyroscope reads."""
-        return self.state.payload_angular_velocity.copy()
-
-    def payload_pose_relative(self) -> tuple[FloatArray, FloatArray]:
-        """Payload centre-of-mass position relative to the base, minus home (m), and rotation."""
-        return self.state.payload_offset.copy(), self.state.payload_rotation.copy()
-
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each upper leg's end and its payload joint, m."""
         return np.sqrt(self._squared_gaps())

@@ -208,18 +208,6 @@ class Puma560Sim(BulletSim):
         )
 
     # ----------------------------------------------------------------- accessors
-    def joint_positions(self) -> FloatArray:
-        """Joint angles, rad (the DH joint variables)."""
-        return self.state.joint_positions.copy()
-
-    def joint_velocities(self) -> FloatArray:
-        """Joint rates, rad/s."""
-        return self.state.joint_velocities.copy()
-
-    def joint_torques(self) -> FloatArray:
-        """Motor torques held during the last control step, N m."""
-        return self.state.joint_torques.copy()
-
     def friction_torques(self) -> FloatArray:
         """Friction torques of the last physics step, N m."""
         return self._friction.copy()

@@ -31,12 +31,8 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         Nominal model whose geometry and leg masses build the scene.
     actuator
         The six servos.
-    platform_mass, platform_inertia
-        Simulated truth of the moving body (default: nominal).
-    solver_iterations
-        Constraint-solver iterations per physics step.
-    gui
-        Open the PyBullet GUI.
+    platform_mass, platform_inertia, solver_iterations, gui
+        As for :class:`~stewart_gym.sim.closed_chain.ClosedChainPlatformSim`.
     """
 
     rate_difference_step = 1e-7
@@ -121,19 +117,7 @@ class RSSPlatformSim(ClosedChainPlatformSim):
     def _bare_efforts(self, command: FloatArray) -> list[float]:
         return (self.actuator.spec.stall_torque * command).tolist()
 
-    # ----------------------------------------------------------------- accessors
-    def servo_angles(self) -> FloatArray:
-        """Servo angles, rad (what the servo potentiometers read)."""
-        return self.state.drive_positions.copy()
-
-    def servo_rates(self) -> FloatArray:
-        """Servo angular rates, rad/s."""
-        return self.state.drive_rates.copy()
-
-    def servo_torques(self) -> FloatArray:
-        """Torques the servos applied during the last physics step, N m."""
-        return self.state.efforts.copy()
-
+    # ----------------------------------------------------------------- derived from the state
     def rod_ends(self) -> FloatArray:
         """World position of each rod's platform end from the leg chain's joint angles, (6, 3)."""
         q = self.state.joint_positions

@@ -27,12 +27,8 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         Nominal model whose geometry and leg masses build the scene.
     actuator
         Leg actuator turning normalised commands into axial forces at the physics rate.
-    platform_mass, platform_inertia
-        Simulated truth of the moving body (default: the model's nominal values).
-    solver_iterations
-        PyBullet constraint-solver iterations per physics step.
-    gui
-        Open the PyBullet GUI instead of the headless DIRECT server.
+    platform_mass, platform_inertia, solver_iterations, gui
+        As for :class:`~stewart_gym.sim.closed_chain.ClosedChainPlatformSim`.
     """
 
     def __init__(
@@ -112,19 +108,7 @@ class UPSPlatformSim(ClosedChainPlatformSim):
     def _bare_efforts(self, command: FloatArray) -> list[float]:
         return (self.actuator.force_limit * command).tolist()
 
-    # ----------------------------------------------------------------- accessors
-    def leg_lengths(self) -> FloatArray:
-        """Prismatic joint positions, m (what a leg's length sensor reads)."""
-        return self.state.drive_positions.copy()
-
-    def leg_rates(self) -> FloatArray:
-        """Prismatic joint velocities, m/s."""
-        return self.state.drive_rates.copy()
-
-    def leg_forces(self) -> FloatArray:
-        """Axial forces the actuators applied during the last physics step, N."""
-        return self.state.efforts.copy()
-
+    # ----------------------------------------------------------------- derived from the state
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each leg's rod end and its platform joint, m (zero for a closed loop)."""
         state = self.state

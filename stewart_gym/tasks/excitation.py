@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from stewart_gym.models.nominal import GRAVITY
+from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.validation import ConfigurationError, one_of, positive
 
 FloatArray = NDArray[np.float64]
-G = GRAVITY  # the unit of the amplitudes below (0.05 g, ...)
+G = STANDARD_GRAVITY  # the unit of the amplitudes below (0.05 g, ...)
 EXCITATION_NAMES: tuple[str, ...] = ("random", "sweep", "stepped_sine", "sine", "ramp", "none")
 AXIS_NAMES: tuple[str, ...] = ("x", "y", "z", "xyz")
 

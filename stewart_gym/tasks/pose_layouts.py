@@ -9,30 +9,25 @@ from __future__ import annotations
 import math
 
 #: StewartPosture-v0, ``observation="pose"``
+#: the reference block of both StewartPosture-v0 layouts, at indices 12-29
+_REFERENCE_BLOCK: dict[str, slice] = {
+    "reference_position": slice(12, 15),
+    "reference_rpy": slice(15, 18),
+    "reference_velocity": slice(18, 21),
+    "reference_angular_velocity": slice(21, 24),
+    "reference_acceleration": slice(24, 27),
+    "reference_angular_acceleration": slice(27, 30),
+}
 POSE_LAYOUT: dict[str, slice] = {
     "position_error": slice(0, 3),
     "orientation_error": slice(3, 6),
     "velocity": slice(6, 9),
     "angular_velocity": slice(9, 12),
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
+    **_REFERENCE_BLOCK,
     "leg_lengths": slice(30, 36),
 }
 #: StewartPosture-v0, ``observation="leg_lengths"``
-LEG_LAYOUT: dict[str, slice] = {
-    "leg_lengths": slice(0, 6),
-    "leg_rates": slice(6, 12),
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
-}
+LEG_LAYOUT: dict[str, slice] = {"leg_lengths": slice(0, 6), "leg_rates": slice(6, 12), **_REFERENCE_BLOCK}
 POSE_BOUNDS: dict[str, float] = {
     "position_error": 1.0,
     "orientation_error": math.pi,

@@ -1,5 +1,5 @@
-# A recipe that was tried; rl-zoo3 format. TD3 with the training-only error_cost slope, a
-# smaller learning rate and a longer budget than puma_td3.yml.
+# A recipe that was tried; rl-zoo3 format. error_cost plus correction_cost 0.1, which keeps the
+# actor out of the saturation it jumped to without it (mean |a| 0.9 on joint 1).
 
 stewart_gym/Puma560Tracking-v0:
   policy: 'MlpPolicy'
@@ -22,3 +22,4 @@ stewart_gym/Puma560Tracking-v0:
         leak_time: 2.0
         randomize_task: true
         error_cost: 0.08
+        correction_cost: 0.1
