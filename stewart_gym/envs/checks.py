@@ -75,17 +75,21 @@ def common_keywords(render_mode: str | None, mass_error: float, solver_iteration
 
 @overload
 def vector_option(
-    options: dict[str, Any], name: str, default: np.ndarray, bound: float = ...
+    options: dict[str, Any], name: str, default: np.ndarray, bound: float = ..., max_norm: float = ...
 ) -> np.ndarray: ...
 @overload
 def vector_option(
-    options: dict[str, Any], name: str, default: None, bound: float = ...
+    options: dict[str, Any], name: str, default: None, bound: float = ..., max_norm: float = ...
 ) -> np.ndarray | None: ...
 def vector_option(
-    options: dict[str, Any], name: str, default: np.ndarray | None, bound: float = math.inf
+    options: dict[str, Any],
+    name: str,
+    default: np.ndarray | None,
+    bound: float = math.inf,
+    max_norm: float = math.inf,
 ) -> np.ndarray | None:
-    """A 3-vector reset option, checked: shape (3,), finite, each component within ``bound``;
-    ``default`` when absent or None."""
+    """A 3-vector reset option, checked: shape (3,), finite, each component within ``bound`` and
+    the norm at most ``max_norm``; ``default`` when absent or None."""
     if options.get(name) is None:
         return default
     try:
@@ -99,4 +103,6 @@ def vector_option(
         raise ConfigurationError(
             f"reset option {name!r} must be 3 finite numbers{within}, got {options[name]!r}"
         )
+    if float(np.linalg.norm(value)) > max_norm:
+        raise ConfigurationError(f"reset option {name!r} must have a norm of at most {max_norm}, got {value}")
     return value

@@ -6,7 +6,6 @@ import math
 from typing import Any, ClassVar
 
 import numpy as np
-from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import LegActuator
@@ -21,7 +20,6 @@ from stewart_gym.models.platform_model import LegMassProperties, StewartPlatform
 from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
@@ -178,11 +176,8 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             control_dt=control_dt,
             physics_dt=physics_dt,
         )
-        self.observation_mode = observation
-        self.observation_layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
-        self.observation_space = observation_box(self.observation_layout, POSE_BOUNDS, ("leg_lengths",))
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
-        self.render_mode = render_mode
+        layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
+        self._platform_spaces(observation, layout, POSE_BOUNDS, render_mode, ("leg_lengths",))
         self.gap_tolerance = float(gap_tolerance)
         self.leg_length_noise, self.leg_rate_noise = float(leg_length_noise), float(leg_rate_noise)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
@@ -199,7 +194,6 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             gui=render_mode == "human",
         )
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
-        self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._leg_pose = LegSensorPose(model.geometry)
 
     # ------------------------------------------------------------------ SimEnv hooks

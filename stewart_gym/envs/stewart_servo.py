@@ -6,7 +6,6 @@ import math
 from typing import Any
 
 import numpy as np
-from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
@@ -19,7 +18,6 @@ from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
 from stewart_gym.sim.rss_platform import RSSPlatformSim
-from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
 from stewart_gym.tasks.references import PoseReference
 from stewart_gym.tasks.servo_workspace import (
@@ -176,15 +174,12 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             control_dt=control_dt,
             physics_dt=physics_dt,
         )
-        self.observation_mode = observation
         self.action_mode = action_mode
-        self.observation_layout = dict(SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT)
-        self.observation_space = observation_box(self.observation_layout, SERVO_BOUNDS)
+        layout = SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT
+        self._platform_spaces(observation, layout, SERVO_BOUNDS, render_mode)
         self._pick = None
         if observation != "pose":
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
-        self.render_mode = render_mode
         self.gap_tolerance = float(gap_tolerance)
         self._pose_task(
             model.home_position, reference, SERVO_REFERENCE_NAMES, SERVO_REFERENCE_KWARGS, (0.02, 2e-4)
@@ -210,7 +205,6 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             gui=render_mode == "human",
         )
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
-        self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._limits = LinkageLimits(model)
 
     # ------------------------------------------------------------------ SimEnv hooks
@@ -222,14 +216,10 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         rpy = vector_option(
             options, "initial_rpy", np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy
         )
-        velocity = vector_option(options, "initial_velocity", np.zeros(3))
-        angular_velocity = vector_option(options, "initial_angular_velocity", np.zeros(3))
-        for name, value, bound in (
-            ("initial_velocity", velocity, _MAX_INITIAL_SPEED),
-            ("initial_angular_velocity", angular_velocity, _MAX_INITIAL_RATE),
-        ):
-            if np.linalg.norm(value) > bound:
-                raise ConfigurationError(f"{name} must be at most {bound} in norm, got {value}")
+        velocity = vector_option(options, "initial_velocity", np.zeros(3), max_norm=_MAX_INITIAL_SPEED)
+        angular_velocity = vector_option(
+            options, "initial_angular_velocity", np.zeros(3), max_norm=_MAX_INITIAL_RATE
+        )
         try:
             self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)
         except ReachError as error:
