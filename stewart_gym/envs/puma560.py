@@ -121,6 +121,8 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
     - v0 (info vocabulary): the info keys of :mod:`stewart_gym.info_keys` (``measured_positions``,
       ``reference_positions``, ``reference_velocities`` are now ``measured_joint_positions``,
       ``reference_joint_positions``, ``reference_joint_velocities``); observation blocks unchanged.
+    - v0 (standard gravity): g = 9.80665 m/s², the package's one gravity (was 9.81); the figures
+      move in their last printed digit at most.
     """
 
     env_name = "Puma560Tracking-v0"

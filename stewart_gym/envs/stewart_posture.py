@@ -123,6 +123,8 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
       ``disturbance_scale``, ``control_delay``; ``actuator_lag`` since the recomposition, which
       gave every env the same ones); at their defaults no figure moves.
+    - v0 (standard gravity): g = 9.80665 m/s², the package's one gravity (was 9.81); the figures
+      move in their last printed digit at most.
     """
 
     env_name = "StewartPosture-v0"

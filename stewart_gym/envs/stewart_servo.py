@@ -128,6 +128,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
       are the former fixed values).
     - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
       ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
+    - v0 (info vocabulary): ``info["servo_torques"]`` is gone; ``joint_torques`` holds the same values.
     """
 
     env_name = "StewartServo-v0"

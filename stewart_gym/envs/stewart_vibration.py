@@ -115,6 +115,8 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
       figure moves.
     - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
       ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
+    - v0 (standard gravity): g = 9.80665 m/s², the package's one gravity (was 9.81); the figures
+      move in their last printed digit at most.
     """
 
     #: The springs carry the payload: a zero-action episode runs to truncation.
