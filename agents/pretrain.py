@@ -48,7 +48,9 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "Puma560Tracking-v0", "td3", "TD3", 200_000, actor_warmup=WARMUP,
         not_shipped="the first pure agent that moved the arm: 541 mrad in every scenario, no failure, "
-        "from the gravity-hold prior's 866; short of the shipping bar of half zero's 1000 mrad",
+        "from the gravity-hold prior's 866; short of the shipping bar of half zero's 1000 mrad "
+        "(trained under g = 9.81; a 300k-step rerun under standard gravity peaked at 555.5 against "
+        "584.0, docs/attempts/Puma560Tracking-v0/td3_300k)",
     ),
     Recipe(
         "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=WARMUP,
@@ -154,6 +156,18 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="angle mode, error_cost 0.08 and correction_cost 0.3; stopped at 45k steps near "
         "1600: its corrections (rms 0.5-0.75 of the span) are uncorrelated with the ones servo_ik "
         "needs (rms 0.24-0.38, correlation 0.1 or less), 18.5 mm of tracking error",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "td3_full_scale", "TD3", 200_000, actor_warmup=WARMUP,
+        hyperparams="attempts/puma_td3_full_scale.yml",
+        not_shipped="the td3 recipe at full torque scale: return 585.2 (as td3's 584.0) but 690.8 mrad "
+        "with overshoots to 1.45 rad, and a third of the noise episodes fail",
+    ),
+    Recipe(
+        "StewartServo-v0", "td3_angle_wide_noise", "TD3", 100_000, actor_warmup=WARMUP,
+        hyperparams="attempts/servo_td3_angle_wide_noise.yml",
+        not_shipped="angle mode, exploration noise 0.3 and error_cost 0.08: fell from the prior's 2277 "
+        "to 1582-1635 like the narrow-noise runs",
     ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
