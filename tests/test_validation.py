@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import math
 import pathlib
 import re
 import subprocess
@@ -10,6 +11,7 @@ import sys
 import types
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
@@ -168,3 +170,24 @@ def test_envs_read_no_private_simulator_field_and_branch_on_no_scenario_name(pat
     text = path.read_text()
     assert not re.search(r"\bsim\._[a-z]", text)
     assert not re.search(r"scenario\s*[!=]=", text)
+
+
+def test_principal_inertia_refuses_what_no_rigid_body_has() -> None:
+    from stewart_gym.validation import principal_inertia
+
+    np.testing.assert_array_equal(principal_inertia("inertia", (1.0, 1.0, 2.0)), [1.0, 1.0, 2.0])
+    for bad in ((1.0, 1.0, 2.1), (1.0, -1.0, 1.0), (1.0, 1.0), (1.0, math.nan, 1.0)):
+        with pytest.raises(ConfigurationError, match="inertia"):
+            principal_inertia("inertia", bad)
+    for env_id in ("stewart_gym/StewartPosture-v0", "stewart_gym/StewartServo-v0"):
+        with pytest.raises(ConfigurationError, match="platform_inertia breaks the triangle"):
+            gym.make(env_id, platform_inertia=(1e-4, 1e-4, 3e-4))
+
+
+def test_vector_option_norm_bound() -> None:
+    from stewart_gym.envs.checks import vector_option
+
+    ok = vector_option({"v": [1.0, 1.0, 0.0]}, "v", None, max_norm=1.5)
+    np.testing.assert_array_equal(ok, [1.0, 1.0, 0.0])
+    with pytest.raises(ConfigurationError, match="'v' must have a norm of at most 1.2"):
+        vector_option({"v": [1.0, 1.0, 0.0]}, "v", None, max_norm=1.2)
