@@ -50,7 +50,8 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="the first pure agent that moved the arm: 541 mrad in every scenario, no failure, "
         "from the gravity-hold prior's 866; short of the shipping bar of half zero's 1000 mrad "
         "(trained under g = 9.81; a 300k-step rerun under standard gravity peaked at 555.5 against "
-        "584.0, docs/attempts/Puma560Tracking-v0/td3_300k)",
+        "584.0, docs/attempts/Puma560Tracking-v0/td3_300k; seeds 1 and 2 never passed the prior in "
+        "180k steps, td3_seed1, td3_seed2)",
     ),
     Recipe(
         "StewartVibration-v0", "residual_sac", "SAC", 150_000, "iff", ("disturbance",), actor_warmup=WARMUP,
