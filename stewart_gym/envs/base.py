@@ -20,10 +20,12 @@ reaches 5.9999999999999 after 600 steps of 10 ms, and an event due at 6 s fires 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
+from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.action_channel import ActionChannel
@@ -31,6 +33,7 @@ from stewart_gym.envs.checks import check_open, normalized_action, reset_options
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.scenarios import Scenario, check_scenario
+from stewart_gym.tasks.layout import observation_box
 
 Observation = tuple[np.ndarray, dict[str, Any]]
 
@@ -67,6 +70,10 @@ class SimEnv(gym.Env):
     _running: bool = False
     _channel: ActionChannel | None = None
     _closed: bool = False
+    observation_mode: str
+    observation_layout: dict[str, slice]
+    _obs_low: np.ndarray
+    _obs_high: np.ndarray
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -116,6 +123,23 @@ class SimEnv(gym.Env):
         raise NotImplementedError
 
     # ------------------------------------------------------------------ composition
+    def _spaces(
+        self,
+        observation: str,
+        layout: Mapping[str, slice],
+        bounds: Mapping[str, float],
+        render_mode: str | None,
+        non_negative: tuple[str, ...] = (),
+    ) -> None:
+        """Set the observation mode, layout (a copy) and space, the six-channel action space,
+        the render mode and ``_obs_low``/``_obs_high``, the space's bounds in float64 for clipping
+        the float64 observation before it is cast (call before :meth:`_compose`)."""
+        self.observation_mode, self.observation_layout = observation, dict(layout)
+        self.observation_space = box = observation_box(layout, bounds, non_negative)
+        self._obs_low, self._obs_high = box.low.astype(np.float64), box.high.astype(np.float64)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
+        self.render_mode = render_mode
+
     def _compose(
         self, model: Any, sim: Any, scenario: Scenario, channel: ActionChannel | None = None
     ) -> None:

@@ -13,7 +13,6 @@ from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import numpy as np
-from gymnasium import spaces
 
 from stewart_gym.envs.base import SimEnv
 from stewart_gym.envs.checks import common_keywords
@@ -26,7 +25,6 @@ from stewart_gym.scenarios import (
     WrenchSchedule,
     select_scenario,
 )
-from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.pose_tracking import (
     POSE_RESET_OPTIONS,
     POSE_REWARD_TERMS,
@@ -86,10 +84,6 @@ class PoseTrackingEnv(SimEnv):
     task: PoseTrackingTask
     reference: PoseReference | None = None
     _default_reference: str | PoseReference
-    _obs_low: np.ndarray
-    _obs_high: np.ndarray
-    observation_mode: str
-    observation_layout: dict[str, slice]
 
     # ------------------------------------------------------------------ construction
     def _check_choices(
@@ -106,22 +100,6 @@ class PoseTrackingEnv(SimEnv):
         if isinstance(reference, str):
             one_of("reference", reference, references)
         common_keywords(*keywords)
-
-    def _platform_spaces(
-        self,
-        observation: str,
-        layout: Mapping[str, slice],
-        bounds: Mapping[str, float],
-        render_mode: str | None,
-        non_negative: tuple[str, ...] = (),
-    ) -> None:
-        """Set the observation mode, layout and space, the six-channel action space and the
-        render mode (the parts every platform has before ``_compose``)."""
-        self.observation_mode, self.observation_layout = observation, dict(layout)
-        self.observation_space = box = observation_box(layout, bounds, non_negative)
-        self._obs_low, self._obs_high = box.low, box.high
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
-        self.render_mode = render_mode
 
     def _pose_task(
         self,

@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import Any, ClassVar
 
 import numpy as np
-from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.checks import one_of, positive
@@ -22,7 +21,6 @@ from stewart_gym.sim.puma_sim import Puma560Sim
 from stewart_gym.tasks.joint_layouts import JOINT_BOUNDS, JOINT_LAYOUTS
 from stewart_gym.tasks.joint_references import JointReference
 from stewart_gym.tasks.joint_tracking import JointTrackingTask, check_reference
-from stewart_gym.tasks.layout import observation_box
 from stewart_gym.validation import ConfigurationError
 
 _LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
@@ -160,11 +158,7 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         positive("max_joint_velocity", max_joint_velocity)
         positive("max_joint_error", max_joint_error)
         model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
-        self.observation_mode = observation
-        self.observation_layout = JOINT_LAYOUTS[observation]
-        self.observation_space = observation_box(self.observation_layout, JOINT_BOUNDS)
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
-        self.render_mode = render_mode
+        self._spaces(observation, JOINT_LAYOUTS[observation], JOINT_BOUNDS, render_mode)
         self.position_noise = float(position_noise)  # the sensors' standard deviations (baselines
         self.velocity_noise = float(velocity_noise)  # size their filters from them)
         self.max_joint_velocity = float(max_joint_velocity)
@@ -182,8 +176,6 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         self.failure_bounds = self.task.failure_bounds
         self._low = model.joint_limits[:, 0] + _LIMIT_MARGIN
         self._high = model.joint_limits[:, 1] - _LIMIT_MARGIN
-        self._obs_low = self.observation_space.low
-        self._obs_high = self.observation_space.high
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:

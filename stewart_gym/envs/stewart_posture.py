@@ -179,7 +179,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             physics_dt=physics_dt,
         )
         layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
-        self._platform_spaces(observation, layout, POSE_BOUNDS, render_mode, ("leg_lengths",))
+        self._spaces(observation, layout, POSE_BOUNDS, render_mode, ("leg_lengths",))
         self.gap_tolerance = float(gap_tolerance)
         self.leg_length_noise, self.leg_rate_noise = float(leg_length_noise), float(leg_rate_noise)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}

@@ -19,6 +19,7 @@ from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
+from stewart_gym.tasks.pose_tracking import REGULATION
 from stewart_gym.tasks.references import PoseReference
 from stewart_gym.tasks.servo_workspace import (
     REGULATION_INITIAL_RPY,
@@ -177,7 +178,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         )
         self.action_mode = action_mode
         layout = SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT
-        self._platform_spaces(observation, layout, SERVO_BOUNDS, render_mode)
+        self._spaces(observation, layout, SERVO_BOUNDS, render_mode)
         self._pick = None
         if observation != "pose":
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
@@ -212,7 +213,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     def _begin_episode(self, options: dict[str, Any]) -> None:
         reference = self._episode_reference(options)
         start = reference.evaluate(0.0)
-        regulation = options.get("reference", self._default_reference) == "regulation"
+        regulation = options.get("reference", self._default_reference) == REGULATION
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(
             options, "initial_rpy", np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy

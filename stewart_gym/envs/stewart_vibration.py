@@ -7,7 +7,6 @@ from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
-from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.checks import common_keywords, positive, vector_option
@@ -18,7 +17,6 @@ from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
-from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.rewards import ALIVE_BONUS
 
 #: the largest gap of a payload joint before the episode ends (``"loop_closure"``), m
@@ -153,8 +151,7 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
         **robustness: Any,
     ) -> None:
         perturbations = self._take_keywords(locals())
-        self.observation_mode = observation
-        self.observation_layout = sensor_layout(observation)
+        self._spaces(observation, sensor_layout(observation), SENSOR_BOUNDS, render_mode)
         self.task = IsolationTask(excitation, axis, float(excitation_level), float(sine_frequency))
         self.leg_stroke = positive("leg_stroke", leg_stroke)
         noise = sensor_noise(force_noise, acceleration_noise, gyro_noise)
@@ -167,12 +164,7 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             control_dt=float(control_dt),
             physics_dt=float(physics_dt),
         )
-        self.observation_space = observation_box(self.observation_layout, SENSOR_BOUNDS)
-        self._obs_low = self.observation_space.low.astype(np.float64)
-        self._obs_high = self.observation_space.high.astype(np.float64)
         self._raw = np.zeros(self._obs_low.shape)  # the unclipped float64 observation
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
-        self.render_mode = render_mode
         chosen = isolator_scenario(scenario, model, mass_error, noise, perturbations.scenario_levels())
         scale = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
         sim = IsolatorSim(
