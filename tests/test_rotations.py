@@ -310,3 +310,13 @@ def test_rpy_rate_matrix_derivative_against_finite_differences() -> None:
     for rpy, rpy_dot in rng.uniform(-1.2, 1.2, size=(50, 2, 3)):
         numeric = (rpy_rate_matrix(rpy + h * rpy_dot) - rpy_rate_matrix(rpy - h * rpy_dot)) / (2.0 * h)
         np.testing.assert_allclose(rpy_rate_matrix_derivative(rpy, rpy_dot), numeric, atol=1e-8)
+
+
+def test_tilted_rpy_is_matrix_to_rpy_away_from_gimbal_lock() -> None:
+    from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix, tilted_rpy
+
+    rng = np.random.default_rng(7)
+    for rpy in rng.uniform([-0.5, -0.5, -3.1], [0.5, 0.5, 3.1], (200, 3)):
+        rotation = rpy_to_matrix(*rpy)
+        np.testing.assert_allclose(tilted_rpy(rotation), matrix_to_rpy(rotation), atol=1e-12)
+        np.testing.assert_allclose(tilted_rpy(rotation), rpy, atol=1e-12)

@@ -17,6 +17,7 @@ import numpy as np
 from stewart_gym.envs.base import SimEnv
 from stewart_gym.envs.checks import common_keywords
 from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.models.rotations import tilted_rpy
 from stewart_gym.scenarios import (
     MassScale,
     Scenario,
@@ -51,18 +52,6 @@ POSE_INFO_KEYS: tuple[str, ...] = (
     "rpy",
     "loop_closure_gap",
 )
-
-
-def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
-    """Roll, pitch, yaw (fixed axes) of a rotation far from gimbal lock (the platforms' tilt is
-    capped at 30 degrees), in closed form."""
-    return np.array(
-        (
-            math.atan2(rotation[2, 1], rotation[2, 2]),
-            -math.asin(max(-1.0, min(1.0, rotation[2, 0]))),
-            math.atan2(rotation[1, 0], rotation[0, 0]),
-        )
-    )
 
 
 class PoseTrackingEnv(SimEnv):

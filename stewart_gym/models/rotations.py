@@ -100,6 +100,19 @@ def matrix_to_rpy(rotation: ArrayLike) -> FloatArray:
     return np.array([roll, pitch, yaw])
 
 
+def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
+    """:func:`matrix_to_rpy` in closed form, for a rotation far from gimbal lock (a platform's,
+    whose tilt is capped at 30 degrees); the two agree to rounding there, and this one is cheap
+    enough for every control step."""
+    return np.array(
+        (
+            math.atan2(rotation[2, 1], rotation[2, 2]),
+            -math.asin(max(-1.0, min(1.0, rotation[2, 0]))),
+            math.atan2(rotation[1, 0], rotation[0, 0]),
+        )
+    )
+
+
 def rpy_rate_matrix(rpy: ArrayLike) -> FloatArray:
     """Matrix ``E`` with ``omega_world = E @ rpy_dot`` for fixed-axis roll-pitch-yaw."""
     _, pitch, yaw = np.asarray(rpy, dtype=float)
