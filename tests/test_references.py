@@ -188,6 +188,21 @@ def test_circle_starts_at_home_at_rest() -> None:
         np.testing.assert_array_equal(sample.rotation, np.eye(3))
 
 
+def test_translation_only_shortcut_matches_the_rotation_algebra() -> None:
+    """The circle skips the roll-pitch-yaw algebra (``rotates = False``); the full algebra on the
+    same zero angles gives the same sample."""
+
+    class RotatingCircle(CircleReference):
+        rotates = True
+
+    args = (HOME, 0.1, 4.0, 1.0, 0.04)
+    short, full = CircleReference(*args), RotatingCircle(*args)
+    for t in (0.0, 0.4, 1.0, 2.7, 9.1):
+        a, b = short.evaluate(t), full.evaluate(t)
+        for field in dataclasses.fields(a):
+            np.testing.assert_array_equal(getattr(a, field.name), getattr(b, field.name), err_msg=field.name)
+
+
 def test_circle_stays_on_its_circle_with_the_right_period() -> None:
     radius, period = 0.1, 4.0
     reference = CircleReference(HOME, radius=radius, period=period, ramp_time=1.0)

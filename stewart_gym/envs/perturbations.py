@@ -11,7 +11,8 @@
 The delay and lag are :class:`~stewart_gym.envs.action_channel.ActionChannel`.
 ``noise_scale`` and ``disturbance_scale`` at None leave the level to the scenario name (1 in its
 own scenario, 0 elsewhere); a number sets it in every scenario. ``mass_scale`` multiplies the
-``uncertainty`` scenario's own error. Every default leaves an env exactly as it was.
+``uncertainty`` scenario's own error. Every default leaves an env exactly as it was. An env's
+effort reward term and reported efforts are those of the applied (delayed, lagged) action.
 
 An env whose own keyword already means one of these (``StewartPosture-v0``'s
 ``actuator_time_constant``, a lag integrated at the physics rate) maps the parameter to it through

@@ -71,6 +71,8 @@ class PoseTrackingEnv(SimEnv):
     #: the failure-aware metric a robustness sweep reports (and its label)
     main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
     task: PoseTrackingTask
+    #: the largest loop-closure gap of a live episode, m
+    gap_tolerance: float
     reference: PoseReference | None = None
     _default_reference: str | PoseReference
 
@@ -137,7 +139,24 @@ class PoseTrackingEnv(SimEnv):
         truth = 1.0 if chosen.truth is None else chosen.truth.scale
         return chosen, truth * perturbations.mass_scale
 
+    @staticmethod
+    def _sim_keywords(
+        model: Any, truth: float, solver_iterations: int, render_mode: str | None
+    ) -> dict[str, Any]:
+        """The closed-chain simulator's keywords: the simulated platform ``truth`` times the
+        nominal one (mass and inertia), the solver iterations and the GUI for ``"human"``."""
+        return {
+            "platform_mass": model.platform_mass * truth,
+            "platform_inertia": model.platform_inertia * truth,
+            "solver_iterations": int(solver_iterations),
+            "gui": render_mode == "human",
+        }
+
     # ------------------------------------------------------------------ per step
+    def _advance(self, u: np.ndarray) -> None:
+        """The platforms' simulators take the normalised action (their actuators scale it)."""
+        self.sim.step(u, self.substeps)
+
     def _episode_reference(self, options: Mapping[str, Any]) -> PoseReference:
         """The reference the reset options ask for (the env's default if none)."""
         return self.task.reference(options.get("reference", self._default_reference), self.np_random)
@@ -152,13 +171,24 @@ class PoseTrackingEnv(SimEnv):
             if name in blocks:
                 obs[part] = blocks[name]
 
-    def _tracking_termination(self, obs: np.ndarray, gap: float, errors: PoseErrors) -> str | None:
+    def _tracking_termination(
+        self, obs: np.ndarray, gap: float, errors: PoseErrors, state: Any
+    ) -> str | None:
         """``"divergence"`` for a non-finite observation or gap, or a pose error past the task's
-        bounds; None otherwise (the env then checks its mechanism's limits)."""
+        bounds; else the mechanism's own limit (:meth:`_mechanism_limit`); else ``"loop_closure"``
+        for a loop-closure gap above ``gap_tolerance``; else None."""
         if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
             return "divergence"
         if self.task.diverged(errors.position_norm, errors.orientation_norm):
             return "divergence"
+        limit = self._mechanism_limit(state)
+        if limit is None and gap > self.gap_tolerance:
+            return "loop_closure"
+        return limit
+
+    def _mechanism_limit(self, state: Any) -> str | None:
+        """The name of the mechanism limit the simulator's ``state`` is past (stroke, joint
+        cones), or None."""
         return None
 
     def _tracking_info(

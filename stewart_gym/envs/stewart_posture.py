@@ -102,29 +102,20 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     the circle; see :mod:`stewart_gym.tasks.references`).
 
     ## Robustness keywords
-    ``mass_scale`` (1: × the simulated platform mass and inertia, on top of ``uncertainty``),
-    ``noise_scale`` and ``disturbance_scale`` (None: the scenario's own levels),
-    ``actuator_time_constant`` (the legs' own lag, s, at the physics rate; what the sweep's
-    actuator lag sets), ``actuator_lag`` (0 s, a first-order lag on the command at the control
-    rate) and ``control_delay`` (0 control steps), swept by ``stewart-gym robustness`` (table in
-    :mod:`stewart_gym.envs.perturbations`). Every default leaves the env as it was; the effort
-    term and efforts are those of the applied action.
+    Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym
+    robustness``): ``mass_scale``, ``noise_scale``, ``disturbance_scale``, ``actuator_lag``,
+    ``control_delay``; here the sweep's actuator lag sets ``actuator_time_constant``, the legs'
+    own lag at the physics rate. Every default leaves the env as it was.
 
     ## Version History
     - v0: first release.
-    - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
-      ``exp(-|e_p|/20 mm) + exp(-|e_R|/2°) - 0.05 mean(u²)``, under which dying early cost little);
-      ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
-      unchanged.
-    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
-      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
-      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
-      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
-    - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
-      ``disturbance_scale``, ``control_delay``; ``actuator_lag`` since the recomposition, which
-      gave every env the same ones); at their defaults no figure moves.
-    - v0 (standard gravity): g = 9.80665 m/s², the package's one gravity (was 9.81); the figures
-      move in their last printed digit at most.
+    - v0 (learning update): an alive bonus and wide + narrow kernels (was ``exp(-|e_p|/20 mm) +
+      exp(-|e_R|/2°) - 0.05 mean(u²)``, under which dying early cost little); ``failure_bounds``.
+    - v0 (recomposition): the clock is ``step_count * control_dt`` (a drifting sum fired the 6 s
+      knock one step late; the ``disturbance`` figures move under 2 %); ``render_fps`` follows the
+      control rate; bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
+    - v0 (robustness): the robustness keywords; at their defaults no figure moves.
+    - v0 (standard gravity): g = 9.80665 m/s² (was 9.81); figures move in their last digit at most.
     """
 
     env_name = "StewartPosture-v0"
@@ -161,13 +152,9 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         perturbations = self._take_keywords(locals())
         modes, keywords = ("pose", "leg_lengths"), (render_mode, mass_error, solver_iterations)
         self._check_choices(observation, modes, reference, REFERENCE_NAMES, keywords)
-        for name, value in (
-            ("gap_tolerance", gap_tolerance),
-            ("leg_length_noise", leg_length_noise),
-            ("leg_rate_noise", leg_rate_noise),
-            ("actuator_time_constant", actuator_time_constant),
-        ):
-            non_negative(name, value)
+        arguments = locals()
+        for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "actuator_time_constant"):
+            non_negative(name, arguments[name])
         model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,
@@ -187,14 +174,9 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         noise = (("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))
         loads = platform_disturbance(platform_mass * model.gravity)
         chosen, truth = self._platform_scenario(scenario, perturbations, loads, mass_error, noise)
-        sim = UPSPlatformSim(
-            model,
-            self._actuator(force_limit, actuator_time_constant),
-            platform_mass=platform_mass * truth,
-            platform_inertia=model.platform_inertia * truth,
-            solver_iterations=int(solver_iterations),
-            gui=render_mode == "human",
-        )
+        actuator = self._actuator(force_limit, actuator_time_constant)
+        truth_keywords = self._sim_keywords(model, truth, solver_iterations, render_mode)
+        sim = UPSPlatformSim(model, actuator, **truth_keywords)
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._leg_pose = LegSensorPose(model.geometry)
 
@@ -215,12 +197,8 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             raise ConfigurationError(
                 f"initial pose puts leg lengths {np.round(lengths, 4)} outside the stroke {self.model.stroke}"
             )
-        self.sim.reset(position, rotation, velocity, angular_velocity)
-        self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
+        self.sim.reset(position, rotation, velocity, angular_velocity)  # also clears the wrench
         self._leg_pose.reset(position, rotation)
-
-    def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u, self.substeps)
 
     def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
         """The six leg actuators (an env with other force legs overrides this)."""
@@ -257,18 +235,14 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         self._write(obs, self.observation_layout, blocks)
         self.task.write_reference(obs, self.observation_layout, ref)
         gap = float(self.sim.loop_closure_gaps().max())
-        termination = self._tracking_termination(obs, gap, true) or self._mechanism_limit(state, gap)
+        termination = self._tracking_termination(obs, gap, true, state)
         info = self._tracking_info(
             ref, true, state.position, state.rotation, termination, gap, -0.05 * float(u @ u) / 6.0
         )
         info["leg_forces"] = state.efforts.copy()
         return self._finish(obs, termination), info
 
-    def _mechanism_limit(self, state: Any, gap: float) -> str | None:
+    def _mechanism_limit(self, state: Any) -> str | None:
         low, high = self.model.stroke
         lengths = state.drive_positions
-        if float(lengths.min()) <= low or float(lengths.max()) >= high:
-            return "stroke_limit"
-        if gap > self.gap_tolerance:
-            return "loop_closure"
-        return None
+        return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None

@@ -22,15 +22,15 @@ from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SER
 from stewart_gym.tasks.pose_tracking import REGULATION
 from stewart_gym.tasks.references import PoseReference
 from stewart_gym.tasks.servo_workspace import (
+    MAX_INITIAL_RATE,
+    MAX_INITIAL_SPEED,
     REGULATION_INITIAL_RPY,
+    SERVO_NOISE_BLOCKS,
     SERVO_REFERENCE_KWARGS,
     SERVO_REFERENCE_NAMES,
     servo_disturbance,
 )
 from stewart_gym.validation import ConfigurationError, one_of
-
-_MAX_INITIAL_SPEED = 2.0  # m/s
-_MAX_INITIAL_RATE = 50.0  # rad/s
 
 
 class StewartServoEnv(PoseTrackingEnv, EzPickle):
@@ -109,26 +109,19 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     (0.2°) and ``servo_rate_noise`` (0.05 rad/s).
 
     ## Robustness keywords
-    ``mass_scale`` (1: × the simulated platform mass and inertia, on top of ``uncertainty``),
-    ``noise_scale`` and ``disturbance_scale`` (None: the scenario's own levels), ``actuator_lag``
-    (s, a first-order lag on the command) and ``control_delay`` (0 control steps), swept by
-    ``stewart-gym robustness`` (table in :mod:`stewart_gym.envs.perturbations`). Every default
-    leaves the env as it was; the effort term and efforts are those of the applied action.
+    Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym
+    robustness``): ``mass_scale``, ``noise_scale``, ``disturbance_scale``, ``actuator_lag``,
+    ``control_delay``. Every default leaves the env as it was.
 
     ## Version History
     - v0: first release.
-    - v0 (learning update): reward with an alive bonus and wide + narrow kernels (was
-      ``exp(-|e_p|/5 mm) + exp(-|e_R|/2°) + effort``, flat at the 20-30 mm errors an agent sees);
-      ``failure_bounds`` published for failure-aware metrics. Physics, observations and actions
-      unchanged.
-    - v0 (recomposition): the episode clock is ``step_count * control_dt`` (it was a running sum that
-      drifted, t = 5.9999999999999 after 600 steps, so an event due at 6 s fired one step late); only the
-      ``disturbance`` figures move, by under 2 %. ``metadata["render_fps"]`` follows the control rate (100
-      for the default 10 ms); bad keywords and options raise ``ConfigurationError`` (a ``ValueError``).
-      The ``noise`` scenario's levels are keywords (``position_noise`` ... ``servo_rate_noise``; defaults
-      are the former fixed values).
-    - v0 (robustness): the robustness keywords above (``mass_scale``, ``noise_scale``,
-      ``disturbance_scale``, ``actuator_lag``, ``control_delay``); at their defaults no figure moves.
+    - v0 (learning update): an alive bonus and wide + narrow kernels (was ``exp(-|e_p|/5 mm) +
+      exp(-|e_R|/2°) + effort``, flat at the 20-30 mm errors an agent sees); ``failure_bounds``.
+    - v0 (recomposition): the clock is ``step_count * control_dt`` (a drifting sum fired the 6 s
+      knock one step late; the ``disturbance`` figures move under 2 %); ``render_fps`` follows the
+      control rate; bad keywords and options raise ``ConfigurationError``; the ``noise`` levels are
+      keywords (defaults: the former fixed values).
+    - v0 (robustness): the robustness keywords; at their defaults no figure moves.
     - v0 (info vocabulary): ``info["servo_torques"]`` is gone; ``joint_torques`` holds the same values.
     """
 
@@ -179,33 +172,21 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         self.action_mode = action_mode
         layout = SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT
         self._spaces(observation, layout, SERVO_BOUNDS, render_mode)
-        self._pick = None
-        if observation != "pose":
-            self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
+        picks = [np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT]
+        self._pick = None if observation == "pose" else np.concatenate(picks)
         self.gap_tolerance = float(gap_tolerance)
         self._pose_task(
             model.home_position, reference, SERVO_REFERENCE_NAMES, SERVO_REFERENCE_KWARGS, (0.02, 2e-4)
         )
-        noise = (
-            ("position", position_noise, 3),
-            ("orientation", orientation_noise, 3),
-            ("velocity", velocity_noise, 3),
-            ("angular_velocity", angular_velocity_noise, 3),
-            ("servo_angles", servo_angle_noise, 6),
-            ("servo_rates", servo_rate_noise, 6),
-        )
+        sigmas: tuple[float, ...] = (position_noise, orientation_noise, velocity_noise)
+        sigmas += (angular_velocity_noise, servo_angle_noise, servo_rate_noise)
+        noise = tuple((name, s, size) for (name, size), s in zip(SERVO_NOISE_BLOCKS, sigmas, strict=True))
         radius = float(np.linalg.norm(model.geometry.platform_points[0, :2]))
         loads = servo_disturbance(platform_mass * model.gravity, radius)
         chosen, truth = self._platform_scenario(scenario, perturbations, loads, mass_error, noise)
         self.actuator = ServoActuator(servo, action_mode)
-        sim = RSSPlatformSim(
-            model,
-            self.actuator,
-            platform_mass=platform_mass * truth,
-            platform_inertia=model.platform_inertia * truth,
-            solver_iterations=int(solver_iterations),
-            gui=render_mode == "human",
-        )
+        truth_keywords = self._sim_keywords(model, truth, solver_iterations, render_mode)
+        sim = RSSPlatformSim(model, self.actuator, **truth_keywords)
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
         self._limits = LinkageLimits(model)
 
@@ -218,27 +199,26 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         rpy = vector_option(
             options, "initial_rpy", np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy
         )
-        velocity = vector_option(options, "initial_velocity", np.zeros(3), max_norm=_MAX_INITIAL_SPEED)
+        velocity = vector_option(options, "initial_velocity", np.zeros(3), max_norm=MAX_INITIAL_SPEED)
         angular_velocity = vector_option(
-            options, "initial_angular_velocity", np.zeros(3), max_norm=_MAX_INITIAL_RATE
+            options, "initial_angular_velocity", np.zeros(3), max_norm=MAX_INITIAL_RATE
         )
         try:
-            self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)
+            self.sim.reset(position, rpy_to_matrix(*rpy), velocity, angular_velocity)  # clears the wrench
         except ReachError as error:
             raise ConfigurationError(
                 f"initial pose (initial_position, initial_rpy) is out of reach: {error}"
             ) from None
         self.reference = reference
-        self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
-
-    def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u, self.substeps)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
         home = self.model.home_position
         torques = self.model.gravity_servo_torques(home, np.eye(3))
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
+
+    def _mechanism_limit(self, state: Any) -> str | None:
+        return self._limits.violated(state)
 
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         ref = self._reference_now()
@@ -263,9 +243,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
                 obs[SERVO_LAYOUT[name]] += noise[name]
         self.task.write_reference(obs, SERVO_LAYOUT, ref)
         gap = float(self.sim.loop_closure_gaps().max())
-        termination = self._tracking_termination(obs, gap, errors) or self._limits.violated(state)
-        if termination is None and gap > self.gap_tolerance:
-            termination = "loop_closure"
+        termination = self._tracking_termination(obs, gap, errors, state)
         torques = state.efforts
         effort = -0.05 * float(torques @ torques) / (6.0 * self.model.servo.stall_torque**2)
         info = self._tracking_info(ref, errors, p, R, termination, gap, effort)

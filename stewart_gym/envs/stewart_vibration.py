@@ -190,8 +190,7 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             None if rpy is None else rpy_to_matrix(*rpy),
             start["initial_velocity"],
             start["initial_angular_velocity"],
-        )
-        self.sim.set_external_wrench(np.zeros(3), np.zeros(3))
+        )  # the reset also clears the external wrench
 
     def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u * self.model.force_limit, self.substeps)

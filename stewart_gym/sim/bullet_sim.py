@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import tempfile
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -59,6 +60,17 @@ class BulletSim:
         if solver_iterations is not None:
             parameters["numSolverIterations"] = int(solver_iterations)
         c.setPhysicsEngineParameter(**parameters)
+        # Bound client calls, looked up once: each attribute access on the client builds a new
+        # partial, which costs more than the cheaper calls themselves.
+        self._set_motors = c.setJointMotorControlArray
+        self._step_physics = c.stepSimulation
+        self._joint_states = c.getJointStates
+        self._link_states = c.getLinkStates
+        self._base_pose = c.getBasePositionAndOrientation
+        self._base_velocity = c.getBaseVelocity
+        self._quaternion_matrix = c.getMatrixFromQuaternion
+        self._apply_force = c.applyExternalForce
+        self._apply_torque = c.applyExternalTorque
 
     @property
     def client(self) -> bullet_client.BulletClient:
@@ -90,6 +102,10 @@ class BulletSim:
             )
         for link in range(-1, c.getNumJoints(body)):
             c.changeDynamics(body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, **dynamics)
+
+    def discard_state(self, snapshot: Any) -> None:
+        """Free the PyBullet memory held by a snapshot of this simulator (its ``bullet_state``)."""
+        self.client.removeState(snapshot.bullet_state)
 
     def render_camera(
         self,

@@ -54,6 +54,21 @@ class PlatformState:
     efforts: FloatArray
 
 
+@dataclass(frozen=True)
+class ChainScene:
+    """What a subclass builds its scene from: the URDF text of the fixed-base leg chains and of
+    the free platform, the prefix of their temporary file names, the spherical joint's centre in
+    each chain end's COM frame, the actuated joint of each chain and which of a chain's three
+    joint variables it is."""
+
+    legs_urdf: str
+    platform_urdf: str
+    name: str
+    rod_pivot: Sequence[float]
+    driven: list[int]
+    drive_column: int
+
+
 @dataclass
 class PlatformSnapshot:
     """A saved simulator state: PyBullet's own plus the actuator state, the external wrench and
@@ -68,8 +83,8 @@ class PlatformSnapshot:
 class ClosedChainPlatformSim(BulletSim):
     """Base of the six-chain platform simulators (see the module docstring).
 
-    Subclasses set ``_driven`` and ``_drive_column`` (and what their kinematics need) before
-    calling this constructor, and implement :meth:`chain_joint_angles` and :meth:`_bare_efforts`.
+    Subclasses implement :meth:`_scene` (which may also set what their kinematics need),
+    :meth:`chain_joint_angles` and :meth:`_bare_efforts`, and set :attr:`camera`.
 
     Parameters
     ----------
@@ -77,13 +92,7 @@ class ClosedChainPlatformSim(BulletSim):
         Nominal model: ``geometry.platform_points``, ``platform_mass``, ``platform_inertia``,
         ``home_position``, ``physics_dt``, ``gravity``.
     actuator
-        The actuators, with ``reset``, ``get_state`` and ``set_state``.
-    legs_urdf, platform_urdf
-        URDF text of the fixed-base leg chains and of the free platform.
-    name
-        Prefix of the temporary URDF file names.
-    rod_pivot
-        The spherical joint's centre in each chain end's COM frame.
+        The actuators, with ``reset``, ``set_command``, ``step``, ``get_state`` and ``set_state``.
     platform_mass, platform_inertia
         Simulated truth of the moving body (default: the model's nominal values).
     solver_iterations
@@ -94,10 +103,8 @@ class ClosedChainPlatformSim(BulletSim):
 
     #: step of the central difference that turns a platform twist into joint rates
     rate_difference_step = 1e-6
-    #: indices of the actuated joints, one per chain
-    _driven: list[int]
-    #: which of a chain's three joint variables is the driven one
-    _drive_column: int
+    #: camera of :meth:`render_rgb`: distance (m), near and far planes (m)
+    camera: tuple[float, float, float] = (3.2, 0.05, 20.0)
     #: the state after the last reset, step or restore
     state: PlatformState
 
@@ -106,23 +113,24 @@ class ClosedChainPlatformSim(BulletSim):
         model: Any,
         actuator: Any,
         *,
-        legs_urdf: str,
-        platform_urdf: str,
-        name: str,
-        rod_pivot: Sequence[float],
-        platform_mass: float | None,
-        platform_inertia: FloatArray | None,
-        solver_iterations: int,
-        gui: bool,
+        platform_mass: float | None = None,
+        platform_inertia: FloatArray | None = None,
+        solver_iterations: int = 50,
+        gui: bool = False,
     ) -> None:
+        scene = self._scene(model)
+        self._driven, self._drive_column = scene.driven, scene.drive_column
         super().__init__(
             physics_dt=model.physics_dt, gravity=model.gravity, solver_iterations=solver_iterations, gui=gui
         )
         self.model = model
         self.actuator = actuator
         c = self.client
-        self._legs = self.load_urdf_text(legs_urdf, fixed_base=True, name=f"{name}_legs.urdf")
-        self._platform = self.load_urdf_text(platform_urdf, fixed_base=False, name=f"{name}_platform.urdf")
+        name = scene.name
+        self._legs = self.load_urdf_text(scene.legs_urdf, fixed_base=True, name=f"{name}_legs.urdf")
+        self._platform = self.load_urdf_text(
+            scene.platform_urdf, fixed_base=False, name=f"{name}_platform.urdf"
+        )
         self._all_joints = list(range(18))
         self.free_joints(self._legs, self._all_joints)
         self.free_joints(self._platform, [])
@@ -134,19 +142,9 @@ class ClosedChainPlatformSim(BulletSim):
                 -1,
                 pybullet.JOINT_POINT2POINT,
                 [0.0, 0.0, 0.0],
-                [float(v) for v in rod_pivot],
+                [float(v) for v in scene.rod_pivot],
                 b.tolist(),
             )
-        # Bound client calls, looked up once: the client's attribute lookup costs more than the
-        # cheaper calls themselves.
-        self._set_motors = c.setJointMotorControlArray
-        self._step_physics = c.stepSimulation
-        self._joint_states = c.getJointStates
-        self._base_pose = c.getBasePositionAndOrientation
-        self._base_velocity = c.getBaseVelocity
-        self._quaternion_matrix = c.getMatrixFromQuaternion
-        self._apply_force = c.applyExternalForce
-        self._apply_torque = c.applyExternalTorque
         self._platform_points = np.array(model.geometry.platform_points)
         self._wrench = np.zeros(6)
         self._efforts = np.zeros(6)
@@ -157,6 +155,10 @@ class ClosedChainPlatformSim(BulletSim):
         self.reset(model.home_position, np.eye(3))
 
     # ----------------------------------------------------------------- for the subclasses
+    def _scene(self, model: Any) -> ChainScene:
+        """The URDF text and driven joints of the scene (called first thing in the constructor)."""
+        raise NotImplementedError
+
     def chain_joint_angles(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
         """The three joint variables of each chain, (6, 3), of a platform pose."""
         raise NotImplementedError
@@ -220,6 +222,42 @@ class ClosedChainPlatformSim(BulletSim):
         self._apply_torque(self._platform, -1, torque, pybullet.WORLD_FRAME)
 
     # ----------------------------------------------------------------- stepping
+    def step(self, command: FloatArray, substeps: int) -> None:
+        """Latch a normalised command and advance ``substeps`` physics steps, the actuators
+        evaluated at every one (from the driven joints' state where they need it)."""
+        self.check_open()
+        actuator = self.actuator
+        actuator.set_command(command)
+        legs, driven, control = self._legs, self._driven, pybullet.TORQUE_CONTROL
+        set_motors, step_physics, joint_states = self._set_motors, self._step_physics, self._joint_states
+        wrench = self._wrench
+        apply_load = bool(np.any(wrench))
+        force, torque = wrench[:3].tolist(), wrench[3:].tolist()
+        positions, rates = self.state.drive_positions, self.state.drive_rates
+        if actuator.holds_force and not apply_load:
+            efforts = actuator.step(self.physics_dt, positions, rates)
+            effort_list = efforts.tolist()
+            for _ in range(substeps):
+                set_motors(legs, driven, control, forces=effort_list)
+                step_physics()
+            self._efforts = np.array(efforts, dtype=float)
+            self._read_state()
+            return
+        needs_state = actuator.needs_leg_state
+        efforts = self._efforts
+        for k in range(substeps):
+            if k and needs_state:  # at k = 0 the published state is the current one
+                states = joint_states(legs, driven)
+                positions = np.array([s[0] for s in states])
+                rates = np.array([s[1] for s in states])
+            efforts = actuator.step(self.physics_dt, positions, rates)
+            set_motors(legs, driven, control, forces=efforts.tolist())
+            if apply_load:
+                self._apply_wrench(force, torque)
+            step_physics()
+        self._efforts = np.array(efforts, dtype=float)
+        self._read_state()
+
     def step_bare(self, command: FloatArray, physics_steps: int) -> None:
         """The least work any controller of this scene needs: constant efforts sent and the
         physics stepped, with no actuator model and no state read-back. The benchmark's
@@ -264,6 +302,9 @@ class ClosedChainPlatformSim(BulletSim):
         self._efforts = snapshot.efforts.copy()
         self._read_state()
 
-    def discard_state(self, snapshot: PlatformSnapshot) -> None:
-        """Free the PyBullet memory held by a snapshot."""
-        self.client.removeState(snapshot.bullet_state)
+    # ----------------------------------------------------------------- rendering
+    def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
+        """An RGB image of the platform from PyBullet's software renderer, uint8 (H, W, 3)."""
+        distance, near, far = self.camera
+        target = self.model.home_position * np.array([1.0, 1.0, 0.5])
+        return self.render_camera(target, distance, width=width, height=height, near=near, far=far)

@@ -216,16 +216,6 @@ class IsolatorSim(BulletSim):
         mass = model.base_mass
         self._kp, self._kd = (g * mass / 1000.0 for g in _BASE_PD)
         self._preload_list = self._preload.tolist()
-        # bound client calls, cached once (each client attribute access builds a new partial)
-        self._base_pose = c.getBasePositionAndOrientation
-        self._base_velocity = c.getBaseVelocity
-        self._quaternion_matrix = c.getMatrixFromQuaternion
-        self._link_states = c.getLinkStates
-        self._joint_states = c.getJointStates
-        self._set_motors = c.setJointMotorControlArray
-        self._step_simulation = c.stepSimulation
-        self._apply_force = c.applyExternalForce
-        self._apply_torque = c.applyExternalTorque
         self._joint_arms = model.geometry.platform_points - model.com_offset
         self._rest_list = self._rest.tolist()
         self._wrench = np.zeros(6)
@@ -321,7 +311,7 @@ class IsolatorSim(BulletSim):
         push, both from one state read each step; returns the last leg states read."""
         self.check_open()
         legs, slides, control, world = self._legs, self._slides, pybullet.TORQUE_CONTROL, pybullet.WORLD_FRAME
-        get_states, set_motors, step_physics = self._joint_states, self._set_motors, self._step_simulation
+        get_states, set_motors, step_physics = self._joint_states, self._set_motors, self._step_physics
         apply_force, base_velocity, base_pose = self._apply_force, self._base_velocity, self._base_pose
         preload, rest, k, damping = self._preload_list, self._rest_list, self._k, self._c
         kp, kd = self._kp, self._kd

@@ -88,9 +88,6 @@ class Puma560Sim(BulletSim):
         self._rhs = np.zeros((6, 2), order="F")
         self._zeros = [0.0] * 6
         # bound calls, looked up once (the client's attribute lookup costs more than cheap calls)
-        self._set_motors = c.setJointMotorControlArray
-        self._step_physics = c.stepSimulation
-        self._joint_states = c.getJointStates
         self._mass_matrix = c.calculateMassMatrix
         self._inverse_dynamics = c.calculateInverseDynamics
         self._disturbance = np.zeros(6)
@@ -232,10 +229,6 @@ class Puma560Sim(BulletSim):
         self._disturbance = snapshot.disturbance.copy()
         self._torques = snapshot.torques.copy()
         self._read_state()
-
-    def discard_state(self, snapshot: PumaSnapshot) -> None:
-        """Free the PyBullet memory held by a snapshot."""
-        self.client.removeState(snapshot.bullet_state)
 
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
         """An RGB image of the arm from PyBullet's software renderer, uint8 (H, W, 3)."""

@@ -17,52 +17,32 @@ import numpy as np
 from stewart_gym.actuators.servo import ServoActuator
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
-from stewart_gym.sim.closed_chain import ClosedChainPlatformSim
-from stewart_gym.sim.quiet import pybullet
-from stewart_gym.sim.rss_urdf import servo_frames, servo_legs_urdf, servo_platform_urdf, universal_frames
+from stewart_gym.sim.closed_chain import ChainScene, ClosedChainPlatformSim
+from stewart_gym.sim.rss_urdf import servo_frames, servo_legs_urdf, universal_frames
+from stewart_gym.sim.urdf_builder import platform_urdf
 
 
 class RSSPlatformSim(ClosedChainPlatformSim):
-    """A closed-chain 6-RSS platform in its own PyBullet client.
+    """A closed-chain 6-RSS platform in its own PyBullet client, built as
+    :class:`~stewart_gym.sim.closed_chain.ClosedChainPlatformSim` from a
+    :class:`~stewart_gym.models.servo_platform_model.ServoPlatformModel` (its geometry and leg
+    masses build the scene) and a :class:`~stewart_gym.actuators.servo.ServoActuator`."""
 
-    Parameters
-    ----------
-    model
-        Nominal model whose geometry and leg masses build the scene.
-    actuator
-        The six servos.
-    platform_mass, platform_inertia, solver_iterations, gui
-        As for :class:`~stewart_gym.sim.closed_chain.ClosedChainPlatformSim`.
-    """
-
+    model: ServoPlatformModel
+    actuator: ServoActuator
     rate_difference_step = 1e-7
+    camera = (0.6, 0.01, 5.0)
 
-    def __init__(
-        self,
-        model: ServoPlatformModel,
-        actuator: ServoActuator,
-        *,
-        platform_mass: float | None = None,
-        platform_inertia: FloatArray | None = None,
-        solver_iterations: int = 50,
-        gui: bool = False,
-    ) -> None:
-        self._servos = [3 * i for i in range(6)]
-        self._driven = self._servos
-        self._drive_column = 0
+    def _scene(self, model: ServoPlatformModel) -> ChainScene:
         self._servo_frames = servo_frames(model)
         self._universal = universal_frames(model)
-        super().__init__(
-            model,
-            actuator,
+        return ChainScene(
             legs_urdf=servo_legs_urdf(model),
-            platform_urdf=servo_platform_urdf(model),
+            platform_urdf=platform_urdf(model, name="servo_platform", thickness=0.006, overhang=1.08),
             name="rss",
             rod_pivot=[0.0, 0.0, model.geometry.rod_length / 2.0],  # the rod end, in its COM frame
-            platform_mass=platform_mass,
-            platform_inertia=platform_inertia,
-            solver_iterations=solver_iterations,
-            gui=gui,
+            driven=[3 * i for i in range(6)],
+            drive_column=0,
         )
 
     # ----------------------------------------------------------------- kinematics of the chains
@@ -88,32 +68,6 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         u1 = np.arctan2(-local[:, 1], local[:, 2])
         return np.column_stack((servo, u1, u2))
 
-    # ----------------------------------------------------------------- stepping
-    def step(self, command: FloatArray, substeps: int) -> None:
-        """Latch a normalised command and advance ``substeps`` physics steps."""
-        self.check_open()
-        actuator = self.actuator
-        actuator.set_command(command)
-        legs, servos, control = self._legs, self._servos, pybullet.TORQUE_CONTROL
-        set_motors, step_physics, joint_states = self._set_motors, self._step_physics, self._joint_states
-        wrench = self._wrench
-        apply_load = bool(np.any(wrench))
-        force, torque = wrench[:3].tolist(), wrench[3:].tolist()
-        angles, rates = self.state.drive_positions, self.state.drive_rates
-        torques = self._efforts
-        for k in range(substeps):
-            if k:
-                states = joint_states(legs, servos)
-                angles = np.array([s[0] for s in states])
-                rates = np.array([s[1] for s in states])
-            torques = actuator.step(self.physics_dt, angles, rates)
-            set_motors(legs, servos, control, forces=torques.tolist())
-            if apply_load:
-                self._apply_wrench(force, torque)
-            step_physics()
-        self._efforts = np.array(torques, dtype=float)
-        self._read_state()
-
     def _bare_efforts(self, command: FloatArray) -> list[float]:
         return (self.actuator.spec.stall_torque * command).tolist()
 
@@ -133,9 +87,3 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         state = self.state
         joints = state.position + self.model.geometry.platform_points @ state.rotation.T
         return np.linalg.norm(self.rod_ends() - joints, axis=1)
-
-    # ----------------------------------------------------------------- rendering
-    def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:
-        """RGB image from PyBullet's software renderer, uint8 (H, W, 3)."""
-        target = self.model.home_position * np.array([1.0, 1.0, 0.5])
-        return self.render_camera(target, 0.6, width=width, height=height, near=0.01, far=5.0)

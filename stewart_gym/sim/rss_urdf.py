@@ -104,15 +104,3 @@ def servo_legs_urdf(model: ServoPlatformModel) -> str:
         )
     parts.append("</robot>")
     return "\n".join(parts)
-
-
-def servo_platform_urdf(model: ServoPlatformModel) -> str:
-    """URDF of the moving platform: one free link whose frame is its centre of mass."""
-    ixx, iyy, izz = model.platform_inertia
-    radius = float(np.max(np.linalg.norm(model.geometry.platform_points[:, :2], axis=1)))
-    return (
-        '<robot name="servo_platform"><link name="platform">'
-        + _inertial(model.platform_mass, 0.0, ixx, iyy, izz)
-        + _cylinder_visual(0.006, radius * 1.08, 0.003, "0.9 0.5 0.1 1")
-        + "</link></robot>"
-    )

@@ -15,6 +15,7 @@ import numpy as np
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_rpy
+from stewart_gym.models.servo_platform_model import ServoPlatformModel
 
 
 class _HasHomeGeometry(Protocol):
@@ -105,13 +106,20 @@ def legs_urdf(model: StewartPlatformModel) -> str:
     return "".join(parts)
 
 
-def platform_urdf(model: StewartPlatformModel) -> str:
-    """URDF of the moving platform: one free link whose frame is its centre of mass."""
+def platform_urdf(
+    model: StewartPlatformModel | ServoPlatformModel,
+    *,
+    name: str = "stewart_platform",
+    thickness: float = 0.04,
+    overhang: float = 1.05,
+) -> str:
+    """URDF of the moving platform: one free link whose frame is its centre of mass, drawn as a disc
+    ``thickness`` thick reaching ``overhang`` times past the joints."""
     ixx, iyy, izz = model.platform_inertia
     radius = float(np.max(np.linalg.norm(model.geometry.platform_points[:, :2], axis=1)))
     return (
-        '<robot name="stewart_platform"><link name="platform">'
+        f'<robot name="{name}"><link name="platform">'
         + _inertial(model.platform_mass, 0.0, ixx, iyy, izz)
-        + _cylinder_visual(0.04, radius * 1.05, 0.02, "0.9 0.5 0.1 1")
+        + _cylinder_visual(thickness, radius * overhang, thickness / 2, "0.9 0.5 0.1 1")
         + "</link></robot>"
     )

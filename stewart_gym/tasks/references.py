@@ -204,6 +204,9 @@ class PoseReference(ABC):
     """
 
     name: ClassVar[str] = "reference"
+    #: False for a reference that only translates (its roll, pitch and yaw stay zero): evaluate
+    #: then skips the rotation algebra, which is most of its cost at the control rate
+    rotates: ClassVar[bool] = True
 
     def __init__(self, home_position: ArrayLike) -> None:
         self.home_position = _vector3(home_position, "home_position")
@@ -225,6 +228,18 @@ class PoseReference(ABC):
         if not math.isfinite(t):
             raise ValueError(f"t must be finite, got {t!r}")
         offset, velocity, acceleration, rpy, rpy_rate, rpy_acc = self._position_rpy(t)
+        if not self.rotates:
+            return PoseSample(
+                position=self.home_position + offset,
+                velocity=velocity,
+                acceleration=acceleration,
+                rpy=rpy,
+                rpy_rate=rpy_rate,
+                rpy_acceleration=rpy_acc,
+                rotation=np.eye(3),
+                angular_velocity=np.zeros(3),
+                angular_acceleration=np.zeros(3),
+            )
         E = rpy_rate_matrix(rpy)
         E_dot = rpy_rate_matrix_derivative(rpy, rpy_rate)
         return PoseSample(
@@ -378,6 +393,7 @@ class CircleReference(PoseReference):
     """
 
     name: ClassVar[str] = "circle"
+    rotates: ClassVar[bool] = False
 
     def __init__(
         self,

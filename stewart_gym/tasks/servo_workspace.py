@@ -29,6 +29,21 @@ SERVO_REFERENCE_KWARGS: dict[str, dict[str, Any]] = {
 #: "Initial orientation, top platform" is empty in our copy; this is our stand-in.
 REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.0))
 
+#: The largest initial speed (m/s) and angular rate (rad/s) a reset may ask for.
+MAX_INITIAL_SPEED, MAX_INITIAL_RATE = 2.0, 50.0
+
+
+#: the blocks the ``noise`` scenario perturbs and their sizes, in the order it draws them (the
+#: order fixes a seed's noise sequence)
+SERVO_NOISE_BLOCKS: tuple[tuple[str, int], ...] = (
+    ("position", 3),
+    ("orientation", 3),
+    ("velocity", 3),
+    ("angular_velocity", 3),
+    ("servo_angles", 6),
+    ("servo_rates", 6),
+)
+
 
 def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
     """The ``disturbance`` scenario sized for a desk platform of weight ``W`` and radius ``r``.
