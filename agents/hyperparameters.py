@@ -34,6 +34,8 @@ class Hyperparameters:
     task_space: bool = False
     correction_cost: float = 0.0
     error_cost: float = 0.0
+    #: training-only weights of the env's reward terms (LearningWrapper ``reward_weights``)
+    reward_weights: dict[str, float] = field(default_factory=dict)
     normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": False})
     #: env constructor keywords of the entry (rl-zoo3's ``env_kwargs``), e.g. ``action_mode``
     env_kwargs: dict[str, Any] = field(default_factory=dict)
@@ -123,4 +125,5 @@ def load_hyperparameters(
         task_space=bool(wrapper.get("task_space", False)),
         correction_cost=float(wrapper.get("correction_cost", 0.0)),
         error_cost=float(wrapper.get("error_cost", 0.0)),
+        reward_weights={k: float(v) for k, v in _literal_dict(wrapper, "reward_weights", source).items()},
     )

@@ -170,6 +170,26 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="angle mode, exploration noise 0.3 and error_cost 0.08: fell from the prior's 2277 "
         "to 1582-1635 like the narrow-noise runs",
     ),
+    # tried in the fourth session: the isolator residual, six ways, none above iff
+    *(
+        Recipe(
+            "StewartVibration-v0", name, "TD3", 100_000, "iff", ("uncertainty",), actor_warmup=WARMUP,
+            hyperparams=f"attempts/vibration_{name}.yml", not_shipped=reached,
+        )
+        for name, reached in (
+            ("residual_td3_gamma_0.8", "a critic horizon of 5 steps (gamma 0.8); stopped at 50k steps: "
+             "936-954 against iff's 992.6 from the first actor updates"),
+            ("residual_td3_gamma_0.9", "gamma 0.9; stopped at 50k steps: 936-968 against iff's 992.6"),
+            ("residual_td3_wide_noise", "exploration noise 0.3; stopped at 40k steps: 954-963 against 992.6"),
+            ("residual_td3_1n", "a 1 N correction (scale 0.002), noise 0.1; stopped at 40k steps: 960-967 "
+             "against 992.6 (white noise of 0.5 N alone on iff's forces costs 107 of return: the angular "
+             "kernel punishes any force variation)"),
+            ("residual_td3_linear", "reward_angular weighted 0.1 in training and selection; stopped at "
+             "80k steps: 752-763 against iff's 769.6 on that reward"),
+            ("residual_td3_linear_only", "reward_angular weighted 0, a 10 N correction, correction_cost "
+             "0.2; stopped at 80k steps: 732-744 against iff's 744.9 on that reward"),
+        )
+    ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 

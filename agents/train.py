@@ -5,7 +5,9 @@ about a prior) with VecNormalize on the features. One torch thread per process. 
 a progress line every ``progress_s`` seconds (steps, steps/s, recent episode return, length and
 termination reasons, ETA), a checkpoint every ``checkpoint_every`` steps, and an evaluation on a
 separately seeded env per training scenario (the env's own task, deterministic actions) every
-``eval_every`` steps that keeps the best agent (fewest failures, then highest mean return).
+``eval_every`` steps that keeps the best agent (fewest failures, then highest mean return, with
+the hyperparameters' ``reward_weights`` applied: they restate the objective, where
+``correction_cost`` and ``error_cost`` only shape training).
 The saved agent is a folder: ``model.zip``, ``vecnormalize.pkl`` and
 ``metadata.json`` (env id and keywords, algorithm, hyperparameters, interface, seed, steps, wall
 time, versions, evaluation), plus ``evaluations.csv``, the learning curve.
@@ -14,6 +16,7 @@ time, versions, evaluation), plus ``evaluations.csv``, the learning curve.
 from __future__ import annotations
 
 import collections
+import dataclasses
 import json
 import math
 import pickle
@@ -51,7 +54,7 @@ def _make_training_env(
     scenario: str,
     interface: dict[str, Any],
     randomize: bool,
-    costs: dict[str, float],
+    costs: dict[str, Any],
 ) -> gym.Env:
     from stable_baselines3.common.monitor import Monitor
 
@@ -61,6 +64,7 @@ def _make_training_env(
         randomize_task=randomize,
         correction_cost=costs["correction_cost"],
         error_cost=costs["error_cost"],
+        reward_weights=costs["reward_weights"],
         **interface,
     )
     return Monitor(wrapper)
@@ -234,6 +238,8 @@ def train_agent(
     checkpoint_every: int = 20_000,
     progress_s: float = 10.0,
     actor_warmup: int = 0,
+    imitate: str | None = None,
+    imitation_steps: int = 20_000,
     **overrides: Any,
 ) -> TrainingResult:
     """Train ``algorithm`` on ``env_id`` and save the agent folder ``path``.
@@ -268,6 +274,9 @@ def train_agent(
         Off-policy algorithms: steps during which only the critic learns (the actor, and so the
         exploration about the prior, stays as initialised), so that the first actor updates
         follow a critic that has seen the prior's behaviour instead of an untrained one.
+    imitate, imitation_steps
+        A pure agent only: a baseline whose behaviour is cloned into the actor from
+        ``imitation_steps`` noisy teacher steps before RL starts (:mod:`agents.imitation`).
     **overrides
         SB3 constructor keywords that replace the file's.
 
@@ -305,7 +314,11 @@ def train_agent(
         **(env_kwargs or {}),
     }
 
-    costs = {"correction_cost": config.correction_cost, "error_cost": config.error_cost}
+    costs = {
+        "correction_cost": config.correction_cost,
+        "error_cost": config.error_cost,
+        "reward_weights": config.reward_weights,
+    }
 
     def factory(scenario: str) -> Callable[[], gym.Env]:
         return lambda: _make_training_env(env_id, kwargs, scenario, interface, config.randomize_task, costs)
@@ -329,7 +342,12 @@ def train_agent(
     out = Path(path)
     out.mkdir(parents=True, exist_ok=True)
     eval_env = [
-        LearningWrapper(gym.make(env_id, **{**kwargs, "scenario": s}), randomize_task=False, **interface)
+        LearningWrapper(
+            gym.make(env_id, **{**kwargs, "scenario": s}),
+            randomize_task=False,
+            reward_weights=config.reward_weights,  # the objective; the costs only shape training
+            **interface,
+        )
         for s in scenarios
     ]
     start = time.perf_counter()
@@ -352,6 +370,17 @@ def train_agent(
         "torch_threads": torch.get_num_threads(),
         "actor_warmup": actor_warmup,
     }
+    if imitate:
+        from agents.imitation import imitate as clone
+
+        cloned = clone(model, venv, imitate, imitation_steps, seed=seed)
+        base_meta["imitation"] = dataclasses.asdict(cloned)
+        print(
+            f"[imitation] {imitate}: {cloned.steps} teacher steps, label rms {cloned.label_rms:.3f}, "
+            f"fit mse {cloned.fit_mse:.4f}",
+            file=sys.stderr,
+            flush=True,
+        )
 
     def save(folder: Path, extra: dict[str, Any]) -> None:
         folder.mkdir(parents=True, exist_ok=True)

@@ -50,6 +50,17 @@ def _puma_options(rng: np.random.Generator) -> dict[str, Any]:
     return {"reference": SetPoint(tuple(target)), "initial_position": start}
 
 
+def _checked_weights(env: gym.Env, weights: dict[str, float]) -> dict[str, float]:
+    terms = tuple(getattr(env.unwrapped, "reward_terms", ()))
+    checked: dict[str, float] = {}
+    for term, weight in weights.items():
+        if term not in terms or term == "reward_alive":
+            known = ", ".join(t for t in terms if t != "reward_alive")
+            raise ConfigurationError(f"reward_weights: {term!r} is not a weighable reward term ({known})")
+        checked[term] = non_negative(f"reward_weights[{term!r}]", weight)
+    return checked
+
+
 class LearningWrapper(gym.Wrapper):
     """An env seen through its :class:`agents.interface.Interface`.
 
@@ -72,6 +83,12 @@ class LearningWrapper(gym.Wrapper):
         errors where the env's kernels are flat (a PUMA start 0.87 rad off the set point sits on
         the wide kernel's tail). At most ``MAX_ERROR_COST`` = 0.09, so that every step still pays
         (the envs' step rewards exceed 0.9) and surviving still beats terminating.
+    reward_weights : dict of str to float, optional
+        Training only: weigh the env's reward terms (``env.unwrapped.reward_terms``, read from
+        ``info``) by these factors instead of 1, e.g. ``{"reward_angular": 0.1}`` on the isolator,
+        whose angular kernel punishes any leg-force variation far more than the linear payload
+        acceleration that its metric scores. Weights are finite and >= 0, and ``reward_alive``
+        keeps its weight of 1, so surviving still beats terminating.
     """
 
     def __init__(
@@ -84,8 +101,10 @@ class LearningWrapper(gym.Wrapper):
         task_space: bool = False,
         correction_cost: float = 0.0,
         error_cost: float = 0.0,
+        reward_weights: dict[str, float] | None = None,
     ) -> None:
         super().__init__(env)
+        self.reward_weights = _checked_weights(env, reward_weights or {})
         self.correction_cost = non_negative("correction_cost", correction_cost)
         self.error_cost = non_negative("error_cost", error_cost)
         if self.error_cost > MAX_ERROR_COST:
@@ -118,6 +137,8 @@ class LearningWrapper(gym.Wrapper):
         u = self.interface.action(self._obs, action)
         obs, reward, terminated, truncated, info = self.env.step(u)
         self._obs = obs
+        for term, weight in self.reward_weights.items():
+            reward = float(reward) + (weight - 1.0) * float(info[term])
         if self.correction_cost:
             a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
             reward = float(reward) - self.correction_cost * float(np.mean(a * a))
@@ -126,6 +147,13 @@ class LearningWrapper(gym.Wrapper):
             errors = np.minimum(np.abs(self.interface.last_errors), FEATURE_CLIP)
             reward = float(reward) - self.error_cost * float(np.mean(errors))
         return features, float(reward), terminated, truncated, info
+
+    @property
+    def raw_observation(self) -> np.ndarray:
+        """The env's own observation after the last reset or step (what a baseline reads)."""
+        if self._obs is None:
+            raise RuntimeError("call reset() before reading the observation")
+        return self._obs
 
     def _training_options(self, seed: int | None) -> dict[str, Any] | None:
         rng = self._task_rng

@@ -412,6 +412,15 @@ def cmd_train(args: argparse.Namespace) -> int:
         ("--actor-warmup", args.actor_warmup),
     ):
         _at_least(option, value, 0)
+    if args.imitate is not None:
+        if args.residual is not None:
+            raise UsageError("--imitate starts a pure agent; it does not combine with --residual")
+        if args.imitate not in baselines.baselines_for(env_id):
+            raise UsageError(
+                f"--imitate {args.imitate!r} is not a baseline of {env_id}: "
+                f"{', '.join(baselines.baselines_for(env_id))}"
+            )
+        _at_least("--imitation-steps", args.imitation_steps, 1)
     scale = args.residual_scale
     if scale is not None and not 0.0 < scale <= 2.0:
         raise UsageError(f"--residual-scale must be in (0, 2], got {scale}")
@@ -434,6 +443,8 @@ def cmd_train(args: argparse.Namespace) -> int:
         eval_every=args.eval_every,
         checkpoint_every=args.checkpoint_every,
         actor_warmup=args.actor_warmup,
+        imitate=args.imitate,
+        imitation_steps=args.imitation_steps,
     )
     if args.seeds is not None:
         from agents.multi_seed import train_seeds
@@ -539,6 +550,10 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument(
         "--actor-warmup", type=int, default=0, metavar="STEPS", help="SAC/TD3: steps of critic-only learning"
     )
+    train.add_argument(
+        "--imitate", metavar="BASELINE", help="pure agent: clone this baseline into the actor before RL"
+    )
+    train.add_argument("--imitation-steps", type=int, default=20_000, metavar="STEPS")
     _scale_args(train)
     train.set_defaults(func=cmd_train)
 

@@ -298,3 +298,57 @@ def test_error_cost_is_the_mean_scaled_error_and_is_bounded() -> None:
     assert rewards[0] - rewards[1] == pytest.approx(0.05 * float(np.mean(errors)), rel=1e-6)
     with pytest.raises(ValueError, match="error_cost"):
         LearningWrapper(gym.make(PUMA), error_cost=MAX_ERROR_COST * 1.5)
+
+
+def test_reward_weights_reweigh_the_env_terms_and_keep_the_alive_bonus() -> None:
+    from agents.wrappers import LearningWrapper
+
+    vibration = "stewart_gym/StewartVibration-v0"
+    steps = []
+    for weights in (None, {"reward_angular": 0.1}):
+        env = LearningWrapper(gym.make(vibration), prior="iff", action_scale=0.01, reward_weights=weights)
+        env.reset(seed=2)
+        steps.append(env.step(np.zeros(env.action_space.shape, dtype=np.float32)))
+        env.close()
+    (_, plain, *_, info), (_, weighted, *_) = steps
+    assert info["reward_angular"] > 0.1
+    assert plain - weighted == pytest.approx(0.9 * info["reward_angular"], rel=1e-9)
+    for bad, match in (({"reward_alive": 0.0}, "reward_alive"), ({"reward_angular": -1.0}, "reward_angular")):
+        with pytest.raises(ValueError, match=match):
+            LearningWrapper(gym.make(vibration), reward_weights=bad)
+
+
+def test_imitation_clones_the_teacher_into_a_pure_actor_and_fills_the_replay_buffer() -> None:
+    import stable_baselines3 as sb3
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from agents.imitation import imitate, teacher_label
+    from agents.wrappers import LearningWrapper
+
+    servo = "stewart_gym/StewartServo-v0"
+
+    def make() -> gym.Env:
+        return LearningWrapper(gym.make(servo, action_mode="angle"), action_scale=0.3)
+
+    venv = VecNormalize(DummyVecEnv([make]), norm_reward=False)
+    venv.seed(0)
+    model = sb3.TD3("MlpPolicy", venv, seed=0, device="cpu", policy_kwargs={"net_arch": [64, 64]})
+    result = imitate(model, venv, "servo_ik", 1500, epochs=30)
+    assert result.steps == 1500 and model.replay_buffer.size() == 1500
+    assert result.label_rms > 0.1 and result.fit_mse < 0.1 * result.label_rms**2
+    # on a fresh episode the cloned actor gives the teacher's correction, within a tenth of its rms
+    probe = make()
+    teacher = baselines.make("servo_ik", probe.env)
+    features, _ = probe.reset(seed=5)
+    errors = []
+    for _ in range(200):
+        label = teacher_label(probe, teacher)
+        action, _ = model.predict(venv.normalize_obs(features[None, :])[0], deterministic=True)
+        errors.append(np.abs(action - label).mean())
+        features, *_ = probe.step(label)
+    assert float(np.mean(errors)) < 0.1 * result.label_rms
+    with pytest.raises(ValueError, match="pure agent"):
+        residual = VecNormalize(DummyVecEnv([lambda: LearningWrapper(gym.make(servo), prior="fl_lqr")]))
+        imitate(sb3.TD3("MlpPolicy", residual, device="cpu"), residual, "servo_ik", 10)
+    assert main(["train", "StewartServo-v0", "--imitate", "iff"]) == 2
+    assert main(["train", "StewartServo-v0", "--imitate", "servo_ik", "--residual", "fl_lqr"]) == 2

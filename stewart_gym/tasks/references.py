@@ -228,20 +228,13 @@ class PoseReference(ABC):
         if not math.isfinite(t):
             raise ValueError(f"t must be finite, got {t!r}")
         offset, velocity, acceleration, rpy, rpy_rate, rpy_acc = self._position_rpy(t)
-        if not self.rotates:
-            return PoseSample(
-                position=self.home_position + offset,
-                velocity=velocity,
-                acceleration=acceleration,
-                rpy=rpy,
-                rpy_rate=rpy_rate,
-                rpy_acceleration=rpy_acc,
-                rotation=np.eye(3),
-                angular_velocity=np.zeros(3),
-                angular_acceleration=np.zeros(3),
-            )
-        E = rpy_rate_matrix(rpy)
-        E_dot = rpy_rate_matrix_derivative(rpy, rpy_rate)
+        if self.rotates:
+            E = rpy_rate_matrix(rpy)
+            rotation = rpy_to_matrix(rpy[0], rpy[1], rpy[2])
+            angular_velocity = E @ rpy_rate
+            angular_acceleration = E @ rpy_acc + rpy_rate_matrix_derivative(rpy, rpy_rate) @ rpy_rate
+        else:
+            rotation, angular_velocity, angular_acceleration = np.eye(3), np.zeros(3), np.zeros(3)
         return PoseSample(
             position=self.home_position + offset,
             velocity=velocity,
@@ -249,9 +242,9 @@ class PoseReference(ABC):
             rpy=rpy,
             rpy_rate=rpy_rate,
             rpy_acceleration=rpy_acc,
-            rotation=rpy_to_matrix(rpy[0], rpy[1], rpy[2]),
-            angular_velocity=E @ rpy_rate,
-            angular_acceleration=E @ rpy_acc + E_dot @ rpy_rate,
+            rotation=rotation,
+            angular_velocity=angular_velocity,
+            angular_acceleration=angular_acceleration,
         )
 
     @abstractmethod
