@@ -36,6 +36,9 @@ class Hyperparameters:
     error_cost: float = 0.0
     #: training-only weights of the env's reward terms (LearningWrapper ``reward_weights``)
     reward_weights: dict[str, float] = field(default_factory=dict)
+    #: training-only imitation cost toward a teacher (LearningWrapper ``teacher``, ``imitation_cost``)
+    teacher: str | None = None
+    imitation_cost: float = 0.0
     normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": False})
     #: env constructor keywords of the entry (rl-zoo3's ``env_kwargs``), e.g. ``action_mode``
     env_kwargs: dict[str, Any] = field(default_factory=dict)
@@ -126,4 +129,6 @@ def load_hyperparameters(
         correction_cost=float(wrapper.get("correction_cost", 0.0)),
         error_cost=float(wrapper.get("error_cost", 0.0)),
         reward_weights={k: float(v) for k, v in _literal_dict(wrapper, "reward_weights", source).items()},
+        teacher=None if wrapper.get("teacher") is None else str(wrapper["teacher"]),
+        imitation_cost=float(wrapper.get("imitation_cost", 0.0)),
     )

@@ -1,13 +1,15 @@
 """Imitation start of a pure agent: behaviour cloning of a baseline into the actor before RL.
 
-A pure agent (prior ``"hold"``) has no baseline at run time, but it may start from one: the
-teacher drives the training envs for ``steps`` steps with Gaussian noise on its actions (so the
-data covers the states around its trajectories, where the agent will drift), every step labelled
-with the teacher's clean action expressed as the agent's correction,
-``a* = clip((u_teacher - hold) / scale, -1, 1)``. The actor is then fitted to ``a*`` by mean
-squared error, and off-policy algorithms also keep the teacher's transitions in their replay
-buffer, so that the critic first learns the value of the behaviour the actor starts from. RL then
-trains the network alone: the shipped policy is the network, the teacher is not part of it.
+A pure agent (prior ``"hold"``) has no baseline at run time, but it may start from one. Every
+step is labelled with the teacher's clean action expressed as the agent's correction,
+``a* = clip((u_teacher - hold) / scale, -1, 1)``, and the actor is fitted to the labels by mean
+squared error. The data comes in ``rounds`` (DAgger): in the first the teacher drives, in the
+later ones the actor fitted so far does, so that the data holds the states the actor itself
+drifts into; Gaussian noise on the executed action widens both. Off-policy algorithms also keep
+these transitions in their replay buffer, so that the critic first learns the value of the
+behaviour the actor starts from. The observation statistics are frozen at the end (the actor was
+fitted under them). RL then trains the network alone: the shipped policy is the network, the
+teacher is not part of it.
 """
 
 from __future__ import annotations
@@ -17,17 +19,18 @@ from typing import Any
 
 import numpy as np
 
-from agents.wrappers import LearningWrapper
+from agents.wrappers import LearningWrapper, teacher_correction
 from stewart_gym.validation import ConfigurationError
 
 
 @dataclass(frozen=True)
 class ImitationResult:
-    """What the cloning reached: the teacher, the steps it drove, the rms of its labels and the
-    actor's final mean squared error on them (in correction units)."""
+    """What the cloning reached: the teacher, the labelled steps and data rounds, the rms of the
+    labels and the actor's final mean squared error on them (in correction units)."""
 
     teacher: str
     steps: int
+    rounds: int
     label_rms: float
     fit_mse: float
 
@@ -43,11 +46,7 @@ def _wrappers(venv: Any) -> list[LearningWrapper]:
 
 def teacher_label(wrapper: LearningWrapper, teacher: Any) -> np.ndarray:
     """The teacher's action on the wrapper's current raw observation, as the agent's correction."""
-    interface = wrapper.interface
-    raw = wrapper.raw_observation
-    action, _ = teacher.predict(raw, deterministic=True)
-    hold = interface.hold(np.asarray(raw, dtype=np.float64))
-    return np.clip((np.asarray(action, dtype=np.float64) - hold) / interface.action_scale, -1.0, 1.0)
+    return teacher_correction(wrapper.interface, teacher, wrapper.raw_observation)
 
 
 def _actor_output(model: Any, obs: Any) -> Any:
@@ -65,7 +64,8 @@ def imitate(
     steps: int,
     *,
     noise: float = 0.1,
-    epochs: int = 40,
+    rounds: int = 3,
+    epochs: int = 100,
     seed: int = 0,
 ) -> ImitationResult:
     """Clone ``teacher_name`` into ``model``'s actor (see the module docstring).
@@ -80,11 +80,13 @@ def imitate(
     teacher_name
         A baseline that drives the env.
     steps
-        Teacher steps in all (>= 1), across the vectorised envs.
+        Labelled steps in all (>= 1), across the vectorised envs and the rounds.
     noise
         Standard deviation of the Gaussian noise on the executed correction.
+    rounds
+        Data rounds (>= 1): the teacher drives the first, the actor fitted so far the others.
     epochs
-        Passes of the mean-squared-error fit over the data.
+        Passes of the mean-squared-error fit over the data gathered so far, after each round.
     seed
         Seed of the noise and of the minibatch order.
 
@@ -96,49 +98,57 @@ def imitate(
 
     import baselines
 
-    if steps < 1:
-        raise ConfigurationError(f"imitation steps must be >= 1, got {steps}")
+    if steps < 1 or rounds < 1:
+        raise ConfigurationError(f"imitation steps and rounds must be >= 1, got {steps} and {rounds}")
     wrappers = _wrappers(venv)
     if any(w.interface.prior_name != "hold" or w.interface.task_space for w in wrappers):
         raise ConfigurationError("imitation starts a pure agent: prior 'hold', joint-space actions")
     teachers = [baselines.make(teacher_name, w.env) for w in wrappers]
     rng = np.random.default_rng(seed)
     buffer = getattr(model, "replay_buffer", None)
-    features, labels = [], []
+    network = model.actor if hasattr(model, "actor") else model.policy
+    optimizer = torch.optim.Adam(network.parameters(), lr=1e-3)
+    generator = torch.Generator().manual_seed(seed)
+    features: list[np.ndarray] = []
+    labels: list[np.ndarray] = []
     venv.reset()
     for teacher in teachers:
         teacher.reset()
     original = venv.get_original_obs()
-    for _ in range(max(1, steps // len(wrappers))):
-        label = np.stack([teacher_label(w, t) for w, t in zip(wrappers, teachers, strict=True)])
-        executed = np.clip(label + rng.normal(0.0, noise, label.shape), -1.0, 1.0).astype(np.float32)
-        features.append(original)
-        labels.append(label)
-        _, _, dones, infos = venv.step(executed)
-        following = venv.get_original_obs()
-        if buffer is not None:
-            after = following.copy()
-            for i, done in enumerate(dones):
-                if done and "terminal_observation" in infos[i]:
-                    after[i] = venv.unnormalize_obs(infos[i]["terminal_observation"])
-            buffer.add(original, after, executed, venv.get_original_reward(), dones, infos)
-        for teacher, done in zip(teachers, dones, strict=True):
-            if done:
-                teacher.reset()
-        original = following
-    x = torch.as_tensor(venv.normalize_obs(np.concatenate(features)), dtype=torch.float32)
-    y = torch.as_tensor(np.concatenate(labels), dtype=torch.float32)
-    network = model.actor if hasattr(model, "actor") else model.policy
-    optimizer = torch.optim.Adam(network.parameters(), lr=1e-3)
-    generator = torch.Generator().manual_seed(seed)
-    for _ in range(epochs):
-        for batch in torch.randperm(len(x), generator=generator).split(256):
-            loss = torch.mean((_actor_output(model, x[batch]) - y[batch]) ** 2)
-            optimizer.zero_grad()
-            loss.backward()
-            optimizer.step()
+    per_round = max(1, steps // (len(wrappers) * rounds))
+    for round_index in range(rounds):
+        for _ in range(per_round):
+            label = np.stack([teacher_label(w, t) for w, t in zip(wrappers, teachers, strict=True)])
+            if round_index == 0:
+                driven = label
+            else:
+                driven, _ = model.predict(venv.normalize_obs(original), deterministic=True)
+            executed = np.clip(driven + rng.normal(0.0, noise, label.shape), -1.0, 1.0).astype(np.float32)
+            features.append(original)
+            labels.append(label)
+            _, _, dones, infos = venv.step(executed)
+            following = venv.get_original_obs()
+            if buffer is not None:
+                after = following.copy()
+                for i, done in enumerate(dones):
+                    if done and "terminal_observation" in infos[i]:
+                        after[i] = venv.unnormalize_obs(infos[i]["terminal_observation"])
+                buffer.add(original, after, executed, venv.get_original_reward(), dones, infos)
+            for teacher, done in zip(teachers, dones, strict=True):
+                if done:
+                    teacher.reset()
+            original = following
+        x = torch.as_tensor(venv.normalize_obs(np.concatenate(features)), dtype=torch.float32)
+        y = torch.as_tensor(np.concatenate(labels), dtype=torch.float32)
+        for _ in range(epochs):
+            for batch in torch.randperm(len(x), generator=generator).split(256):
+                loss = torch.mean((_actor_output(model, x[batch]) - y[batch]) ** 2)
+                optimizer.zero_grad()
+                loss.backward()
+                optimizer.step()
+    venv.training = False  # the statistics the actor was fitted under
     with torch.no_grad():
         mse = float(torch.mean((_actor_output(model, x) - y) ** 2))
     if hasattr(model, "actor_target"):
         model.actor_target.load_state_dict(model.actor.state_dict())
-    return ImitationResult(teacher_name, len(x), float(np.sqrt(np.mean(np.square(y.numpy())))), mse)
+    return ImitationResult(teacher_name, len(x), rounds, float(np.sqrt(np.mean(np.square(y.numpy())))), mse)

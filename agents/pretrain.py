@@ -30,6 +30,9 @@ class Recipe:
     hyperparams: str | None = None
     #: None for a shipped agent; else why it is not shipped (what the last training reached)
     not_shipped: str | None = None
+    #: a pure agent's imitation start: the baseline cloned into the actor, and the labelled steps
+    imitate: str | None = None
+    imitation_steps: int = 30_000
 
 
 WARMUP = 10_000
@@ -207,6 +210,8 @@ def command(recipe: Recipe) -> list[str]:
         args += ["--actor-warmup", str(recipe.actor_warmup)]
     if recipe.hyperparams:
         args += ["--hyperparams", str(HYPERPARAMS_DIR / recipe.hyperparams)]
+    if recipe.imitate:
+        args += ["--imitate", recipe.imitate, "--imitation-steps", str(recipe.imitation_steps)]
     return args
 
 

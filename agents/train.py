@@ -65,6 +65,8 @@ def _make_training_env(
         correction_cost=costs["correction_cost"],
         error_cost=costs["error_cost"],
         reward_weights=costs["reward_weights"],
+        teacher=costs["teacher"],
+        imitation_cost=costs["imitation_cost"],
         **interface,
     )
     return Monitor(wrapper)
@@ -318,6 +320,8 @@ def train_agent(
         "correction_cost": config.correction_cost,
         "error_cost": config.error_cost,
         "reward_weights": config.reward_weights,
+        "teacher": config.teacher,
+        "imitation_cost": config.imitation_cost,
     }
 
     def factory(scenario: str) -> Callable[[], gym.Env]:

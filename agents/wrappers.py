@@ -50,6 +50,14 @@ def _puma_options(rng: np.random.Generator) -> dict[str, Any]:
     return {"reference": SetPoint(tuple(target)), "initial_position": start}
 
 
+def teacher_correction(interface: Any, teacher: Any, raw: np.ndarray) -> np.ndarray:
+    """``teacher``'s action on the raw observation ``raw`` as a correction through a pure agent's
+    ``interface``: ``clip((u_teacher - hold) / scale, -1, 1)``."""
+    action, _ = teacher.predict(raw, deterministic=True)
+    hold = interface.hold(np.asarray(raw, dtype=np.float64))
+    return np.clip((np.asarray(action, dtype=np.float64) - hold) / interface.action_scale, -1.0, 1.0)
+
+
 def _checked_weights(env: gym.Env, weights: dict[str, float]) -> dict[str, float]:
     terms = tuple(getattr(env.unwrapped, "reward_terms", ()))
     checked: dict[str, float] = {}
@@ -89,6 +97,15 @@ class LearningWrapper(gym.Wrapper):
         whose angular kernel punishes any leg-force variation far more than the linear payload
         acceleration that its metric scores. Weights are finite and >= 0, and ``reward_alive``
         keeps its weight of 1, so surviving still beats terminating.
+    teacher : str, optional
+        Training only, a pure agent (prior ``"hold"``): a baseline that drives the env; each step's
+        reward then pays ``imitation_cost · mean((a - a*)²)`` for the distance of the correction
+        ``a`` from the teacher's action as a correction, ``a*`` (:meth:`teacher_correction`),
+        which holds an imitation-started actor near its teacher until the task's reward pays for
+        moving away (the residual's ``correction_cost``, for a network that carries the whole
+        controller).
+    imitation_cost : float
+        Weight of that cost (needs ``teacher``).
     """
 
     def __init__(
@@ -102,9 +119,14 @@ class LearningWrapper(gym.Wrapper):
         correction_cost: float = 0.0,
         error_cost: float = 0.0,
         reward_weights: dict[str, float] | None = None,
+        teacher: str | None = None,
+        imitation_cost: float = 0.0,
     ) -> None:
         super().__init__(env)
         self.reward_weights = _checked_weights(env, reward_weights or {})
+        self.imitation_cost = non_negative("imitation_cost", imitation_cost)
+        if self.imitation_cost and (teacher is None or prior != "hold"):
+            raise ConfigurationError("imitation_cost needs a teacher and a pure agent (prior 'hold')")
         self.correction_cost = non_negative("correction_cost", correction_cost)
         self.error_cost = non_negative("error_cost", error_cost)
         if self.error_cost > MAX_ERROR_COST:
@@ -115,6 +137,11 @@ class LearningWrapper(gym.Wrapper):
         self.observation_space = feature_space(self.interface)
         self.action_space = correction_space(env)
         self.randomize_task = bool(randomize_task)
+        self._teacher: Any = None
+        if teacher is not None:
+            import baselines
+
+            self._teacher = baselines.make(teacher, env)
         self._task_rng = np.random.default_rng()
         self._obs: np.ndarray | None = None
 
@@ -128,12 +155,15 @@ class LearningWrapper(gym.Wrapper):
             seed = None if options is not None and "initial_rpy" in options else seed  # already seeded
         obs, info = self.env.reset(seed=seed, options=options)
         self.interface.reset()
+        if self._teacher is not None:
+            self._teacher.reset()
         self._obs = obs
         return self.interface.observe(obs), info
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._obs is None:
             raise RuntimeError("call reset() before step()")
+        label = self.teacher_correction() if self.imitation_cost else None
         u = self.interface.action(self._obs, action)
         obs, reward, terminated, truncated, info = self.env.step(u)
         self._obs = obs
@@ -142,11 +172,22 @@ class LearningWrapper(gym.Wrapper):
         if self.correction_cost:
             a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
             reward = float(reward) - self.correction_cost * float(np.mean(a * a))
+        if label is not None:
+            a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
+            reward = float(reward) - self.imitation_cost * float(np.mean((a - label) ** 2))
         features = self.interface.observe(obs)
         if self.error_cost:
             errors = np.minimum(np.abs(self.interface.last_errors), FEATURE_CLIP)
             reward = float(reward) - self.error_cost * float(np.mean(errors))
         return features, float(reward), terminated, truncated, info
+
+    def teacher_correction(self) -> np.ndarray:
+        """The teacher's action on the current observation as this agent's correction,
+        ``clip((u_teacher - hold) / scale, -1, 1)``; call it once per step (a teacher may carry
+        state from step to step)."""
+        if self._teacher is None:
+            raise ConfigurationError("this wrapper has no teacher")
+        return teacher_correction(self.interface, self._teacher, self.raw_observation)
 
     @property
     def raw_observation(self) -> np.ndarray:

@@ -27,23 +27,29 @@ from stewart_gym.models.rss_kinematics import ReachError
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 
 
+#: the state fields whose observation block has the same name
+_SAME_NAMED = (
+    "position",
+    "velocity",
+    "angular_velocity",
+    "reference_position",
+    "reference_velocity",
+    "reference_angular_velocity",
+    "reference_acceleration",
+    "reference_angular_acceleration",
+)
+
+
 def servo_platform_state(observation: np.ndarray, layout: dict[str, slice]) -> PlatformState:
     """Decode a ``StewartServo-v0`` observation; the joint coordinates of this machine, the servo
     angles and rates, fill the ``leg_lengths`` / ``leg_rates`` fields."""
     obs = np.asarray(observation, dtype=float)
     return PlatformState(
-        position=obs[layout["position"]],
         rotation=quaternion_to_matrix(obs[layout["quaternion"]]),
-        velocity=obs[layout["velocity"]],
-        angular_velocity=obs[layout["angular_velocity"]],
+        reference_rotation=quaternion_to_matrix(obs[layout["reference_quaternion"]]),
         leg_lengths=obs[layout["servo_angles"]],
         leg_rates=obs[layout["servo_rates"]],
-        reference_position=obs[layout["reference_position"]],
-        reference_rotation=quaternion_to_matrix(obs[layout["reference_quaternion"]]),
-        reference_velocity=obs[layout["reference_velocity"]],
-        reference_angular_velocity=obs[layout["reference_angular_velocity"]],
-        reference_acceleration=obs[layout["reference_acceleration"]],
-        reference_angular_acceleration=obs[layout["reference_angular_acceleration"]],
+        **{name: obs[layout[name]] for name in _SAME_NAMED},
     )
 
 

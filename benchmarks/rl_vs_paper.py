@@ -48,6 +48,10 @@ def _budget(env_id: str, name: str) -> str:
     minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
     prior = meta["interface"]["prior"]
     kind = "pure RL" if prior == "hold" else f"residual on {prior}"
+    imitation = meta.get("imitation")
+    if imitation:  # the best evaluation at step 1 is the cloned network itself
+        cloned = f"pure network cloned from {imitation['teacher']}"
+        kind = f"{cloned}, then RL" if meta.get("best_at_steps", 0) > 1 else f"{cloned} (RL kept none better)"
     return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
 
 

@@ -352,3 +352,25 @@ def test_imitation_clones_the_teacher_into_a_pure_actor_and_fills_the_replay_buf
         imitate(sb3.TD3("MlpPolicy", residual, device="cpu"), residual, "servo_ik", 10)
     assert main(["train", "StewartServo-v0", "--imitate", "iff"]) == 2
     assert main(["train", "StewartServo-v0", "--imitate", "servo_ik", "--residual", "fl_lqr"]) == 2
+
+
+def test_imitation_cost_pays_the_distance_from_the_teacher_in_training_only() -> None:
+    from agents.wrappers import LearningWrapper
+
+    servo = "stewart_gym/StewartServo-v0"
+    rewards, labels = [], []
+    for cost in (0.0, 2.0):
+        env = LearningWrapper(
+            gym.make(servo, action_mode="angle"), action_scale=0.3, teacher="servo_ik", imitation_cost=cost
+        )
+        env.reset(seed=4, options={"reference": "step"})  # 10 mm off home at once
+        labels.append(env.teacher_correction())
+        env.reset(seed=4, options={"reference": "step"})  # the teacher starts afresh
+        rewards.append(env.step(np.zeros(6, dtype=np.float32))[1])
+        env.close()
+    assert float(np.mean(labels[0] ** 2)) > 0.01
+    assert rewards[0] - rewards[1] == pytest.approx(2.0 * float(np.mean(labels[0] ** 2)), rel=1e-6)
+    with pytest.raises(ValueError, match="imitation_cost"):
+        LearningWrapper(gym.make(servo), prior="fl_lqr", teacher="servo_ik", imitation_cost=1.0)
+    with pytest.raises(ValueError, match="imitation_cost"):
+        LearningWrapper(gym.make(servo), imitation_cost=1.0)

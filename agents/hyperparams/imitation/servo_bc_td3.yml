@@ -1,7 +1,9 @@
 # The servo platform's pure agent started by imitation (agents/imitation.py): `stewart-gym train
-# StewartServo-v0 --algo TD3 --imitate servo_ik ...` (agents/pretrain.py has the full command).
-# A slow actor (1e-4) and exploration of 0.11 degrees (0.005 of the 22.5 degree span), so that
-# RL fine-tunes the cloned behaviour instead of shaking it off.
+# StewartServo-v0 --algo TD3 --imitate servo_ik ...` (agents/pretrain.py has the full command). A
+# slow actor (1e-4) and exploration of 0.11 degrees (0.005 of the 22.5 degree span), so that RL
+# fine-tunes the cloned behaviour instead of shaking it off. imitation_cost 20 toward the teacher in
+# the training reward (a degree away from servo_ik's angle targets costs 0.04 a step), which holds
+# the cloned actor near the teacher until the task's reward pays for moving away.
 
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'
@@ -24,3 +26,5 @@ stewart_gym/StewartServo-v0:
         action_scale: 0.3
         leak_time: 2.0
         randomize_task: true
+        teacher: 'servo_ik'
+        imitation_cost: 20.0

@@ -1,0 +1,27 @@
+# The servo platform's pure agent started by imitation, fine-tuned by PPO (agents/imitation.py):
+# `stewart-gym train StewartServo-v0 --algo PPO --imitate servo_ik ...`. PPO's clipped updates
+# (clip 0.1) at a slow rate (3e-5) about the cloned mean, with exploration of 0.05 of the 22.5
+# degree span (log_std_init -3) and imitation_cost 20 toward servo_ik in the training reward.
+
+stewart_gym/StewartServo-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 3e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-3.0)"
+  learning_rate: !!float 3e-5
+  n_steps: 2048
+  batch_size: 128
+  n_epochs: 5
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.1
+  ent_coef: 0.0
+  env_kwargs: "{'action_mode': 'angle'}"
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.3
+        leak_time: 2.0
+        randomize_task: true
+        teacher: 'servo_ik'
+        imitation_cost: 20.0
