@@ -193,6 +193,36 @@ RECIPES: tuple[Recipe, ...] = (
              "0.2; stopped at 80k steps: 732-744 against iff's 744.9 on that reward"),
         )
     ),
+    # pure networks cloned from a paper controller (agents/imitation.py), then TD3: every run lost
+    # the clone at the first actor updates
+    Recipe(
+        "StewartServo-v0", "bc_td3", "TD3", 100_000, actor_warmup=20_000, eval_every=5_000,
+        hyperparams="attempts/servo_bc_td3.yml", imitate="servo_ik",
+        not_shipped="the clone scored 2655.9 (servo_ik 2684); stopped at 50k steps: 1148-1490 after "
+        "the first actor updates",
+    ),
+    Recipe(
+        "StewartServo-v0", "bc_td3_cost20", "TD3", 100_000, actor_warmup=20_000, eval_every=5_000,
+        hyperparams="attempts/servo_bc_td3_cost20.yml", imitate="servo_ik",
+        not_shipped="imitation_cost 20; stopped at 30k steps: 1802-1826 after the first actor updates",
+    ),
+    Recipe(
+        "StewartServo-v0", "bc_td3_slow", "TD3", 100_000, actor_warmup=20_000, eval_every=5_000,
+        hyperparams="attempts/servo_bc_td3_slow.yml", imitate="servo_ik",
+        not_shipped="the actor at 1e-5; stopped at 30k steps: 1709-1722 after the first actor updates "
+        "(Adam's normalised steps add up: 2500 updates move every weight by up to 0.025)",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "bc_td3", "TD3", 60_000, actor_warmup=20_000, eval_every=5_000,
+        hyperparams="attempts/puma_bc_td3.yml", imitate="computed_torque",
+        not_shipped="the clone scored 741.8 (computed_torque through the interface 874.9); stopped at "
+        "25k steps: the arm diverged at the first actor updates",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "bc_td3_cost5", "TD3", 60_000, actor_warmup=20_000, eval_every=5_000,
+        hyperparams="attempts/puma_bc_td3_cost5.yml", imitate="computed_torque",
+        not_shipped="imitation_cost 5; stopped at 30k steps: 741.8 fell to 598-649",
+    ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 

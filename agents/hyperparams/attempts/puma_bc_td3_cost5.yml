@@ -1,9 +1,5 @@
-# The PUMA 560's pure agent started by imitation (agents/imitation.py): `stewart-gym train
-# Puma560Tracking-v0 --algo TD3 --imitate computed_torque ...` (agents/pretrain.py has the full
-# command). The `td3` recipe's interface (half the torque range about g(q)), a slow actor (1e-4) and
-# exploration of 0.02 of that span. imitation_cost 5 toward the teacher in the training reward (5 %
-# of the torque range away from computed_torque costs 0.05 a step), which holds the cloned actor
-# near the teacher until the task's reward pays for moving away.
+# A recipe that was tried; rl-zoo3 format. As puma_bc_td3.yml, with imitation_cost 5 toward
+# computed_torque in the training reward.
 
 stewart_gym/Puma560Tracking-v0:
   policy: 'MlpPolicy'

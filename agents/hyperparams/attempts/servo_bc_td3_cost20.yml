@@ -1,9 +1,5 @@
-# The servo platform's pure agent started by imitation (agents/imitation.py): `stewart-gym train
-# StewartServo-v0 --algo TD3 --imitate servo_ik ...` (agents/pretrain.py has the full command). A
-# slow actor (1e-4) and exploration of 0.11 degrees (0.005 of the 22.5 degree span), so that RL
-# fine-tunes the cloned behaviour instead of shaking it off. imitation_cost 20 toward the teacher in
-# the training reward (a degree away from servo_ik's angle targets costs 0.04 a step), which holds
-# the cloned actor near the teacher until the task's reward pays for moving away.
+# A recipe that was tried; rl-zoo3 format. As servo_bc_td3.yml, with imitation_cost 20 toward
+# servo_ik in the training reward.
 
 stewart_gym/StewartServo-v0:
   policy: 'MlpPolicy'

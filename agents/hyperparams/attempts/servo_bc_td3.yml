@@ -1,0 +1,25 @@
+# A recipe that was tried; rl-zoo3 format. The servo platform's pure agent cloned from servo_ik
+# (--imitate servo_ik --imitation-steps 30000), then TD3 at 1e-4 with exploration 0.005, no
+# imitation cost.
+
+stewart_gym/StewartServo-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 1e5
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 1
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.005
+  env_kwargs: "{'action_mode': 'angle'}"
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.3
+        leak_time: 2.0
+        randomize_task: true
