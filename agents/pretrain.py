@@ -48,6 +48,15 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartServo-v0", "residual_td3", "TD3", 100_000, "servo_ik", actor_warmup=WARMUP, eval_every=5_000,
     ),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
+    # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
+    Recipe(
+        "StewartServo-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
+        hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
+        hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque",
+    ),
     Recipe(
         "Puma560Tracking-v0", "td3", "TD3", 200_000, actor_warmup=WARMUP,
         not_shipped="the first pure agent that moved the arm: 541 mrad in every scenario, no failure, "

@@ -26,7 +26,6 @@ from stewart_gym.models.rotations import quaternion_to_matrix
 from stewart_gym.models.rss_kinematics import ReachError
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 
-
 #: the state fields whose observation block has the same name
 _SAME_NAMED = (
     "position",
