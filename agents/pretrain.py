@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from agents.hyperparameters import HYPERPARAMS_DIR
 from agents.loading import PRETRAINED_DIR
+from stewart_gym.scenarios import SCENARIOS
 
 
 @dataclass(frozen=True)
@@ -54,8 +55,8 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
     ),
     Recipe(
-        "Puma560Tracking-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
-        hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque",
+        "Puma560Tracking-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque", imitation_steps=40_000,
     ),
     Recipe(
         "Puma560Tracking-v0", "td3", "TD3", 200_000, actor_warmup=WARMUP,
@@ -202,6 +203,12 @@ RECIPES: tuple[Recipe, ...] = (
              "0.2; stopped at 80k steps: 732-744 against iff's 744.9 on that reward"),
         )
     ),
+    Recipe(
+        "StewartVibration-v0", "residual_td3_on_pid_force", "TD3", 100_000, "pid_force", ("uncertainty",),
+        actor_warmup=WARMUP, hyperparams="attempts/vibration_residual_td3_on_pid_force.yml",
+        not_shipped="the servo recipe (correction_cost 1) on pid_force; stopped at 60k steps: 951-966 "
+        "against pid_force's 986.1 from the first actor updates",
+    ),
     # pure networks cloned from a paper controller (agents/imitation.py), then TD3: every run lost
     # the clone at the first actor updates
     Recipe(
@@ -220,6 +227,12 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="attempts/servo_bc_td3_slow.yml", imitate="servo_ik",
         not_shipped="the actor at 1e-5; stopped at 30k steps: 1709-1722 after the first actor updates "
         "(Adam's normalised steps add up: 2500 updates move every weight by up to 0.025)",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "bc_ppo_nominal", "PPO", 300_000, eval_every=10_000,
+        hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque",
+        not_shipped="the shipped bc_ppo trained on nominal only: best 747.1 at 190k steps (clone 718.6), "
+        "270.8 mrad in nominal but it fell in every disturbance and uncertainty episode",
     ),
     Recipe(
         "Puma560Tracking-v0", "bc_td3", "TD3", 60_000, actor_warmup=20_000, eval_every=5_000,
