@@ -51,6 +51,10 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
+        "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/posture_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
+    ),
+    Recipe(
         "StewartServo-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
     ),
@@ -209,41 +213,33 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="the servo recipe (correction_cost 1) on pid_force; stopped at 60k steps: 951-966 "
         "against pid_force's 986.1 from the first actor updates",
     ),
-    # pure networks cloned from a paper controller (agents/imitation.py), then TD3: every run lost
-    # the clone at the first actor updates
-    Recipe(
-        "StewartServo-v0", "bc_td3", "TD3", 100_000, actor_warmup=20_000, eval_every=5_000,
-        hyperparams="attempts/servo_bc_td3.yml", imitate="servo_ik",
-        not_shipped="the clone scored 2655.9 (servo_ik 2684); stopped at 50k steps: 1148-1490 after "
-        "the first actor updates",
-    ),
-    Recipe(
-        "StewartServo-v0", "bc_td3_cost20", "TD3", 100_000, actor_warmup=20_000, eval_every=5_000,
-        hyperparams="attempts/servo_bc_td3_cost20.yml", imitate="servo_ik",
-        not_shipped="imitation_cost 20; stopped at 30k steps: 1802-1826 after the first actor updates",
-    ),
-    Recipe(
-        "StewartServo-v0", "bc_td3_slow", "TD3", 100_000, actor_warmup=20_000, eval_every=5_000,
-        hyperparams="attempts/servo_bc_td3_slow.yml", imitate="servo_ik",
-        not_shipped="the actor at 1e-5; stopped at 30k steps: 1709-1722 after the first actor updates "
-        "(Adam's normalised steps add up: 2500 updates move every weight by up to 0.025)",
-    ),
     Recipe(
         "Puma560Tracking-v0", "bc_ppo_nominal", "PPO", 300_000, eval_every=10_000,
         hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque",
         not_shipped="the shipped bc_ppo trained on nominal only: best 747.1 at 190k steps (clone 718.6), "
         "270.8 mrad in nominal but it fell in every disturbance and uncertainty episode",
     ),
-    Recipe(
-        "Puma560Tracking-v0", "bc_td3", "TD3", 60_000, actor_warmup=20_000, eval_every=5_000,
-        hyperparams="attempts/puma_bc_td3.yml", imitate="computed_torque",
-        not_shipped="the clone scored 741.8 (computed_torque through the interface 874.9); stopped at "
-        "25k steps: the arm diverged at the first actor updates",
-    ),
-    Recipe(
-        "Puma560Tracking-v0", "bc_td3_cost5", "TD3", 60_000, actor_warmup=20_000, eval_every=5_000,
-        hyperparams="attempts/puma_bc_td3_cost5.yml", imitate="computed_torque",
-        not_shipped="imitation_cost 5; stopped at 30k steps: 741.8 fell to 598-649",
+    # pure networks cloned from a paper controller (agents/imitation.py), then TD3: every run lost
+    # the clone at the first actor updates
+    *(
+        Recipe(
+            f"{env}-v0", name, "TD3", steps, actor_warmup=20_000, eval_every=5_000,
+            hyperparams=f"attempts/{prefix}_{name}.yml", imitate=teacher, not_shipped=reached,
+        )
+        for env, prefix, teacher, steps, name, reached in (
+            ("StewartServo", "servo", "servo_ik", 100_000, "bc_td3", "the clone scored 2655.9 (servo_ik "
+             "2684); stopped at 50k steps: 1148-1490 after the first actor updates"),
+            ("StewartServo", "servo", "servo_ik", 100_000, "bc_td3_cost20", "imitation_cost 20; stopped at "
+             "30k steps: 1802-1826 after the first actor updates"),
+            ("StewartServo", "servo", "servo_ik", 100_000, "bc_td3_slow", "the actor at 1e-5; stopped at "
+             "30k steps: 1709-1722 after the first actor updates (Adam's normalised steps add up: 2500 "
+             "updates move every weight by up to 0.025)"),
+            ("Puma560Tracking", "puma", "computed_torque", 60_000, "bc_td3", "the clone scored 741.8 "
+             "(computed_torque through the interface 874.9); stopped at 25k steps: the arm diverged at "
+             "the first actor updates"),
+            ("Puma560Tracking", "puma", "computed_torque", 60_000, "bc_td3_cost5", "imitation_cost 5; "
+             "stopped at 30k steps: 741.8 fell to 598-649"),
+        )
     ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)

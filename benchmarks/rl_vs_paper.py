@@ -39,6 +39,13 @@ MAIN_METRIC = {
 MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")
 
 
+def _first_evaluation(folder: Path) -> int:
+    """The step count of an agent's first evaluation (its learning curve's first row)."""
+    with open(folder / "evaluations.csv", encoding="utf-8") as f:
+        next(f)
+        return int(next(f).split(",")[0])
+
+
 def _budget(env_id: str, name: str) -> str:
     folder = pretrained_agents(env_id).get(name)
     if folder is None:
@@ -49,9 +56,10 @@ def _budget(env_id: str, name: str) -> str:
     prior = meta["interface"]["prior"]
     kind = "pure RL" if prior == "hold" else f"residual on {prior}"
     imitation = meta.get("imitation")
-    if imitation:  # the best evaluation at step 1 is the cloned network itself
+    if imitation:  # the first evaluation is of the cloned network itself
         cloned = f"pure network cloned from {imitation['teacher']}"
-        kind = f"{cloned}, then RL" if meta.get("best_at_steps", 0) > 1 else f"{cloned} (RL kept none better)"
+        improved = meta.get("best_at_steps", 0) > _first_evaluation(folder)
+        kind = f"{cloned}, then RL" if improved else f"{cloned} (RL kept none better)"
     return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
 
 
