@@ -20,8 +20,13 @@ def test_list_names_envs_and_baselines(capsys) -> None:
     assert "stewart_gym/StewartPosture-v0" in out
     for name in ("zero", "joint_pid", "fl_lqr"):
         assert name in out
-    if "bc_ppo" in out:  # the shipped agents are listed (with the rl extra); a clone says so
-        assert "cloned from servo_ik" in out and "residual on servo_ik" in out
+
+
+def test_list_names_the_shipped_agents_and_a_clones_teacher(capsys) -> None:
+    pytest.importorskip("stable_baselines3")
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    assert "residual on servo_ik" in out and "cloned from servo_ik" in out
 
 
 def test_compare_writes_stable_json_and_csv(tmp_path, capsys) -> None:
