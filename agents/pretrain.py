@@ -49,6 +49,10 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartServo-v0", "residual_td3", "TD3", 100_000, "servo_ik", actor_warmup=WARMUP, eval_every=5_000,
     ),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
+    Recipe(
+        "StewartVibration-v0", "residual_ppo", "PPO", 150_000, "iff", ("uncertainty",), eval_every=10_000,
+        hyperparams="residual_ppo_linear.yml",
+    ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
@@ -206,6 +210,13 @@ RECIPES: tuple[Recipe, ...] = (
             ("residual_td3_linear_only", "reward_angular weighted 0, a 10 N correction, correction_cost "
              "0.2; stopped at 80k steps: 732-744 against iff's 744.9 on that reward"),
         )
+    ),
+    Recipe(
+        "StewartVibration-v0", "residual_ppo_600k", "PPO", 600_000, "iff", ("uncertainty",),
+        eval_every=20_000, hyperparams="residual_ppo_linear.yml",
+        not_shipped="the shipped residual_ppo trained 600k steps: return 745.9 (150k: 745.4), 0.227 / 2.42 / "
+        "0.284 m/s² in nominal / disturbance / uncertainty, but 0.421 under sensor noise (iff 0.230): the "
+        "larger gains feed back the noisy accelerations",
     ),
     Recipe(
         "StewartVibration-v0", "residual_td3_on_pid_force", "TD3", 100_000, "pid_force", ("uncertainty",),

@@ -1,0 +1,27 @@
+# The isolator's residual on iff (agents/pretrain.py: StewartVibration-v0/residual_ppo): PPO with a
+# linear policy on the learning features (no hidden layer; the value function keeps [64, 64]),
+# trained on `uncertainty` with the reward's angular term weighted 0 (reward_weights, training and
+# selection only), so that it learns on the linear payload acceleration the table scores. Fourteen
+# SAC/TD3/PPO residuals with hidden layers, on the full reward or on the linear one, fell below iff
+# (agents/pretrain.py has each).
+
+stewart_gym/StewartVibration-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 1.5e5
+  policy_kwargs: "dict(net_arch=dict(pi=[], vf=[64, 64]), log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 2000
+  batch_size: 500
+  n_epochs: 10
+  gamma: 0.9
+  gae_lambda: 0.9
+  clip_range: 0.2
+  ent_coef: 0.0
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'iff'
+        action_scale: 0.01
+        leak_time: 0.16
+        randomize_task: false
+        reward_weights: {reward_angular: 0.0}
