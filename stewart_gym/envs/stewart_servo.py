@@ -172,8 +172,9 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         self.action_mode = action_mode
         layout = SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT
         self._spaces(observation, layout, SERVO_BOUNDS, render_mode)
-        picks = [np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT]
-        self._pick = None if observation == "pose" else np.concatenate(picks)
+        self._pick = None
+        if observation != "pose":  # the joint-sensor layout is a pick of the pose one
+            self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
         self.gap_tolerance = float(gap_tolerance)
         self._pose_task(
             model.home_position, reference, SERVO_REFERENCE_NAMES, SERVO_REFERENCE_KWARGS, (0.02, 2e-4)
