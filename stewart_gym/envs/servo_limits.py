@@ -14,29 +14,27 @@ import numpy as np
 
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 
-_UP = np.array([0.0, 0.0, 1.0])
-
 
 class LinkageLimits:
     """The limit checks of one servo platform model."""
 
     def __init__(self, model: ServoPlatformModel, singular_margin_deg: float = 5.0) -> None:
-        self.geometry = model.geometry
+        self._directions = model.geometry.arm_directions
         self.angle_range = model.servo.angle_range
         self._cos_joint = math.cos(model.ball_joint_limit)
         self._sin_singular = math.sin(math.radians(singular_margin_deg))
 
-    def violated(self, state: Any) -> str | None:
-        """The first limit the state (``position``, ``rotation``, ``drive_positions``) breaks."""
+    def violated(self, state: Any, rods: np.ndarray) -> str | None:
+        """The first limit broken by the state (``rotation``, ``drive_positions``) whose rods, arm
+        tip to platform joint, are ``rods`` (6, 3)."""
         angles = state.drive_positions
         if float(np.abs(angles).max()) > self.angle_range:
             return "stroke_limit"
-        rods = self.geometry.rod_vectors(state.position, state.rotation, angles)
-        rods /= np.sqrt(np.einsum("ij,ij->i", rods, rods))[:, None]
-        if float((rods @ state.rotation[:, 2]).min()) < self._cos_joint:
+        lengths = np.sqrt(np.einsum("ij,ij->i", rods, rods))
+        if ((rods @ state.rotation[:, 2]) < self._cos_joint * lengths).any():
             return "joint_limit"
-        theta = angles[:, None]
-        tangent = -np.sin(theta) * self.geometry.arm_directions + np.cos(theta) * _UP
-        if float(np.abs(np.einsum("ij,ij->i", rods, tangent)).min()) < self._sin_singular:
+        # the arm's tangent is -sin θ d + cos θ e_z (d its direction at θ = 0)
+        along = np.cos(angles) * rods[:, 2] - np.sin(angles) * np.einsum("ij,ij->i", rods, self._directions)
+        if (np.abs(along) < self._sin_singular * lengths).any():
             return "singularity"
         return None

@@ -219,7 +219,7 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
 
     def _mechanism_limit(self, state: Any) -> str | None:
-        return self._limits.violated(state)
+        return self._limits.violated(state, self.sim.rod_vectors())
 
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         ref = self._reference_now()

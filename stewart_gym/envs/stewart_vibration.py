@@ -14,7 +14,7 @@ from stewart_gym.envs.isolation_env import IsolationEnv
 from stewart_gym.envs.isolator_scenario import isolator_scenario, sensor_noise
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.models.isolator import IsolatorModel
-from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix
+from stewart_gym.models.rotations import rpy_to_matrix, tilted_rpy
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
 from stewart_gym.tasks.rewards import ALIVE_BONUS
@@ -226,6 +226,6 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             "isolation_accelerations": np.concatenate((acceleration, base_acceleration)),
             "payload_angular_velocity": state.payload_angular_velocity,
             "payload_offset": offset,
-            "payload_rpy": matrix_to_rpy(state.payload_rotation),
+            "payload_rpy": tilted_rpy(state.payload_rotation),  # the payload tilts by milliradians
             "loop_closure_gap": gap,
         }

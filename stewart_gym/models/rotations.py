@@ -102,8 +102,8 @@ def matrix_to_rpy(rotation: ArrayLike) -> FloatArray:
 
 def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
     """:func:`matrix_to_rpy` in closed form, for a rotation far from gimbal lock (a platform's,
-    whose tilt is capped at 30 degrees); the two agree to rounding there, and this one is cheap
-    enough for every control step."""
+    whose tilt is capped at 30 degrees, or the isolator's payload, which tilts by milliradians);
+    the two agree to rounding there, and this one is cheap enough for every control step."""
     return np.array(
         (
             math.atan2(rotation[2, 1], rotation[2, 2]),

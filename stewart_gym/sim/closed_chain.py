@@ -271,20 +271,33 @@ class ClosedChainPlatformSim(BulletSim):
         self._read_state()
 
     def _read_state(self) -> None:
-        """Read the chains and the platform from PyBullet and publish :attr:`state`."""
+        """Read the chains and the platform from PyBullet and publish :attr:`state`: one
+        read-only buffer of everything read, and views of it (no copies)."""
         states = self._joint_states(self._legs, self._all_joints)
-        q = np.array([s[0] for s in states]).reshape(6, 3)
         position, orientation = self._base_pose(self._platform)
         velocity, angular_velocity = self._base_velocity(self._platform)
+        read = readonly(
+            np.array(
+                (
+                    *position,
+                    *self._quaternion_matrix(orientation),
+                    *velocity,
+                    *angular_velocity,
+                    *[s[0] for s in states],
+                    *[states[k][1] for k in self._driven],
+                )
+            )
+        )
+        q = read[18:36].reshape(6, 3)
         self.state = PlatformState(
-            position=readonly(np.array(position)),
-            rotation=readonly(np.array(self._quaternion_matrix(orientation)).reshape(3, 3)),
-            velocity=readonly(np.array(velocity)),
-            angular_velocity=readonly(np.array(angular_velocity)),
-            joint_positions=readonly(q),
-            drive_positions=readonly(q[:, self._drive_column].copy()),
-            drive_rates=readonly(np.array([states[k][1] for k in self._driven])),
-            efforts=readonly(np.array(self._efforts, dtype=float)),
+            position=read[0:3],
+            rotation=read[3:12].reshape(3, 3),
+            velocity=read[12:15],
+            angular_velocity=read[15:18],
+            joint_positions=q,
+            drive_positions=q[:, self._drive_column],
+            drive_rates=read[36:42],
+            efforts=readonly(self._efforts),
         )
 
     # ----------------------------------------------------------------- snapshots

@@ -17,7 +17,8 @@ import numpy as np
 from stewart_gym.actuators.servo import ServoActuator
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
-from stewart_gym.sim.closed_chain import ChainScene, ClosedChainPlatformSim
+from stewart_gym.sim.bullet_sim import readonly
+from stewart_gym.sim.closed_chain import ChainScene, ClosedChainPlatformSim, PlatformState
 from stewart_gym.sim.rss_urdf import servo_frames, servo_legs_urdf, universal_frames
 from stewart_gym.sim.urdf_builder import platform_urdf
 
@@ -32,6 +33,8 @@ class RSSPlatformSim(ClosedChainPlatformSim):
     actuator: ServoActuator
     rate_difference_step = 1e-7
     camera = (0.6, 0.01, 5.0)
+    _linkage_state: PlatformState | None = None
+    _linkage_value: tuple[FloatArray, FloatArray]
 
     def _scene(self, model: ServoPlatformModel) -> ChainScene:
         self._servo_frames = servo_frames(model)
@@ -72,18 +75,33 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         return (self.actuator.spec.stall_torque * command).tolist()
 
     # ----------------------------------------------------------------- derived from the state
-    def rod_ends(self) -> FloatArray:
-        """World position of each rod's platform end from the leg chain's joint angles, (6, 3)."""
-        q = self.state.joint_positions
-        geometry = self.model.geometry
-        tips = geometry.arm_tips(q[:, 0])
-        sines, cosines = np.sin(q[:, 1:]), np.cos(q[:, 1:])
-        local = np.column_stack((sines[:, 1], -sines[:, 0] * cosines[:, 1], cosines[:, 0] * cosines[:, 1]))
-        frames = self._arm_rotations(q[:, 0]) @ self._universal
-        return tips + geometry.rod_length * (frames @ local[:, :, None])[:, :, 0]
+    def rod_vectors(self) -> FloatArray:
+        """Each arm tip to its platform joint as the published pose places them, world axes,
+        (6, 3); computed once per state, with :meth:`loop_closure_gaps` (read-only)."""
+        return self._linkage()[0]
 
     def loop_closure_gaps(self) -> FloatArray:
-        """Distance between each rod end and its platform ball joint, m (zero for a closed loop)."""
+        """Distance between each rod end (placed by the leg chain's joint angles) and its platform
+        ball joint (placed by the platform's pose), m (zero for a closed loop)."""
+        return self._linkage()[1]
+
+    def _linkage(self) -> tuple[FloatArray, FloatArray]:
         state = self.state
-        joints = state.position + self.model.geometry.platform_points @ state.rotation.T
-        return np.linalg.norm(self.rod_ends() - joints, axis=1)
+        if self._linkage_state is not state:
+            q = state.joint_positions
+            geometry = self.model.geometry
+            rods = state.position + geometry.platform_points @ state.rotation.T - geometry.arm_tips(q[:, 0])
+            # the rod's direction from the chain: servo frame, turn about the shaft, universal joint
+            sines, cosines = np.sin(q), np.cos(q)
+            c, s = cosines[:, 0], sines[:, 0]
+            local = np.column_stack(
+                (sines[:, 2], -sines[:, 1] * cosines[:, 2], cosines[:, 1] * cosines[:, 2])
+            )
+            arm = np.einsum("kij,kj->ki", self._universal, local)
+            arm[:, 0], arm[:, 1] = c * arm[:, 0] - s * arm[:, 1], s * arm[:, 0] + c * arm[:, 1]
+            directions = np.einsum("kij,kj->ki", self._servo_frames, arm)
+            gaps = geometry.rod_length * directions - rods
+            rods.flags.writeable = False
+            self._linkage_value = (rods, readonly(np.sqrt(np.einsum("ij,ij->i", gaps, gaps))))
+            self._linkage_state = state
+        return self._linkage_value
