@@ -19,6 +19,7 @@ import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
+from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.rewards import two_kernel
 from stewart_gym.validation import ConfigurationError, one_of, positive
 
@@ -47,16 +48,12 @@ SENSOR_BOUNDS: dict[str, float] = {
     "payload_angular_velocity": 100.0,
     "leg_deformations": 0.05,
 }
-_FORCES_LAYOUT: dict[str, slice] = {
-    "leg_forces": slice(0, 6),
-    "payload_acceleration": slice(6, 9),
-    "payload_angular_velocity": slice(9, 12),
-}
+_FORCES_SIZES = {"leg_forces": 6, "payload_acceleration": 3, "payload_angular_velocity": 3}
 #: Observation layouts by ``observation`` keyword; each block is named after the sensor state
 #: field it holds (:class:`~stewart_gym.sim.isolator_sim.IsolatorState`).
 SENSOR_LAYOUTS: dict[str, dict[str, slice]] = {
-    "forces": _FORCES_LAYOUT,
-    "forces_deformations": {**_FORCES_LAYOUT, "leg_deformations": slice(12, 18)},
+    "forces": stacked_layout(_FORCES_SIZES),
+    "forces_deformations": stacked_layout(_FORCES_SIZES, {"leg_deformations": 6}),
 }
 
 

@@ -7,23 +7,16 @@ the reference and error blocks, all through the layout. The baselines read the b
 
 from __future__ import annotations
 
-_REFERENCE_BLOCK = {
-    "reference_positions": slice(12, 18),
-    "reference_velocities": slice(18, 24),
-    "reference_accelerations": slice(24, 30),
-    "position_error": slice(30, 36),
-    "velocity_error": slice(36, 42),
-}
+from stewart_gym.tasks.layout import stacked_layout
+
+_REFERENCE_SIZES = {"reference_positions": 6, "reference_velocities": 6, "reference_accelerations": 6}
+_JOINTS = {"positions": 6}
 #: Puma560Tracking-v0, ``observation="state"``: the full measured joint state
-STATE_LAYOUT: dict[str, slice] = {"positions": slice(0, 6), "velocities": slice(6, 12), **_REFERENCE_BLOCK}
+STATE_LAYOUT: dict[str, slice] = stacked_layout(
+    {**_JOINTS, "velocities": 6}, _REFERENCE_SIZES, {"position_error": 6, "velocity_error": 6}
+)
 #: ``observation="positions"``: encoders only (output feedback)
-POSITIONS_LAYOUT: dict[str, slice] = {
-    "positions": slice(0, 6),
-    "reference_positions": slice(6, 12),
-    "reference_velocities": slice(12, 18),
-    "reference_accelerations": slice(18, 24),
-    "position_error": slice(24, 30),
-}
+POSITIONS_LAYOUT: dict[str, slice] = stacked_layout(_JOINTS, _REFERENCE_SIZES, {"position_error": 6})
 JOINT_BOUNDS: dict[str, float] = {
     "positions": 5.0,
     "velocities": 20.0,

@@ -1,4 +1,5 @@
-"""The observation space of a layout: block name -> slice, each block bounded by ``±bound``."""
+"""Observation layouts: block name -> slice. :func:`stacked_layout` builds one from block sizes,
+:func:`observation_box` its space, each block bounded by ``±bound``."""
 
 from __future__ import annotations
 
@@ -6,6 +7,18 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 from gymnasium import spaces
+
+
+def stacked_layout(*blocks: Mapping[str, int]) -> dict[str, slice]:
+    """The layout of blocks laid end to end, in order: each mapping gives block names and sizes
+    (a shared group, such as the reference blocks, is one mapping of several)."""
+    layout: dict[str, slice] = {}
+    start = 0
+    for group in blocks:
+        for name, size in group.items():
+            layout[name] = slice(start, start + size)
+            start += size
+    return layout
 
 
 def observation_box(

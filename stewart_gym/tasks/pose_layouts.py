@@ -8,26 +8,22 @@ from __future__ import annotations
 
 import math
 
+from stewart_gym.tasks.layout import stacked_layout
+
+#: the reference blocks of both StewartPosture-v0 layouts
+_REFERENCE_SIZES = {
+    "reference_position": 3,
+    "reference_rpy": 3,
+    "reference_velocity": 3,
+    "reference_angular_velocity": 3,
+    "reference_acceleration": 3,
+    "reference_angular_acceleration": 3,
+}
+_ERROR_SIZES = {"position_error": 3, "orientation_error": 3, "velocity": 3, "angular_velocity": 3}
 #: StewartPosture-v0, ``observation="pose"``
-#: the reference block of both StewartPosture-v0 layouts, at indices 12-29
-_REFERENCE_BLOCK: dict[str, slice] = {
-    "reference_position": slice(12, 15),
-    "reference_rpy": slice(15, 18),
-    "reference_velocity": slice(18, 21),
-    "reference_angular_velocity": slice(21, 24),
-    "reference_acceleration": slice(24, 27),
-    "reference_angular_acceleration": slice(27, 30),
-}
-POSE_LAYOUT: dict[str, slice] = {
-    "position_error": slice(0, 3),
-    "orientation_error": slice(3, 6),
-    "velocity": slice(6, 9),
-    "angular_velocity": slice(9, 12),
-    **_REFERENCE_BLOCK,
-    "leg_lengths": slice(30, 36),
-}
+POSE_LAYOUT: dict[str, slice] = stacked_layout(_ERROR_SIZES, _REFERENCE_SIZES, {"leg_lengths": 6})
 #: StewartPosture-v0, ``observation="leg_lengths"``
-LEG_LAYOUT: dict[str, slice] = {"leg_lengths": slice(0, 6), "leg_rates": slice(6, 12), **_REFERENCE_BLOCK}
+LEG_LAYOUT: dict[str, slice] = stacked_layout({"leg_lengths": 6, "leg_rates": 6}, _REFERENCE_SIZES)
 POSE_BOUNDS: dict[str, float] = {
     "position_error": 1.0,
     "orientation_error": math.pi,
@@ -43,32 +39,20 @@ POSE_BOUNDS: dict[str, float] = {
     "leg_rates": 5.0,
 }
 
+_SERVO_REFERENCE_SIZES = {
+    "reference_position": 3,
+    "reference_quaternion": 4,
+    "reference_velocity": 3,
+    "reference_angular_velocity": 3,
+    "reference_acceleration": 3,
+    "reference_angular_acceleration": 3,
+}
+_SERVO_SIZES = {"servo_angles": 6, "servo_rates": 6}
+_PLATFORM_SIZES = {"position": 3, "quaternion": 4, "velocity": 3, "angular_velocity": 3}
 #: StewartServo-v0, ``observation="pose"``
-SERVO_LAYOUT: dict[str, slice] = {
-    "position": slice(0, 3),
-    "quaternion": slice(3, 7),
-    "velocity": slice(7, 10),
-    "angular_velocity": slice(10, 13),
-    "reference_position": slice(13, 16),
-    "reference_quaternion": slice(16, 20),
-    "reference_velocity": slice(20, 23),
-    "reference_angular_velocity": slice(23, 26),
-    "reference_acceleration": slice(26, 29),
-    "reference_angular_acceleration": slice(29, 32),
-    "servo_angles": slice(32, 38),
-    "servo_rates": slice(38, 44),
-}
+SERVO_LAYOUT: dict[str, slice] = stacked_layout(_PLATFORM_SIZES, _SERVO_REFERENCE_SIZES, _SERVO_SIZES)
 #: ``observation="servo_angles"``: joint-space sensors only (what the servos' potentiometers give).
-SERVO_JOINT_LAYOUT: dict[str, slice] = {
-    "servo_angles": slice(0, 6),
-    "servo_rates": slice(6, 12),
-    "reference_position": slice(12, 15),
-    "reference_quaternion": slice(15, 19),
-    "reference_velocity": slice(19, 22),
-    "reference_angular_velocity": slice(22, 25),
-    "reference_acceleration": slice(25, 28),
-    "reference_angular_acceleration": slice(28, 31),
-}
+SERVO_JOINT_LAYOUT: dict[str, slice] = stacked_layout(_SERVO_SIZES, _SERVO_REFERENCE_SIZES)
 SERVO_BOUNDS: dict[str, float] = {
     "position": 1.0,
     "quaternion": 1.0,
