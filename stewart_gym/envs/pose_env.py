@@ -223,7 +223,9 @@ class PoseTrackingEnv(SimEnv):
         }
 
     def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
-        """The float32 observation, clipped to the space (NaN/inf zeroed on divergence)."""
+        """The float32 observation, clipped to the space (NaN/inf zeroed on divergence); ``obs``,
+        the env's own float64 buffer, is clipped in place."""
         if termination == "divergence":
-            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
-        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
+            np.nan_to_num(obs, copy=False, nan=0.0, posinf=0.0, neginf=0.0)
+        # minimum(maximum(.)) is np.clip's arithmetic without its per-call dispatch
+        return np.minimum(np.maximum(obs, self._obs_low, out=obs), self._obs_high, out=obs).astype(np.float32)

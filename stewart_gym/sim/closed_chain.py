@@ -84,7 +84,7 @@ class ClosedChainPlatformSim(BulletSim):
     """Base of the six-chain platform simulators (see the module docstring).
 
     Subclasses implement :meth:`_scene` (which may also set what their kinematics need),
-    :meth:`chain_joint_angles` and :meth:`_bare_efforts`, and set :attr:`camera`.
+    :meth:`chain_joint_angles`, and set :attr:`camera`.
 
     Parameters
     ----------
@@ -163,10 +163,6 @@ class ClosedChainPlatformSim(BulletSim):
         """The three joint variables of each chain, (6, 3), of a platform pose."""
         raise NotImplementedError
 
-    def _bare_efforts(self, command: FloatArray) -> list[float]:
-        """The efforts a constant normalised command stands for, without the actuator model."""
-        raise NotImplementedError
-
     # ----------------------------------------------------------------- state setting
     def set_mass_properties(self, mass: float, inertia: FloatArray) -> None:
         """Change the simulated truth of the moving body (payload scenarios)."""
@@ -225,28 +221,38 @@ class ClosedChainPlatformSim(BulletSim):
     def step(self, command: FloatArray, substeps: int) -> None:
         """Latch a normalised command and advance ``substeps`` physics steps, the actuators
         evaluated at every one (from the driven joints' state where they need it)."""
+        self._physics_steps(command, substeps, bare=False)
+        self._read_state()
+
+    def step_bare(self, command: FloatArray, physics_steps: int) -> None:
+        """The plant's own work, the benchmark's reference time: the actuators and the physics
+        as :meth:`step` runs them (an actuator that needs the driven joints' state reads it every
+        physics step), with no external load and no state read-back."""
+        self._physics_steps(command, physics_steps, bare=True)
+
+    def _physics_steps(self, command: FloatArray, steps: int, bare: bool) -> None:
         self.check_open()
         actuator = self.actuator
         actuator.set_command(command)
         legs, driven, control = self._legs, self._driven, pybullet.TORQUE_CONTROL
         set_motors, step_physics, joint_states = self._set_motors, self._step_physics, self._joint_states
         wrench = self._wrench
-        apply_load = bool(np.any(wrench))
+        apply_load = not bare and bool(np.any(wrench))
         force, torque = wrench[:3].tolist(), wrench[3:].tolist()
         positions, rates = self.state.drive_positions, self.state.drive_rates
         if actuator.holds_force and not apply_load:
             efforts = actuator.step(self.physics_dt, positions, rates)
             effort_list = efforts.tolist()
-            for _ in range(substeps):
+            for _ in range(steps):
                 set_motors(legs, driven, control, forces=effort_list)
                 step_physics()
             self._efforts = np.array(efforts, dtype=float)
-            self._read_state()
             return
         needs_state = actuator.needs_leg_state
+        first_read = 0 if bare else 1  # after a step or reset the published state is the current one
         efforts = self._efforts
-        for k in range(substeps):
-            if k and needs_state:  # at k = 0 the published state is the current one
+        for k in range(steps):
+            if needs_state and k >= first_read:
                 states = joint_states(legs, driven)
                 positions = np.array([s[0] for s in states])
                 rates = np.array([s[1] for s in states])
@@ -256,19 +262,6 @@ class ClosedChainPlatformSim(BulletSim):
                 self._apply_wrench(force, torque)
             step_physics()
         self._efforts = np.array(efforts, dtype=float)
-        self._read_state()
-
-    def step_bare(self, command: FloatArray, physics_steps: int) -> None:
-        """The least work any controller of this scene needs: constant efforts sent and the
-        physics stepped, with no actuator model and no state read-back. The benchmark's
-        reference time."""
-        efforts = self._bare_efforts(np.asarray(command, dtype=float))
-        legs, driven, control = self._legs, self._driven, pybullet.TORQUE_CONTROL
-        set_motors, step_physics = self._set_motors, self._step_physics
-        for _ in range(physics_steps):
-            set_motors(legs, driven, control, forces=efforts)
-            step_physics()
-        self._read_state()
 
     def _read_state(self) -> None:
         """Read the chains and the platform from PyBullet and publish :attr:`state`: one

@@ -71,9 +71,6 @@ class RSSPlatformSim(ClosedChainPlatformSim):
         u1 = np.arctan2(-local[:, 1], local[:, 2])
         return np.column_stack((servo, u1, u2))
 
-    def _bare_efforts(self, command: FloatArray) -> list[float]:
-        return (self.actuator.spec.stall_torque * command).tolist()
-
     # ----------------------------------------------------------------- derived from the state
     def rod_vectors(self) -> FloatArray:
         """Each arm tip to its platform joint as the published pose places them, world axes,

@@ -50,9 +50,6 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         u1 = np.arctan2(-local[:, 1], local[:, 2])
         return np.column_stack((u1, u2, lengths))
 
-    def _bare_efforts(self, command: FloatArray) -> list[float]:
-        return (self.actuator.force_limit * command).tolist()
-
     # ----------------------------------------------------------------- derived from the state
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each leg's rod end and its platform joint, m (zero for a closed loop)."""
