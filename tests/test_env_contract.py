@@ -27,7 +27,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from gymnasium.utils.passive_env_checker import env_render_passive_checker
 
-from stewart_gym.envs.keywords import env_keywords
+from stewart_gym.envs.keywords import env_keywords, keyword_defaults
 from stewart_gym.envs.scenarios import SCENARIOS
 from stewart_gym.models.nominal import STANDARD_GRAVITY, NominalModel
 from stewart_gym.models.rotations import rpy_to_matrix
@@ -490,11 +490,7 @@ def test_every_keyword_refuses_values_of_the_wrong_type(env_id: str) -> None:
 
 def test_keywords_take_numpy_scalars_and_lists(env_id: str, make_env: MakeEnv) -> None:
     """The type check admits what a user passes for a number or a tuple: numpy scalars, lists."""
-    defaults: dict[str, Any] = {}
-    for cls in reversed(_env_class(env_id).__mro__):  # a subclass's default wins
-        if "__init__" in cls.__dict__ and issubclass(cls, gym.Env):
-            parameters = inspect.signature(cls.__dict__["__init__"]).parameters
-            defaults |= {n: p.default for n, p in parameters.items() if p.default is not p.empty}
+    defaults = keyword_defaults(env_id)
     given: dict[str, Any] = {}
     for name, hint in env_keywords(env_id).items():
         default = defaults.get(name)

@@ -20,7 +20,9 @@ reaches 5.9999999999999 after 600 steps of 10 ms, and an event due at 6 s fires 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -34,6 +36,7 @@ from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.scenarios import Scenario, check_scenario
 from stewart_gym.tasks.layout import observation_box
+from stewart_gym.validation import ConfigurationError, one_of
 
 Observation = tuple[np.ndarray, dict[str, Any]]
 
@@ -41,9 +44,23 @@ Observation = tuple[np.ndarray, dict[str, Any]]
 def constructor_keywords(arguments: dict[str, Any]) -> dict[str, Any]:
     """The constructor's arguments from its ``locals()`` taken on its first line, for
     ``EzPickle.__init__(self, **constructor_keywords(locals()))`` (pickling by keyword); the
-    ``**robustness`` keywords an env passes on to :class:`SimEnv` are flattened in."""
-    keywords = {n: v for n, v in arguments.items() if n not in ("self", "__class__", "robustness")}
-    return {**keywords, **arguments.get("robustness", {})}
+    ``**common`` keywords an env passes on to :class:`SimEnv` are flattened in."""
+    keywords = {n: v for n, v in arguments.items() if n not in ("self", "__class__", "common")}
+    return {**keywords, **arguments.get("common", {})}
+
+
+@dataclass(frozen=True)
+class CommonKeywords:
+    """The keywords every env takes (:meth:`SimEnv.__init__`), checked, the env's defaults filled
+    in: what ``self._take_keywords(locals())`` returns to an env's constructor."""
+
+    scenario: str
+    observation: str
+    control_dt: float
+    physics_dt: float
+    mass_error: float
+    render_mode: str | None
+    perturbations: Perturbations
 
 
 class SimEnv(gym.Env):
@@ -60,6 +77,8 @@ class SimEnv(gym.Env):
     reset_option_names: ClassVar[tuple[str, ...]] = ()
     #: the ``info`` keys whose sum is the reward, in the order they are added
     reward_terms: ClassVar[tuple[str, ...]] = ()
+    #: this env's defaults of the keywords of :meth:`SimEnv.__init__` (``observation`` at least)
+    common_defaults: ClassVar[dict[str, Any]] = {}
 
     model: Any
     sim: Any
@@ -84,28 +103,52 @@ class SimEnv(gym.Env):
     @typed_keywords
     def __init__(
         self,
+        *,
+        observation: str,
+        scenario: str = "nominal",
+        control_dt: float = 0.01,
+        physics_dt: float = 0.001,
+        mass_error: float = 0.1,
+        render_mode: str | None = None,
         mass_scale: float = 1.0,
         noise_scale: float | None = None,
         disturbance_scale: float | None = None,
         actuator_lag: float = 0.0,
         control_delay: int = 0,
     ) -> None:
-        """Take the robustness keywords every env has (:mod:`stewart_gym.envs.perturbations`);
-        an env's constructor passes its ``**robustness`` here first, so they are checked before
-        anything is built, and reads them back as ``self.perturbations``."""
-        self.perturbations = Perturbations(
-            mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay
+        """Take the keywords every env has, declared once here: ``observation`` (the env's
+        observation mode, which the env checks), ``scenario`` (:mod:`stewart_gym.scenarios`),
+        ``control_dt`` and ``physics_dt`` (s; the model checks that the one divides the other),
+        ``mass_error`` (the ``uncertainty`` scenario's error, a fraction of the nominal mass,
+        > -1), ``render_mode`` and the robustness keywords
+        (:mod:`stewart_gym.envs.perturbations`). An env whose defaults differ from these names
+        them in :attr:`common_defaults`; its constructor passes its ``**common`` here first
+        (:meth:`_take_keywords`), so they are checked before anything is built."""
+        check_scenario(scenario)
+        one_of("render_mode", render_mode, (None, "rgb_array", "human"))
+        if not (math.isfinite(mass_error) and mass_error > -1.0):
+            raise ConfigurationError(
+                f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}"
+            )
+        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
+        self.common = CommonKeywords(
+            scenario,
+            observation,
+            float(control_dt),
+            float(physics_dt),
+            float(mass_error),
+            render_mode,
+            perturbations,
         )
 
-    def _take_keywords(self, arguments: dict[str, Any]) -> Perturbations:
-        """The first line of an env's constructor, ``self._take_keywords(locals())``: record the
-        keywords for pickling (``EzPickle``), check the robustness keywords and the scenario
-        name, and return the checked :class:`Perturbations`."""
+    def _take_keywords(self, arguments: dict[str, Any]) -> CommonKeywords:
+        """The first line of an env's constructor, ``shared = self._take_keywords(locals())``:
+        record the keywords given for pickling (``EzPickle``), check the ``**common`` ones with
+        the env's :attr:`common_defaults` filled in (:meth:`SimEnv.__init__`), and return them."""
         if isinstance(self, EzPickle):
             EzPickle.__init__(self, **constructor_keywords(arguments))
-        SimEnv.__init__(self, **arguments.get("robustness", {}))
-        check_scenario(arguments["scenario"])
-        return self.perturbations
+        SimEnv.__init__(self, **{**type(self).common_defaults, **arguments.get("common", {})})
+        return self.common
 
     # ------------------------------------------------------------------ hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
@@ -124,21 +167,16 @@ class SimEnv(gym.Env):
 
     # ------------------------------------------------------------------ composition
     def _spaces(
-        self,
-        observation: str,
-        layout: Mapping[str, slice],
-        bounds: Mapping[str, float],
-        render_mode: str | None,
-        non_negative: tuple[str, ...] = (),
+        self, layout: Mapping[str, slice], bounds: Mapping[str, float], non_negative: tuple[str, ...] = ()
     ) -> None:
         """Set the observation mode, layout (a copy) and space, the six-channel action space,
         the render mode and ``_obs_low``/``_obs_high``, the space's bounds in float64 for clipping
         the float64 observation before it is cast (call before :meth:`_compose`)."""
-        self.observation_mode, self.observation_layout = observation, dict(layout)
+        self.observation_mode, self.observation_layout = self.common.observation, dict(layout)
         self.observation_space = box = observation_box(layout, bounds, non_negative)
         self._obs_low, self._obs_high = box.low.astype(np.float64), box.high.astype(np.float64)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(6,), dtype=np.float32)
-        self.render_mode = render_mode
+        self.render_mode = self.common.render_mode
 
     def _compose(
         self, model: Any, sim: Any, scenario: Scenario, channel: ActionChannel | None = None

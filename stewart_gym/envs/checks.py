@@ -17,7 +17,7 @@ from stewart_gym.validation import ConfigurationError, non_negative, one_of, pos
 
 __all__ = [
     "check_open",
-    "common_keywords",
+    "check_solver_iterations",
     "non_negative",
     "normalized_action",
     "one_of",
@@ -61,14 +61,8 @@ def check_open(closed: bool, name: str) -> None:
         raise RuntimeError(f"the simulator is closed ({name}.close() was called); make a new env")
 
 
-def common_keywords(render_mode: str | None, mass_error: float, solver_iterations: int) -> None:
-    """The keywords every env takes: ``render_mode`` (None, rgb_array, human), ``mass_error`` (the
-    ``uncertainty`` scenario's fraction of the nominal mass, > -1) and ``solver_iterations`` (>= 1)."""
-    one_of("render_mode", render_mode, (None, "rgb_array", "human"))
-    if not (math.isfinite(mass_error) and mass_error > -1.0):
-        raise ConfigurationError(
-            f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}"
-        )
+def check_solver_iterations(solver_iterations: int) -> None:
+    """``ConfigurationError`` unless the constraint solver gets at least one iteration."""
     if int(solver_iterations) < 1:
         raise ConfigurationError(f"solver_iterations must be >= 1, got {solver_iterations}")
 

@@ -79,14 +79,16 @@ def env_keywords(env_id: str) -> dict[str, Any]:
 
 
 def keyword_defaults(env_id: str) -> dict[str, Any]:
-    """The default of each constructor keyword of ``env_id`` that has one."""
+    """The default of each constructor keyword of ``env_id``: its signatures' defaults, and the
+    env's ``common_defaults`` for the keywords every env takes (``SimEnv.__init__``)."""
+    cls = _env_class(env_id)
     defaults: dict[str, Any] = {}
-    for klass in reversed(_env_class(env_id).__mro__):  # a subclass's default wins
+    for klass in reversed(cls.__mro__):  # a subclass's default wins
         init = klass.__dict__.get("__init__")
         if init is not None and issubclass(klass, gym.Env):
             parameters = inspect.signature(init).parameters
             defaults.update({n: p.default for n, p in parameters.items() if p.default is not p.empty})
-    return defaults
+    return {**defaults, **getattr(cls, "common_defaults", {})}
 
 
 def check_env_keywords(env_id: str, kwargs: dict[str, Any]) -> None:

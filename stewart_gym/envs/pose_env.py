@@ -15,8 +15,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.envs.base import SimEnv
-from stewart_gym.envs.checks import common_keywords
-from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.envs.checks import check_solver_iterations
 from stewart_gym.models.rotations import tilted_rpy
 from stewart_gym.scenarios import (
     MassScale,
@@ -79,18 +78,17 @@ class PoseTrackingEnv(SimEnv):
     # ------------------------------------------------------------------ construction
     def _check_choices(
         self,
-        observation: str,
         observations: tuple[str, ...],
         reference: str | PoseReference,
         references: tuple[str, ...],
-        keywords: tuple[str | None, float, int],
+        solver_iterations: int,
     ) -> None:
-        """Check the observation mode, reference name and the ``common_keywords``
-        (``render_mode``, ``mass_error``, ``solver_iterations``) before anything is built."""
-        one_of("observation", observation, observations)
+        """Check the observation mode, the reference name and ``solver_iterations`` before
+        anything is built."""
+        one_of("observation", self.common.observation, observations)
         if isinstance(reference, str):
             one_of("reference", reference, references)
-        common_keywords(*keywords)
+        check_solver_iterations(solver_iterations)
 
     def _pose_task(
         self,
@@ -119,37 +117,31 @@ class PoseTrackingEnv(SimEnv):
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
                 ) from None
 
-    @staticmethod
     def _platform_scenario(
-        name: str,
-        perturbations: Perturbations,
-        loads: WrenchSchedule,
-        mass_error: float,
-        noise: tuple[tuple[str, float, int], ...],
+        self, loads: WrenchSchedule, noise: tuple[tuple[str, float, int], ...]
     ) -> tuple[Scenario, float]:
-        """The scenario of a platform (wrench loads, a heavier payload, sensor noise) and the
-        factor on the simulated payload's mass and inertia."""
+        """The scenario of a platform (wrench loads, a payload heavier by ``mass_error``, sensor
+        noise) and the factor on the simulated payload's mass and inertia."""
+        common = self.common
+        perturbations = common.perturbations
         chosen = select_scenario(
-            name,
+            common.scenario,
             disturbance=WrenchDisturbance(loads),
-            truth=MassScale(1.0 + mass_error),
+            truth=MassScale(1.0 + common.mass_error),
             noise=SensorNoise(noise),
             **perturbations.scenario_levels(),
         )
         truth = 1.0 if chosen.truth is None else chosen.truth.scale
         return chosen, truth * perturbations.mass_scale
 
-    @staticmethod
-    def _sim_keywords(
-        model: Any, truth: float, solver_iterations: int, render_mode: str | None
-    ) -> dict[str, Any]:
+    def _sim_keywords(self, model: Any, truth: float, solver_iterations: int) -> dict[str, Any]:
         """The closed-chain simulator's keywords: the simulated platform ``truth`` times the
         nominal one (mass and inertia), the solver iterations and the GUI for ``"human"``."""
         return {
             "platform_mass": model.platform_mass * truth,
             "platform_inertia": model.platform_inertia * truth,
             "solver_iterations": int(solver_iterations),
-            "gui": render_mode == "human",
+            "gui": self.common.render_mode == "human",
         }
 
     # ------------------------------------------------------------------ per step

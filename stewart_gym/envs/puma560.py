@@ -131,34 +131,29 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         "joint_velocities",
     )
 
+    common_defaults: ClassVar[dict[str, Any]] = {"observation": "state"}
+
     @typed_keywords
     def __init__(
         self,
         reference: str | JointReference = "regulation",
-        scenario: str = "nominal",
-        observation: str = "state",
-        control_dt: float = 0.01,
-        physics_dt: float = 0.001,
-        mass_error: float = 0.10,
         payload_mass: float = 1.0,
         position_noise: float = 1e-3,
         velocity_noise: float | None = None,
         max_joint_velocity: float = 10.0,
         max_joint_error: float = 1.0,
-        render_mode: str | None = None,
-        **robustness: Any,
+        **common: Any,
     ) -> None:
-        perturbations = self._take_keywords(locals())
-        one_of("observation", observation, tuple(JOINT_LAYOUTS))
-        one_of("render_mode", render_mode, (None, "rgb_array", "human"))
+        shared = self._take_keywords(locals())
+        one_of("observation", shared.observation, tuple(JOINT_LAYOUTS))
         check_reference(reference)
         velocity_noise = scenario_keywords(
-            mass_error, payload_mass, position_noise, velocity_noise, control_dt
+            shared.mass_error, payload_mass, position_noise, velocity_noise, shared.control_dt
         )
         positive("max_joint_velocity", max_joint_velocity)
         positive("max_joint_error", max_joint_error)
-        model = Puma560Model(control_dt=control_dt, physics_dt=physics_dt)
-        self._spaces(observation, JOINT_LAYOUTS[observation], JOINT_BOUNDS, render_mode)
+        model = Puma560Model(control_dt=shared.control_dt, physics_dt=shared.physics_dt)
+        self._spaces(JOINT_LAYOUTS[shared.observation], JOINT_BOUNDS)
         self.position_noise = float(position_noise)  # the sensors' standard deviations (baselines
         self.velocity_noise = float(velocity_noise)  # size their filters from them)
         self.max_joint_velocity = float(max_joint_velocity)
@@ -167,11 +162,9 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
             model.home_position, model.joint_limits, self.max_joint_error, self.max_joint_velocity
         )
         self._default_reference = reference
-        chosen, urdf = puma_scenario(
-            scenario, perturbations, mass_error, payload_mass, position_noise, velocity_noise
-        )
-        sim = Puma560Sim(model, urdf, gui=render_mode == "human")
-        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
+        chosen, urdf = puma_scenario(shared, payload_mass, position_noise, velocity_noise)
+        sim = Puma560Sim(model, urdf, gui=shared.render_mode == "human")
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
         self._limit = model.torque_limit
         self.failure_bounds = self.task.failure_bounds
         self._low = model.joint_limits[:, 0] + _LIMIT_MARGIN

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.envs.base import CommonKeywords
 from stewart_gym.scenarios import (
     JointTorqueDisturbance,
     LinkMassError,
@@ -56,18 +56,15 @@ def scenario_keywords(
 
 
 def puma_scenario(
-    name: str,
-    perturbations: Perturbations,
-    mass_error: float,
-    payload_mass: float,
-    position_noise: float,
-    velocity_noise: float,
+    common: CommonKeywords, payload_mass: float, position_noise: float, velocity_noise: float
 ) -> tuple[Scenario, str | None]:
-    """The scenario ``name`` and the URDF text of its simulated arm (None: the nominal arm)."""
+    """The scenario the env's keywords ``common`` name and the URDF text of its simulated arm
+    (None: the nominal arm)."""
+    perturbations = common.perturbations
     chosen = select_scenario(
-        name,
+        common.scenario,
         disturbance=JointTorqueDisturbance(disturbance_torques),
-        truth=LinkMassError(mass_error, payload_mass, scale=perturbations.mass_scale),
+        truth=LinkMassError(common.mass_error, payload_mass, scale=perturbations.mass_scale),
         noise=SensorNoise((("positions", position_noise, 6), ("velocities", velocity_noise, 6))),
         **perturbations.scenario_levels(),
     )

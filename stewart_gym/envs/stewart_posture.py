@@ -126,15 +126,12 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         "actuator_lag": "actuator_time_constant",
     }
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
+    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
 
     @typed_keywords
     def __init__(
         self,
         reference: str | PoseReference = "circle",
-        scenario: str = "nominal",
-        observation: str = "pose",
-        control_dt: float = 0.01,
-        physics_dt: float = 0.001,
         platform_mass: float = 150.0,
         platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
         force_limit: float = 4000.0,
@@ -142,16 +139,13 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         stroke: tuple[float, float] = (0.8, 1.3),
         solver_iterations: int = 50,
         gap_tolerance: float = 0.002,
-        mass_error: float = 0.10,
         leg_length_noise: float = 1e-4,
         leg_rate_noise: float = 2e-3,
-        render_mode: str | None = None,
         reference_kwargs: dict[str, Any] | None = None,
-        **robustness: Any,
+        **common: Any,
     ) -> None:
-        perturbations = self._take_keywords(locals())
-        modes, keywords = ("pose", "leg_lengths"), (render_mode, mass_error, solver_iterations)
-        self._check_choices(observation, modes, reference, REFERENCE_NAMES, keywords)
+        shared = self._take_keywords(locals())
+        self._check_choices(("pose", "leg_lengths"), reference, REFERENCE_NAMES, solver_iterations)
         arguments = locals()
         for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "actuator_time_constant"):
             non_negative(name, arguments[name])
@@ -162,22 +156,23 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
             legs=LegMassProperties(),
             stroke=(float(stroke[0]), float(stroke[1])),
             force_limit=force_limit,
-            control_dt=control_dt,
-            physics_dt=physics_dt,
+            control_dt=shared.control_dt,
+            physics_dt=shared.physics_dt,
         )
-        layout = POSE_LAYOUT if observation == "pose" else LEG_LAYOUT
-        self._spaces(observation, layout, POSE_BOUNDS, render_mode, ("leg_lengths",))
+        self._spaces(
+            POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT, POSE_BOUNDS, ("leg_lengths",)
+        )
         self.gap_tolerance = float(gap_tolerance)
         self.leg_length_noise, self.leg_rate_noise = float(leg_length_noise), float(leg_rate_noise)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
         self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
         noise = (("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))
         loads = platform_disturbance(platform_mass * model.gravity)
-        chosen, truth = self._platform_scenario(scenario, perturbations, loads, mass_error, noise)
+        chosen, truth = self._platform_scenario(loads, noise)
         actuator = self._actuator(force_limit, actuator_time_constant)
-        truth_keywords = self._sim_keywords(model, truth, solver_iterations, render_mode)
+        truth_keywords = self._sim_keywords(model, truth, solver_iterations)
         sim = UPSPlatformSim(model, actuator, **truth_keywords)
-        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
         self._leg_pose = LegSensorPose(model.geometry)
 
     # ------------------------------------------------------------------ SimEnv hooks

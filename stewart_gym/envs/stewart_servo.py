@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.utils import EzPickle
@@ -128,16 +128,13 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     env_name = "StewartServo-v0"
     info_keys = (*POSE_INFO_KEYS, "quaternion", "servo_angles", "joint_torques")
     failure_bounds = {"position_error": 0.05, "orientation_error": math.radians(30)}
+    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose", "mass_error": 0.2}
 
     @typed_keywords
     def __init__(
         self,
         reference: str | PoseReference = "circle",
-        scenario: str = "nominal",
-        observation: str = "pose",
         action_mode: str = "torque",
-        control_dt: float = 0.01,
-        physics_dt: float = 0.001,
         platform_mass: float = 1.26,
         platform_inertia: tuple[float, float, float] = (1.705e-4, 1.705e-4, 3.408e-4),
         stall_torque: float = ServoSpec.stall_torque,
@@ -145,19 +142,16 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         servo_armature: float = 2.0e-4,
         solver_iterations: int = 50,
         gap_tolerance: float = 5e-4,
-        mass_error: float = 0.2,
-        render_mode: str | None = None,
         position_noise: float = 2e-4,
         orientation_noise: float = math.radians(0.2),
         velocity_noise: float = 5e-3,
         angular_velocity_noise: float = 0.02,
         servo_angle_noise: float = math.radians(0.2),
         servo_rate_noise: float = 0.05,
-        **robustness: Any,
+        **common: Any,
     ) -> None:
-        perturbations = self._take_keywords(locals())
-        modes, keywords = ("pose", "servo_angles"), (render_mode, mass_error, solver_iterations)
-        self._check_choices(observation, modes, reference, SERVO_REFERENCE_NAMES, keywords)
+        shared = self._take_keywords(locals())
+        self._check_choices(("pose", "servo_angles"), reference, SERVO_REFERENCE_NAMES, solver_iterations)
         one_of("action_mode", action_mode, ACTION_MODES)
         positive("gap_tolerance", gap_tolerance)
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
@@ -166,14 +160,14 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             platform_mass=platform_mass,
             platform_inertia=np.asarray(platform_inertia, dtype=float),
             servo=servo,
-            control_dt=control_dt,
-            physics_dt=physics_dt,
+            control_dt=shared.control_dt,
+            physics_dt=shared.physics_dt,
         )
         self.action_mode = action_mode
-        layout = SERVO_LAYOUT if observation == "pose" else SERVO_JOINT_LAYOUT
-        self._spaces(observation, layout, SERVO_BOUNDS, render_mode)
+        pose = shared.observation == "pose"
+        self._spaces(SERVO_LAYOUT if pose else SERVO_JOINT_LAYOUT, SERVO_BOUNDS)
         self._pick = None
-        if observation != "pose":  # the joint-sensor layout is a pick of the pose one
+        if not pose:  # the joint-sensor layout is a pick of the pose one
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
         self.gap_tolerance = float(gap_tolerance)
         self._pose_task(
@@ -184,11 +178,10 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         noise = tuple((name, s, size) for (name, size), s in zip(SERVO_NOISE_BLOCKS, sigmas, strict=True))
         radius = float(np.linalg.norm(model.geometry.platform_points[0, :2]))
         loads = servo_disturbance(platform_mass * model.gravity, radius)
-        chosen, truth = self._platform_scenario(scenario, perturbations, loads, mass_error, noise)
+        chosen, truth = self._platform_scenario(loads, noise)
         self.actuator = ServoActuator(servo, action_mode)
-        truth_keywords = self._sim_keywords(model, truth, solver_iterations, render_mode)
-        sim = RSSPlatformSim(model, self.actuator, **truth_keywords)
-        self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
+        sim = RSSPlatformSim(model, self.actuator, **self._sim_keywords(model, truth, solver_iterations))
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
         self._limits = LinkageLimits(model)
 
     # ------------------------------------------------------------------ SimEnv hooks

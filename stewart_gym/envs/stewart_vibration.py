@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 from gymnasium.utils import EzPickle
 
-from stewart_gym.envs.checks import common_keywords, positive, vector_option
+from stewart_gym.envs.checks import check_solver_iterations, positive, vector_option
 from stewart_gym.envs.isolation_env import IsolationEnv
 from stewart_gym.envs.isolator_scenario import isolator_scenario, sensor_noise
 from stewart_gym.envs.keywords import typed_keywords
@@ -119,6 +119,12 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
 
     #: The springs carry the payload: a zero-action episode runs to truncation.
     zero_action_is_stable: ClassVar[bool] = True
+    common_defaults: ClassVar[dict[str, Any]] = {
+        "observation": "forces",
+        "control_dt": 0.001,
+        "physics_dt": 0.00025,
+        "mass_error": 0.2,
+    }
     env_name = "StewartVibration-v0"
     #: the keys of every ``info`` this env returns (:mod:`stewart_gym.info_keys`)
     info_keys: ClassVar[tuple[str, ...]] = (
@@ -135,43 +141,40 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
         axis: str = "xyz",
         excitation_level: float = 0.5,
         sine_frequency: float = 20.0,
-        scenario: str = "nominal",
-        observation: str = "forces",
-        control_dt: float = 0.001,
-        physics_dt: float = 0.00025,
         force_limit: float = 500.0,
         damping_ratio: float = 0.02,
         leg_stroke: float = 0.025,
-        mass_error: float = 0.2,
         force_noise: float = 0.5,
         acceleration_noise: float = 0.05,
         gyro_noise: float = 0.002,
         solver_iterations: int = 30,
-        render_mode: str | None = None,
-        **robustness: Any,
+        **common: Any,
     ) -> None:
-        perturbations = self._take_keywords(locals())
-        self._spaces(observation, sensor_layout(observation), SENSOR_BOUNDS, render_mode)
+        shared = self._take_keywords(locals())
+        self._spaces(sensor_layout(shared.observation), SENSOR_BOUNDS)
         self.task = IsolationTask(excitation, axis, float(excitation_level), float(sine_frequency))
         self.leg_stroke = positive("leg_stroke", leg_stroke)
         noise = sensor_noise(force_noise, acceleration_noise, gyro_noise)
-        common_keywords(render_mode, mass_error, solver_iterations)
-        positive("physics_dt", physics_dt)
+        check_solver_iterations(solver_iterations)
+        positive("physics_dt", shared.physics_dt)
         base = IsolatorModel()
         model = IsolatorModel(
             legs=replace(base.legs, damping_ratio=float(damping_ratio)),
             force_limit=float(force_limit),
-            control_dt=float(control_dt),
-            physics_dt=float(physics_dt),
+            control_dt=shared.control_dt,
+            physics_dt=shared.physics_dt,
         )
         self._raw = np.zeros(self._obs_low.shape)  # the unclipped float64 observation
-        chosen = isolator_scenario(scenario, model, mass_error, noise, perturbations.scenario_levels())
+        perturbations = shared.perturbations
+        chosen = isolator_scenario(
+            shared.scenario, model, shared.mass_error, noise, perturbations.scenario_levels()
+        )
         scale = (1.0 if chosen.truth is None else chosen.truth.scale) * perturbations.mass_scale
         sim = IsolatorSim(
             model,
             payload_mass_scale=scale,
             solver_iterations=int(solver_iterations),
-            gui=render_mode == "human",
+            gui=shared.render_mode == "human",
         )
         self._compose(model, sim, chosen, perturbations.action_channel(model.control_dt))
 
