@@ -21,11 +21,12 @@ from stewart_gym.validation import ConfigurationError
 
 @dataclass(frozen=True)
 class BenchResult:
-    """Median speeds and the median paired env / bare time ratio."""
+    """Median speeds, the median paired env / bare time ratio and its quartiles."""
 
     env_steps_per_s: float
     bare_physics_steps_per_s: float
     ratio: float
+    ratio_quartiles: tuple[float, float]
     control_dt: float
     physics_dt: float
     chunks: int
@@ -74,10 +75,12 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
         base.sim.step_bare(action, chunk * substeps)
         bare_times.append(time.perf_counter() - t0)
     env_t, bare_t = np.array(env_times), np.array(bare_times)
+    low, high = np.percentile(env_t / bare_t, [25.0, 75.0])
     return BenchResult(
         env_steps_per_s=chunk / float(np.median(env_t)),
         bare_physics_steps_per_s=chunk * substeps / float(np.median(bare_t)),
         ratio=float(np.median(env_t / bare_t)),
+        ratio_quartiles=(float(low), float(high)),
         control_dt=float(base.dt),
         physics_dt=float(base.model.physics_dt),
         chunks=len(env_times),

@@ -381,7 +381,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
     print(
         f"bare physics steps/s     {result.bare_physics_steps_per_s:.0f}  (physics dt {result.physics_dt} s)"
     )
-    print(f"env / bare physics time  {result.ratio:.3f}  (median of {result.chunks} paired chunks)")
+    low, high = result.ratio_quartiles
+    print(
+        f"env / bare physics time  {result.ratio:.3f}  (median of {result.chunks} paired chunks;"
+        f" quartiles {low:.3f}-{high:.3f})"
+    )
     return 0
 
 

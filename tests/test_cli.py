@@ -70,8 +70,9 @@ def test_bench_reports_ratio(capsys) -> None:
     assert main(["bench", "StewartPosture-v0", "--steps", "50", "--repeats", "1"]) == 0
     out = capsys.readouterr().out
     ratio = float(out.split("env / bare physics time")[1].split()[0])
+    low, high = (float(v) for v in out.split("quartiles ")[1].split(")")[0].split("-"))
     # a timing, so only its form is tested: the figures themselves belong to the benchmark
-    assert math.isfinite(ratio) and ratio > 0.0
+    assert math.isfinite(ratio) and 0.0 < low <= ratio <= high
 
 
 @pytest.mark.parametrize(
