@@ -23,6 +23,8 @@ def test_stacked_layout_lays_blocks_end_to_end_in_order() -> None:
     layout = stacked_layout({"a": 3}, {"b": 4, "c": 1})
     assert layout == {"a": slice(0, 3), "b": slice(3, 7), "c": slice(7, 8)}
     assert list(layout) == ["a", "b", "c"]
+    with pytest.raises(ValueError, match="'a' stands twice"):
+        stacked_layout({"a": 3}, {"a": 1})
 
 
 @pytest.mark.parametrize("name", sorted(LAYOUTS))

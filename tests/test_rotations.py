@@ -320,3 +320,12 @@ def test_tilted_rpy_is_matrix_to_rpy_away_from_gimbal_lock() -> None:
         rotation = rpy_to_matrix(*rpy)
         np.testing.assert_allclose(tilted_rpy(rotation), matrix_to_rpy(rotation), atol=1e-12)
         np.testing.assert_allclose(tilted_rpy(rotation), rpy, atol=1e-12)
+
+
+def test_tilted_rpy_keeps_nan_and_clamps_rounding_past_one() -> None:
+    from stewart_gym.models.rotations import tilted_rpy
+
+    assert np.isnan(tilted_rpy(np.full((3, 3), np.nan))).all()  # a diverged state reads as NaN
+    rotation = np.eye(3)
+    rotation[2, 0] = 1.0 + 1e-15  # rounding past a unit sine: pitch -90°, not a math domain error
+    assert tilted_rpy(rotation)[1] == -math.pi / 2

@@ -384,3 +384,20 @@ def test_close_is_idempotent(model: StewartPlatformModel) -> None:
     sim.close()
     with pytest.raises(RuntimeError, match="closed"):
         sim.step(np.zeros(6), model.substeps)
+
+
+def test_a_step_after_step_bare_starts_from_the_state_step_bare_left() -> None:
+    # the servos' position loop reads the servo angles at the first physics step of a step from
+    # the published state, so step_bare (the benchmark's reference) must publish the state it leaves
+    env = gym.make("stewart_gym/StewartServo-v0", action_mode="angle")
+    env.reset(seed=0)
+    sim, command = env.unwrapped.sim, np.full(6, 0.05)
+    sim.step_bare(command, 50)  # the arms swing towards 3.75°
+    snapshot = sim.save_state()  # restore_state re-reads everything from PyBullet
+    sim.step(command, 10)
+    after_bare = sim.state.drive_positions.copy()
+    sim.restore_state(snapshot)
+    sim.step(command, 10)
+    np.testing.assert_array_equal(sim.state.drive_positions, after_bare)
+    sim.discard_state(snapshot)
+    env.close()

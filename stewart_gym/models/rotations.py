@@ -100,6 +100,11 @@ def matrix_to_rpy(rotation: ArrayLike) -> FloatArray:
     return np.array([roll, pitch, yaw])
 
 
+def _clamped_unit(value: float) -> float:
+    """``value`` clamped to [-1, 1]; NaN stays NaN (``min``/``max`` would turn it into a bound)."""
+    return math.copysign(1.0, value) if abs(value) > 1.0 else value
+
+
 def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
     """:func:`matrix_to_rpy` in closed form, for a rotation far from gimbal lock (a platform's,
     whose tilt is capped at 30 degrees, or the isolator's payload, which tilts by milliradians);
@@ -107,7 +112,7 @@ def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
     return np.array(
         (
             math.atan2(rotation[2, 1], rotation[2, 2]),
-            -math.asin(max(-1.0, min(1.0, rotation[2, 0]))),
+            -math.asin(_clamped_unit(float(rotation[2, 0]))),
             math.atan2(rotation[1, 0], rotation[0, 0]),
         )
     )

@@ -227,8 +227,10 @@ class ClosedChainPlatformSim(BulletSim):
     def step_bare(self, command: FloatArray, physics_steps: int) -> None:
         """The plant's own work, the benchmark's reference time: the actuators and the physics
         as :meth:`step` runs them (an actuator that needs the driven joints' state reads it every
-        physics step), with no external load and no state read-back."""
+        physics step), with no external load and no state read-back between the physics steps
+        (the state is published once, at the end)."""
         self._physics_steps(command, physics_steps, bare=True)
+        self._read_state()
 
     def _physics_steps(self, command: FloatArray, steps: int, bare: bool) -> None:
         self.check_open()

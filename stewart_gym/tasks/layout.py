@@ -16,6 +16,8 @@ def stacked_layout(*blocks: Mapping[str, int]) -> dict[str, slice]:
     start = 0
     for group in blocks:
         for name, size in group.items():
+            if name in layout:
+                raise ValueError(f"block {name!r} stands twice in the layout")
             layout[name] = slice(start, start + size)
             start += size
     return layout
