@@ -56,20 +56,11 @@ def _make_training_env(
     randomize: bool,
     costs: dict[str, Any],
 ) -> gym.Env:
+    """``costs``: the training-only LearningWrapper keywords (costs, reward weights, teacher)."""
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
-    wrapper = LearningWrapper(
-        env,
-        randomize_task=randomize,
-        correction_cost=costs["correction_cost"],
-        error_cost=costs["error_cost"],
-        reward_weights=costs["reward_weights"],
-        teacher=costs["teacher"],
-        imitation_cost=costs["imitation_cost"],
-        **interface,
-    )
-    return Monitor(wrapper)
+    return Monitor(LearningWrapper(env, randomize_task=randomize, **costs, **interface))
 
 
 def _last_linear(module: Any) -> Any:

@@ -169,11 +169,12 @@ class LearningWrapper(gym.Wrapper):
         self._obs = obs
         for term, weight in self.reward_weights.items():
             reward = float(reward) + (weight - 1.0) * float(info[term])
-        a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
-        if self.correction_cost:
-            reward = float(reward) - self.correction_cost * float(np.mean(a * a))
-        if label is not None:
-            reward = float(reward) - self.imitation_cost * float(np.mean((a - label) ** 2))
+        if self.correction_cost or label is not None:
+            a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
+            if self.correction_cost:
+                reward = float(reward) - self.correction_cost * float(np.mean(a * a))
+            if label is not None:
+                reward = float(reward) - self.imitation_cost * float(np.mean((a - label) ** 2))
         features = self.interface.observe(obs)
         if self.error_cost:
             errors = np.minimum(np.abs(self.interface.last_errors), FEATURE_CLIP)
