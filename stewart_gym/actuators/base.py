@@ -12,6 +12,8 @@ from abc import ABC, abstractmethod
 import numpy as np
 from numpy.typing import NDArray
 
+from stewart_gym.actuators.blocks import StateBlock
+
 FloatArray = NDArray[np.float64]
 
 
@@ -24,10 +26,24 @@ class LegActuator(ABC):
     needs_leg_state: bool = False
 
     @property
+    def state_blocks(self) -> tuple[StateBlock, ...]:
+        """The named blocks of internal state this actuator publishes (none for force legs)."""
+        return ()
+
+    def published_state(self) -> dict[str, FloatArray]:
+        """The current value of each of :attr:`state_blocks`, by name (fresh arrays)."""
+        return {}
+
+    @property
     def holds_force(self) -> bool:
         """True when the force stays constant between commands (the sim then sends it once per
         control step instead of recomputing it every physics step)."""
         return False
+
+    def place(self, leg_lengths: FloatArray) -> None:
+        """The simulator has put the legs at ``leg_lengths`` (m, or servo angles in rad), before a
+        :meth:`reset`; an actuator whose state depends on them (chamber volumes) takes note."""
+        return None
 
     @abstractmethod
     def reset(self, initial_force: FloatArray | None = None) -> None:

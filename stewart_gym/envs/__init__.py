@@ -14,6 +14,7 @@ _ENVS: dict[str, tuple[str, int]] = {
     "Puma560Tracking-v0": ("stewart_gym.envs.puma560:Puma560TrackingEnv", 500),
     "StewartVibration-v0": ("stewart_gym.envs.stewart_vibration:StewartVibrationEnv", 500),
     "StewartServo-v0": ("stewart_gym.envs.stewart_servo:StewartServoEnv", 1000),
+    "StewartPneumatic-v0": ("stewart_gym.envs.stewart_pneumatic:StewartPneumaticEnv", 1000),
 }
 
 ENV_IDS: tuple[str, ...] = tuple(f"{NAMESPACE}/{name}" for name in _ENVS)

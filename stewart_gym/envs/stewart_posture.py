@@ -10,22 +10,21 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.checks import non_negative, vector_option
+from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.leg_platform import LegPlatformEnv
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
-from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
-from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
-from stewart_gym.validation import ConfigurationError
 
 
-class StewartPostureEnv(PoseTrackingEnv, EzPickle):
+class StewartPostureEnv(LegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform driven by six force legs.
 
     ## Description
@@ -175,26 +174,7 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
         self._leg_pose = LegSensorPose(model.geometry)
 
-    # ------------------------------------------------------------------ SimEnv hooks
-    def _begin_episode(self, options: dict[str, Any]) -> None:
-        self.reference = self._episode_reference(options)
-        start = self.reference.evaluate(0.0)
-        position = vector_option(options, "initial_position", start.position)
-        rpy = vector_option(options, "initial_rpy", None)
-        rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
-        velocity = vector_option(options, "initial_velocity", None, POSE_BOUNDS["velocity"])
-        angular_velocity = vector_option(
-            options, "initial_angular_velocity", None, POSE_BOUNDS["angular_velocity"]
-        )
-        lengths = self.model.geometry.leg_lengths(position, rotation)
-        low, high = self.model.stroke
-        if not np.all(np.isfinite(lengths)) or np.any(lengths <= low) or np.any(lengths >= high):
-            raise ConfigurationError(
-                f"initial pose puts leg lengths {np.round(lengths, 4)} outside the stroke {self.model.stroke}"
-            )
-        self.sim.reset(position, rotation, velocity, angular_velocity)  # also clears the wrench
-        self._leg_pose.reset(position, rotation)
-
+    # ------------------------------------------------------------------ parts
     def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
         """The six leg actuators (an env with other force legs overrides this)."""
         return IdealForceActuator(force_limit, time_constant)
@@ -203,41 +183,3 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
         forces = self.model.gravity_leg_forces(self.model.home_position, np.eye(3))
         return (forces / self.model.force_limit).astype(np.float32)
-
-    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        ref = self._reference_now()
-        state = self.sim.state
-        true = self.task.errors(state.position, state.rotation, ref)
-        lengths, rates, measured = state.drive_positions, state.drive_rates, true
-        velocity, angular_velocity = state.velocity, state.angular_velocity
-        if self.scenario.noise is not None:  # the pose and twist a platform computes from its legs
-            draws = self.scenario.noise.draw(self.np_random)
-            lengths, rates = lengths + draws["leg_lengths"], rates + draws["leg_rates"]
-            position, rotation, twist = self._leg_pose.estimate(
-                lengths, rates, state.position, state.rotation
-            )
-            measured = self.task.errors(position, rotation, ref)
-            velocity, angular_velocity = twist[:3], twist[3:]
-        blocks = {
-            "position_error": measured.position,
-            "orientation_error": measured.orientation,
-            "velocity": velocity,
-            "angular_velocity": angular_velocity,
-            "leg_lengths": lengths,
-            "leg_rates": rates,
-        }
-        obs = np.empty(self._observation_size, dtype=np.float64)
-        self._write(obs, self.observation_layout, blocks)
-        self.task.write_reference(obs, self.observation_layout, ref)
-        gap = float(self.sim.loop_closure_gaps().max())
-        termination = self._tracking_termination(obs, gap, true, state)
-        info = self._tracking_info(
-            ref, true, state.position, state.rotation, termination, gap, -0.05 * float(u @ u) / 6.0
-        )
-        info["leg_forces"] = state.efforts.copy()
-        return self._finish(obs, termination), info
-
-    def _mechanism_limit(self, state: Any) -> str | None:
-        low, high = self.model.stroke
-        lengths = state.drive_positions
-        return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None

@@ -11,8 +11,8 @@ the Python-side actuator and load state.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -42,6 +42,9 @@ class PlatformState:
     efforts
         Efforts the actuators applied during the last physics step: leg forces (N) or servo
         torques (N m).
+    actuator_state
+        The actuator's published state blocks by name (chamber pressures, say; see
+        :mod:`stewart_gym.actuators.blocks`); empty for actuators without state.
     """
 
     position: FloatArray
@@ -52,6 +55,7 @@ class PlatformState:
     drive_positions: FloatArray
     drive_rates: FloatArray
     efforts: FloatArray
+    actuator_state: Mapping[str, FloatArray] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -202,8 +206,15 @@ class ClosedChainPlatformSim(BulletSim):
         )
         c.resetBaseVelocity(self._platform, v.tolist(), w.tolist())
         self._wrench = np.zeros(6)
+        self.actuator.place(joints[:, self._drive_column].copy())
         self.actuator.reset()
         self._efforts = np.zeros(6)
+        self._read_state()
+
+    def reset_actuator(self, initial_force: FloatArray | None) -> None:
+        """Restart the actuators from ``initial_force`` (N) at the present pose (after
+        :meth:`reset`) and publish the state."""
+        self.actuator.reset(initial_force)
         self._read_state()
 
     def set_external_wrench(self, force: FloatArray, torque: FloatArray) -> None:
@@ -293,6 +304,7 @@ class ClosedChainPlatformSim(BulletSim):
             drive_positions=q[:, self._drive_column],
             drive_rates=read[36:42],
             efforts=readonly(self._efforts),
+            actuator_state=self.actuator.published_state(),
         )
 
     # ----------------------------------------------------------------- snapshots

@@ -1,0 +1,105 @@
+"""``LegPlatformEnv``: a pose-tracking U-P-S platform whose legs are driven axially.
+
+What the U-P-S platforms share above their leg actuators (force legs, pneumatic cylinders): the
+episode's start on a pose inside the stroke, the sensors (leg lengths and rates; the pose and twist
+from them by forward kinematics when the sensors are noisy), the observation written block by
+block (the actuator's published state blocks included, by name), the stroke limit, and the
+tracking ``info``. A leg env supplies its actuator, its effort term (:meth:`_effort`) and its own
+``info`` entries (:meth:`_mechanism_info`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from stewart_gym.envs.checks import vector_option
+from stewart_gym.envs.leg_sensing import LegSensorPose
+from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.tasks.pose_layouts import POSE_BOUNDS
+from stewart_gym.validation import ConfigurationError
+
+
+class LegPlatformEnv(PoseTrackingEnv):
+    """Base of the U-P-S leg envs (see the module docstring); the subclass sets ``self._leg_pose``
+    (a :class:`~stewart_gym.envs.leg_sensing.LegSensorPose`) after composing."""
+
+    _leg_pose: LegSensorPose
+
+    def _begin_episode(self, options: dict[str, Any]) -> None:
+        self.reference = self._episode_reference(options)
+        start = self.reference.evaluate(0.0)
+        position = vector_option(options, "initial_position", start.position)
+        rpy = vector_option(options, "initial_rpy", None)
+        rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
+        velocity = vector_option(options, "initial_velocity", None, POSE_BOUNDS["velocity"])
+        angular_velocity = vector_option(
+            options, "initial_angular_velocity", None, POSE_BOUNDS["angular_velocity"]
+        )
+        lengths = self.model.geometry.leg_lengths(position, rotation)
+        low, high = self.model.stroke
+        if not np.all(np.isfinite(lengths)) or np.any(lengths <= low) or np.any(lengths >= high):
+            raise ConfigurationError(
+                f"initial pose puts leg lengths {np.round(lengths, 4)} outside the stroke {self.model.stroke}"
+            )
+        self.sim.reset(position, rotation, velocity, angular_velocity)  # also clears the wrench
+        self._start_actuators()
+        self._leg_pose.reset(position, rotation)
+
+    def _start_actuators(self) -> None:
+        """Put the actuators in their state at the start of an episode (after the mechanism is
+        placed; the sim's reset has cleared them)."""
+
+    def _effort(self, u: np.ndarray) -> float:
+        """``reward_effort`` of the applied action ``u``: ``-0.05 mean(u²)``."""
+        return -0.05 * float(u @ u) / 6.0
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        """Add the leg env's own ``info`` entries (its efforts) from the simulator ``state``."""
+        info["leg_forces"] = state.efforts.copy()
+
+    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
+        ref = self._reference_now()
+        state = self.sim.state
+        true = self.task.errors(state.position, state.rotation, ref)
+        lengths, rates, measured = state.drive_positions, state.drive_rates, true
+        velocity, angular_velocity = state.velocity, state.angular_velocity
+        actuator_state = state.actuator_state
+        if self.scenario.noise is not None:  # the pose and twist a platform computes from its legs
+            draws = self.scenario.noise.draw(self.np_random)
+            lengths, rates = lengths + draws["leg_lengths"], rates + draws["leg_rates"]
+            actuator_state = {
+                name: value + draws[name] if name in draws else value
+                for name, value in actuator_state.items()
+            }
+            position, rotation, twist = self._leg_pose.estimate(
+                lengths, rates, state.position, state.rotation
+            )
+            measured = self.task.errors(position, rotation, ref)
+            velocity, angular_velocity = twist[:3], twist[3:]
+        blocks = {
+            "position_error": measured.position,
+            "orientation_error": measured.orientation,
+            "velocity": velocity,
+            "angular_velocity": angular_velocity,
+            "leg_lengths": lengths,
+            "leg_rates": rates,
+            **actuator_state,
+        }
+        obs = np.empty(self._observation_size, dtype=np.float64)
+        self._write(obs, self.observation_layout, blocks)
+        self.task.write_reference(obs, self.observation_layout, ref)
+        gap = float(self.sim.loop_closure_gaps().max())
+        termination = self._tracking_termination(obs, gap, true, state)
+        info = self._tracking_info(
+            ref, true, state.position, state.rotation, termination, gap, self._effort(u)
+        )
+        self._mechanism_info(info, state)
+        return self._finish(obs, termination), info
+
+    def _mechanism_limit(self, state: Any) -> str | None:
+        low, high = self.model.stroke
+        lengths = state.drive_positions
+        return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None

@@ -1,0 +1,262 @@
+"""``stewart_gym/StewartPneumatic-v0``: pose tracking with a 6-6 Stewart platform on pneumatic legs."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any, ClassVar
+
+import numpy as np
+from gymnasium.utils import EzPickle
+
+from stewart_gym.actuators.blocks import with_state_blocks
+from stewart_gym.actuators.pneumatic import PRESSURE_BLOCKS, PneumaticActuator
+from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.leg_platform import LegPlatformEnv
+from stewart_gym.envs.leg_sensing import LegSensorPose
+from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS
+from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.models.pneumatic import PneumaticLegSpec, Seed002LegModel
+from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
+from stewart_gym.scenarios import WrenchEvent, WrenchSchedule
+from stewart_gym.sim.ups_platform import UPSPlatformSim
+from stewart_gym.tasks.layout import stacked_layout
+from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+
+#: ``observation="pose"`` before the pressure blocks: the posture layout with the leg rates
+PNEUMATIC_POSE_LAYOUT: dict[str, slice] = stacked_layout(
+    {name: part.stop - part.start for name, part in POSE_LAYOUT.items()}, {"leg_rates": 6}
+)
+
+
+class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
+    """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are pneumatic cylinders.
+
+    ## Description
+    Seed 002's system: a Gough-Stewart platform driven by six double-acting pneumatic cylinders,
+    each fed by a proportional valve. The mechanism, payload, pose references and scenarios are
+    those of ``StewartPosture-v0`` (150 kg payload on the motion-simulator 6-6 layout, PyBullet
+    closed chain); each leg's axial force is the pressure force of its cylinder, integrated at
+    the physics rate by :class:`~stewart_gym.actuators.pneumatic.PneumaticActuator`: adiabatic
+    chambers whose volumes follow the piston, valve mass flow by the compressible orifice law
+    (Richer & Hurmuzlu 2000, choked below the pressure ratio 0.528), a 1.6 ms spool lag, viscous
+    and Coulomb piston friction. Defaults (:mod:`stewart_gym.models.pneumatic`, each with its
+    source): 63 mm bore, 20 mm through rod (equal areas, as seed 002 assumes), 0.5 m stroke, 6 bar
+    absolute supply, a 700 l/min valve. Air is a soft spring: the leg's natural frequency on this
+    payload is about 3 Hz.
+
+    The nominal model ``env.unwrapped.model`` (:class:`~stewart_gym.models.pneumatic_platform.
+    PneumaticPlatformModel`) carries the platform's data and seed 002's linear leg model (mass
+    flow linear in the valve command, its Eq. 20 coefficients a, b, c, d frozen at home), so
+    that the paper's controllers meet a genuinely richer plant.
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``: valve commands; ``u_i = ±1`` is ``±5 V`` about the valve's
+    null, the spool fully open (``+1`` feeds the extend chamber from supply and vents the
+    retract chamber). Out-of-range actions are clipped; NaN/inf or a wrong shape raises
+    ``ValueError``.
+
+    ## Observation Space
+    ``observation="pose"`` (default), 54 float32 values, world axes:
+
+    | index | quantity | unit |
+    |---|---|---|
+    | 0-2 | position error p - p_ref | m |
+    | 3-5 | orientation error, rotation vector of R R_refᵀ | rad |
+    | 6-8 | platform velocity | m/s |
+    | 9-11 | platform angular velocity | rad/s |
+    | 12-14 | reference position | m |
+    | 15-17 | reference roll, pitch, yaw (fixed axes) | rad |
+    | 18-20 | reference velocity | m/s |
+    | 21-23 | reference angular velocity | rad/s |
+    | 24-26 | reference acceleration | m/s² |
+    | 27-29 | reference angular acceleration | rad/s² |
+    | 30-35 | measured leg lengths | m |
+    | 36-41 | measured leg rates | m/s |
+    | 42-47 | extend-chamber pressures p_p (absolute) | Pa |
+    | 48-53 | retract-chamber pressures p_n (absolute) | Pa |
+
+    ``observation="leg_lengths"`` (output feedback), 42 values: leg lengths (m), leg rates (m/s),
+    the reference block (as indices 12-29 above), then the two pressure blocks (Pa). The layout
+    is published as ``env.unwrapped.observation_layout``; the pressure blocks are the actuator's
+    published state blocks (:attr:`PneumaticActuator.state_blocks`, with their learning scales).
+    In the ``noise`` scenario the leg and pressure sensors are noisy and the pose and twist come
+    from forward kinematics of the leg sensors.
+
+    ## Rewards
+    As ``StewartPosture-v0``: ``r = reward_alive + reward_position + reward_orientation +
+    reward_effort`` with ``reward_alive = 1``, ``reward_position = K(|e_p|; 100 mm, 1 mm)``,
+    ``reward_orientation = K(|e_R|; 10°, 0.1°)``, ``K(e; w, n) = 0.5 exp(-e/w) + 0.5
+    exp(-e/n)``, and ``reward_effort = -0.05 mean(u²)`` (valve opening). Every step earns at
+    least 0.95, so ending an episode early always lowers the return.
+
+    ## Starting State
+    The platform starts at rest at the reference's pose at t = 0 with every valve shut and each
+    leg's chambers at ``rest_pressure ± Δp/2``, the pressure difference that holds the nominal
+    platform there (the valve at null then holds it until the air is disturbed). ``reset``
+    options as ``StewartPosture-v0``: ``reference``, ``initial_position``, ``initial_rpy``,
+    ``initial_velocity``, ``initial_angular_velocity``.
+
+    ## Episode End
+    Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
+    ``gap_tolerance`` (``"loop_closure"``), or the pose error exceeds 0.3 m or 30° or a value is
+    non-finite (``"divergence"``). Truncated at 1000 steps (10 s).
+
+    ## Scenarios (seed 002's three phases)
+    - ``nominal``: phase I.
+    - ``disturbance``: phase II, a vertical (downward) force impulse of ``impulse`` N s delivered
+      over one control step at each of ``impulse_times`` (0.2 s and 0.5 s: seed 002 applies its
+      "unit impulse" at 0.5 s to FL and at 0.2 s to SMC; here both controllers get both). The
+      paper's impulse has no physical unit; 15 N s is a 0.1 m/s kick of the 150 kg payload.
+    - ``uncertainty``: phase III, the moving masses heavier by ``mass_error`` (0.10): the payload
+      (with its inertia) and each leg's piston rod, the cylinder's moving mass of seed 002.
+    - ``noise``: leg sensors as ``StewartPosture-v0`` and pressure transducers with
+      ``pressure_noise`` (500 Pa) standard deviation.
+
+    ## Arguments
+    ``reference`` ("circle"; one of step, sine, circle, rotation, random), ``scenario``,
+    ``observation`` ("pose" or "leg_lengths"), ``control_dt`` (0.01 s), ``physics_dt``
+    (0.001 s, the pressure integration step too), ``platform_mass`` (150 kg),
+    ``platform_inertia`` ((13, 13, 11) kg m²), ``stroke`` ((0.8, 1.3) m), ``bore`` (0.063 m),
+    ``rod_diameter`` (0.020 m), ``supply_pressure`` (6e5 Pa absolute), ``rest_pressure`` (None:
+    midway between supply and atmosphere, 3.51e5 Pa), ``valve_area`` (1e-5 m², effective area
+    at full opening), ``valve_time_constant`` (0.0016 s), ``dead_volume`` (5e-5 m³ per chamber),
+    ``viscous_friction`` (50 N s/m), ``coulomb_friction`` (20 N), ``solver_iterations`` (50),
+    ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10), ``impulse`` (15 N s),
+    ``impulse_times`` ((0.2, 0.5) s), ``leg_length_noise`` (1e-4 m), ``leg_rate_noise``
+    (2e-3 m/s), ``pressure_noise`` (500 Pa), ``render_mode``, ``reference_kwargs`` (None), and
+    the robustness keywords of every env (``mass_scale`` scales the payload; ``actuator_lag`` is
+    the action channel's lag, on top of the spool's).
+
+    ## Version History
+    - v0: first release.
+    """
+
+    env_name = "StewartPneumatic-v0"
+    info_keys = (*POSE_INFO_KEYS, "leg_forces", *PRESSURE_BLOCKS)
+    robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
+    failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
+    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
+    #: the actuator state blocks this env observes
+    actuator_blocks: ClassVar[tuple[str, ...]] = PRESSURE_BLOCKS
+
+    @typed_keywords
+    def __init__(
+        self,
+        reference: str | PoseReference = "circle",
+        platform_mass: float = 150.0,
+        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
+        stroke: tuple[float, float] = (0.8, 1.3),
+        bore: float = 0.063,
+        rod_diameter: float = 0.020,
+        supply_pressure: float = 6.0e5,
+        rest_pressure: float | None = None,
+        valve_area: float = 1.0e-5,
+        valve_time_constant: float = 1.6e-3,
+        dead_volume: float = 50e-6,
+        viscous_friction: float = 50.0,
+        coulomb_friction: float = 20.0,
+        solver_iterations: int = 50,
+        gap_tolerance: float = 0.002,
+        impulse: float = 15.0,
+        impulse_times: tuple[float, ...] = (0.2, 0.5),
+        leg_length_noise: float = 1e-4,
+        leg_rate_noise: float = 2e-3,
+        pressure_noise: float = 500.0,
+        reference_kwargs: dict[str, Any] | None = None,
+        **common: Any,
+    ) -> None:
+        shared = self._take_keywords(locals())
+        self._check_choices(("pose", "leg_lengths"), reference, REFERENCE_NAMES, solver_iterations)
+        arguments = locals()
+        for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "pressure_noise", "impulse"):
+            non_negative(name, arguments[name])
+        for t in impulse_times:
+            non_negative("impulse_times", t)
+        spec = PneumaticLegSpec(
+            bore=bore,
+            rod_diameter=rod_diameter,
+            supply_pressure=supply_pressure,
+            valve_area=valve_area,
+            valve_time_constant=valve_time_constant,
+            dead_volume=dead_volume,
+            viscous_friction=viscous_friction,
+            coulomb_friction=coulomb_friction,
+        )
+        stroke_pair = (float(stroke[0]), float(stroke[1]))
+        actuator = PneumaticActuator(spec, stroke_pair, rest_pressure)
+        model = self._nominal_model(
+            spec, actuator.rest_pressure, platform_mass, platform_inertia, stroke_pair, shared
+        )
+        layout = PNEUMATIC_POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT
+        self._spaces(
+            *with_state_blocks(
+                layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
+            )
+        )
+        self.gap_tolerance = float(gap_tolerance)
+        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
+        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
+        noise = (
+            ("leg_lengths", leg_length_noise, 6),
+            ("leg_rates", leg_rate_noise, 6),
+            *((name, pressure_noise, 6) for name in self.actuator_blocks),
+        )
+        chosen, truth = self._platform_scenario(
+            self._impulses(impulse, impulse_times, shared.control_dt), noise
+        )
+        rod_truth = 1.0 if chosen.truth is None else chosen.truth.scale
+        legs = dataclasses.replace(model.legs, rod_mass=model.legs.rod_mass * rod_truth)
+        simulated = dataclasses.replace(model, legs=legs)
+        sim = UPSPlatformSim(simulated, actuator, **self._sim_keywords(model, truth, solver_iterations))
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
+        self._leg_pose = LegSensorPose(model.geometry)
+
+    @staticmethod
+    def _nominal_model(
+        spec: PneumaticLegSpec,
+        rest_pressure: float,
+        platform_mass: float,
+        platform_inertia: tuple[float, float, float],
+        stroke: tuple[float, float],
+        shared: Any,
+    ) -> PneumaticPlatformModel:
+        """The platform's nominal model with seed 002's leg constants at home, where each leg
+        holds its share of the static load."""
+        platform = dict(
+            geometry=StewartGeometry.motion_simulator(),
+            platform_mass=platform_mass,
+            platform_inertia=np.asarray(platform_inertia, dtype=float),
+            legs=LegMassProperties(),
+            stroke=stroke,
+            force_limit=spec.peak_force,
+            control_dt=shared.control_dt,
+            physics_dt=shared.physics_dt,
+        )
+        rigid = StewartPlatformModel(**platform)
+        home = rigid.home_position
+        forces = rigid.gravity_leg_forces(home, np.eye(3))
+        length = float(rigid.geometry.leg_lengths(home, np.eye(3)).mean())
+        leg = Seed002LegModel.at_operating_point(spec, length, stroke, float(forces.mean()), rest_pressure)
+        return PneumaticPlatformModel(**platform, pneumatic=leg)
+
+    @staticmethod
+    def _impulses(impulse: float, times: tuple[float, ...], control_dt: float) -> WrenchSchedule:
+        """Seed 002's phase II: a downward force of ``impulse / control_dt`` for one control step
+        at each time."""
+        force = (0.0, 0.0, -impulse / control_dt)
+        return WrenchSchedule(tuple(WrenchEvent(float(t), control_dt, force, (0.0, 0.0, 0.0)) for t in times))
+
+    # ------------------------------------------------------------------ hooks
+    def _start_actuators(self) -> None:
+        state = self.sim.state
+        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        info["leg_forces"] = state.efforts.copy()
+        for name in PRESSURE_BLOCKS:
+            info[name] = state.actuator_state[name].copy()
