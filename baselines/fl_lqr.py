@@ -128,6 +128,7 @@ class FeedbackLinearizationLQR(FeedbackLinearizedPlatform):
 
     name = "fl_lqr"
     model_types = (StewartPlatformModel,)
+    effort_units = ("N",)
     observation_blocks = (
         "leg_lengths",
         *REFERENCE_BLOCKS,

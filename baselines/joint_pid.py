@@ -87,6 +87,7 @@ class JointPID(BaselinePolicy):
 
     name = "joint_pid"
     model_types = (StewartPlatformModel,)
+    effort_units = ("N",)
     observation_blocks = ("leg_lengths", *REFERENCE_BLOCKS)
 
     def __init__(self, env: gym.Env, bandwidth: float = 15.0) -> None:

@@ -34,6 +34,9 @@ class BaselinePolicy(ABC):
     name: str = ""
     #: nominal-model classes the design needs (empty: any model)
     model_types: ClassVar[tuple[type, ...]] = ()
+    #: the model's ``effort_unit`` the design's actions are in (empty: any), e.g. ``("N",)`` for
+    #: a controller that commands leg forces
+    effort_units: ClassVar[tuple[str, ...]] = ()
     #: observation blocks :meth:`act` reads
     observation_blocks: ClassVar[tuple[str, ...]] = ()
     #: env attributes and the values they must have (an action or observation mode)
@@ -49,6 +52,9 @@ class BaselinePolicy(ABC):
         if cls.model_types and not isinstance(model, cls.model_types):
             kinds = " or ".join(t.__name__ for t in cls.model_types)
             return f"{cls.name} needs a model of type {kinds}, the env's is {type(model).__name__}"
+        unit = getattr(model, "effort_unit", None)
+        if cls.effort_units and unit not in cls.effort_units:
+            return f"{cls.name} commands {' or '.join(cls.effort_units)}, the env's actions are in {unit}"
         layout = getattr(base, "observation_layout", {})
         missing = [block for block in cls.observation_blocks if block not in layout]
         if missing:

@@ -17,8 +17,8 @@ from stewart_gym.validation import ConfigurationError
 _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
     "zero": (("baselines.policy:ZeroPolicy",), "no action: the floor to clear"),
     "joint_pid": (
-        ("baselines.joint_pid:JointPID",),
-        "seed 001 §2.3: inverse kinematics + one PID per leg (gravity feed-forward)",
+        ("baselines.joint_pid:JointPID", "baselines.pneumatic_control:ValveJointPID"),
+        "seed 001 §2.3: inverse kinematics + one PID per leg (gravity feed-forward on force legs)",
     ),
     "fl_lqr": (
         (
@@ -44,6 +44,14 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
     "pid_force": (
         ("baselines.force_feedback:PIDForceFeedback",),
         "seed 003 §5.3.3: decentralized PID force feedback, I=-200, D=-2 ms, P=-2.5",
+    ),
+    "fl": (
+        ("baselines.pneumatic_control:PneumaticFeedbackLinearization",),
+        "seed 002 §5.1: feedback linearization of the pneumatic legs, third-order error dynamics",
+    ),
+    "smc": (
+        ("baselines.pneumatic_control:PneumaticSlidingMode",),
+        "seed 002 §4.2: sliding mode on s = (d/dt + λ)² e with a boundary layer",
     ),
     "servo_ik": (
         ("baselines.servo_control:ServoInverseKinematics",),

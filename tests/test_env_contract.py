@@ -618,7 +618,7 @@ def test_model_satisfies_the_nominal_model_protocol(env_id: str, make_env: MakeE
     assert model.gravity == STANDARD_GRAVITY  # one gravity for the whole package
     limits = np.asarray(model.effort_limits)
     assert limits.shape == (6,) and np.all(limits > 0) and np.all(np.isfinite(limits))
-    assert model.effort_unit in ("N", "N m")
+    assert model.effort_unit in ("N", "N m", "V")  # forces, torques, valve voltages
     assert np.all(np.isfinite(model.home))
 
 
@@ -681,6 +681,8 @@ def test_good_controller_is_truncated_at_max_episode_steps(
     _stewart_model(make_env(env_id))
     env = make_env(env_id, scenario=scenario, observation="leg_lengths")
     model = _stewart_model(env)
+    if model.effort_unit != "N":  # a valve-driven leg: its own test drives it with its baselines
+        pytest.skip("the leg PD commands forces; this platform's legs take valve commands")
     layout = env.unwrapped.observation_layout
     obs, _ = env.reset(seed=SEED)
     for k in range(env.spec.max_episode_steps):

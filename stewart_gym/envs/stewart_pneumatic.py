@@ -141,6 +141,9 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
+    #: valves at null trap the air, which holds the platform (the contract suite runs it a whole
+    #: episode)
+    zero_action_is_stable = True
     #: the actuator state blocks this env observes
     actuator_blocks: ClassVar[tuple[str, ...]] = PRESSURE_BLOCKS
 
@@ -163,7 +166,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         solver_iterations: int = 50,
         gap_tolerance: float = 0.002,
         impulse: float = 15.0,
-        impulse_times: tuple[float, ...] = (0.2, 0.5),
+        impulse_times: tuple[float, float] = (0.2, 0.5),
         leg_length_noise: float = 1e-4,
         leg_rate_noise: float = 2e-3,
         pressure_noise: float = 500.0,
@@ -209,7 +212,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         chosen, truth = self._platform_scenario(
             self._impulses(impulse, impulse_times, shared.control_dt), noise
         )
-        rod_truth = 1.0 if chosen.truth is None else chosen.truth.scale
+        rod_truth = 1.0 if chosen.truth is None else float(chosen.truth.scale)
         legs = dataclasses.replace(model.legs, rod_mass=model.legs.rod_mass * rod_truth)
         simulated = dataclasses.replace(model, legs=legs)
         sim = UPSPlatformSim(simulated, actuator, **self._sim_keywords(model, truth, solver_iterations))
@@ -245,7 +248,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         return PneumaticPlatformModel(**platform, pneumatic=leg)
 
     @staticmethod
-    def _impulses(impulse: float, times: tuple[float, ...], control_dt: float) -> WrenchSchedule:
+    def _impulses(impulse: float, times: tuple[float, float], control_dt: float) -> WrenchSchedule:
         """Seed 002's phase II: a downward force of ``impulse / control_dt`` for one control step
         at each time."""
         force = (0.0, 0.0, -impulse / control_dt)

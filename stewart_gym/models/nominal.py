@@ -7,7 +7,8 @@ A controller designer, a baseline or an agent can rely on these members of any e
 - ``gravity`` (m/s², along -z of the world);
 - ``home``: the configuration the env holds at rest (platform COM position, m, or joint angles,
   rad, for the arm);
-- ``effort_limits``: per action channel, the physical effort of ``u = ±1``, in ``effort_unit``.
+- ``effort_limits``: per action channel, the physical effort of ``u = ±1``, in ``effort_unit``
+  (``"N"`` for force legs, ``"N m"`` for joint torques, ``"V"`` for valve commands).
 """
 
 from __future__ import annotations

@@ -103,7 +103,9 @@ def legs_urdf(model: StewartPlatformModel) -> str:
             '<limit lower="1" upper="-1" effort="0" velocity="0"/></joint>'
         )
     parts.append("</robot>")
-    return "".join(parts)
+    # one line per leg: PyBullet's URDF reader failed to parse the one-line text of some leg
+    # masses (a rod of 3.3 kg: XML_ERROR_PARSING_ATTRIBUTE at 8.7 kB on one line)
+    return "\n".join(parts)
 
 
 def platform_urdf(
