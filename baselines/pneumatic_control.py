@@ -23,7 +23,8 @@ equation mixes the platform's and the cylinder's mass matrices).
   the saturation ``sat(s/φ)`` of a boundary layer ``φ`` (Slotine & Li 1991, §7.2), which is 0 at
   ``s = 0`` and ±1 outside the layer.
 - ``joint_pid``: the valve command from the leg-length error alone, ``V = k_p e + k_i ∫e + k_d
-  ė`` (:func:`valve_pid_gains`), the conventional reference.
+  ė``, the conventional reference (:class:`ValveJointPID` says why its gains are tuned, not
+  placed).
 
 The reference's leg lengths and their first two derivatives come from inverse kinematics of the
 reference pose propagated ``±h`` along its twist and acceleration (a central difference of the
@@ -32,7 +33,6 @@ exact kinematics); the reference jerk from the change of ``d̈_ref`` over the co
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -42,7 +42,6 @@ import numpy as np
 
 from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
-from stewart_gym.models.pneumatic import Seed002LegModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
 from stewart_gym.models.rotations import so3_exp
 from stewart_gym.validation import ConfigurationError
@@ -94,65 +93,6 @@ def third_order_gains(poles: tuple[float, float, float]) -> tuple[float, float, 
     K = np.asarray(control.acker(A, B, values), dtype=float).ravel()
     placed = np.linalg.eigvals(A - B @ K[None, :])
     return float(K[2]), float(K[1]), float(K[0]), placed
-
-
-def valve_pid_gains(
-    leg: Seed002LegModel, effective_mass: float, grid: int = 25
-) -> tuple[float, float, float, np.ndarray]:
-    """Leg PID gains ``V = k_p e + k_i ∫e + k_d ė`` for seed 002's linear leg.
-
-    Parameters
-    ----------
-    leg : Seed002LegModel
-        The nominal leg (``A``, ``a - b``, ``c - d``, ``F_fr``).
-    effective_mass : float
-        Mass the leg moves, kg (positive).
-    grid : int
-        Points per gain of the search (at least 3).
-
-    Returns
-    -------
-    kp, ki, kd : float
-        Gains, 1/m, 1/(m s), s/m (the command is normalised).
-    poles : ndarray
-        Closed-loop poles of the chosen design (python-control).
-
-    Raises
-    ------
-    ValueError
-        If ``effective_mass`` is not positive or ``grid`` < 3.
-
-    Notes
-    -----
-    The leg from valve command to length is ``D/V = A (c-d) / (s (M s² + F_fr s + k_g))``, with
-    ``k_g = -A (a - b)`` the trapped air's stiffness: an integrator behind a lightly damped mode.
-    A PID on length alone cannot add damping there (the sum of the closed-loop poles is fixed at
-    ``-F_fr / M``), so there is no pole placement to match; the gains are those of a logarithmic
-    grid that maximise the decay rate of the slowest closed-loop pole, the most a position-only
-    loop can do.
-    """
-    if not (np.isfinite(effective_mass) and effective_mass > 0.0):
-        raise ConfigurationError(f"effective_mass must be positive, got {effective_mass}")
-    if grid < 3:
-        raise ConfigurationError(f"grid must be at least 3, got {grid}")
-    M, B, k = float(effective_mass), leg.friction, leg.gas_stiffness
-    K = leg.area * leg.pressure_rate_gain
-    best: tuple[float, float, float, float] | None = None
-    for kp, kd, ki_ratio in itertools.product(
-        np.geomspace(0.01, 10.0, grid), np.geomspace(1e-4, 1.0, grid), (0.0, 0.05, 0.1, 0.2, 0.5)
-    ):
-        ki = ki_ratio * kp
-        poles = (
-            np.roots([M, B, k + K * kd, K * kp, K * ki]) if ki > 0 else np.roots([M, B, k + K * kd, K * kp])
-        )
-        rate = -float(np.max(poles.real))
-        if best is None or rate > best[0]:
-            best = (rate, float(kp), float(ki), float(kd))
-    assert best is not None
-    _, kp, ki, kd = best
-    plant = control.tf([K], [M, B, k, 0.0])
-    pid = control.tf([kd, kp, ki], [1.0, 0.0])
-    return kp, ki, kd, control.poles(control.feedback(plant * pid, 1))
 
 
 @dataclass
@@ -294,12 +234,25 @@ class PneumaticSlidingMode(PneumaticLegControl):
 
 class ValveJointPID(BaselinePolicy):
     """The conventional reference on pneumatic legs: one PID per leg from its length error to its
-    valve command, gains by :func:`valve_pid_gains` at the leg-space mass of home.
+    valve command, ``V = k_p e + k_i ∫e + k_d ė``.
+
+    On seed 002's linear leg, ``D/V = A (c-d) / (s (M s² + F_fr s + k_g))`` (``k_g = -A (a - b)``
+    the trapped air's stiffness), a PID on length alone cannot damp the air-spring mode: the
+    closed-loop poles sum to ``-F_fr / M`` whatever the gains, so the nominal model offers no
+    design to place; ``k_d`` stiffens the mode (``k_g + A (c-d) k_d``) and the damping that keeps
+    the loop stable comes from what the linear model leaves out (the orifices' flow-pressure
+    slope, Coulomb friction). The defaults were therefore tuned on this simulator, as such a loop
+    is tuned on the machine: the best RMS error over 6 s of the nominal circle on a grid of
+    ``k_p`` in {0.5, 1, 2, 3, 5, 10} 1/m, ``k_d`` in {0, 0.05, 0.2, 1, 2, 5, 8, 10, 20} s/m and
+    ``k_i`` in {0, 0.5, 1} 1/(m s) (17-18 mm at ``k_d = 5``; ``k_d ≥ 8`` or ``k_p ≥ 5`` with
+    small ``k_d`` diverge).
 
     Parameters
     ----------
     env
         ``StewartPneumatic-v0`` (it reads leg lengths, leg rates and the reference pose).
+    kp, ki, kd
+        Gains on the normalised command: 1/m, 1/(m s), s/m.
     """
 
     name = "joint_pid"
@@ -308,13 +261,12 @@ class ValveJointPID(BaselinePolicy):
     observation_blocks: ClassVar[tuple[str, ...]] = ("leg_lengths", "leg_rates", *REFERENCE_BLOCKS)
     model: PneumaticPlatformModel
 
-    def __init__(self, env: gym.Env) -> None:
+    def __init__(self, env: gym.Env, kp: float = 3.0, ki: float = 0.5, kd: float = 5.0) -> None:
         super().__init__(env)
-        from baselines.joint_pid import leg_effective_mass
-
-        self.kp, self.ki, self.kd, self.poles = valve_pid_gains(
-            self.model.leg, leg_effective_mass(self.model)
-        )
+        for name, value in (("kp", kp), ("ki", ki), ("kd", kd)):
+            if not (np.isfinite(value) and value >= 0.0):
+                raise ConfigurationError(f"{name} must be >= 0, got {value}")
+        self.kp, self.ki, self.kd = float(kp), float(ki), float(kd)
 
     def initial_memory(self) -> dict[str, Any]:
         return {"integral": np.zeros(6)}
