@@ -158,8 +158,17 @@ class Interface:
         integral = np.zeros_like(errors) if integral is None else self._leak * integral + self.dt * errors
         self._memory["integral"] = integral
         per = self.integral_time if self.integral_time is not None else self.leak_time
-        features = np.concatenate((errors, self.states(obs), integral / per))
+        features = np.concatenate((errors, self.states(obs), self._declared_states(obs), integral / per))
         return np.clip(features, -FEATURE_CLIP, FEATURE_CLIP).astype(np.float32)
+
+    def _declared_states(self, obs: np.ndarray) -> np.ndarray:
+        """The actuator state blocks the env declares in its observation
+        (``observation_state_blocks``: chamber pressures, say), each read as
+        ``(value - offset) / scale`` with the scale and offset the block declares."""
+        blocks = getattr(self.base, "observation_state_blocks", ())
+        if not blocks:
+            return np.zeros(0)
+        return np.concatenate([(_block(obs, self.layout, b.name) - b.offset) / b.scale for b in blocks])
 
     def prior(self, obs: np.ndarray) -> np.ndarray:
         """The prior's normalised action for one raw observation."""
@@ -230,6 +239,19 @@ class PostureInterface(Interface):
 
     def hold(self, obs: np.ndarray) -> np.ndarray:
         return self._env_hold_action
+
+
+class PneumaticInterface(PostureInterface):
+    """``StewartPneumatic-v0`` (``observation="pose"``): the posture features (scales as
+    :class:`PostureInterface`), the leg rates at 0.1 m/s, and the chamber pressures the env
+    declares (their own scale and offset: 2.5 bar about the 3.5 bar rest pressure). Memory: the
+    pose errors. Hold: valves at null (the trapped air holds the platform). No task-space
+    action (the legs take valve commands, not forces)."""
+
+    wrench_scale = None
+
+    def states(self, obs: np.ndarray) -> np.ndarray:
+        return np.concatenate((super().states(obs), _block(obs, self.layout, "leg_rates") / 0.1))
 
 
 class ServoInterface(Interface):
@@ -345,6 +367,7 @@ INTERFACES: dict[str, type[Interface]] = {
     "StewartServo-v0": ServoInterface,
     "Puma560Tracking-v0": PumaInterface,
     "StewartVibration-v0": VibrationInterface,
+    "StewartPneumatic-v0": PneumaticInterface,
 }
 
 

@@ -53,6 +53,9 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartVibration-v0", "residual_ppo", "PPO", 150_000, "iff", ("uncertainty",), eval_every=10_000,
         hyperparams="residual_ppo_linear.yml",
     ),
+    Recipe(
+        "StewartPneumatic-v0", "residual_td3", "TD3", 100_000, "smc", SCENARIOS, actor_warmup=WARMUP,
+    ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,

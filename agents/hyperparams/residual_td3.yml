@@ -52,3 +52,27 @@ stewart_gym/StewartServo-v0:
         leak_time: 2.0
         randomize_task: false
         correction_cost: 1.0
+
+# Pneumatic: the correction spans 5 % of the valve's range on smc's commands (smc opens the
+# valves to 0.13-0.32 on the circle), correction_cost 1 as the servo residual.
+stewart_gym/StewartPneumatic-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 1e5
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 2000
+  train_freq: 1
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.05
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'smc'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: false
+        correction_cost: 1.0

@@ -15,18 +15,23 @@ adiabatic control volume of ideal gas with state ``(pressure, mass)``:
   p V̇``).
 
 Integration, once per physics step ``dt`` for each of the twelve chambers, splits the two terms:
-the valve flows at fixed volume by explicit Euler, each chamber's step scaled down where it would
-carry the pressure past the reservoir it flows from (flows move a pressure towards their
-source, never beyond: this is what keeps a nearly full small chamber from overshooting), and the
-same scale applied to its mass flow, so that mass and energy stay exactly in balance with the
-flows reported in :attr:`PneumaticActuator.last_mass_flows`; then the piston's volume change in
-closed form, isentropic ``p V^k = const`` over the step, which can never make a pressure negative.
-At the default 1 ms step and the default leg, the stiffest rate is the subsonic flow of a
-nearly full chamber (about 300 1/s at the 50 cm³ dead volume, 25 1/s at mid-stroke), inside
-explicit Euler's stability (``|λ dt| < 2``); the tests halve the step and compare.
+
+1. the piston's volume change since the last step, from the last leg length to the present one,
+   in closed form (isentropic, ``p V^k = const``): it can never make a pressure negative, and a
+   closed chamber taken round a cycle comes back exactly;
+2. the valve flows at the present volume by explicit Euler, each chamber's step scaled down
+   where it would carry the pressure past the reservoir it flows from (flows move a pressure
+   towards their source, never beyond: this keeps a nearly full small chamber from
+   overshooting), the same scale applied to its mass flow, so that mass and energy stay exactly
+   in balance with the flows reported in :attr:`PneumaticActuator.last_mass_flows`.
+
+At the default 1 ms step and the default leg, the stiffest rate is the subsonic flow of a nearly
+full chamber (about 300 1/s at the 50 cm³ dead volume, 25 1/s at mid-stroke), inside explicit
+Euler's stability (``|λ dt| < 2``); the tests halve the step and compare.
 
 Forces: ``A_p p_p - A_n p_n - p_atm (A_p - A_n)`` minus viscous and smoothed Coulomb friction, at
-the pressures reached at the end of the step.
+the pressures reached at the end of the step; the chamber volumes follow the measured leg lengths,
+so the simulated piston path is the gas's.
 """
 
 from __future__ import annotations
@@ -196,16 +201,17 @@ class PneumaticActuator(LegActuator):
         chamber = self._chamber
         viscous, coulomb, slip = spec.viscous_friction, spec.coulomb_friction, spec.friction_velocity
         offset = self._force_offset
+        before = self._lengths.tolist()
         for i in range(6):
             x = spool[i] = spool[i] + blend * (command[i] - spool[i])
             extending, retracting = (x + leak, leak) if x > 0.0 else (leak, leak - x)
-            length, rate = length_list[i], rate_list[i]
+            length, rate, was = length_list[i], rate_list[i], before[i]
             j = i + 6
             pressures[i], masses[i], flows[i], heats[i] = chamber(
                 pressures[i],
                 masses[i],
+                dead + area_p * (was - low),
                 dead + area_p * (length - low),
-                area_p * rate * dt,
                 extending,
                 retracting,
                 dt,
@@ -213,8 +219,8 @@ class PneumaticActuator(LegActuator):
             pressures[j], masses[j], flows[j], heats[j] = chamber(
                 pressures[j],
                 masses[j],
+                dead + area_n * (high - was),
                 dead + area_n * (high - length),
-                -area_n * rate * dt,
                 retracting,
                 extending,
                 dt,
@@ -224,26 +230,29 @@ class PneumaticActuator(LegActuator):
         self._spool = np.array(spool)
         self._pressures, self._masses = np.array(pressures), np.array(masses)
         self.last_mass_flows, self.last_enthalpy_flows = np.array(flows), np.array(heats)
-        self._lengths = lengths + rates * dt
+        self._lengths = lengths
         return np.array(forces)
 
     def _chamber(
         self,
         p: float,
         m: float,
+        last_volume: float,
         volume: float,
-        volume_change: float,
         supply_opening: float,
         exhaust_opening: float,
         dt: float,
     ) -> tuple[float, float, float, float]:
-        """One chamber over ``dt``: the valve flows at fixed volume (explicit, scaled so that
-        they never carry the pressure past their source), then the isentropic volume change.
-        Returns the new pressure and mass, the mass flow (kg/s) and the enthalpy flow (W) in."""
+        """One chamber over ``dt``: the isentropic change from the volume of the last step to the
+        present one, then the valve flows at that volume (explicit, scaled so that they never
+        carry the pressure past their source). Returns the new pressure and mass, the mass flow
+        (kg/s) and the enthalpy flow (W) in."""
         spec, gas = self.spec, self.gas
         floor = 0.1 * spec.dead_volume  # a leg past its stroke ends the episode: this only keeps V > 0
         volume = volume if volume > floor else floor
+        last_volume = last_volume if last_volume > floor else floor
         R, k = gas.gas_constant, gas.heat_ratio
+        p = p * (last_volume / volume) ** k
         T = p * volume / (m * R)
         T_s, P_s, P_e = spec.supply_temperature, spec.supply_pressure, spec.exhaust_pressure
         area = spec.valve_area
@@ -269,9 +278,7 @@ class PneumaticActuator(LegActuator):
         elif p + rise < bottom:
             scale = (bottom - p) / rise
             flow, heat, rise = scale * flow, scale * heat, bottom - p
-        moved = volume + volume_change
-        moved = moved if moved > floor else floor
-        return (p + rise) * (volume / moved) ** k, m + dt * flow, flow, self._cp * heat
+        return p + rise, m + dt * flow, flow, self._cp * heat
 
     def get_state(self) -> FloatArray:
         return np.concatenate((self._command, self._spool, self._pressures, self._masses, self._lengths))

@@ -201,6 +201,10 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
                 layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
             )
         )
+        #: the actuator state blocks in the observation, with their units and learning scales
+        self.observation_state_blocks = tuple(
+            b for b in actuator.state_blocks if b.name in self.actuator_blocks
+        )
         self.gap_tolerance = float(gap_tolerance)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
         self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
