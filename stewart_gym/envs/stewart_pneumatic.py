@@ -253,10 +253,12 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
 
     @staticmethod
     def _impulses(impulse: float, times: tuple[float, float], control_dt: float) -> WrenchSchedule:
-        """Seed 002's phase II: a downward force of ``impulse / control_dt`` for one control step
-        at each time."""
+        """Seed 002's phase II: a downward force of ``impulse / control_dt`` over the one control
+        step that starts at each time (the event lasts half a step so that exactly one step's
+        clock, ``k · control_dt``, falls in it; the env holds the force for that whole step)."""
         force = (0.0, 0.0, -impulse / control_dt)
-        return WrenchSchedule(tuple(WrenchEvent(float(t), control_dt, force, (0.0, 0.0, 0.0)) for t in times))
+        events = tuple(WrenchEvent(float(t), 0.5 * control_dt, force, (0.0, 0.0, 0.0)) for t in times)
+        return WrenchSchedule(events)
 
     # ------------------------------------------------------------------ hooks
     def _start_actuators(self) -> None:
