@@ -72,7 +72,8 @@ def plot_isolation(trajectory: Trajectory, path: str, title: str = "") -> None:
 
 
 def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
-    """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response.
+    """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response; a
+    fourth row with the legs' chamber pressures (bar) where ``info`` has them (pneumatic legs).
     Joint-space envs (info key ``reference_joint_positions``) get :func:`plot_joint_tracking`."""
     if trajectory.info and "reference_joint_positions" in trajectory.info[0]:
         plot_joint_tracking(trajectory, path, title)
@@ -87,13 +88,22 @@ def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
     )
     actual = np.hstack((trajectory.stack("position") * 1e3, np.degrees(trajectory.stack("rpy"))))
     labels = ("x [mm]", "y [mm]", "z [mm]", "roll [deg]", "pitch [deg]", "yaw [deg]")
-    fig, axes = plt.subplots(3, 2, figsize=(10, 7), sharex=True)
+    pressures = bool(trajectory.info) and "chamber_pressures_p" in trajectory.info[0]
+    fig, all_axes = plt.subplots(4 if pressures else 3, 2, figsize=(10, 9 if pressures else 7), sharex=True)
+    axes = all_axes[:3]
+    if pressures:
+        for ax, name, side in zip(
+            all_axes[3], ("chamber_pressures_p", "chamber_pressures_n"), "pn", strict=True
+        ):
+            ax.plot(t, trajectory.stack(name) / 1e5, lw=0.9)
+            ax.set_ylabel(f"p_{side} [bar abs]")
+            ax.grid(alpha=0.3)
     for k, ax in enumerate(axes.T.flat):
         ax.plot(t, ref[:, k], "k-", lw=1.2, label="reference")
         ax.plot(t, actual[:, k], "--", color="tab:orange", lw=1.2, label="response")
         ax.set_ylabel(labels[k])
         ax.grid(alpha=0.3)
-    for ax in axes[-1]:
+    for ax in all_axes[-1]:
         ax.set_xlabel("time [s]")
     axes[0, 0].legend(loc="best", fontsize=8)
     fig.suptitle(title)

@@ -111,7 +111,8 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     - ``disturbance``: phase II, a vertical (downward) force impulse of ``impulse`` N s delivered
       over one control step at each of ``impulse_times`` (0.2 s and 0.5 s: seed 002 applies its
       "unit impulse" at 0.5 s to FL and at 0.2 s to SMC; here both controllers get both). The
-      paper's impulse has no physical unit; 15 N s is a 0.1 m/s kick of the 150 kg payload.
+      paper's impulse has no physical unit; 60 N s is the size of ``StewartPosture-v0``'s lateral
+      knock (0.04 times the payload's weight, in N s), a 0.4 m/s kick of the 150 kg payload.
     - ``uncertainty``: phase III, the moving masses heavier by ``mass_error`` (0.10): the payload
       (with its inertia) and each leg's piston rod, the cylinder's moving mass of seed 002.
     - ``noise``: leg sensors as ``StewartPosture-v0`` and pressure transducers with
@@ -126,7 +127,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     midway between supply and atmosphere, 3.51e5 Pa), ``valve_area`` (1e-5 m², effective area
     at full opening), ``valve_time_constant`` (0.0016 s), ``dead_volume`` (5e-5 m³ per chamber),
     ``viscous_friction`` (50 N s/m), ``coulomb_friction`` (20 N), ``solver_iterations`` (50),
-    ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10), ``impulse`` (15 N s),
+    ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10), ``impulse`` (60 N s),
     ``impulse_times`` ((0.2, 0.5) s), ``leg_length_noise`` (1e-4 m), ``leg_rate_noise``
     (2e-3 m/s), ``pressure_noise`` (500 Pa), ``render_mode``, ``reference_kwargs`` (None), and
     the robustness keywords of every env (``mass_scale`` scales the payload; ``actuator_lag`` is
@@ -165,7 +166,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         coulomb_friction: float = 20.0,
         solver_iterations: int = 50,
         gap_tolerance: float = 0.002,
-        impulse: float = 15.0,
+        impulse: float = 60.0,
         impulse_times: tuple[float, float] = (0.2, 0.5),
         leg_length_noise: float = 1e-4,
         leg_rate_noise: float = 2e-3,
