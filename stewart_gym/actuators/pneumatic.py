@@ -86,6 +86,25 @@ class PneumaticActuator(LegActuator):
         self.force_limit = spec.peak_force
         self._force_offset = -(spec.extend_area - spec.retract_area) * ATMOSPHERE
         self._cp = gas.heat_ratio * gas.gas_constant / (gas.heat_ratio - 1.0)
+        self._constants = (
+            spec.null_leak,
+            spec.extend_area,
+            spec.retract_area,
+            self.stroke[0],
+            self.stroke[1],
+            spec.dead_volume,
+            0.1 * spec.dead_volume,  # a leg past its stroke ends the episode: this only keeps V > 0
+            gas.gas_constant,
+            gas.heat_ratio,
+            spec.supply_temperature,
+            spec.supply_pressure,
+            spec.exhaust_pressure,
+            spec.valve_area,
+            self._force_offset,
+            spec.viscous_friction,
+            spec.coulomb_friction,
+            spec.friction_velocity,
+        )
         self._command = np.zeros(6)
         self._spool = np.zeros(6)
         self._pressures = np.full(12, self.rest_pressure)
@@ -183,102 +202,103 @@ class PneumaticActuator(LegActuator):
         self._command = np.asarray(command, dtype=float)
 
     def step(self, dt: float, leg_lengths: FloatArray, leg_rates: FloatArray) -> FloatArray:
-        # Scalar arithmetic: on twelve chambers it is several times faster than numpy, whose
-        # per-call overhead dominates arrays this small.
-        spec = self.spec
+        # Scalar arithmetic, the chamber law written out once for both chambers of a leg: on
+        # twelve chambers it is several times faster than numpy, whose per-call overhead
+        # dominates arrays this small (the benchmark: benchmarks/leg_actuator_speed.py).
         if self._blend_dt != dt:
-            tau = spec.valve_time_constant
+            tau = self.spec.valve_time_constant
             self._blend_dt, self._blend = dt, 1.0 if tau == 0.0 else 1.0 - math.exp(-dt / tau)
-        blend, leak = self._blend, spec.null_leak
-        area_p, area_n = spec.extend_area, spec.retract_area
-        low, high = self.stroke
-        dead = spec.dead_volume
+        blend = self._blend
+        (
+            leak,
+            area_p,
+            area_n,
+            low,
+            high,
+            dead,
+            floor,
+            R,
+            k,
+            T_s,
+            P_s,
+            P_e,
+            valve,
+            offset,
+            viscous,
+            coulomb,
+            slip,
+        ) = self._constants
+        gas = self.gas
+        critical, c1, c2 = gas.critical_ratio, gas.c1, gas.c2
+        inverse_k, exponent = 1.0 / k, (k - 1.0) / k
+        supply_gain = valve * P_s / math.sqrt(T_s)
+        exhaust_gain = valve * P_e / math.sqrt(T_s)
+        rise_factor, cp = k * R * dt, self._cp
+        sqrt = math.sqrt
         lengths, rates = np.asarray(leg_lengths, dtype=float), np.asarray(leg_rates, dtype=float)
-        length_list, rate_list = lengths.tolist(), rates.tolist()
+        length_list, rate_list, before = lengths.tolist(), rates.tolist(), self._lengths.tolist()
         command, spool = self._command.tolist(), self._spool.tolist()
         pressures, masses = self._pressures.tolist(), self._masses.tolist()
         flows, heats, forces = [0.0] * 12, [0.0] * 12, [0.0] * 6
-        chamber = self._chamber
-        viscous, coulomb, slip = spec.viscous_friction, spec.coulomb_friction, spec.friction_velocity
-        offset = self._force_offset
-        before = self._lengths.tolist()
         for i in range(6):
             x = spool[i] = spool[i] + blend * (command[i] - spool[i])
             extending, retracting = (x + leak, leak) if x > 0.0 else (leak, leak - x)
-            length, rate, was = length_list[i], rate_list[i], before[i]
-            j = i + 6
-            pressures[i], masses[i], flows[i], heats[i] = chamber(
-                pressures[i],
-                masses[i],
-                dead + area_p * (was - low),
-                dead + area_p * (length - low),
-                extending,
-                retracting,
-                dt,
-            )
-            pressures[j], masses[j], flows[j], heats[j] = chamber(
-                pressures[j],
-                masses[j],
-                dead + area_n * (high - was),
-                dead + area_n * (high - length),
-                retracting,
-                extending,
-                dt,
-            )
+            length, was = length_list[i], before[i]
+            for c, last_volume, volume, supply_open, exhaust_open in (
+                (i, dead + area_p * (was - low), dead + area_p * (length - low), extending, retracting),
+                (i + 6, dead + area_n * (high - was), dead + area_n * (high - length), retracting, extending),
+            ):
+                volume = volume if volume > floor else floor
+                last_volume = last_volume if last_volume > floor else floor
+                m = masses[c]
+                p = pressures[c] * (last_volume / volume) ** k  # isentropic, closed form
+                T = p * volume / (m * R)
+                # supply orifice: in at T_s, or back out at T above the supply pressure (a shut
+                # orifice, the other side of the spool, passes nothing: skip it)
+                if supply_open == 0.0:
+                    supply = supply_heat = 0.0
+                elif p <= P_s:
+                    r = p / P_s
+                    psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
+                    supply = supply_gain * supply_open * psi
+                    supply_heat = supply * T_s
+                else:
+                    r = P_s / p
+                    psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
+                    supply = -valve * supply_open * p / sqrt(T) * psi
+                    supply_heat = supply * T
+                # exhaust orifice: out at T, or in from the exhaust at T_s below it
+                if exhaust_open == 0.0:
+                    exhaust = exhaust_heat = 0.0
+                elif p >= P_e:
+                    r = P_e / p
+                    psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
+                    exhaust = valve * exhaust_open * p / sqrt(T) * psi
+                    exhaust_heat = exhaust * T
+                else:
+                    r = p / P_e
+                    psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
+                    exhaust = -exhaust_gain * exhaust_open * psi
+                    exhaust_heat = exhaust * T_s
+                flow, heat = supply - exhaust, supply_heat - exhaust_heat
+                rise = rise_factor * heat / volume
+                top = p if p > P_s else P_s
+                bottom = p if p < P_e else P_e
+                if p + rise > top:  # flows move a pressure towards their source, never beyond
+                    scale = (top - p) / rise
+                    flow, heat, rise = scale * flow, scale * heat, top - p
+                elif p + rise < bottom:
+                    scale = (bottom - p) / rise
+                    flow, heat, rise = scale * flow, scale * heat, bottom - p
+                pressures[c], masses[c], flows[c], heats[c] = p + rise, m + dt * flow, flow, cp * heat
+            rate = rate_list[i]
             friction = viscous * rate + coulomb * math.tanh(rate / slip)
-            forces[i] = area_p * pressures[i] - area_n * pressures[j] + offset - friction
+            forces[i] = area_p * pressures[i] - area_n * pressures[i + 6] + offset - friction
         self._spool = np.array(spool)
         self._pressures, self._masses = np.array(pressures), np.array(masses)
         self.last_mass_flows, self.last_enthalpy_flows = np.array(flows), np.array(heats)
         self._lengths = lengths
         return np.array(forces)
-
-    def _chamber(
-        self,
-        p: float,
-        m: float,
-        last_volume: float,
-        volume: float,
-        supply_opening: float,
-        exhaust_opening: float,
-        dt: float,
-    ) -> tuple[float, float, float, float]:
-        """One chamber over ``dt``: the isentropic change from the volume of the last step to the
-        present one, then the valve flows at that volume (explicit, scaled so that they never
-        carry the pressure past their source). Returns the new pressure and mass, the mass flow
-        (kg/s) and the enthalpy flow (W) in."""
-        spec, gas = self.spec, self.gas
-        floor = 0.1 * spec.dead_volume  # a leg past its stroke ends the episode: this only keeps V > 0
-        volume = volume if volume > floor else floor
-        last_volume = last_volume if last_volume > floor else floor
-        R, k = gas.gas_constant, gas.heat_ratio
-        p = p * (last_volume / volume) ** k
-        T = p * volume / (m * R)
-        T_s, P_s, P_e = spec.supply_temperature, spec.supply_pressure, spec.exhaust_pressure
-        area = spec.valve_area
-        if p <= P_s:  # supply orifice: in at T_s, or back out at T above the supply pressure
-            supply = area * supply_opening * P_s / math.sqrt(T_s) * _psi(p / P_s, gas)
-            supply_heat = supply * T_s
-        else:
-            supply = -area * supply_opening * p / math.sqrt(T) * _psi(P_s / p, gas)
-            supply_heat = supply * T
-        if p >= P_e:  # exhaust orifice: out at T, or in from the exhaust at T_s below it
-            exhaust = area * exhaust_opening * p / math.sqrt(T) * _psi(P_e / p, gas)
-            exhaust_heat = exhaust * T
-        else:
-            exhaust = -area * exhaust_opening * P_e / math.sqrt(T_s) * _psi(p / P_e, gas)
-            exhaust_heat = exhaust * T_s
-        flow, heat = supply - exhaust, supply_heat - exhaust_heat
-        rise = k * R * dt * heat / volume
-        top = p if p > P_s else P_s
-        bottom = p if p < P_e else P_e
-        if p + rise > top:
-            scale = (top - p) / rise
-            flow, heat, rise = scale * flow, scale * heat, top - p
-        elif p + rise < bottom:
-            scale = (bottom - p) / rise
-            flow, heat, rise = scale * flow, scale * heat, bottom - p
-        return p + rise, m + dt * flow, flow, self._cp * heat
 
     def get_state(self) -> FloatArray:
         return np.concatenate((self._command, self._spool, self._pressures, self._masses, self._lengths))
@@ -288,14 +308,3 @@ class PneumaticActuator(LegActuator):
         self._command, self._spool = state[:6].copy(), state[6:12].copy()
         self._pressures, self._masses = state[12:24].copy(), state[24:36].copy()
         self._lengths = state[36:42].copy()
-
-
-def _psi(ratio: float, gas: FlowConstants) -> float:
-    """The orifice law's ``ψ`` of a pressure ratio ``P_d / P_u``, the scalar form of
-    :func:`~stewart_gym.models.pneumatic.orifice_mass_flow` per unit ``A P_u / √T_u``."""
-    if ratio <= gas.critical_ratio:
-        return gas.c1
-    if ratio >= 1.0:
-        return 0.0
-    k = gas.heat_ratio
-    return gas.c2 * ratio ** (1.0 / k) * math.sqrt(1.0 - ratio ** ((k - 1.0) / k))
