@@ -112,14 +112,14 @@ def test_phase_two_both_recover_from_the_impulse_at_either_time(impulse_time: fl
 
 
 def test_phase_three_heavier_moving_mass_degrades_fl_more_than_smc_and_neither_fails() -> None:
-    """Phase III (+10 % payload and pistons): fl's error grows more than fourfold (its model's
-    acceleration is off by the mass error, a steady offset), smc's less, and smc stays the more
-    accurate; neither goes unstable, contrary to seed 002's fl."""
+    """Phase III (+10 % payload and pistons): fl's error grows more than fourfold into an offset
+    that stays (its model's leg acceleration is off by the mass error), smc stays the more
+    accurate by a fifth at least; neither goes unstable, contrary to seed 002's fl."""
     fl, smc = _phase("fl", "uncertainty"), _phase("smc", "uncertainty")
     assert not fl["failed"] and not smc["failed"]
     assert fl["rmse"] > 4.0 * _phase("fl", "nominal")["rmse"]
-    assert smc["rmse"] < fl["rmse"]
-    assert smc["rmse"] / _phase("smc", "nominal")["rmse"] < fl["rmse"] / _phase("fl", "nominal")["rmse"] * 1.5
+    assert smc["rmse"] < 0.8 * fl["rmse"]
+    assert fl["final"] > 3.0 * _phase("fl", "nominal")["final"]  # an offset that stays, not a transient
 
 
 def test_conventional_leg_pid_tracks_but_far_behind_the_model_based_controllers() -> None:
