@@ -32,6 +32,7 @@ RESIDUAL_PRIORS = {
     "stewart_gym/StewartServo-v0": "fl_lqr",
     "stewart_gym/Puma560Tracking-v0": "computed_torque",
     "stewart_gym/StewartVibration-v0": "iff",
+    "stewart_gym/StewartPneumatic-v0": "smc",
 }
 
 
@@ -193,6 +194,7 @@ MAIN_METRIC = {
     "stewart_gym/StewartServo-v0": ("rmse_position_mm", 0.2),
     "stewart_gym/Puma560Tracking-v0": ("rmse_joint_mrad", 0.5),
     "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", 0.7),
+    "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", 0.3),
 }
 
 
