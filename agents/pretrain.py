@@ -54,7 +54,7 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="residual_ppo_linear.yml",
     ),
     Recipe(
-        "StewartPneumatic-v0", "residual_td3", "TD3", 100_000, "smc", SCENARIOS, actor_warmup=WARMUP,
+        "StewartPneumatic-v0", "residual_td3", "TD3", 100_000, "smc", ("uncertainty",), actor_warmup=WARMUP,
     ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
@@ -213,6 +213,13 @@ RECIPES: tuple[Recipe, ...] = (
             ("residual_td3_linear_only", "reward_angular weighted 0, a 10 N correction, correction_cost "
              "0.2; stopped at 80k steps: 732-744 against iff's 744.9 on that reward"),
         )
+    ),
+    # tried in the fifth session
+    Recipe(
+        "StewartPneumatic-v0", "residual_td3_all_scenarios", "TD3", 100_000, "smc", SCENARIOS,
+        actor_warmup=WARMUP, hyperparams="residual_td3.yml",
+        not_shipped="the four scenarios mixed: the best evaluation was smc's own 2042.3 (the start); "
+        "2004-2041 from the first actor updates to 100k steps",
     ),
     Recipe(
         "StewartVibration-v0", "residual_ppo_600k", "PPO", 600_000, "iff", ("uncertainty",),

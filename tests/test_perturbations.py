@@ -22,6 +22,7 @@ POLICY = {
     "stewart_gym/StewartServo-v0": "fl_lqr",
     "stewart_gym/Puma560Tracking-v0": "computed_torque",
     "stewart_gym/StewartVibration-v0": "iff",
+    "stewart_gym/StewartPneumatic-v0": "smc",
 }
 STEPS = 60
 

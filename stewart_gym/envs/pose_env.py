@@ -97,16 +97,17 @@ class PoseTrackingEnv(SimEnv):
         names: tuple[str, ...],
         sizes: Mapping[str, Mapping[str, Any]],
         position_kernel: tuple[float, float],
+        orientation_kernel: tuple[float, float] = ORIENTATION_KERNEL,
     ) -> None:
-        """Set ``self.task`` for this workspace; a bad size keyword of a named default reference
-        fails now, not at the first reset."""
+        """Set ``self.task`` for this workspace (kernels: wide and narrow, m and rad); a bad size
+        keyword of a named default reference fails now, not at the first reset."""
         self._default_reference = reference
         self.task = PoseTrackingTask(
             home=home,
             reference_names=names,
             reference_sizes=sizes,
             position_kernel=position_kernel,
-            orientation_kernel=ORIENTATION_KERNEL,
+            orientation_kernel=orientation_kernel,
             failure_bounds=self.failure_bounds,
         )
         if isinstance(reference, str):

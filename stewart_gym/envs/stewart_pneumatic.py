@@ -27,6 +27,12 @@ from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 
+#: position (m) and orientation (rad) kernels of the reward, wide and narrow: the posture
+#: platform's narrow ones (1 mm, 0.1°) are below what pneumatic legs reach, and under them the
+#: shut valves (134 mm off the circle, the orientation held exactly) out-earned every tracking
+#: controller
+REWARD_KERNELS = ((0.1, 0.005), (math.radians(10.0), math.radians(1.0)))
+
 #: ``observation="pose"`` before the pressure blocks: the posture layout with the leg rates
 PNEUMATIC_POSE_LAYOUT: dict[str, slice] = stacked_layout(
     {name: part.stop - part.start for name, part in POSE_LAYOUT.items()}, {"leg_rates": 6}
@@ -88,11 +94,14 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     from forward kinematics of the leg sensors.
 
     ## Rewards
-    As ``StewartPosture-v0``: ``r = reward_alive + reward_position + reward_orientation +
-    reward_effort`` with ``reward_alive = 1``, ``reward_position = K(|e_p|; 100 mm, 1 mm)``,
-    ``reward_orientation = K(|e_R|; 10°, 0.1°)``, ``K(e; w, n) = 0.5 exp(-e/w) + 0.5
-    exp(-e/n)``, and ``reward_effort = -0.05 mean(u²)`` (valve opening). Every step earns at
-    least 0.95, so ending an episode early always lowers the return.
+    ``r = reward_alive + reward_position + reward_orientation + reward_effort`` with
+    ``reward_alive = 1``, ``reward_position = K(|e_p|; 100 mm, 5 mm)``, ``reward_orientation =
+    K(|e_R|; 10°, 1°)``, ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``, and ``reward_effort =
+    -0.05 mean(u²)`` (valve opening). The narrow kernels are five and ten times
+    ``StewartPosture-v0``'s, scaled to the millimetre errors pneumatic legs reach: with the
+    posture ones, shut valves (the platform held still, 134 mm off the circle, its orientation
+    exact) out-earned every tracking controller. Every step earns at least 0.95, so ending an
+    episode early always lowers the return.
 
     ## Starting State
     The platform starts at rest at the reference's pose at t = 0 with every valve shut and each
@@ -130,8 +139,14 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10), ``impulse`` (60 N s),
     ``impulse_times`` ((0.2, 0.5) s), ``leg_length_noise`` (1e-4 m), ``leg_rate_noise``
     (2e-3 m/s), ``pressure_noise`` (500 Pa), ``render_mode``, ``reference_kwargs`` (None), and
-    the robustness keywords of every env (``mass_scale`` scales the payload; ``actuator_lag`` is
-    the action channel's lag, on top of the spool's).
+    the robustness keywords below.
+
+    ## Robustness keywords
+    Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym
+    robustness``): ``mass_scale`` (the simulated payload), ``noise_scale``, ``disturbance_scale``
+    (the impulses), ``actuator_lag`` (a first-order lag of the valve command in the action
+    channel, on top of the spool's own) and ``control_delay``. Every default leaves the env as it
+    was.
 
     ## Version History
     - v0: first release.
@@ -208,7 +223,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         )
         self.gap_tolerance = float(gap_tolerance)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
-        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
+        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, *REWARD_KERNELS)
         noise = (
             ("leg_lengths", leg_length_noise, 6),
             ("leg_rates", leg_rate_noise, 6),
