@@ -33,10 +33,60 @@ import numpy as np
 from agents.hyperparameters import load_hyperparameters
 from agents.loading import METADATA_FILE, MODEL_FILE, NORMALIZER_FILE
 from agents.wrappers import LearningWrapper
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import ConfigurationError, at_least
 
 ALGORITHMS = ("SAC", "TD3", "PPO")
 EVAL_SEED = 1_000_000  # evaluation episodes are seeded apart from training ones
+
+
+#: span of a learned correction, as a fraction of the action range: (0, MAX_ACTION_SCALE]
+MAX_ACTION_SCALE = 2.0
+
+
+def check_algorithm(algorithm: str, option: str = "algorithm") -> str:
+    """``algorithm`` in upper case; :class:`ConfigurationError` naming ``option`` unless it is one
+    of :data:`ALGORITHMS` (in any case)."""
+    if algorithm.upper() not in ALGORITHMS:
+        raise ConfigurationError(f"{option} must be one of {', '.join(ALGORITHMS)}, got {algorithm!r}")
+    return algorithm.upper()
+
+
+def check_action_scale(scale: float | None, option: str = "action_scale") -> float | None:
+    """``scale`` (None: the hyperparameter file's); :class:`ConfigurationError` naming ``option``
+    unless it lies in (0, :data:`MAX_ACTION_SCALE`]."""
+    if scale is not None and not 0.0 < scale <= MAX_ACTION_SCALE:
+        raise ConfigurationError(f"{option} must be in (0, {MAX_ACTION_SCALE:g}], got {scale}")
+    return scale
+
+
+def check_baseline(env_id: str, name: str, option: str) -> str:
+    """``name``; :class:`ConfigurationError` naming ``option`` unless it is a baseline that drives
+    ``env_id`` (a residual agent's prior, an imitated teacher)."""
+    import baselines
+
+    available = baselines.baselines_for(env_id)
+    if name not in available:
+        raise ConfigurationError(f"{option} {name!r} is not a baseline of {env_id}: {', '.join(available)}")
+    return name
+
+
+def check_imitation(
+    env_id: str,
+    imitate: str | None,
+    prior: str | None,
+    steps: int,
+    options: tuple[str, str, str] = ("imitate", "prior", "imitation_steps"),
+) -> None:
+    """:class:`ConfigurationError` unless ``imitate`` (when given) is a baseline of ``env_id``
+    cloned into a pure agent (no residual ``prior``) from ``steps`` >= 1 teacher steps; the
+    message names the three ``options`` (the CLI's ``--imitate``, ``--residual``,
+    ``--imitation-steps``)."""
+    if imitate is None:
+        return
+    if prior not in (None, "hold"):
+        raise ConfigurationError(f"{options[0]} starts a pure agent; it does not combine with {options[1]}")
+    check_baseline(env_id, imitate, options[0])
+    at_least(options[2], steps, 1)
 
 
 @dataclass
@@ -280,11 +330,9 @@ def train_agent(
     import torch
 
     torch.set_num_threads(1)
-    algorithm = algorithm.upper()
-    if algorithm not in ALGORITHMS:
-        raise ConfigurationError(f"algorithm must be one of {', '.join(ALGORITHMS)}, got {algorithm!r}")
-    if timesteps < 1:
-        raise ConfigurationError(f"timesteps must be >= 1, got {timesteps}")
+    algorithm = check_algorithm(algorithm)
+    check_action_scale(action_scale)
+    at_least("timesteps", timesteps, 1)
     import stable_baselines3 as sb3
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
@@ -295,6 +343,9 @@ def train_agent(
         env_id, algorithm, residual=prior not in (None, "hold"), path=hyperparameter_file
     )
     prior = prior or config.prior
+    if prior != "hold":
+        check_baseline(env_id, prior, "prior")
+    check_imitation(env_id, imitate, prior, imitation_steps)
     interface: dict[str, Any] = {
         "prior": prior,
         "action_scale": float(action_scale if action_scale is not None else config.action_scale),

@@ -5,6 +5,14 @@ the ones that drive it. Every policy has SB3's ``predict`` and a ``reset``.
 """
 
 from baselines.policy import BaselinePolicy, ZeroPolicy
-from baselines.registry import baselines_for, describe, env_kwargs_for, make
+from baselines.registry import all_baselines, baselines_for, describe, env_kwargs_for, make
 
-__all__ = ["BaselinePolicy", "ZeroPolicy", "baselines_for", "describe", "env_kwargs_for", "make"]
+__all__ = [
+    "BaselinePolicy",
+    "ZeroPolicy",
+    "all_baselines",
+    "baselines_for",
+    "describe",
+    "env_kwargs_for",
+    "make",
+]

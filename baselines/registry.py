@@ -9,7 +9,7 @@ from typing import Any
 import gymnasium as gym
 
 from baselines.policy import BaselinePolicy
-from stewart_gym.envs import NAMESPACE
+from stewart_gym.envs import canonical_env_id
 from stewart_gym.validation import ConfigurationError
 
 #: baseline name -> (classes "module:Class" that implement it, tried in order; one-line description).
@@ -52,13 +52,6 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
 }
 
 
-def canonical_id(env_id: str) -> str:
-    """``env_id`` as registered with Gymnasium: a bare stewart_gym name gets its namespace."""
-    if "/" not in env_id and f"{NAMESPACE}/{env_id}" in gym.registry:
-        return f"{NAMESPACE}/{env_id}"
-    return env_id
-
-
 def _class(path: str) -> type[BaselinePolicy]:
     module, name = path.split(":")
     return getattr(importlib.import_module(module), name)
@@ -98,13 +91,18 @@ def _env_name(env_id: str) -> str:
 def baselines_for(env_id: str) -> list[str]:
     """Names of the baselines that drive ``env_id`` (with or without the namespace), in registry
     order, as their classes' ``supports`` decide."""
-    return list(_drivers(canonical_id(env_id)))
+    return list(_drivers(canonical_env_id(env_id, known=gym.registry)))
 
 
 def env_kwargs_for(name: str, env_id: str) -> dict[str, Any]:
     """Env constructor keywords baseline ``name`` needs on ``env_id`` (empty for most)."""
-    driver = _drivers(canonical_id(env_id)).get(name)
+    driver = _drivers(canonical_env_id(env_id, known=gym.registry)).get(name)
     return {} if driver is None else dict(driver[1])
+
+
+def all_baselines() -> tuple[str, ...]:
+    """Every baseline's name, in registry order, whichever envs it drives."""
+    return tuple(_BASELINES)
 
 
 def describe(name: str) -> str:

@@ -22,9 +22,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-import baselines
+from agents import list_policies, make_policy, make_policy_env
 from agents.loading import pretrained_agents, read_metadata
-from stewart_gym.cli import _make_env, _make_policy, _policy_env_kwargs
 from stewart_gym.envs import ENV_IDS
 from stewart_gym.envs.scenarios import SCENARIOS
 from stewart_gym.evaluation import Evaluation, evaluate, format_value
@@ -64,16 +63,14 @@ def _budget(env_id: str, name: str) -> str:
 
 
 def evaluate_env(env_id: str, episodes: int, seed: int) -> list[Evaluation]:
-    policies = [*baselines.baselines_for(env_id), *pretrained_agents(env_id)]
+    policies = list(list_policies(env_id))
     rows = []
     start = time.perf_counter()
     for k, (policy, scenario) in enumerate((p, s) for p in policies for s in SCENARIOS):
         rows.append(
             evaluate(
-                lambda policy=policy, scenario=scenario: _make_env(
-                    env_id, _policy_env_kwargs(policy, env_id, {}), scenario=scenario
-                ),
-                lambda env, policy=policy: _make_policy(policy, env),
+                lambda policy=policy, scenario=scenario: make_policy_env(policy, env_id, scenario=scenario),
+                lambda env, policy=policy: make_policy(policy, env),
                 policy,
                 scenario,
                 episodes=episodes,

@@ -69,6 +69,17 @@ def check_video(option: str, path: str) -> None:
         ) from error
 
 
+def check_out_folder(option: str, path: str) -> None:
+    """:class:`ConfigurationError` naming ``option`` unless ``path`` can become a folder: it is
+    not a file, and its nearest existing ancestor is a writable folder (the writer creates it)."""
+    folder = Path(path)
+    if folder.exists() and not folder.is_dir():
+        raise ConfigurationError(f"{option} {path!r} is a file, not a folder")
+    existing = next(p for p in (folder, *folder.parents) if p.exists())
+    if not existing.is_dir() or not os.access(existing, os.W_OK):
+        raise ConfigurationError(f"{option} {path!r}: {str(existing)!r} is not a writable folder")
+
+
 def check_outputs(outputs: Sequence[tuple[str, str | None, Callable[[str, str], None]]]) -> None:
     """Each ``(option, path or None, check)``: the given paths checked, and no two the same."""
     seen: dict[str, str] = {}

@@ -1,49 +1,39 @@
-"""``stewart-gym robustness``: sweep one physical parameter and report, per policy, the failure
-rate and the env's main tracking metric (failure-aware) against it.
+"""Robustness sweeps: one physical parameter varied, and per policy the failure rate and the
+env's main tracking metric (failure-aware) against it (``stewart-gym robustness``).
 
 The parameters are the robustness keywords every env takes
 (:mod:`stewart_gym.envs.perturbations`: ``mass_scale``, ``noise_scale``, ``disturbance_scale``,
 ``actuator_lag``, ``control_delay``); the metric is the env class's ``main_metric``. Every
 (policy, value) pair is one evaluation cell of ``episodes`` episodes seeded ``seed, seed + 1, ...``
-(the same seeds at every value, so the values differ only by the parameter), and the cells fan out
-over ``--workers`` / ``--ray`` like ``compare``'s.
+(the same seeds at every value, so the values differ only by the parameter).
 """
 
 from __future__ import annotations
 
-import argparse
 import csv
-import importlib
-import json
 import math
-import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import partial
 from typing import Any
 
-import gymnasium as gym
-
-from stewart_gym.cells import EvaluationCell, report_failures, run_evaluations
-from stewart_gym.envs import canonical_env_id
+from stewart_gym.envs import env_class
 from stewart_gym.envs.action_channel import check_control_delay
 from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS, robustness_keyword
-from stewart_gym.envs.scenarios import check_scenario
 from stewart_gym.evaluation import Evaluation, format_value
-from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
-from stewart_gym.parallel import Executor
+from stewart_gym.scenarios import check_scenario
 from stewart_gym.validation import ConfigurationError, finite
 
-__all__ = ["SweepSpec", "cmd_robustness", "env_class", "first_failures", "parse_values", "sweep_rows"]
-
-
-def env_class(env_id: str) -> type:
-    """The class registered as ``env_id``."""
-    entry_point = gym.spec(env_id).entry_point
-    if not isinstance(entry_point, str):
-        return type(gym.make(env_id).unwrapped)
-    module, name = entry_point.split(":")
-    return getattr(importlib.import_module(module), name)
+__all__ = [
+    "SweepSpec",
+    "env_class",
+    "first_failures",
+    "format_table",
+    "parse_values",
+    "sweep_document",
+    "sweep_rows",
+    "sweep_spec",
+    "write_csv",
+]
 
 
 def parse_values(text: str, parameter: str) -> list[float]:
@@ -89,6 +79,25 @@ class SweepSpec:
     @property
     def unit(self) -> str:
         return ROBUSTNESS_PARAMETERS[self.parameter][0]
+
+
+def sweep_spec(
+    env_id: str, parameter: str, values: str, scenario: str, env_kwargs: dict[str, Any]
+) -> SweepSpec:
+    """The sweep of ``parameter`` over the comma-separated ``values`` on ``env_id`` in
+    ``scenario``, checked: a scenario name, a robustness parameter of the env that ``env_kwargs``
+    does not set already, valid values, and an env that publishes a ``main_metric``."""
+    check_scenario(scenario)
+    cls = env_class(env_id)
+    keyword = robustness_keyword(cls, parameter)
+    if keyword in env_kwargs:
+        raise ConfigurationError(f"--param {parameter} sets {keyword}; drop --env-kwarg {keyword}=...")
+    parsed = parse_values(values, parameter)
+    main_metric: tuple[str, str] | None = getattr(cls, "main_metric", None)
+    if main_metric is None:
+        raise ConfigurationError(f"{env_id} publishes no main_metric to sweep")
+    metric, label = main_metric
+    return SweepSpec(env_id, parameter, keyword, tuple(parsed), scenario, metric, label)
 
 
 def sweep_rows(
@@ -164,121 +173,21 @@ def write_csv(spec: SweepSpec, rows: Sequence[dict], path: str) -> None:
             writer.writerow(flat)
 
 
-def _progress(message: str) -> None:
-    print(message, file=sys.stderr, flush=True)
-
-
-def cmd_robustness(args: argparse.Namespace) -> int:
-    """The ``robustness`` subcommand (see the module docstring)."""
-    from stewart_gym import cli
-
-    env_id = canonical_env_id(args.env)
-    kwargs = cli._env_kwargs(env_id, args.env_kwarg)
-    check_scenario(args.scenario)
-    cls = env_class(env_id)
-    keyword = robustness_keyword(cls, args.param)
-    if keyword in kwargs:
-        raise ConfigurationError(f"--param {args.param} sets {keyword}; drop --env-kwarg {keyword}=...")
-    cli._no_scenario_keyword(kwargs, "--scenario")
-    values = parse_values(args.values, args.param)
-    policies = _policies(cli, env_id, args.policies)
-    cli._at_least("--episodes", args.episodes, 1)
-    cli._at_least("--seed", args.seed, 0)
-    check_outputs(
-        [
-            ("--json", args.json, check_output),
-            ("--csv", args.csv, check_output),
-            ("--plot", args.plot, check_plot),
-        ]
-    )
-    cli._check_policies(env_id, policies, kwargs)
-    main_metric: tuple[str, str] | None = getattr(cls, "main_metric", None)
-    if main_metric is None:
-        raise ConfigurationError(f"{env_id} publishes no main_metric to sweep")
-    metric, label = main_metric
-    spec = SweepSpec(env_id, args.param, keyword, tuple(values), args.scenario, metric, label)
-    keys = [(policy, value) for policy in policies for value in values]
-    cells = [
-        (
-            f"{policy}@{args.param}={value}",
-            EvaluationCell(
-                partial(
-                    cli._make_env,
-                    env_id,
-                    {**cli._policy_env_kwargs(policy, env_id, kwargs), keyword: value},
-                    scenario=args.scenario,
-                ),
-                partial(cli._make_policy, policy),
-                policy,
-                args.scenario,
-                args.episodes,
-                args.seed,
-            ),
-        )
-        for policy, value in keys
-    ]
-    results, failures = run_evaluations(cells, Executor(args.workers, args.ray), "robustness")
-    rows = sweep_rows(spec, keys, results)
-    unit = spec.unit
-    print(
-        f"{env_id}: {label} (failure-aware) against {args.param} ({keyword}, {unit}), scenario "
-        f"{args.scenario}, {args.episodes} episode(s) per cell, seed {args.seed}"
-    )
-    print(format_table(spec, rows))
-    firsts = first_failures(spec, rows)
-    for policy, value in firsts.items():
-        where = (
-            "no failure in the sweep" if value is None else f"first fails at {args.param} = {value} {unit}"
-        )
-        print(f"  {policy}: {where}")
-    document = {
-        "env_id": env_id,
-        "parameter": args.param,
-        "keyword": keyword,
-        "unit": unit,
-        "values": values,
-        "scenario": args.scenario,
-        "metric": metric,
-        "metric_label": label,
-        "episodes": args.episodes,
-        "seed": args.seed,
+def sweep_document(
+    spec: SweepSpec, rows: Sequence[dict], episodes: int, seed: int, firsts: dict[str, float | None]
+) -> dict[str, Any]:
+    """The JSON document of a sweep: what was varied and measured, and its rows."""
+    return {
+        "env_id": spec.env_id,
+        "parameter": spec.parameter,
+        "keyword": spec.keyword,
+        "unit": spec.unit,
+        "values": list(spec.values),
+        "scenario": spec.scenario,
+        "metric": spec.metric,
+        "metric_label": spec.metric_label,
+        "episodes": episodes,
+        "seed": seed,
         "first_failure": firsts,
         "rows": rows,
     }
-
-    def write_json(path: str) -> None:
-        with open(path, "w", encoding="utf-8") as f:
-            json.dump(document, f, indent=2)
-
-    def plot(path: str) -> None:
-        from stewart_gym.plotting import plot_sweep
-
-        plot_sweep(rows, args.param, f"{args.param} ({unit})", metric, label, path, title=env_id)
-
-    write_outputs(
-        [
-            ("--json", args.json, write_json),
-            ("--csv", args.csv, lambda path: write_csv(spec, rows, path)),
-            ("--plot", args.plot, plot),
-        ],
-        lambda line: _progress(f"[robustness] {line}"),
-    )
-    return report_failures(failures, "robustness")
-
-
-def _policies(cli: Any, env_id: str, text: str | None) -> list[str]:
-    """``--policies``: names checked against the env's baselines and shipped agents."""
-    import baselines
-
-    available = baselines.baselines_for(env_id)
-    agents = cli._shipped_agents(env_id)
-    if text == "all":
-        return [*available, *agents]
-    policies = text.split(",") if text else available
-    for name in policies:
-        if not name.startswith("sb3:") and name not in available and name not in agents:
-            raise ConfigurationError(
-                f"unknown policy {name!r} for {env_id}; baselines: {', '.join(available)}; "
-                f"agents: {', '.join(agents) or 'none'}"
-            )
-    return policies

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -19,7 +18,7 @@ import numpy as np
 
 from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.tasks.excitation import make_excitation
-from stewart_gym.validation import ConfigurationError, finite, non_negative
+from stewart_gym.validation import ConfigurationError, non_negative
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 
@@ -246,66 +245,7 @@ def model_feedback(policy: Any) -> Callable[[np.ndarray], np.ndarray] | None:
     return lambda s: np.asarray(tf(s), dtype=complex)
 
 
-def cmd_transmissibility(args: Any, env_kwargs: dict[str, Any] | None = None) -> int:
-    """``stewart-gym transmissibility``: measure, print a table, write JSON and a Bode plot.
-    Every argument is checked before the first frequency runs."""
-    import baselines
-    from stewart_gym.envs import canonical_env_id
-    from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
-
-    env_id = canonical_env_id(args.env)
-    if not env_id.endswith("StewartVibration-v0"):
-        raise ConfigurationError(f"transmissibility needs StewartVibration-v0, got {env_id}")
-    finite("--fmin", args.fmin)
-    finite("--fmax", args.fmax)
-    if not (0 < args.fmin < args.fmax):
-        raise ConfigurationError(f"need 0 < --fmin < --fmax, got {args.fmin}, {args.fmax}")
-    if args.points < 2:
-        raise ConfigurationError(f"--points must be >= 2, got {args.points}")
-    non_negative("--settle", args.settle)
-    check_outputs([("--json", args.json, check_output), ("--plot", args.plot, check_plot)])
-    freqs = np.geomspace(args.fmin, args.fmax, args.points)
-    env = gym.make(env_id, **(env_kwargs or {}))
-    try:
-        base: Any = env.unwrapped
-        nyquist = 0.5 / base.dt
-        if args.fmax >= nyquist:
-            raise ConfigurationError(
-                f"--fmax must be below half the control rate ({nyquist:g} Hz), got {args.fmax}"
-            )
-        policy = baselines.make(args.policy, env)
-
-        def progress(done: int, total: int, f: float, ratio: complex) -> None:
-            print(
-                f"[transmissibility] {done}/{total} {f:7.2f} Hz  {20 * math.log10(abs(ratio)):6.1f} dB",
-                file=sys.stderr,
-                flush=True,
-            )
-
-        result = measure_transmissibility(
-            env, policy, freqs, axis=args.axis, settle=args.settle, progress=progress
-        )
-        model = base.model
-        dense = np.geomspace(args.fmin, args.fmax, 400)
-        curve = {"frequency_hz": dense, "T": model.transmissibility(dense, args.axis, model_feedback(policy))}
-    finally:
-        env.close()
-    peak = int(np.argmax(result["magnitude"]))
-    print(f"{env_id} policy={args.policy} axis={args.axis}")
-    print(f"{'f [Hz]':>9} {'|T| [dB]':>9} {'phase [deg]':>11}")
-    for f, m, p in zip(result["frequency_hz"], result["magnitude_db"], result["phase_deg"], strict=True):
-        print(f"{f:9.2f} {m:9.2f} {p:11.1f}")
-    print(f"peak {result['magnitude_db'][peak]:.2f} dB at {result['frequency_hz'][peak]:.2f} Hz", flush=True)
-
-    def write_json(path: str) -> None:
-        with open(path, "w", encoding="utf-8") as fh:
-            json.dump({"env": env_id, "policy": args.policy, "axis": args.axis, **result}, fh, indent=2)
-
-    def plot(path: str) -> None:
-        plot_bode(result, curve, path, title=f"{env_id} {args.policy} {args.axis}")
-
-    write_outputs(
-        [("--json", args.json, write_json), ("--plot", args.plot, plot)],
-        lambda line: print(f"[transmissibility] {line}", file=sys.stderr, flush=True),
-    )
-    return 0
+def write_json(path: str, env_id: str, policy: str, axis: str, result: dict[str, list[float]]) -> None:
+    """A measurement (:func:`measure_transmissibility`'s ``result``) as JSON, with what was measured."""
+    with open(path, "w", encoding="utf-8") as fh:
+        json.dump({"env": env_id, "policy": policy, "axis": axis, **result}, fh, indent=2)

@@ -57,6 +57,13 @@ def non_negative(name: str, value: Any, low: float = 0.0) -> float:
     return result
 
 
+def at_least(name: str, value: float | None, low: float) -> None:
+    """:class:`ConfigurationError` naming ``name`` unless ``value`` (when given) is >= ``low``;
+    NaN is refused too."""
+    if value is not None and not value >= low:
+        raise ConfigurationError(f"{name} must be >= {low:g}, got {value}")
+
+
 def one_of(name: str, value: T, choices: Sequence[Any]) -> T:
     """``value``; :class:`ConfigurationError` naming ``name`` and the choices unless it is one of them."""
     if value not in choices:

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import importlib
+import typing
+from collections.abc import Collection
+
 import gymnasium as gym
 
 from stewart_gym.validation import ConfigurationError
@@ -27,9 +31,39 @@ def register_envs() -> None:
             gym.register(id=env_id, entry_point=entry_point, max_episode_steps=max_steps)
 
 
-def canonical_env_id(name: str) -> str:
-    """Accept an env id with or without the ``stewart_gym/`` prefix; raise ``ValueError`` if unknown."""
-    env_id = name if name.startswith(f"{NAMESPACE}/") else f"{NAMESPACE}/{name}"
-    if env_id not in ENV_IDS:
-        raise ConfigurationError(f"unknown env {name!r}; known envs: {', '.join(ENV_IDS)}")
-    return env_id
+def canonical_env_id(name: str, known: Collection[str] = ENV_IDS) -> str:
+    """``name`` as registered with Gymnasium: a bare stewart_gym name gets its namespace.
+
+    Parameters
+    ----------
+    name : str
+        An env id, with or without the ``stewart_gym/`` prefix.
+    known : collection of str
+        The ids accepted: the package's envs (default), or ``gymnasium.registry`` for any
+        registered env (the baselines' registry, which drives test envs too).
+
+    Raises
+    ------
+    ConfigurationError
+        If neither ``name`` nor its namespaced form is in ``known``.
+    """
+    for env_id in (name, f"{NAMESPACE}/{name}"):
+        if env_id in known:
+            return env_id
+    raise ConfigurationError(f"unknown env {name!r}; known envs: {', '.join(ENV_IDS)}")
+
+
+def env_class(env_id: str) -> type[gym.Env]:
+    """The class registered as ``env_id`` (imported, not instantiated, where the entry point is a
+    ``"module:Class"`` string)."""
+    entry_point = gym.spec(env_id).entry_point
+    if isinstance(entry_point, str):
+        module, name = entry_point.split(":")
+        return typing.cast(type[gym.Env], getattr(importlib.import_module(module), name))
+    if isinstance(entry_point, type):
+        return entry_point
+    env = gym.make(env_id)  # a factory function: the class is what it builds
+    try:
+        return type(env.unwrapped)
+    finally:
+        env.close()

@@ -11,7 +11,6 @@ without building the env (the CLI calls it before ``gymnasium.make``, which itse
 from __future__ import annotations
 
 import functools
-import importlib
 import inspect
 import typing
 from collections.abc import Callable, Iterator
@@ -19,6 +18,7 @@ from typing import Any, TypeVar
 
 import gymnasium as gym
 
+from stewart_gym.envs import env_class
 from stewart_gym.validation import ConfigurationError, of_type
 
 F = TypeVar("F", bound=Callable[..., None])
@@ -50,14 +50,6 @@ def typed_keywords(init: F) -> F:
     return typing.cast(F, checked)
 
 
-def _env_class(env_id: str) -> type:
-    entry = gym.spec(env_id).entry_point
-    if isinstance(entry, str):
-        module, name = entry.split(":")
-        return typing.cast(type, getattr(importlib.import_module(module), name))
-    return typing.cast(type, entry)
-
-
 def _parameters(cls: type) -> Iterator[tuple[str, Any]]:
     """(name, type hint) of every constructor keyword, following ``**kwargs`` to the base class."""
     for klass in cls.__mro__:
@@ -75,13 +67,13 @@ def _parameters(cls: type) -> Iterator[tuple[str, Any]]:
 
 def env_keywords(env_id: str) -> dict[str, Any]:
     """The constructor keywords of ``env_id``'s class and their type hints."""
-    return dict(_parameters(_env_class(env_id)))
+    return dict(_parameters(env_class(env_id)))
 
 
 def keyword_defaults(env_id: str) -> dict[str, Any]:
     """The default of each constructor keyword of ``env_id``: its signatures' defaults, and the
     env's ``common_defaults`` for the keywords every env takes (``SimEnv.__init__``)."""
-    cls = _env_class(env_id)
+    cls = env_class(env_id)
     defaults: dict[str, Any] = {}
     for klass in reversed(cls.__mro__):  # a subclass's default wins
         init = klass.__dict__.get("__init__")
@@ -101,3 +93,12 @@ def check_env_keywords(env_id: str, kwargs: dict[str, Any]) -> None:
                 f"{env_id} takes no keyword {name!r}; its keywords: {', '.join(sorted(known))}"
             )
         of_type(name, value, known[name])
+
+
+def make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
+    """``gymnasium.make(env_id, **env_kwargs, **extra)`` once :func:`check_env_keywords` has
+    accepted the keywords' names and types (``extra`` wins over ``env_kwargs``); a module-level
+    function, so that a ``functools.partial`` of it pickles into a worker process."""
+    kwargs = {**env_kwargs, **extra}
+    check_env_keywords(env_id, kwargs)
+    return gym.make(env_id, **kwargs)

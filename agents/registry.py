@@ -1,0 +1,206 @@
+"""Every policy by name: the papers' baselines, the shipped agents and saved agents.
+
+A policy name is one of
+
+- a baseline (``"fl_lqr"``, :mod:`baselines`), built from the env it will drive;
+- a shipped agent of the env (``"residual_td3"``, a folder under ``agents/pretrained/<env>/``);
+- ``"sb3:PATH"``: an agent saved by ``stewart-gym train`` (a folder) or a bare SB3 ``.zip``.
+
+:func:`make_policy` builds any of them for an env and checks it against that env (a baseline's
+``supports``, an agent's env id and spaces); :func:`list_policies` names the ones an env offers.
+A policy may need env keywords (a baseline's action mode, the keywords an agent was evaluated
+with): :func:`policy_env_kwargs` gives them and :func:`make_policy_env` builds the env with them.
+Listing agents needs no SB3; only loading one does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import partial
+from typing import Any
+
+import gymnasium as gym
+
+import baselines
+from agents.loading import agent_env_kwargs, load_agent, pretrained_agents, read_metadata
+from stewart_gym.cells import EvaluationCell
+from stewart_gym.envs import canonical_env_id
+from stewart_gym.envs.keywords import make_env
+from stewart_gym.evaluation import Policy
+from stewart_gym.validation import ConfigurationError
+
+__all__ = [
+    "SAVED_PREFIX",
+    "check_policies",
+    "evaluation_cell",
+    "list_policies",
+    "make_policy",
+    "make_policy_env",
+    "policy_env_kwargs",
+    "policy_names",
+    "shipped_agents",
+]
+
+#: prefix of a policy name that is the path of a saved agent
+SAVED_PREFIX = "sb3:"
+
+
+def _env_id(env_id: str) -> str:
+    return canonical_env_id(env_id, known=gym.registry)
+
+
+def shipped_agents(env_id: str) -> list[str]:
+    """Names of the agents shipped for ``env_id`` (with or without the namespace)."""
+    return list(pretrained_agents(_env_id(env_id)))
+
+
+def _agent_path(name: str, env_id: str) -> str | None:
+    """The saved agent ``name`` stands for (``sb3:PATH`` or a shipped agent), None for a baseline."""
+    if name.startswith(SAVED_PREFIX):
+        return name[len(SAVED_PREFIX) :]
+    folder = pretrained_agents(env_id).get(name)
+    return None if folder is None else str(folder)
+
+
+def _describe_agent(env_id: str, name: str) -> str:
+    meta = read_metadata(pretrained_agents(env_id)[name])
+    prior = meta["interface"]["prior"]
+    kind = "pure RL about the holding effort" if prior == "hold" else f"residual on {prior}"
+    if meta.get("imitation"):
+        kind = f"pure network about the holding effort, cloned from {meta['imitation']['teacher']}"
+    steps = meta.get("training_timesteps", meta.get("timesteps_done"))
+    minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
+    return f"pretrained {meta['algorithm']} agent, {kind}, {steps} steps ({minutes:.0f} min, 1 core)"
+
+
+def list_policies(env_id: str) -> dict[str, str]:
+    """The policies ``env_id`` offers by name, each with a one-line description: the baselines
+    that drive it (in registry order), then its shipped agents (what ``stewart-gym list`` prints).
+
+    Examples
+    --------
+    >>> list(list_policies("StewartPosture-v0"))  # doctest: +SKIP
+    ['zero', 'joint_pid', 'fl_lqr', 'bc_ppo', 'ppo', 'residual_td3']
+    """
+    env_id = _env_id(env_id)
+    found = {name: baselines.describe(name) for name in baselines.baselines_for(env_id)}
+    found.update({name: _describe_agent(env_id, name) for name in pretrained_agents(env_id)})
+    return found
+
+
+def _unknown(name: str, env_id: str) -> ConfigurationError:
+    agents = ", ".join(shipped_agents(env_id)) or "none"
+    return ConfigurationError(
+        f"unknown policy {name!r} for {env_id}; baselines: {', '.join(baselines.baselines_for(env_id))}; "
+        f"agents: {agents}"
+    )
+
+
+def policy_names(env_id: str, text: str | None = None) -> list[str]:
+    """The policies a comma-separated list names (``--policies``), each checked to be a baseline
+    of ``env_id``, one of its shipped agents or ``sb3:PATH``; ``"all"``: every policy
+    :func:`list_policies` gives; None: the env's baselines.
+
+    Raises
+    ------
+    ConfigurationError
+        Naming the first unknown policy and what ``env_id`` offers.
+    """
+    env_id = _env_id(env_id)
+    available = baselines.baselines_for(env_id)
+    agents = shipped_agents(env_id)
+    if text == "all":
+        return [*available, *agents]
+    names = text.split(",") if text else list(available)
+    for name in names:
+        if not name.startswith(SAVED_PREFIX) and name not in available and name not in agents:
+            raise _unknown(name, env_id)
+    return names
+
+
+def policy_env_kwargs(name: str, env_id: str, env_kwargs: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The env keywords policy ``name`` needs on ``env_id`` (a baseline's action mode, the
+    keywords an agent was evaluated with), overridden by ``env_kwargs``."""
+    env_id = _env_id(env_id)
+    path = _agent_path(name, env_id)
+    needed = agent_env_kwargs(path) if path is not None else baselines.env_kwargs_for(name, env_id)
+    return {**needed, **(env_kwargs or {})}
+
+
+def make_policy_env(
+    name: str, env_id: str, env_kwargs: dict[str, Any] | None = None, **extra: Any
+) -> gym.Env:
+    """``env_id`` built for policy ``name``: its :func:`policy_env_kwargs` and ``extra``
+    (``scenario="noise"``), the keywords' names and types checked first."""
+    env_id = _env_id(env_id)
+    return make_env(env_id, policy_env_kwargs(name, env_id, env_kwargs), **extra)
+
+
+def make_policy(name: str, env: gym.Env) -> Policy:
+    """Policy ``name`` (a baseline, a shipped agent or ``sb3:PATH``) built for ``env``.
+
+    Parameters
+    ----------
+    name : str
+        See the module docstring; :func:`list_policies` gives an env's names.
+    env : gymnasium.Env
+        The env it will drive, built with the policy's keywords (:func:`make_policy_env`).
+
+    Returns
+    -------
+    Policy
+        An object with SB3's ``predict(obs, state, episode_start, deterministic)`` and ``reset()``.
+
+    Raises
+    ------
+    ConfigurationError
+        If ``name`` is unknown, a baseline cannot drive ``env``, or a saved agent does not fit it
+        (another env's agent, other observation or action spaces); see
+        :func:`agents.loading.load_agent` for the keyword warning.
+
+    Examples
+    --------
+    >>> env = make_policy_env("residual_td3", "StewartPosture-v0")  # doctest: +SKIP
+    >>> policy = make_policy("residual_td3", env)  # doctest: +SKIP
+    """
+    spec = env.unwrapped.spec
+    env_id = spec.id if spec is not None else ""
+    path = _agent_path(name, env_id) if spec is not None else None
+    if path is not None:
+        return load_agent(path, env, name=name)
+    if spec is not None and name not in baselines.all_baselines():
+        raise _unknown(name, env_id)
+    return baselines.make(name, env)
+
+
+def check_policies(env_id: str, names: Sequence[str], env_kwargs: dict[str, Any] | None = None) -> None:
+    """Build each policy once on a nominal ``env_id``: a bad agent path, an agent of another env
+    or a baseline that cannot drive the env fails now, before any episode runs."""
+    for name in names:
+        env = make_policy_env(name, env_id, env_kwargs, scenario="nominal")
+        try:
+            make_policy(name, env)
+        finally:
+            env.close()
+
+
+def evaluation_cell(
+    name: str,
+    env_id: str,
+    env_kwargs: dict[str, Any] | None,
+    scenario: str,
+    episodes: int,
+    seed: int,
+) -> EvaluationCell:
+    """Policy ``name`` on ``env_id`` in ``scenario`` for ``episodes`` episodes seeded ``seed,
+    seed + 1, ...``, as a picklable cell (:mod:`stewart_gym.cells`) a worker process can run."""
+    env_id = _env_id(env_id)
+    kwargs = policy_env_kwargs(name, env_id, env_kwargs)
+    return EvaluationCell(
+        partial(make_env, env_id, kwargs, scenario=scenario),
+        partial(make_policy, name),
+        name,
+        scenario,
+        episodes,
+        seed,
+    )

@@ -1,0 +1,52 @@
+"""``stewart-gym bench``: env steps per second and their ratio to bare physics stepping."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from stewart_gym.cli.options import add_env_arguments, env_kwargs, progress
+from stewart_gym.envs import canonical_env_id
+from stewart_gym.envs.keywords import make_env
+from stewart_gym.validation import at_least
+
+HELP = "env speed and its ratio to bare physics stepping"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The env, the steps per repeat and the repeats."""
+    add_env_arguments(parser)
+    parser.add_argument("--steps", type=int, default=1000)
+    parser.add_argument("--repeats", type=int, default=5)
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """Measure (:func:`stewart_gym.bench.measure_speed`) and print the figures."""
+    from stewart_gym.bench import measure_speed
+
+    env_id = canonical_env_id(args.env)
+    at_least("--steps", args.steps, 1)
+    at_least("--repeats", args.repeats, 1)
+    env = make_env(env_id, env_kwargs(env_id, args.env_kwarg))
+    base: Any = env.unwrapped
+    substeps = base.model.substeps
+    progress(
+        f"[bench] {env_id}: {args.repeats} x {args.steps} env steps and {args.steps * substeps} bare"
+        " physics steps each, interleaved in chunks, 1 core"
+    )
+    try:
+        result = measure_speed(env, steps=args.steps, repeats=args.repeats)
+    finally:
+        env.close()
+    print(f"env                      {env_id}")
+    print(f"env steps per second     {result.env_steps_per_s:.0f}")
+    print(f"real-time factor         {result.real_time_factor:.1f}x  (control dt {result.control_dt} s)")
+    print(
+        f"bare physics steps/s     {result.bare_physics_steps_per_s:.0f}  (physics dt {result.physics_dt} s)"
+    )
+    low, high = result.ratio_quartiles
+    print(
+        f"env / bare physics time  {result.ratio:.3f}  (median of {result.chunks} paired chunks;"
+        f" quartiles {low:.3f}-{high:.3f})"
+    )
+    return 0

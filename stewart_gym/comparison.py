@@ -1,0 +1,104 @@
+"""A comparison of policies x scenarios as a paper would quote it: the table, its CSV and the
+``reduction_vs_<reference>_db`` metric of envs that name a reference policy.
+
+:func:`comparison_table` is what ``stewart-gym compare`` prints; it reads from the env class
+which columns the table shows (``table_metrics``) and which policy the others are measured
+against (``reference_policy``, e.g. ``("passive", "rms_payload_acceleration_mps2")``).
+"""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from stewart_gym.envs import env_class
+from stewart_gym.evaluation import Evaluation, format_value
+
+__all__ = [
+    "TABLE_METRICS",
+    "add_reduction_vs_reference",
+    "comparison_table",
+    "format_table",
+    "write_csv",
+]
+
+#: the columns of a comparison table unless the env class names its own ``table_metrics``
+TABLE_METRICS = (
+    "rmse_position_mm",
+    "max_position_error_mm",
+    "rmse_orientation_deg",
+    "max_orientation_error_deg",
+    "rms_force_n",
+    "peak_force_n",
+    "rms_torque_nm",
+    "peak_torque_nm",
+    "failure_rate",
+    "return",
+)
+
+
+def format_table(rows: Sequence[Evaluation], columns: Sequence[str] = TABLE_METRICS) -> str:
+    """One line per evaluation: policy, scenario and each of ``columns`` that some row has, as
+    ``mean±std`` over episodes (the mean alone where the episodes agree), ``-`` where missing."""
+    present = [m for m in columns if any(m in r.summary() for r in rows)]
+    header = ["policy", "scenario", *present]
+    lines = [header]
+    for r in rows:
+        s = r.summary()
+        cells = [r.policy, r.scenario]
+        for m in present:
+            if m not in s:
+                cells.append("-")
+            elif len(r.episodes) > 1 and s[m]["std"] > 1e-9 * max(abs(s[m]["mean"]), 1e-12):
+                cells.append(f"{format_value(s[m]['mean'])}±{format_value(s[m]['std'])}")
+            else:
+                cells.append(format_value(s[m]["mean"]))
+        lines.append(cells)
+    widths = [max(len(str(line[k])) for line in lines) for k in range(len(header))]
+    return "\n".join("  ".join(str(c).rjust(w) for c, w in zip(line, widths, strict=True)) for line in lines)
+
+
+def add_reduction_vs_reference(rows: Sequence[Evaluation], reference: str, metric: str) -> None:
+    """Add ``reduction_vs_<reference>_db`` = 20 log10(reference / policy) of ``metric`` to each
+    episode of every row whose scenario has a ``reference`` row (same seeds, so episodes pair up)."""
+    name = f"reduction_vs_{reference}_db"
+    baseline = {r.scenario: r.episodes for r in rows if r.policy == reference}
+    for r in rows:
+        for k, episode in enumerate(r.episodes):
+            ref = baseline.get(r.scenario)
+            if ref is None or k >= len(ref) or metric not in episode or metric not in ref[k]:
+                continue
+            value, ref_value = episode[metric], ref[k][metric]
+            if value > 0.0 and ref_value > 0.0:
+                episode[name] = 20.0 * float(np.log10(ref_value / value))
+
+
+def comparison_table(env_id: str, rows: Sequence[Evaluation]) -> str:
+    """The table of ``rows`` (evaluations on ``env_id``) in the env's columns. Where the env
+    names a ``reference_policy``, its reduction metric is first added to the rows' episodes, so
+    that the JSON rows written afterwards carry it too."""
+    cls = env_class(env_id)
+    reference: tuple[str, str] | None = getattr(cls, "reference_policy", None)
+    if reference is not None:
+        add_reduction_vs_reference(rows, *reference)
+    return format_table(rows, getattr(cls, "table_metrics", TABLE_METRICS))
+
+
+def write_csv(rows: Sequence[dict[str, Any]], path: str) -> None:
+    """The JSON rows of a comparison (:meth:`Evaluation.row`) as CSV: policy, scenario, episodes,
+    then ``<metric>.mean/std/worst`` for every metric of any row (empty where a row lacks it)."""
+    metrics = sorted({k for r in rows for k, v in r.items() if isinstance(v, dict)})
+    fields = ["policy", "scenario", "episodes"]
+    fields += [f"{m}.{stat}" for m in metrics for stat in ("mean", "std", "worst")]
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        for r in rows:
+            flat = {k: r[k] for k in ("policy", "scenario", "episodes")}
+            for m in metrics:
+                for stat in ("mean", "std", "worst"):
+                    flat[f"{m}.{stat}"] = r[m][stat] if m in r else ""
+            writer.writerow(flat)

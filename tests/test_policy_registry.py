@@ -1,0 +1,119 @@
+"""Every policy by name from Python (:mod:`agents.registry`): the same names, checks and
+descriptions as the CLI, and the baselines without the rl extra."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import gymnasium as gym
+import pytest
+
+import agents
+import baselines
+from agents.loading import pretrained_agents
+from agents.registry import check_policies, policy_env_kwargs, policy_names
+from stewart_gym.cli import main
+from stewart_gym.validation import ConfigurationError
+
+POSTURE = "stewart_gym/StewartPosture-v0"
+
+
+def test_list_policies_is_what_the_cli_lists(capsys) -> None:
+    policies = agents.list_policies("StewartPosture-v0")
+    assert list(policies)[:3] == baselines.baselines_for(POSTURE)
+    assert list(policies)[3:] == list(pretrained_agents(POSTURE))
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    for name, description in policies.items():
+        assert any(line.split() == [name, *description.split()] for line in out.splitlines()), name
+
+
+def test_make_policy_builds_a_baseline_and_refuses_an_unknown_name() -> None:
+    env = agents.make_policy_env("fl_lqr", POSTURE)
+    try:
+        assert isinstance(agents.make_policy("fl_lqr", env), baselines.BaselinePolicy)
+        with pytest.raises(ConfigurationError, match="unknown policy 'nope'.*baselines: zero.*agents: "):
+            agents.make_policy("nope", env)
+        with pytest.raises(ConfigurationError, match="does not drive"):
+            agents.make_policy("iff", env)  # a baseline of another env
+    finally:
+        env.close()
+
+
+def test_a_baselines_env_keywords_come_with_it() -> None:
+    assert policy_env_kwargs("servo_ik", "StewartServo-v0") == {"action_mode": "angle"}
+    assert policy_env_kwargs("servo_ik", "StewartServo-v0", {"action_mode": "torque"}) == {
+        "action_mode": "torque"
+    }  # the caller's keywords win
+    env = agents.make_policy_env("servo_ik", "StewartServo-v0", scenario="noise")
+    try:
+        assert env.unwrapped.action_mode == "angle" and env.unwrapped.scenario.name == "noise"
+    finally:
+        env.close()
+
+
+def test_policy_names_resolve_all_and_refuse_unknown_ones() -> None:
+    assert policy_names(POSTURE) == baselines.baselines_for(POSTURE)
+    assert policy_names(POSTURE, "all") == list(agents.list_policies(POSTURE))
+    assert policy_names(POSTURE, "zero,sb3:/some/where") == ["zero", "sb3:/some/where"]
+    with pytest.raises(
+        ConfigurationError, match="unknown policy 'passive' for stewart_gym/StewartPosture-v0"
+    ):
+        policy_names(POSTURE, "zero,passive")
+    with pytest.raises(ConfigurationError, match="unknown env"):
+        policy_names("NoSuchEnv-v0")
+
+
+def test_a_shipped_agent_by_name_and_by_path() -> None:
+    pytest.importorskip("stable_baselines3")
+    from agents.policy import AgentPolicy
+
+    env = agents.make_policy_env("residual_td3", POSTURE)
+    try:
+        policy = agents.make_policy("residual_td3", env)
+        assert isinstance(policy, AgentPolicy) and policy.name == "residual_td3"
+        path = f"sb3:{pretrained_agents(POSTURE)['residual_td3']}"
+        assert isinstance(agents.make_policy(path, env), AgentPolicy)
+    finally:
+        env.close()
+    env = gym.make("stewart_gym/StewartServo-v0")
+    try:
+        with pytest.raises(ConfigurationError, match="trained on StewartPosture-v0"):
+            agents.make_policy(path, env)
+        with pytest.raises(ConfigurationError, match="unknown policy 'ppo'"):
+            agents.make_policy("ppo", env)  # a shipped agent of another env
+    finally:
+        env.close()
+    with pytest.raises(ConfigurationError, match="no saved agent"):
+        check_policies(POSTURE, ["zero", "sb3:/no/such/agent"])
+
+
+#: imports torch and stable-baselines3 fail, as when the rl extra is not installed
+_WITHOUT_RL = """
+import sys
+class _Absent:
+    def find_spec(self, name, path=None, target=None):
+        if name.split('.')[0] in ('torch', 'stable_baselines3'):
+            raise ImportError(f'no module named {name!r} (the rl extra is absent)')
+        return None
+sys.meta_path.insert(0, _Absent())
+"""
+
+
+def test_the_cli_and_the_registry_work_without_the_rl_extra() -> None:
+    script = _WITHOUT_RL + (
+        "import agents\n"
+        "assert 'zero' in agents.list_policies('StewartPosture-v0')\n"
+        "from stewart_gym.cli import main\n"
+        "code = main(['compare', 'StewartPosture-v0', '--policies', 'zero', '--scenarios', 'nominal',"
+        " '--episodes', '1', '--env-kwarg', 'max_episode_steps=5'])\n"
+        "assert code == 0, code\n"
+        "assert main(['list']) == 0\n"
+        "assert main(['run', 'StewartPosture-v0', '--policy', 'residual_td3']) == 2\n"
+        "assert not any(m.split('.')[0] in ('torch', 'stable_baselines3') for m in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "zero" in done.stdout and "stewart_gym/StewartPosture-v0" in done.stdout
+    assert "loading agents needs stable-baselines3" in done.stderr
