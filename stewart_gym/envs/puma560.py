@@ -83,14 +83,30 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
     ``max_episode_steps`` (500 steps, 5 s).
 
     ## Arguments
-    ``reference`` ("regulation"; or "quintic", "sine", "random"), ``scenario`` ("nominal",
-    "disturbance": joint torque step 1.5-2.5 s of (4, 8, 4, 0.3, 0.3, 0.3) N m and a 20 ms knock of
-    (30, 50, 25, 3, 3, 3) N m at 3 s; "uncertainty": true link 2-6 masses and inertias off by
-    (+, -, +, -, +) ``mass_error`` and a ``payload_mass`` kg point payload 0.05 m out on the
-    flange; "noise"), ``observation`` ("state", "positions"), ``control_dt`` (0.01 s),
-    ``physics_dt`` (0.001 s, must divide control_dt), ``mass_error`` (0.10), ``payload_mass``
-    (1.0 kg), ``position_noise`` (1e-3 rad), ``velocity_noise`` (None: √2·position_noise/control_dt),
-    ``max_joint_velocity`` (10 rad/s), ``max_joint_error`` (1 rad), ``render_mode``.
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``reference`` | str or JointReference | "regulation" | regulation, quintic, sine or random |
+    | ``payload_mass`` | float | 1.0 | ``uncertainty``: point payload 0.05 m out on the flange, kg |
+    | ``position_noise`` | float | 0.001 | ``noise``: joint angle sigma, rad |
+    | ``velocity_noise`` | float or None | None | ``noise``: joint rate sigma, rad/s (None: see below) |
+    | ``max_joint_velocity`` | float | 10.0 | joint rate that ends the episode, rad/s |
+    | ``max_joint_error`` | float | 1.0 | joint tracking error that ends the episode, rad |
+    | ``observation`` | str | "state" | "state" or "positions" |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" (below) |
+    | ``control_dt`` | float | 0.01 | control step, s |
+    | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.1 | ``uncertainty``: fraction the link 2-6 masses and inertias are off |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness (below) |
+    | ``noise_scale`` | float or None | None | robustness (below) |
+    | ``disturbance_scale`` | float or None | None | robustness (below) |
+    | ``actuator_lag`` | float | 0.0 | robustness (below), s |
+    | ``control_delay`` | int | 0 | robustness (below), control steps |
+
+    Scenarios: "disturbance" is a joint torque step 1.5-2.5 s of (4, 8, 4, 0.3, 0.3, 0.3) N m and a
+    20 ms knock of (30, 50, 25, 3, 3, 3) N m at 3 s; "uncertainty" makes the true link 2-6 masses and
+    inertias off by (+, -, +, -, +) ``mass_error`` and adds the ``payload_mass`` point payload.
+    ``velocity_noise`` None means √2·position_noise/control_dt.
 
     ## Robustness keywords
     Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default

@@ -90,16 +90,33 @@ class StewartPostureEnv(PoseTrackingEnv, EzPickle):
     the registered ``max_episode_steps`` (1000 steps, 10 s).
 
     ## Arguments
-    ``reference`` ("circle"; one of step, sine, circle, rotation, random), ``scenario``
-    ("nominal", "disturbance", "uncertainty", "noise"), ``observation`` ("pose" or
-    "leg_lengths"), ``control_dt`` (0.01 s), ``physics_dt`` (0.001 s, must divide control_dt),
-    ``platform_mass`` (150 kg), ``platform_inertia`` ((13, 13, 11) kg m²), ``force_limit``
-    (4000 N), ``actuator_time_constant`` (0 s), ``stroke`` ((0.8, 1.3) m), ``solver_iterations``
-    (50), ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10: the ``uncertainty`` payload is this
-    fraction heavier, with inertia scaled alike), ``leg_length_noise`` (1e-4 m),
-    ``leg_rate_noise`` (2e-3 m/s), ``render_mode`` (None, "rgb_array", "human"),
-    ``reference_kwargs`` (None: keywords of the default reference, e.g. ``{"radius": 0.05}`` for
-    the circle; see :mod:`stewart_gym.tasks.references`).
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``reference`` | str or PoseReference | "circle" | step, sine, circle, rotation or random; or an object |
+    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
+    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    | ``force_limit`` | float | 4000.0 | leg force at action ±1, N |
+    | ``actuator_time_constant`` | float | 0.0 | the legs' first-order force lag, s (0: none) |
+    | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg, m |
+    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
+    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
+    | ``leg_length_noise`` | float | 0.0001 | ``noise`` scenario: leg length sigma, m |
+    | ``leg_rate_noise`` | float | 0.002 | ``noise`` scenario: leg rate sigma, m/s |
+    | ``reference_kwargs`` | dict[str, Any] or None | None | keywords of the named reference |
+    | ``observation`` | str | "pose" | "pose" or "leg_lengths" (output feedback) |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    | ``control_dt`` | float | 0.01 | control step, s |
+    | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.1 | ``uncertainty``: payload this fraction heavier, inertia alike |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
+    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
+    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
+    | ``actuator_lag`` | float | 0.0 | robustness: command lag, s (sets ``actuator_time_constant``) |
+    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+
+    ``reference_kwargs`` (None: the reference's own defaults) are keywords of the named reference,
+    e.g. ``{"radius": 0.05}`` for the circle; see :mod:`stewart_gym.tasks.references`.
 
     ## Robustness keywords
     Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym

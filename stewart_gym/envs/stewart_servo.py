@@ -95,18 +95,37 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
     Truncated at 1000 steps (10 s).
 
     ## Arguments
-    ``reference`` ("circle"; or regulation, step, sine, rotation, random), ``scenario``,
-    ``observation`` ("pose"; or "servo_angles": joint-space sensors only, 31 values = servo angles
-    0-5, servo rates 6-11, then the reference block, named like StewartPosture-v0's output-feedback
-    mode), ``action_mode`` ("torque" or "angle"),
-    ``control_dt`` (0.01 s, seed 000's T), ``physics_dt`` (0.001 s, divides control_dt),
-    ``platform_mass`` (1.26 kg), ``platform_inertia`` (1e-4 (1.705, 1.705, 3.408) kg m²),
-    ``stall_torque`` (1.079 N m), ``no_load_speed`` (7.48 rad/s), ``servo_armature`` (2e-4 kg m²),
-    ``solver_iterations`` (50), ``gap_tolerance`` (0.5 mm), ``mass_error`` (0.2: the ``uncertainty``
-    payload is 20 % heavier, inertia alike), ``render_mode``; the ``noise`` scenario's standard
-    deviations ``position_noise`` (2e-4 m), ``orientation_noise`` (0.2° as a rotation vector),
-    ``velocity_noise`` (5e-3 m/s), ``angular_velocity_noise`` (0.02 rad/s), ``servo_angle_noise``
-    (0.2°) and ``servo_rate_noise`` (0.05 rad/s).
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``reference`` | str or PoseReference | "circle" | regulation, step, sine, circle, rotation or random |
+    | ``action_mode`` | str | "torque" | "torque" or "angle" (servo angle targets) |
+    | ``platform_mass`` | float | 1.26 | moving platform, kg |
+    | ``platform_inertia`` | tuple[float, float, float] | (0.0001705, 0.0001705, 0.0003408) | kg m² |
+    | ``stall_torque`` | float | 1.079 | servo stall torque, N m |
+    | ``no_load_speed`` | float | 7.48 | servo no-load speed, rad/s |
+    | ``servo_armature`` | float | 0.0002 | servo rotor inertia at the horn, kg m² |
+    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
+    | ``gap_tolerance`` | float | 0.0005 | loop-closure gap that ends the episode, m |
+    | ``position_noise`` | float | 0.0002 | ``noise``: platform position sigma, m |
+    | ``orientation_noise`` | float | 0.003491 | ``noise``: orientation sigma (0.2°, rotation vector), rad |
+    | ``velocity_noise`` | float | 0.005 | ``noise``: platform velocity sigma, m/s |
+    | ``angular_velocity_noise`` | float | 0.02 | ``noise``: angular velocity sigma, rad/s |
+    | ``servo_angle_noise`` | float | 0.003491 | ``noise``: servo angle sigma (0.2°), rad |
+    | ``servo_rate_noise`` | float | 0.05 | ``noise``: servo rate sigma, rad/s |
+    | ``observation`` | str | "pose" | "pose" or "servo_angles" (below) |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    | ``control_dt`` | float | 0.01 | control step (seed 000's T), s |
+    | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.2 | ``uncertainty``: payload this fraction heavier, inertia alike |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
+    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
+    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
+    | ``actuator_lag`` | float | 0.0 | robustness: first-order lag on the command, s |
+    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+
+    ``observation="servo_angles"``: joint-space sensors only, 31 values = servo angles 0-5, servo
+    rates 6-11, then the reference block, named like StewartPosture-v0's output-feedback mode.
 
     ## Robustness keywords
     Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym

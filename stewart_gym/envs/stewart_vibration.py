@@ -75,17 +75,36 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
     5 cm from home (``"divergence"``). Truncated after 500 steps (0.5 s).
 
     ## Arguments
-    ``excitation`` ("random": band-limited random, ``excitation_level`` m/s² RMS, 5-200 Hz; "sweep":
-    25 milli-g log sweep 5-200 Hz in 0.5 s; "stepped_sine"; "sine" (``excitation_level``
-    amplitude at ``sine_frequency``); "ramp": 20 g quasi-static ramp; "none"), ``axis`` ("xyz"),
-    ``excitation_level`` (0.5 m/s²), ``sine_frequency`` (20 Hz), ``scenario``, ``observation``,
-    ``control_dt`` (0.001 s), ``physics_dt`` (0.00025 s, must divide control_dt), ``force_limit``
-    (500 N), ``damping_ratio`` (0.02), ``leg_stroke`` (0.025 m), ``mass_error`` (0.2: the
-    ``uncertainty`` payload is 20 % heavier, inertia alike), ``force_noise`` (0.5 N),
-    ``acceleration_noise`` (0.05 m/s²), ``gyro_noise`` (0.002 rad/s), ``solver_iterations`` (30),
-    ``render_mode``. Any other keyword raises ``TypeError``. Scenarios: ``disturbance`` adds force
-    pulses on the payload (:func:`~stewart_gym.envs.isolator_scenario.payload_pulses`), ``noise`` adds
-    Gaussian sensor noise.
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``excitation`` | str | "random" | random, sweep, stepped_sine, sine, ramp or none (below) |
+    | ``axis`` | str | "xyz" | excited axes |
+    | ``excitation_level`` | float | 0.5 | "random": RMS, "sine": amplitude, m/s² |
+    | ``sine_frequency`` | float | 20.0 | "sine": frequency, Hz |
+    | ``force_limit`` | float | 500.0 | leg force at action ±1, N |
+    | ``damping_ratio`` | float | 0.02 | the legs' passive damping ratio |
+    | ``leg_stroke`` | float | 0.025 | leg deflection that ends the episode, m |
+    | ``force_noise`` | float | 0.5 | ``noise``: force sensor sigma, N |
+    | ``acceleration_noise`` | float | 0.05 | ``noise``: accelerometer sigma, m/s² |
+    | ``gyro_noise`` | float | 0.002 | ``noise``: gyro sigma, rad/s |
+    | ``solver_iterations`` | int | 30 | PyBullet constraint solver iterations |
+    | ``observation`` | str | "forces" | observation mode (see Observation Space) |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" (below) |
+    | ``control_dt`` | float | 0.001 | control step, s |
+    | ``physics_dt`` | float | 0.00025 | physics step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.2 | ``uncertainty``: payload this fraction heavier, inertia alike |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness (below) |
+    | ``noise_scale`` | float or None | None | robustness (below) |
+    | ``disturbance_scale`` | float or None | None | robustness (below) |
+    | ``actuator_lag`` | float | 0.0 | robustness (below), s |
+    | ``control_delay`` | int | 0 | robustness (below), control steps |
+
+    Excitations: "random" is band-limited random, ``excitation_level`` m/s² RMS, 5-200 Hz; "sweep" a
+    25 milli-g log sweep 5-200 Hz in 0.5 s; "sine" ``excitation_level`` amplitude at
+    ``sine_frequency``; "ramp" a 20 g quasi-static ramp. Any other keyword raises ``TypeError``.
+    Scenarios: ``disturbance`` adds force pulses on the payload
+    (:func:`~stewart_gym.envs.isolator_scenario.payload_pulses`), ``noise`` adds Gaussian sensor noise.
 
     ## Robustness keywords
     Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default
