@@ -25,8 +25,8 @@ from typing import Any
 from agents import list_policies, make_policy, make_policy_env
 from agents.loading import pretrained_agents, read_metadata
 from stewart_gym.envs import ENV_IDS
-from stewart_gym.envs.scenarios import SCENARIOS
 from stewart_gym.evaluation import Evaluation, evaluate, format_value
+from stewart_gym.scenarios import SCENARIOS
 
 #: env -> (main metric, its label); lower is better for all of them
 MAIN_METRIC = {

@@ -126,7 +126,7 @@ def test_residual_with_zero_correction_reproduces_its_baseline(tmp_path, env_id:
 
 
 def test_domain_randomised_training_steps_one_env_per_scenario(tmp_path) -> None:
-    from stewart_gym.envs.scenarios import SCENARIOS
+    from stewart_gym.scenarios import SCENARIOS
 
     result = _train(tmp_path, "stewart_gym/StewartVibration-v0", "SAC", scenarios=SCENARIOS)
     meta = json.loads((tmp_path / "metadata.json").read_text())

@@ -8,7 +8,6 @@ lack it. Episodes are short: the whole file runs in well under a minute on two c
 
 from __future__ import annotations
 
-import importlib
 import inspect
 import math
 import os
@@ -27,10 +26,11 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gymnasium_check_env
 from gymnasium.utils.passive_env_checker import env_render_passive_checker
 
+from stewart_gym.envs import env_class
 from stewart_gym.envs.keywords import env_keywords, keyword_defaults
-from stewart_gym.envs.scenarios import SCENARIOS
 from stewart_gym.models.nominal import STANDARD_GRAVITY, NominalModel
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.validation import ConfigurationError
 
 MakeEnv = Callable[..., gym.Env]
@@ -46,15 +46,10 @@ ALLOWED_CHECKER_WARNINGS: tuple[tuple[type[Warning], str], ...] = ()
 VARIANT_IDS = ["default", "noise", "random_task", "noise_random_task"]
 
 
-def _env_class(env_id: str) -> type:
-    module, cls = str(gym.spec(env_id).entry_point).split(":")
-    return getattr(importlib.import_module(module), cls)
-
-
 def _constructor_parameters(env_id: str) -> set[str]:
     """The constructor's keywords, following ``**kwargs`` that pass through to a base class."""
     names: set[str] = set()
-    for cls in _env_class(env_id).__mro__:
+    for cls in env_class(env_id).__mro__:
         parameters = inspect.signature(cls.__init__).parameters
         names |= {n for n, p in parameters.items() if p.kind is not inspect.Parameter.VAR_KEYWORD}
         if not any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters.values()):
@@ -65,11 +60,11 @@ def _constructor_parameters(env_id: str) -> set[str]:
 def _task_keyword(env_id: str) -> str:
     """The keyword (constructor and reset option) that picks an env's task: the one its
     ``randomized_task_kwargs`` sets, else ``reference``."""
-    return next(iter(getattr(_env_class(env_id), "randomized_task_kwargs", {})), "reference")
+    return next(iter(getattr(env_class(env_id), "randomized_task_kwargs", {})), "reference")
 
 
 def _variant(env_id: str, name: str) -> dict[str, Any]:
-    task = dict(getattr(_env_class(env_id), "randomized_task_kwargs", {}))
+    task = dict(getattr(env_class(env_id), "randomized_task_kwargs", {}))
     if name == "random_task" and not task:
         pytest.skip("env declares no randomized task")
     return {
@@ -478,7 +473,7 @@ def test_every_keyword_refuses_values_of_the_wrong_type(env_id: str) -> None:
     on a non-string ``render_mode`` before the env sees it)."""
     hints = env_keywords(env_id)
     assert set(hints) == _constructor_parameters(env_id) - {"self"}
-    cls = _env_class(env_id)
+    cls = env_class(env_id)
     tried = 0
     for name, hint in hints.items():
         for value in _wrong_type_values(hint):

@@ -17,6 +17,8 @@ FORBIDDEN = {
     "stewart_gym": ("stewart_gym.cli", "baselines", "agents"),
     "baselines": ("stewart_gym.cli", "agents"),
     "agents": ("stewart_gym.cli",),
+    "stewart_gym.scenarios": ("stewart_gym.envs", "stewart_gym.tasks", "stewart_gym.sim"),
+    "stewart_gym.tasks": ("stewart_gym.envs",),
 }
 
 #: scripts that sit above the CLI (they run its commands), so no module may import them

@@ -12,8 +12,8 @@ import pytest
 
 import baselines
 from stewart_gym.envs import ENV_IDS
-from stewart_gym.envs.scenarios import SCENARIOS
 from stewart_gym.evaluation import Trajectory, run_episode, tracking_metrics
+from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.tasks.rewards import two_kernel
 
 #: a baseline per env that survives every scenario (the env's paper controller)

@@ -10,13 +10,13 @@ from gymnasium.utils import EzPickle
 from stewart_gym.envs.checks import one_of, positive
 from stewart_gym.envs.joint_env import JointTrackingEnv
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.puma_scenario import (
+from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
+from stewart_gym.scenarios.puma import (
     DISTURBANCE_EVENTS,
     disturbance_torques,
     puma_scenario,
     scenario_keywords,
 )
-from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
 from stewart_gym.sim.puma_sim import Puma560Sim
 from stewart_gym.tasks.joint_layouts import JOINT_BOUNDS, JOINT_LAYOUTS
 from stewart_gym.tasks.joint_references import JointReference

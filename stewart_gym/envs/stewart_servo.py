@@ -17,6 +17,7 @@ from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
+from stewart_gym.scenarios.servo import SERVO_NOISE_BLOCKS, servo_disturbance
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
 from stewart_gym.tasks.pose_tracking import REGULATION
@@ -25,10 +26,8 @@ from stewart_gym.tasks.servo_workspace import (
     MAX_INITIAL_RATE,
     MAX_INITIAL_SPEED,
     REGULATION_INITIAL_RPY,
-    SERVO_NOISE_BLOCKS,
     SERVO_REFERENCE_KWARGS,
     SERVO_REFERENCE_NAMES,
-    servo_disturbance,
 )
 from stewart_gym.validation import ConfigurationError, one_of
 

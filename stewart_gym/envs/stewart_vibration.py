@@ -11,10 +11,10 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.checks import check_solver_iterations, positive, vector_option
 from stewart_gym.envs.isolation_env import IsolationEnv
-from stewart_gym.envs.isolator_scenario import isolator_scenario, sensor_noise
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import rpy_to_matrix, tilted_rpy
+from stewart_gym.scenarios.isolator import isolator_scenario, sensor_noise
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
 from stewart_gym.tasks.rewards import ALIVE_BONUS
@@ -104,7 +104,7 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
     25 milli-g log sweep 5-200 Hz in 0.5 s; "sine" ``excitation_level`` amplitude at
     ``sine_frequency``; "ramp" a 20 g quasi-static ramp. Any other keyword raises ``TypeError``.
     Scenarios: ``disturbance`` adds force pulses on the payload
-    (:func:`~stewart_gym.envs.isolator_scenario.payload_pulses`), ``noise`` adds Gaussian sensor noise.
+    (:func:`~stewart_gym.scenarios.isolator.payload_pulses`), ``noise`` adds Gaussian sensor noise.
 
     ## Robustness keywords
     Swept by ``stewart-gym robustness`` (:mod:`stewart_gym.envs.perturbations`); every default

@@ -10,7 +10,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from stewart_gym.scenarios import WrenchEvent, WrenchSchedule
 from stewart_gym.tasks.pose_tracking import REGULATION
 from stewart_gym.tasks.references import REFERENCE_NAMES
 
@@ -31,33 +30,3 @@ REGULATION_INITIAL_RPY = (math.radians(5.0), math.radians(-5.0), math.radians(5.
 
 #: The largest initial speed (m/s) and angular rate (rad/s) a reset may ask for.
 MAX_INITIAL_SPEED, MAX_INITIAL_RATE = 2.0, 50.0
-
-
-#: the blocks the ``noise`` scenario perturbs and their sizes, in the order it draws them (the
-#: order fixes a seed's noise sequence)
-SERVO_NOISE_BLOCKS: tuple[tuple[str, int], ...] = (
-    ("position", 3),
-    ("orientation", 3),
-    ("velocity", 3),
-    ("angular_velocity", 3),
-    ("servo_angles", 6),
-    ("servo_rates", 6),
-)
-
-
-def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
-    """The ``disturbance`` scenario sized for a desk platform of weight ``W`` and radius ``r``.
-
-    - a step load from 2 s to 5 s: force (0.05 W, -0.025 W, -0.04 W) and torque (0, 0.003 W r, 0)
-      (a 50 g weight set 12 mm off centre, and a light sideways push);
-    - a lateral knock at 6 s: 0.5 W for 20 ms (0.12 N s);
-    - a yaw torque impulse at 8 s: 0.007 W r for 50 ms.
-    """
-    w, wr = weight, weight * radius
-    return WrenchSchedule(
-        (
-            WrenchEvent(2.0, 3.0, (0.05 * w, -0.025 * w, -0.04 * w), (0.0, 0.003 * wr, 0.0)),
-            WrenchEvent(6.0, 0.02, (0.0, 0.5 * w, 0.0), (0.0, 0.0, 0.0)),
-            WrenchEvent(8.0, 0.05, (0.0, 0.0, 0.0), (0.0, 0.0, 0.007 * wr)),
-        )
-    )

@@ -4,18 +4,38 @@ from the env's keywords (see the env's docstring for the figures)."""
 from __future__ import annotations
 
 import math
+from typing import Any, Protocol
 
 import numpy as np
 
-from stewart_gym.envs.base import CommonKeywords
-from stewart_gym.scenarios import (
-    JointTorqueDisturbance,
-    LinkMassError,
-    Scenario,
-    SensorNoise,
-    select_scenario,
-)
+from stewart_gym.scenarios.disturbances import JointTorqueDisturbance
+from stewart_gym.scenarios.noise import SensorNoise
+from stewart_gym.scenarios.selection import Scenario, select_scenario
+from stewart_gym.scenarios.truth import LinkMassError
 from stewart_gym.validation import non_negative
+
+
+class Levels(Protocol):
+    """The robustness keywords a scenario reads (``stewart_gym.envs.perturbations.Perturbations``)."""
+
+    @property
+    def mass_scale(self) -> float: ...
+
+    def scenario_levels(self) -> dict[str, Any]: ...
+
+
+class ScenarioKeywords(Protocol):
+    """The keywords of every env a scenario reads (``stewart_gym.envs.base.CommonKeywords``)."""
+
+    @property
+    def scenario(self) -> str: ...
+
+    @property
+    def mass_error(self) -> float: ...
+
+    @property
+    def perturbations(self) -> Levels: ...
+
 
 #: The ``disturbance`` scenario: joint torques (N m) as (start s, duration s, torques).
 DISTURBANCE_EVENTS: tuple[tuple[float, float, tuple[float, ...]], ...] = (
@@ -56,7 +76,7 @@ def scenario_keywords(
 
 
 def puma_scenario(
-    common: CommonKeywords, payload_mass: float, position_noise: float, velocity_noise: float
+    common: ScenarioKeywords, payload_mass: float, position_noise: float, velocity_noise: float
 ) -> tuple[Scenario, str | None]:
     """The scenario the env's keywords ``common`` name and the URDF text of its simulated arm
     (None: the nominal arm)."""

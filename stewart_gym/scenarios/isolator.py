@@ -5,15 +5,10 @@ from __future__ import annotations
 from typing import Any
 
 from stewart_gym.models.isolator import IsolatorModel
-from stewart_gym.scenarios import (
-    MassScale,
-    Scenario,
-    SensorNoise,
-    WrenchDisturbance,
-    WrenchEvent,
-    WrenchSchedule,
-    select_scenario,
-)
+from stewart_gym.scenarios.disturbances import WrenchDisturbance, WrenchEvent, WrenchSchedule
+from stewart_gym.scenarios.noise import SensorNoise
+from stewart_gym.scenarios.selection import Scenario, select_scenario
+from stewart_gym.scenarios.truth import MassScale
 from stewart_gym.validation import non_negative
 
 
