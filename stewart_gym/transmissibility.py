@@ -18,7 +18,7 @@ import numpy as np
 
 from stewart_gym.models.nominal import STANDARD_GRAVITY
 from stewart_gym.tasks.excitation import make_excitation
-from stewart_gym.validation import ConfigurationError, non_negative
+from stewart_gym.validation import ConfigurationError, finite, non_negative
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 
@@ -58,6 +58,21 @@ def _record(
             base_acc.append(info["base_acceleration"][k])
             times.append(info["time"] - 0.5 * base.dt)
     return np.asarray(payload), np.asarray(base_acc), np.asarray(times)
+
+
+def frequency_grid(
+    fmin: float, fmax: float, points: int, names: tuple[str, str, str] = ("fmin", "fmax", "points")
+) -> np.ndarray:
+    """``points`` log-spaced frequencies from ``fmin`` to ``fmax``, Hz; :class:`ConfigurationError`
+    naming the argument (``names``: the CLI passes its options) unless both are finite with
+    ``0 < fmin < fmax`` and ``points >= 2``."""
+    finite(names[0], fmin)
+    finite(names[1], fmax)
+    if not (0 < fmin < fmax):
+        raise ConfigurationError(f"need 0 < {names[0]} < {names[1]}, got {fmin}, {fmax}")
+    if points < 2:
+        raise ConfigurationError(f"{names[2]} must be >= 2, got {points}")
+    return np.geomspace(fmin, fmax, points)
 
 
 def measure_transmissibility(

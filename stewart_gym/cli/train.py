@@ -55,8 +55,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def cmd_train(args: argparse.Namespace) -> int:
     """Check every argument (the checks of :mod:`agents.train`), then train and save."""
-    import baselines
     from agents.hyperparameters import load_hyperparameters
+    from agents.registry import make_policy_env
     from agents.train import (
         check_action_scale,
         check_algorithm,
@@ -95,8 +95,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     check_action_scale(args.residual_scale, "--residual-scale")
     check_out_folder("--out", args.out)
     prior = args.residual or "hold"
-    prior_kwargs = baselines.env_kwargs_for(prior, env_id) if args.residual else {}
-    make_env(env_id, {**prior_kwargs, **kwargs}).close()  # bad keywords fail before training starts
+    # bad keywords (with the prior's own, e.g. an action mode) fail before training starts
+    (make_policy_env(args.residual, env_id, kwargs) if args.residual else make_env(env_id, kwargs)).close()
     if args.seeds is None and (args.workers != 1 or args.ray is not None):
         raise UsageError("--workers and --ray fan out over --seeds; give --seeds S1,S2,...")
     run = partial(

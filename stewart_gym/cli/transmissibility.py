@@ -15,8 +15,14 @@ from stewart_gym.cli.options import add_env_arguments, env_kwargs, progress
 from stewart_gym.envs import canonical_env_id
 from stewart_gym.envs.keywords import make_env
 from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
-from stewart_gym.transmissibility import measure_transmissibility, model_feedback, plot_bode, write_json
-from stewart_gym.validation import ConfigurationError, finite, non_negative
+from stewart_gym.transmissibility import (
+    frequency_grid,
+    measure_transmissibility,
+    model_feedback,
+    plot_bode,
+    write_json,
+)
+from stewart_gym.validation import ConfigurationError, non_negative
 
 HELP = "stepped-sine |T(f)| and phase from simulation"
 
@@ -34,16 +40,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plot", metavar="FILE", help="Bode plot with the linear model's curve")
 
 
-def _check_grid(args: argparse.Namespace) -> None:
-    """The frequency options: finite, ``0 < --fmin < --fmax``, at least two points."""
-    finite("--fmin", args.fmin)
-    finite("--fmax", args.fmax)
-    if not (0 < args.fmin < args.fmax):
-        raise ConfigurationError(f"need 0 < --fmin < --fmax, got {args.fmin}, {args.fmax}")
-    if args.points < 2:
-        raise ConfigurationError(f"--points must be >= 2, got {args.points}")
-
-
 def cmd_transmissibility(args: argparse.Namespace) -> int:
     """Measure, print a table, write JSON and a Bode plot; every argument is checked before the
     first frequency runs."""
@@ -51,10 +47,9 @@ def cmd_transmissibility(args: argparse.Namespace) -> int:
     kwargs = env_kwargs(env_id, args.env_kwarg)
     if not env_id.endswith("StewartVibration-v0"):
         raise ConfigurationError(f"transmissibility needs StewartVibration-v0, got {env_id}")
-    _check_grid(args)
+    freqs = frequency_grid(args.fmin, args.fmax, args.points, ("--fmin", "--fmax", "--points"))
     non_negative("--settle", args.settle)
     check_outputs([("--json", args.json, check_output), ("--plot", args.plot, check_plot)])
-    freqs = np.geomspace(args.fmin, args.fmax, args.points)
     env = make_env(env_id, kwargs)
     try:
         base: Any = env.unwrapped
