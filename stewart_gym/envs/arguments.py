@@ -22,6 +22,7 @@ where a docstring and the env disagree (``tests/test_docs.py`` asserts there are
 from __future__ import annotations
 
 import ast
+import inspect
 import math
 import types
 import typing
@@ -95,7 +96,7 @@ def documented_arguments(doc: str) -> list[Argument]:
     the next ``## ``). ``ValueError`` if the section or its header row is missing."""
     if "## Arguments" not in doc:
         raise ValueError("the docstring has no ## Arguments section")
-    section = doc.split("## Arguments", 1)[1].split("\n    ## ", 1)[0].split("\n## ", 1)[0]
+    section = inspect.cleandoc(doc).split("## Arguments", 1)[1].split("\n## ", 1)[0]
     rows = [line.strip() for line in section.splitlines() if line.strip().startswith("|")]
     cells = [[cell.strip() for cell in row.strip("|").split("|")] for row in rows]
     if not cells or tuple(cells[0]) != HEADER:
