@@ -199,7 +199,7 @@ class PostureInterface(Interface):
     600 N and 100 N m (4 m/s² and 8 rad/s² on the nominal platform)."""
 
     observation_modes = ("pose",)
-    wrench_scale = (600.0, 100.0)
+    wrench_scale: tuple[float, float] | None = (600.0, 100.0)
 
     def wrench_action(self, obs: np.ndarray, wrench: np.ndarray) -> np.ndarray:
         from stewart_gym.tasks.pose_tracking import pose_from_observation

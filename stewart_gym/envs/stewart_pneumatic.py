@@ -128,18 +128,44 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
       ``pressure_noise`` (500 Pa) standard deviation.
 
     ## Arguments
-    ``reference`` ("circle"; one of step, sine, circle, rotation, random), ``scenario``,
-    ``observation`` ("pose" or "leg_lengths"), ``control_dt`` (0.01 s), ``physics_dt``
-    (0.001 s, the pressure integration step too), ``platform_mass`` (150 kg),
-    ``platform_inertia`` ((13, 13, 11) kg m²), ``stroke`` ((0.8, 1.3) m), ``bore`` (0.063 m),
-    ``rod_diameter`` (0.020 m), ``supply_pressure`` (6e5 Pa absolute), ``rest_pressure`` (None:
-    midway between supply and atmosphere, 3.51e5 Pa), ``valve_area`` (1e-5 m², effective area
-    at full opening), ``valve_time_constant`` (0.0016 s), ``dead_volume`` (5e-5 m³ per chamber),
-    ``viscous_friction`` (50 N s/m), ``coulomb_friction`` (20 N), ``solver_iterations`` (50),
-    ``gap_tolerance`` (0.002 m), ``mass_error`` (0.10), ``impulse`` (60 N s),
-    ``impulse_times`` ((0.2, 0.5) s), ``leg_length_noise`` (1e-4 m), ``leg_rate_noise``
-    (2e-3 m/s), ``pressure_noise`` (500 Pa), ``render_mode``, ``reference_kwargs`` (None), and
-    the robustness keywords below.
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``reference`` | str or PoseReference | "circle" | step, sine, circle, rotation or random; or an object |
+    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
+    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg (the piston's ends), m |
+    | ``bore`` | float | 0.063 | cylinder bore, m |
+    | ``rod_diameter`` | float | 0.02 | through-rod diameter, m |
+    | ``supply_pressure`` | float | 600000.0 | supply, Pa absolute (exhaust: the atmosphere) |
+    | ``rest_pressure`` | float or None | None | mean chamber pressure at reset, Pa (None: midway, 3.51e5) |
+    | ``valve_area`` | float | 1e-05 | valve's effective orifice area at full opening, m² |
+    | ``valve_time_constant`` | float | 0.0016 | spool lag, s |
+    | ``dead_volume`` | float | 5e-05 | dead volume of each chamber, m³ |
+    | ``viscous_friction`` | float | 50.0 | piston viscous friction, N s/m |
+    | ``coulomb_friction`` | float | 20.0 | piston Coulomb friction, N |
+    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
+    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
+    | ``impulse`` | float | 60.0 | ``disturbance``: downward impulse at each time, N s |
+    | ``impulse_times`` | tuple[float, float] | (0.2, 0.5) | ``disturbance``: the impulses' times, s |
+    | ``leg_length_noise`` | float | 0.0001 | ``noise`` scenario: leg length sigma, m |
+    | ``leg_rate_noise`` | float | 0.002 | ``noise`` scenario: leg rate sigma, m/s |
+    | ``pressure_noise`` | float | 500.0 | ``noise`` scenario: pressure transducer sigma, Pa |
+    | ``reference_kwargs`` | dict[str, Any] or None | None | keywords of the named reference |
+    | ``observation`` | str | "pose" | "pose" or "leg_lengths" (output feedback) |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    | ``control_dt`` | float | 0.01 | control step, s |
+    | ``physics_dt`` | float | 0.001 | physics and pressure-integration step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.1 | ``uncertainty``: payload and piston rods this fraction heavier |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
+    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
+    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
+    | ``actuator_lag`` | float | 0.0 | robustness: action-channel command lag, s (beside the spool lag) |
+    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+
+    ``reference_kwargs`` (None: the reference's own defaults) are keywords of the named reference,
+    e.g. ``{"radius": 0.05}`` for the circle; see :mod:`stewart_gym.tasks.references`. The leg's
+    data default to the figures of :mod:`stewart_gym.models.pneumatic`, each with its source.
 
     ## Robustness keywords
     Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym

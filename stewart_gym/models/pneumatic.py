@@ -163,7 +163,7 @@ class PneumaticLegSpec:
     @property
     def peak_force(self) -> float:
         """Largest static extending force, extend chamber at supply and retract at exhaust, N."""
-        return self.leg_force(self.supply_pressure, self.exhaust_pressure)
+        return float(self.leg_force(self.supply_pressure, self.exhaust_pressure))
 
     def leg_force(
         self, extend_pressure: FloatArray | float, retract_pressure: FloatArray | float
