@@ -70,6 +70,10 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque", imitation_steps=40_000,
     ),
     Recipe(
+        "StewartPneumatic-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/pneumatic_bc_ppo.yml", imitate="smc", imitation_steps=40_000,
+    ),
+    Recipe(
         "Puma560Tracking-v0", "td3", "TD3", 200_000, actor_warmup=WARMUP,
         not_shipped="the first pure agent that moved the arm: 541 mrad in every scenario, no failure, "
         "from the gravity-hold prior's 866; short of the shipping bar of half zero's 1000 mrad "
