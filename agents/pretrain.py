@@ -54,7 +54,8 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="residual_ppo_linear.yml",
     ),
     Recipe(
-        "StewartPneumatic-v0", "residual_td3", "TD3", 100_000, "smc", ("uncertainty",), actor_warmup=WARMUP,
+        "StewartPneumatic-v0", "residual_ppo", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
+        hyperparams="residual_ppo_linear.yml",
     ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
@@ -219,6 +220,11 @@ RECIPES: tuple[Recipe, ...] = (
         )
     ),
     # tried in the fifth session
+    Recipe(
+        "StewartPneumatic-v0", "residual_td3", "TD3", 100_000, "smc", ("uncertainty",), actor_warmup=WARMUP,
+        not_shipped="stopped at 70k steps: 1014 (every episode failed at 20k) to 2228 against smc's own "
+        "2269.6 (uncertainty)",
+    ),
     Recipe(
         "StewartPneumatic-v0", "residual_td3_all_scenarios", "TD3", 100_000, "smc", SCENARIOS,
         actor_warmup=WARMUP, hyperparams="residual_td3.yml",
