@@ -28,11 +28,14 @@ stewart_gym/StewartVibration-v0:
 
 # Pneumatic (agents/pretrain.py: StewartPneumatic-v0/residual_ppo): the isolator's linear PPO on
 # smc, trained on `uncertainty`, where smc's model error leaves a steady offset that the error
-# integrals can learn to cancel; the correction spans 2 % of the valve range.
+# integrals can learn to cancel. The correction spans the whole valve range: smc's stiff
+# sliding loop (60 rad/s inside its layer) moves its steady error by only about 12 mm per unit
+# valve command, so spans of 2 % and 30 % could not move the offset
+# (docs/attempts/StewartPneumatic-v0/residual_ppo_2pc, _30pc); exploration 0.05 of the span.
 stewart_gym/StewartPneumatic-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 1.5e5
-  policy_kwargs: "dict(net_arch=dict(pi=[], vf=[64, 64]), log_std_init=-1.0)"
+  policy_kwargs: "dict(net_arch=dict(pi=[], vf=[64, 64]), log_std_init=-3.0)"
   learning_rate: !!float 3e-4
   n_steps: 2000
   batch_size: 500
@@ -45,6 +48,6 @@ stewart_gym/StewartPneumatic-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'smc'
-        action_scale: 0.02
+        action_scale: 1.0
         leak_time: 2.0
         randomize_task: false
