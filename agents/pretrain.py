@@ -226,13 +226,15 @@ RECIPES: tuple[Recipe, ...] = (
         "2269.6 (uncertainty)",
     ),
     Recipe(
-        "StewartPneumatic-v0", "residual_ppo_2pc", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
+        "StewartPneumatic-v0", "residual_ppo_2pc", "PPO", 150_000, "smc", ("uncertainty",),
+        eval_every=10_000,
         hyperparams="attempts/pneumatic_residual_ppo_2pc.yml",
         not_shipped="a 2 % span: best 2275.1 against smc's 2269.6 (uncertainty), the same tracking "
         "(13.0 mm against 12.9): the span cannot move smc's steady offset",
     ),
     Recipe(
-        "StewartPneumatic-v0", "residual_ppo_30pc", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
+        "StewartPneumatic-v0", "residual_ppo_30pc", "PPO", 150_000, "smc", ("uncertainty",),
+        eval_every=10_000,
         hyperparams="attempts/pneumatic_residual_ppo_30pc.yml",
         not_shipped="a 30 % span: best 2278.3 against smc's 2269.6 (uncertainty), gained on orientation "
         "and lost on position (13.2 mm against 12.9)",
@@ -240,8 +242,8 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartPneumatic-v0", "residual_td3_all_scenarios", "TD3", 100_000, "smc", SCENARIOS,
         actor_warmup=WARMUP, hyperparams="residual_td3.yml",
-        not_shipped="the four scenarios mixed: the best evaluation was smc's own 2042.3 (the start); "
-        "2004-2041 from the first actor updates to 100k steps",
+        not_shipped="the four scenarios mixed, under the first reward kernels (1 mm, 0.1 deg): the best "
+        "evaluation was smc's own 2042.3 (the start); 2004-2041 from the first actor updates to 100k steps",
     ),
     Recipe(
         "StewartVibration-v0", "residual_ppo_600k", "PPO", 600_000, "iff", ("uncertainty",),

@@ -144,7 +144,10 @@ def plot_learning_curves(path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7))
+    rows = (len(ENV_IDS) + 1) // 2
+    fig, axes = plt.subplots(rows, 2, figsize=(11, 3.5 * rows))
+    for ax in axes.flat[len(ENV_IDS) :]:
+        ax.set_visible(False)
     for ax, env_id in zip(axes.flat, ENV_IDS, strict=False):
         name = env_id.split("/")[-1]
         for agent, folder in pretrained_agents(env_id).items():
