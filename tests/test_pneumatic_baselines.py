@@ -67,8 +67,9 @@ def test_leg_reference_derivatives_against_finite_differences_of_the_reference()
 def _phase(policy: str, scenario: str, impulse_time: float | None = None) -> dict[str, float]:
     """One 10 s episode on the circle: RMS and last-second RMS position error (mm), failure."""
     kwargs: dict[str, object] = {"scenario": scenario}
-    if impulse_time is not None:
+    if impulse_time is not None:  # both events at one time: one impulse of the default 60 N s
         kwargs["impulse_times"] = (impulse_time, impulse_time)
+        kwargs["impulse"] = 30.0
     env = gym.make(ENV_ID, **kwargs)
     controller = baselines.make(policy, env)
     obs, _ = env.reset(seed=0)
@@ -101,13 +102,13 @@ def test_phase_one_both_track() -> None:
 
 @pytest.mark.parametrize("impulse_time", [0.2, 0.5])
 def test_phase_two_both_recover_from_the_impulse_at_either_time(impulse_time: float) -> None:
-    """Phase II at both of the paper's times: the impulse costs a transient (peak above the
-    nominal error), and both controllers are back at their nominal error in the last second:
-    fl does not go unstable, contrary to seed 002."""
+    """Phase II, one 60 N s impulse at either of the paper's times: it costs a transient (a peak
+    10 mm above the nominal error at least), and both controllers are back at their nominal
+    error in the last second: fl does not go unstable, contrary to seed 002."""
     for policy in ("fl", "smc"):
         hit, calm = _phase(policy, "disturbance", impulse_time), _phase(policy, "nominal")
         assert not hit["failed"]
-        assert hit["peak"] > calm["peak"] + 1.0
+        assert hit["peak"] > calm["peak"] + 10.0
         assert hit["final"] == pytest.approx(calm["final"], rel=0.05)
 
 
