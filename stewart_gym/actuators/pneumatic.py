@@ -104,6 +104,13 @@ class PneumaticActuator(LegActuator):
             spec.viscous_friction,
             spec.coulomb_friction,
             spec.friction_velocity,
+            gas.critical_ratio,
+            gas.c1,
+            gas.c2,
+            1.0 / gas.heat_ratio,
+            (gas.heat_ratio - 1.0) / gas.heat_ratio,
+            spec.valve_area * spec.supply_pressure / math.sqrt(spec.supply_temperature),
+            spec.valve_area * spec.exhaust_pressure / math.sqrt(spec.supply_temperature),
         )
         self._command = np.zeros(6)
         self._spool = np.zeros(6)
@@ -227,12 +234,14 @@ class PneumaticActuator(LegActuator):
             viscous,
             coulomb,
             slip,
+            critical,
+            c1,
+            c2,
+            inverse_k,
+            exponent,
+            supply_gain,
+            exhaust_gain,
         ) = self._constants
-        gas = self.gas
-        critical, c1, c2 = gas.critical_ratio, gas.c1, gas.c2
-        inverse_k, exponent = 1.0 / k, (k - 1.0) / k
-        supply_gain = valve * P_s / math.sqrt(T_s)
-        exhaust_gain = valve * P_e / math.sqrt(T_s)
         rise_factor, cp = k * R * dt, self._cp
         sqrt = math.sqrt
         lengths, rates = np.asarray(leg_lengths, dtype=float), np.asarray(leg_rates, dtype=float)
@@ -257,29 +266,29 @@ class PneumaticActuator(LegActuator):
                 # orifice, the other side of the spool, passes nothing: skip it)
                 if supply_open == 0.0:
                     supply = supply_heat = 0.0
-                elif p <= P_s:
-                    r = p / P_s
-                    psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
-                    supply = supply_gain * supply_open * psi
-                    supply_heat = supply * T_s
                 else:
-                    r = P_s / p
+                    filling = p <= P_s
+                    r = p / P_s if filling else P_s / p
                     psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
-                    supply = -valve * supply_open * p / sqrt(T) * psi
-                    supply_heat = supply * T
+                    if filling:
+                        supply = supply_gain * supply_open * psi
+                        supply_heat = supply * T_s
+                    else:
+                        supply = -valve * supply_open * p / sqrt(T) * psi
+                        supply_heat = supply * T
                 # exhaust orifice: out at T, or in from the exhaust at T_s below it
                 if exhaust_open == 0.0:
                     exhaust = exhaust_heat = 0.0
-                elif p >= P_e:
-                    r = P_e / p
-                    psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
-                    exhaust = valve * exhaust_open * p / sqrt(T) * psi
-                    exhaust_heat = exhaust * T
                 else:
-                    r = p / P_e
+                    venting = p >= P_e
+                    r = P_e / p if venting else p / P_e
                     psi = c1 if r <= critical else c2 * r**inverse_k * sqrt(1.0 - r**exponent)
-                    exhaust = -exhaust_gain * exhaust_open * psi
-                    exhaust_heat = exhaust * T_s
+                    if venting:
+                        exhaust = valve * exhaust_open * p / sqrt(T) * psi
+                        exhaust_heat = exhaust * T
+                    else:
+                        exhaust = -exhaust_gain * exhaust_open * psi
+                        exhaust_heat = exhaust * T_s
                 flow, heat = supply - exhaust, supply_heat - exhaust_heat
                 rise = rise_factor * heat / volume
                 top = p if p > P_s else P_s
