@@ -49,6 +49,18 @@ class StateBlock:
     description: str
 
 
+def pick_blocks(blocks: Iterable[StateBlock], names: Iterable[str]) -> tuple[StateBlock, ...]:
+    """The ``blocks`` named in ``names``, in that order; ``ConfigurationError`` for a name the
+    actuator does not publish."""
+    declared = {block.name: block for block in blocks}
+    for name in names:
+        if name not in declared:
+            raise ConfigurationError(
+                f"the actuator publishes no state block {name!r}; it has {', '.join(declared) or 'none'}"
+            )
+    return tuple(declared[name] for name in names)
+
+
 def with_state_blocks(
     layout: Mapping[str, slice],
     bounds: Mapping[str, float],
@@ -57,16 +69,8 @@ def with_state_blocks(
     names: Iterable[str],
 ) -> tuple[dict[str, slice], dict[str, float], tuple[str, ...]]:
     """The layout, bounds and non-negative block names of an observation extended, at its end, by
-    the actuator ``blocks`` named in ``names`` (in that order); ``ConfigurationError`` for a name
-    the actuator does not publish."""
-    declared = {block.name: block for block in blocks}
-    chosen = []
-    for name in names:
-        if name not in declared:
-            raise ConfigurationError(
-                f"the actuator publishes no state block {name!r}; it has {', '.join(declared) or 'none'}"
-            )
-        chosen.append(declared[name])
+    the actuator ``blocks`` named in ``names`` (:func:`pick_blocks`)."""
+    chosen = pick_blocks(blocks, names)
     sizes = {name: part.stop - part.start for name, part in layout.items()}
     extended = stacked_layout(sizes, {block.name: block.size for block in chosen})
     new_bounds = {**bounds, **{block.name: block.bound for block in chosen}}

@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 from gymnasium.utils import EzPickle
 
-from stewart_gym.actuators.blocks import with_state_blocks
+from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.pneumatic import PRESSURE_BLOCKS, PneumaticActuator
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
@@ -244,9 +244,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
             )
         )
         #: the actuator state blocks in the observation, with their units and learning scales
-        self.observation_state_blocks = tuple(
-            b for b in actuator.state_blocks if b.name in self.actuator_blocks
-        )
+        self.observation_state_blocks = pick_blocks(actuator.state_blocks, self.actuator_blocks)
         self.gap_tolerance = float(gap_tolerance)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
         self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, *REWARD_KERNELS)
