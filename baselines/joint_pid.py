@@ -60,10 +60,7 @@ def leg_pid_gains(effective_mass: float, bandwidth: float) -> tuple[float, float
 
 def leg_effective_mass(model: Any) -> float:
     """Largest diagonal entry of the leg-space inertia ``J⁻ᵀ M J⁻¹`` at home, plus one rod, kg."""
-    J = model.geometry.jacobian(model.home_position, np.eye(3))
-    M = np.diag(np.concatenate((np.full(3, model.platform_mass), model.platform_inertia)))
-    J_inv = np.linalg.inv(J)
-    return float(np.max(np.diag(J_inv.T @ M @ J_inv)) + model.legs.rod_mass)
+    return float(np.max(np.diag(model.leg_space_inertia(model.home_position, np.eye(3)))))
 
 
 class JointPID(BaselinePolicy):

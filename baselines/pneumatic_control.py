@@ -129,22 +129,13 @@ class PneumaticLegControl(BaselinePolicy):
     def initial_memory(self) -> dict[str, Any]:
         return {}
 
-    def leg_inertia(self, state: PlatformState) -> np.ndarray:
-        """``M* = J⁻ᵀ diag(m, m, m, R I Rᵀ) J⁻¹`` plus each rod's mass, kg."""
-        model = self.model
-        J_inv = np.linalg.inv(model.geometry.jacobian(state.position, state.rotation))
-        M = np.zeros((6, 6))
-        M[:3, :3] = model.platform_mass * np.eye(3)
-        M[3:, 3:] = model.inertia_world(state.rotation)
-        return J_inv.T @ M @ J_inv + model.legs.rod_mass * np.eye(6)
-
     def act(self, observation: np.ndarray, memory: dict[str, Any]) -> np.ndarray:
         model, leg, layout = self.model, self.model.leg, self.observation_layout
         state = read_platform_state(observation, layout, model, memory)
         reference = leg_reference(model, state)
         lengths, rates = state.leg_lengths, state.leg_rates
         p_d = observation[layout["chamber_pressures_p"]] - observation[layout["chamber_pressures_n"]]
-        inertia = self.leg_inertia(state)
+        inertia = model.leg_space_inertia(state.position, state.rotation)
         static = model.gravity_leg_forces(state.position, state.rotation)
         acceleration = np.linalg.solve(inertia, leg.area * p_d - leg.friction * rates - static)
         previous = memory.get("reference_accelerations")

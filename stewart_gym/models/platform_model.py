@@ -91,6 +91,15 @@ class StewartPlatformModel(PlatformTiming):
         """Platform inertia tensor about its centre of mass in world axes, ``R I Rᵀ``."""
         return (rotation * self.platform_inertia) @ rotation.T
 
+    def leg_space_inertia(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
+        """Inertia the six legs see, ``J⁻ᵀ diag(m, m, m, R I Rᵀ) J⁻¹`` plus each rod's mass on the
+        diagonal, kg (seed 002's ``M*``, its Eq. 9; leg inertia across the axes neglected)."""
+        J_inv = np.linalg.inv(self.geometry.jacobian(position, rotation))
+        M = np.zeros((6, 6))
+        M[:3, :3] = self.platform_mass * np.eye(3)
+        M[3:, 3:] = self.inertia_world(rotation)
+        return np.asarray(J_inv.T @ M @ J_inv + self.legs.rod_mass * np.eye(6), dtype=np.float64)
+
     def wrench_to_leg_forces(
         self, position: FloatArray, rotation: FloatArray, wrench: FloatArray
     ) -> FloatArray:
