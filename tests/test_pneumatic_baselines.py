@@ -23,6 +23,7 @@ import baselines
 import stewart_gym  # noqa: F401
 from baselines.platform_state import read_platform_state
 from baselines.pneumatic_control import leg_reference, third_order_gains
+from stewart_gym.evaluation import run_episode
 from stewart_gym.validation import ConfigurationError
 
 ENV_ID = "stewart_gym/StewartPneumatic-v0"
@@ -71,23 +72,14 @@ def _phase(policy: str, scenario: str, impulse_time: float | None = None) -> dic
         kwargs["impulse_times"] = (impulse_time, impulse_time)
         kwargs["impulse"] = 30.0
     env = gym.make(ENV_ID, **kwargs)
-    controller = baselines.make(policy, env)
-    obs, _ = env.reset(seed=0)
-    controller.reset()
-    errors = []
-    for _ in range(1000):
-        action, _ = controller.predict(obs)
-        obs, _, terminated, truncated, info = env.step(action)
-        errors.append(float(np.linalg.norm(info["position_error"])) * 1000)
-        if terminated or truncated:
-            break
+    episode = run_episode(env, baselines.make(policy, env), seed=0)
     env.close()
-    e = np.array(errors)
+    e = np.linalg.norm(episode.trajectory.stack("position_error"), axis=1) * 1000
     return {
         "rmse": float(np.sqrt(np.mean(e**2))),
         "final": float(np.sqrt(np.mean(e[-100:] ** 2))),
         "peak": float(e.max()),
-        "failed": float(terminated),
+        "failed": float(episode.termination is not None),
     }
 
 
