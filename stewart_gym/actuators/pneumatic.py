@@ -75,9 +75,7 @@ class PneumaticActuator(LegActuator):
     ) -> None:
         self.spec, self.gas = spec, gas
         self.stroke = (float(stroke[0]), float(stroke[1]))
-        mean = (
-            0.5 * (spec.supply_pressure + spec.exhaust_pressure) if rest_pressure is None else rest_pressure
-        )
+        mean = spec.mid_pressure if rest_pressure is None else rest_pressure
         if not (spec.exhaust_pressure < mean < spec.supply_pressure):
             raise ConfigurationError(
                 f"rest_pressure must lie between exhaust and supply pressure, got {mean} Pa"

@@ -161,6 +161,11 @@ class PneumaticLegSpec:
         return math.pi / 4.0 * (self.bore**2 - self.rod_diameter**2)
 
     @property
+    def mid_pressure(self) -> float:
+        """Midway between supply and exhaust, Pa: the default mean chamber pressure at rest."""
+        return 0.5 * (self.supply_pressure + self.exhaust_pressure)
+
+    @property
     def peak_force(self) -> float:
         """Largest static extending force, extend chamber at supply and retract at exhaust, N."""
         return float(self.leg_force(self.supply_pressure, self.exhaust_pressure))
@@ -302,9 +307,7 @@ class Seed002LegModel:
         if not spec.through_rod:
             raise ConfigurationError("seed 002's model assumes equal piston areas (through_rod=True)")
         area = spec.extend_area
-        mean = (
-            0.5 * (spec.supply_pressure + spec.exhaust_pressure) if rest_pressure is None else rest_pressure
-        )
+        mean = spec.mid_pressure if rest_pressure is None else rest_pressure
         p_p, p_n = mean + force / (2.0 * area), mean - force / (2.0 * area)
         if not (spec.exhaust_pressure < p_n < p_p < spec.supply_pressure):
             raise ConfigurationError(
