@@ -22,7 +22,7 @@ from stewart_gym.envs.keywords import keyword_defaults
 from stewart_gym.validation import ConfigurationError
 
 #: keywords that choose the evaluation conditions, never the agent's inputs or outputs
-CONDITION_KEYWORDS = ("scenario", "render_mode")
+CONDITION_KEYWORDS = ("scenario", "render_mode", "max_episode_steps")
 
 
 class AgentKeywordWarning(UserWarning):
@@ -72,14 +72,41 @@ def keyword_differences(meta: dict[str, Any], env: gym.Env) -> dict[str, tuple[A
     base = env.unwrapped
     if base.spec is None:
         return {}
-    defaults = keyword_defaults(base.spec.id)
+    return keyword_differences_of(meta, base.spec.id, getattr(base, "_ezpickle_kwargs", {}))
+
+
+def keyword_differences_of(
+    meta: dict[str, Any], env_id: str, env_kwargs: dict[str, Any]
+) -> dict[str, tuple[Any, Any]]:
+    """:func:`keyword_differences` of an env ``env_id`` that ``env_kwargs`` would build."""
+    defaults = keyword_defaults(env_id)
     trained = {**defaults, **meta.get("eval_env_kwargs", {})}
-    now = {**defaults, **getattr(base, "_ezpickle_kwargs", {})}
+    now = {**defaults, **env_kwargs}
     return {
         key: (trained.get(key), now.get(key))
         for key in sorted(set(trained) | set(now))
         if key not in CONDITION_KEYWORDS and _plain(trained.get(key)) != _plain(now.get(key))
     }
+
+
+def warn_sweep_differences(
+    agent: str, meta: dict[str, Any], env_id: str, cells: list[dict[str, Any]]
+) -> None:
+    """One :class:`AgentKeywordWarning` for an agent about to drive envs built with each of
+    ``cells`` (env keywords, one dict per evaluation cell): each differing keyword once, with
+    every value it takes (a robustness sweep's values)."""
+    merged: dict[str, tuple[Any, list[Any]]] = {}
+    for kwargs in cells:
+        for key, (then, now) in keyword_differences_of(meta, env_id, kwargs).items():
+            values = merged.setdefault(key, (then, []))[1]
+            if _plain(now) not in map(_plain, values):
+                values.append(now)
+    if merged:
+        listed = ", ".join(
+            f"{k}={'/'.join(repr(v) for v in nows)} (trained with {then!r})"
+            for k, (then, nows) in merged.items()
+        )
+        warnings.warn(f"agent {agent!r} drives an env built with {listed}", AgentKeywordWarning, stacklevel=3)
 
 
 def warn_keyword_differences(agent: str, meta: dict[str, Any], env: gym.Env) -> None:

@@ -15,23 +15,29 @@ Listing agents needs no SB3; only loading one does.
 
 from __future__ import annotations
 
+import importlib.util
+import warnings
 from collections.abc import Sequence
 from functools import partial
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 
 import baselines
-from agents.loading import agent_env_kwargs, load_agent, pretrained_agents, read_metadata
+from agents.compatibility import AgentKeywordWarning, warn_sweep_differences
+from agents.loading import METADATA_FILE, agent_env_kwargs, load_agent, pretrained_agents, read_metadata
 from stewart_gym.cells import EvaluationCell
-from stewart_gym.envs import canonical_env_id
+from stewart_gym.envs import canonical_env_id, env_class
 from stewart_gym.envs.keywords import make_env
 from stewart_gym.evaluation import Policy
 from stewart_gym.validation import ConfigurationError
 
 __all__ = [
     "SAVED_PREFIX",
+    "agents_available",
     "check_policies",
+    "fitting_agents",
     "evaluation_cell",
     "list_policies",
     "make_policy",
@@ -96,10 +102,41 @@ def _unknown(name: str, env_id: str) -> ConfigurationError:
     )
 
 
-def policy_names(env_id: str, text: str | None = None) -> list[str]:
+def agents_available() -> bool:
+    """True when shipped agents can be loaded here (the ``rl`` extra, stable-baselines3, is
+    installed)."""
+    return importlib.util.find_spec("stable_baselines3") is not None
+
+
+def fitting_agents(env_id: str, env_kwargs: dict[str, Any] | None = None) -> list[str]:
+    """The shipped agents of ``env_id`` that drive the env these keywords build: each keyword an
+    agent was evaluated with (its observation mode, its prior's action mode) is either unset in
+    ``env_kwargs`` or equal there, and its observation mode is the one ``env_kwargs`` select
+    (the env's default when unset), so a ``leg_lengths`` agent joins a ``leg_lengths`` table
+    only."""
+    env_id = _env_id(env_id)
+    default_mode = getattr(env_class(env_id), "common_defaults", {}).get("observation")
+    chosen = {"observation": default_mode, **(env_kwargs or {})}
+
+    def fits(needed: dict[str, Any]) -> bool:
+        agreed = all(chosen[key] == value for key, value in needed.items() if key in chosen)
+        return agreed and needed.get("observation", default_mode) == chosen["observation"]
+
+    return [name for name, folder in pretrained_agents(env_id).items() if fits(agent_env_kwargs(folder))]
+
+
+def policy_names(
+    env_id: str,
+    text: str | None = None,
+    env_kwargs: dict[str, Any] | None = None,
+    agents_by_default: bool = False,
+) -> list[str]:
     """The policies a comma-separated list names (``--policies``), each checked to be a baseline
-    of ``env_id``, one of its shipped agents or ``sb3:PATH``; ``"all"``: every policy
-    :func:`list_policies` gives; None: the env's baselines.
+    of ``env_id``, one of its shipped agents or ``sb3:PATH``; ``"all"``: every baseline and the
+    shipped agents that fit ``env_kwargs`` (:func:`fitting_agents`); None: the env's baselines,
+    and with ``agents_by_default`` also those agents when they can be loaded here
+    (:func:`agents_available`), so that ``stewart-gym compare ENV`` sets the papers' controllers
+    against the trained agents.
 
     Raises
     ------
@@ -110,8 +147,11 @@ def policy_names(env_id: str, text: str | None = None) -> list[str]:
     available = baselines.baselines_for(env_id)
     agents = shipped_agents(env_id)
     if text == "all":
-        return [*available, *agents]
-    names = text.split(",") if text else list(available)
+        return [*available, *fitting_agents(env_id, env_kwargs)]
+    if not text:
+        default = fitting_agents(env_id, env_kwargs) if agents_by_default and agents_available() else []
+        return [*available, *default]
+    names = text.split(",")
     for name in names:
         if not name.startswith(SAVED_PREFIX) and name not in available and name not in agents:
             raise _unknown(name, env_id)
@@ -173,15 +213,39 @@ def make_policy(name: str, env: gym.Env) -> Policy:
     return baselines.make(name, env)
 
 
-def check_policies(env_id: str, names: Sequence[str], env_kwargs: dict[str, Any] | None = None) -> None:
+def make_policy_quietly(name: str, env: gym.Env) -> Policy:
+    """:func:`make_policy` without the agent-keyword warning (a cell whose keywords were
+    reported once, by :func:`check_policies`)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", AgentKeywordWarning)
+        return make_policy(name, env)
+
+
+def check_policies(
+    env_id: str,
+    names: Sequence[str],
+    env_kwargs: dict[str, Any] | None = None,
+    cell_kwargs: Sequence[dict[str, Any]] | None = None,
+) -> None:
     """Build each policy once on a nominal ``env_id``: a bad agent path, an agent of another env
-    or a baseline that cannot drive the env fails now, before any episode runs."""
+    or a baseline that cannot drive the env fails now, before any episode runs. An agent that
+    will drive envs built with other keywords than its training's gets one
+    :class:`~agents.compatibility.AgentKeywordWarning` here, listing every value of
+    ``cell_kwargs`` (the keywords each cell adds to ``env_kwargs``: a sweep's values); the cells
+    (:func:`evaluation_cell`) then build it without warning."""
+    env_id = _env_id(env_id)
     for name in names:
         env = make_policy_env(name, env_id, env_kwargs, scenario="nominal")
         try:
-            make_policy(name, env)
+            make_policy_quietly(name, env)
         finally:
             env.close()
+        path = _agent_path(name, env_id)
+        if path is not None and Path(path).is_dir() and (Path(path) / METADATA_FILE).is_file():
+            cells = [
+                policy_env_kwargs(name, env_id, {**(env_kwargs or {}), **c}) for c in cell_kwargs or [{}]
+            ]
+            warn_sweep_differences(name, read_metadata(Path(path)), env_id, cells)
 
 
 def evaluation_cell(
@@ -198,7 +262,7 @@ def evaluation_cell(
     kwargs = policy_env_kwargs(name, env_id, env_kwargs)
     return EvaluationCell(
         partial(make_env, env_id, kwargs, scenario=scenario),
-        partial(make_policy, name),
+        partial(make_policy_quietly, name),
         name,
         scenario,
         episodes,

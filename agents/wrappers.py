@@ -19,14 +19,14 @@ large initial errors it meets in evaluation:
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-from agents.interface import FEATURE_CLIP, correction_space, env_name, feature_space, make_interface
+from agents.interface import FEATURE_CLIP, correction_space, feature_space, make_interface
 from stewart_gym.tasks.joint_references import SetPoint
+from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread
 from stewart_gym.validation import ConfigurationError, non_negative
 
 #: the largest ``error_cost``: with errors clipped at FEATURE_CLIP, a step still earns 0.9 - 0.9 > 0
@@ -41,12 +41,12 @@ def _platform_options(rng: np.random.Generator, reach: float, tilt: float) -> di
     return options
 
 
-def _puma_options(rng: np.random.Generator) -> dict[str, Any]:
+def _joint_options(rng: np.random.Generator, starts: JointSetPointSpread) -> dict[str, Any]:
     if rng.random() < 0.5:
         return {}
-    spread = np.array([0.6, 0.6, 0.6, 0.3, 0.3, 0.3])
+    spread = np.array(starts.spread)
     target = rng.uniform(-spread, spread)
-    start = rng.uniform(-0.2, 0.2, 6)
+    start = rng.uniform(-starts.start, starts.start, spread.size)
     return {"reference": SetPoint(tuple(target)), "initial_position": start}
 
 
@@ -198,17 +198,14 @@ class LearningWrapper(gym.Wrapper):
 
     def _training_options(self, seed: int | None) -> dict[str, Any] | None:
         rng = self._task_rng
-        name = env_name(self.env)
-        if name == "Puma560Tracking-v0":
-            options = _puma_options(rng)
+        starts = self.interface.declaration.training_starts
+        if isinstance(starts, JointSetPointSpread):
+            options = _joint_options(rng, starts)
             if "initial_position" in options:
                 options["initial_position"] = self.interface.model.home_position + options["initial_position"]
             return options or None
-        if name in ("StewartPosture-v0", "StewartServo-v0"):
-            reach, tilt = (
-                (0.02, math.radians(2.0)) if name == "StewartPosture-v0" else (0.004, math.radians(2.0))
-            )
-            return self._offset_start(_platform_options(rng, reach, tilt), seed)
+        if isinstance(starts, PoseStartSpread):
+            return self._offset_start(_platform_options(rng, starts.reach, starts.tilt), seed)
         return None
 
     def _offset_start(self, options: dict[str, Any], seed: int | None) -> dict[str, Any]:

@@ -2,7 +2,9 @@
 
 ``StewartLagLeg-v0`` is StewartPosture-v0's platform, simulator, pose-tracking task and scenarios
 with another force leg: a first-order lag declared here, Euler-integrated at the physics rate
-(``f += dt/τ (F_max u - f)``). The env is the leg, one hook and a registration line.
+(``f += dt/τ (F_max u - f)``). The leg publishes its lagged forces as a state block, which the
+env puts at the end of its observation by naming it; a learner reads it by the block's own scale
+with no code in ``agents/``. The env is the leg, one hook and a registration line.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import FloatArray, LegActuator
+from stewart_gym.actuators.blocks import StateBlock
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.stewart_posture import StewartPostureEnv
 from stewart_gym.validation import positive
@@ -28,6 +31,24 @@ class LagLeg(LegActuator):
         self.force_limit = positive("force_limit", force_limit)
         self.time_constant = positive("leg_lag", time_constant)
         self._target, self._force = np.zeros(6), np.zeros(6)
+
+    @property
+    def state_blocks(self) -> tuple[StateBlock, ...]:
+        return (
+            StateBlock(
+                "lagged_leg_forces",
+                6,
+                "N",
+                2.0 * self.force_limit,
+                False,
+                1000.0,
+                0.0,
+                "forces behind the lag",
+            ),
+        )
+
+    def published_state(self) -> dict[str, FloatArray]:
+        return {"lagged_leg_forces": self._force.copy()}
 
     def reset(self, initial_force: FloatArray | None = None) -> None:
         self._force = np.zeros(6) if initial_force is None else np.array(initial_force, dtype=float)
@@ -53,6 +74,7 @@ class StewartLagLegEnv(StewartPostureEnv):
     StewartPosture-v0's documentation."""
 
     env_name = "StewartLagLeg-v0"
+    actuator_blocks = ("lagged_leg_forces",)
 
     @typed_keywords
     def __init__(self, leg_lag: float = 0.005, **kwargs: Any) -> None:
@@ -63,10 +85,9 @@ class StewartLagLegEnv(StewartPostureEnv):
     def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
         return LagLeg(force_limit, self.leg_lag)
 
-    def _begin_episode(self, options: dict[str, Any]) -> None:
-        super()._begin_episode(options)
+    def _start_actuators(self) -> None:
         state = self.sim.state
-        self.sim.actuator.reset(self.model.gravity_leg_forces(state.position, state.rotation))
+        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
 
 
 def register() -> None:

@@ -196,3 +196,20 @@ def test_the_cli_refuses_a_shipped_agent_on_another_env_in_one_line() -> None:
     assert done.stderr.strip().splitlines() == [
         f"stewart-gym: error: agent {str(folder)!r} was trained on StewartPosture-v0, not StewartServo-v0"
     ]
+
+
+def test_a_sweep_warns_once_per_agent_in_the_cli_form_also_from_workers(tmp_path: Path) -> None:
+    """The issue-18 report: a robustness sweep over an agent printed one raw warning per worker
+    cell; now the main process names every swept value once, and the workers stay quiet."""
+    folder = _agent_folder(tmp_path / "agent", POSTURE)
+    args = [
+        "robustness", "StewartPosture-v0", "--policies", f"joint_pid,sb3:{folder}", "--param", "mass_scale",
+        "--values", "1,1.5,2,3", "--episodes", "1", "--workers", "2", "--env-kwarg", "max_episode_steps=5",
+    ]  # fmt: skip
+    done = subprocess.run(
+        [sys.executable, "-m", "stewart_gym.cli", *args], capture_output=True, text=True, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    warned = [line for line in done.stderr.splitlines() if "warning" in line.lower()]
+    expected = f"agent 'sb3:{folder}' drives an env built with mass_scale=1.5/2.0/3.0 (trained with 1.0)"
+    assert warned == [f"stewart-gym: warning: {expected}"], done.stderr

@@ -11,8 +11,8 @@ import pytest
 
 import agents
 import baselines
-from agents.loading import pretrained_agents
-from agents.registry import check_policies, policy_env_kwargs, policy_names
+from agents.loading import agent_env_kwargs, pretrained_agents
+from agents.registry import check_policies, fitting_agents, policy_env_kwargs, policy_names, shipped_agents
 from stewart_gym.cli import main
 from stewart_gym.validation import ConfigurationError
 
@@ -55,7 +55,8 @@ def test_a_baselines_env_keywords_come_with_it() -> None:
 
 def test_policy_names_resolve_all_and_refuse_unknown_ones() -> None:
     assert policy_names(POSTURE) == baselines.baselines_for(POSTURE)
-    assert policy_names(POSTURE, "all") == list(agents.list_policies(POSTURE))
+    pose_agents = [name for name in shipped_agents(POSTURE) if name in fitting_agents(POSTURE)]
+    assert policy_names(POSTURE, "all") == [*baselines.baselines_for(POSTURE), *pose_agents]
     assert policy_names(POSTURE, "zero,sb3:/some/where") == ["zero", "sb3:/some/where"]
     with pytest.raises(
         ConfigurationError, match="unknown policy 'passive' for stewart_gym/StewartPosture-v0"
@@ -63,6 +64,23 @@ def test_policy_names_resolve_all_and_refuse_unknown_ones() -> None:
         policy_names(POSTURE, "zero,passive")
     with pytest.raises(ConfigurationError, match="unknown env"):
         policy_names("NoSuchEnv-v0")
+
+
+def test_compare_by_default_sets_the_baselines_against_the_fitting_shipped_agents() -> None:
+    """``stewart-gym compare ENV`` without ``--policies``: baselines, then the shipped agents of
+    the env as the keywords build it (a servo agent's own action mode is no conflict; an agent of
+    another observation mode joins only that mode's table)."""
+    pytest.importorskip("stable_baselines3")
+    default = policy_names(POSTURE, None, agents_by_default=True)
+    assert default[: len(baselines.baselines_for(POSTURE))] == baselines.baselines_for(POSTURE)
+    assert {"ppo", "residual_td3", "bc_ppo"} <= set(default)
+    servo = "stewart_gym/StewartServo-v0"
+    assert set(shipped_agents(servo)) <= set(policy_names(servo, None, agents_by_default=True))
+    assert fitting_agents(servo, {"action_mode": "torque"}) == []  # both drive angle targets
+    legs = fitting_agents(POSTURE, {"observation": "leg_lengths"})
+    assert not {"ppo", "residual_td3", "bc_ppo"} & set(legs)
+    for name in legs:
+        assert agent_env_kwargs(pretrained_agents(POSTURE)[name])["observation"] == "leg_lengths"
 
 
 def test_a_shipped_agent_by_name_and_by_path() -> None:

@@ -30,7 +30,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The env, the policies, the scenarios, episodes, seed, files and where the cells run."""
     add_env_arguments(parser)
     parser.add_argument(
-        "--policies", help="comma-separated baselines, agents, sb3:PATH, or 'all' (default: the baselines)"
+        "--policies",
+        help="comma-separated baselines, agents, sb3:PATH, or 'all' (default: the baselines and, with the "
+        "rl extra, the shipped agents)",
     )
     parser.add_argument("--scenarios", help=f"comma-separated (default: {','.join(SCENARIOS)})")
     parser.add_argument("--episodes", type=int, default=3)
@@ -54,7 +56,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     scenarios = args.scenarios.split(",") if args.scenarios else list(SCENARIOS)
     for scenario in scenarios:
         check_scenario(scenario)
-    policies = policy_names(env_id, args.policies)
+    policies = policy_names(env_id, args.policies, kwargs, agents_by_default=True)
     at_least("--episodes", args.episodes, 1)
     at_least("--seed", args.seed, 0)
     check_outputs([("--json", args.json, check_output), ("--csv", args.csv, check_output)])

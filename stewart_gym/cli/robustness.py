@@ -49,7 +49,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     kwargs = env_kwargs(env_id, args.env_kwarg)
     spec = sweep_spec(env_id, args.param, args.values, args.scenario, kwargs)
     no_scenario_keyword(kwargs, "--scenario")
-    policies = policy_names(env_id, args.policies)
+    policies = policy_names(env_id, args.policies, kwargs)
     at_least("--episodes", args.episodes, 1)
     at_least("--seed", args.seed, 0)
     check_outputs(
@@ -59,7 +59,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
             ("--plot", args.plot, check_plot),
         ]
     )
-    check_policies(env_id, policies, kwargs)
+    check_policies(env_id, policies, kwargs, [{spec.keyword: value} for value in spec.values])
     keys = [(policy, value) for policy in policies for value in spec.values]
     cells = [
         (

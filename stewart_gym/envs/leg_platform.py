@@ -10,7 +10,7 @@ tracking ``info``. A leg env supplies its actuator, its effort term (:meth:`_eff
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -18,7 +18,9 @@ from stewart_gym.envs.checks import vector_option
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.tasks.learning import LearningDeclaration, PoseStartSpread, state_block_features
 from stewart_gym.tasks.pose_layouts import POSE_BOUNDS
+from stewart_gym.tasks.pose_learning import UPS_TRAINING_STARTS, constant_hold, ups_learning
 from stewart_gym.validation import ConfigurationError
 
 
@@ -27,6 +29,9 @@ class LegPlatformEnv(PoseTrackingEnv):
     (a :class:`~stewart_gym.envs.leg_sensing.LegSensorPose`) after composing."""
 
     _leg_pose: LegSensorPose
+    #: the training tasks a learner draws (:class:`~stewart_gym.tasks.learning.PoseStartSpread`;
+    #: None: the env's own task only)
+    training_starts: ClassVar[PoseStartSpread | None] = UPS_TRAINING_STARTS
 
     def _begin_episode(self, options: dict[str, Any]) -> None:
         self.reference = self._episode_reference(options)
@@ -98,6 +103,23 @@ class LegPlatformEnv(PoseTrackingEnv):
         )
         self._mechanism_info(info, state)
         return self._finish(obs, termination), info
+
+    def learning_declaration(self) -> LearningDeclaration:
+        """What a learner sees (:mod:`stewart_gym.tasks.pose_learning`): the U-P-S platform's
+        features in this observation mode, the leg rates where the pose layout has them, the
+        actuator's state blocks in the observation, the holding action as the prior, and the
+        task-space action where the legs take forces."""
+        layout = self.observation_layout
+        return ups_learning(
+            self.model,
+            layout,
+            self.observation_mode,
+            constant_hold(self.hold_action()),
+            leg_rates_in_pose="leg_rates" in layout,
+            wrench=self.model.effort_unit == "N",
+            extra_states=state_block_features(getattr(self, "observation_state_blocks", ())),
+            training_starts=self.training_starts,
+        )
 
     def _mechanism_limit(self, state: Any) -> str | None:
         low, high = self.model.stroke

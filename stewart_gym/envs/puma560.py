@@ -19,8 +19,10 @@ from stewart_gym.scenarios.puma import (
 )
 from stewart_gym.sim.puma_sim import Puma560Sim
 from stewart_gym.tasks.joint_layouts import JOINT_BOUNDS, JOINT_LAYOUTS
+from stewart_gym.tasks.joint_learning import joint_learning
 from stewart_gym.tasks.joint_references import JointReference
 from stewart_gym.tasks.joint_tracking import JointTrackingTask, check_reference
+from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.validation import ConfigurationError
 
 _LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
@@ -208,6 +210,11 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         return (self.model.gravity_torques(self.model.home_position) / self._limit).astype(np.float32)
 
     # ------------------------------------------------------------------ internals
+    def learning_declaration(self) -> LearningDeclaration:
+        """What a learner sees (:mod:`stewart_gym.tasks.joint_learning`) in this observation
+        mode, with the gravity torques of the measured angles as the prior."""
+        return joint_learning(self.model, self.observation_layout, self.observation_mode)
+
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         assert self.reference is not None
         sample = self.reference.evaluate(self.time)

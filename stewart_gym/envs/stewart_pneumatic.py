@@ -188,6 +188,8 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     zero_action_is_stable = True
     #: the actuator state blocks this env observes
     actuator_blocks: ClassVar[tuple[str, ...]] = PRESSURE_BLOCKS
+    #: its shipped agents learned on the evaluated task only
+    training_starts = None
 
     @typed_keywords
     def __init__(

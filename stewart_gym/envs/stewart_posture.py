@@ -9,6 +9,7 @@ import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.base import LegActuator
+from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
@@ -143,6 +144,9 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
     }
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
+    #: the actuator state blocks (``LegActuator.state_blocks``) the observation carries, at its
+    #: end: none for the ideal force legs; an env with stateful legs names its blocks here
+    actuator_blocks: ClassVar[tuple[str, ...]] = ()
 
     @typed_keywords
     def __init__(
@@ -175,9 +179,15 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
             control_dt=shared.control_dt,
             physics_dt=shared.physics_dt,
         )
+        actuator = self._actuator(force_limit, actuator_time_constant)
+        layout = POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT
         self._spaces(
-            POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT, POSE_BOUNDS, ("leg_lengths",)
+            *with_state_blocks(
+                layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
+            )
         )
+        #: the actuator state blocks in the observation (none for ideal force legs)
+        self.observation_state_blocks = pick_blocks(actuator.state_blocks, self.actuator_blocks)
         self.gap_tolerance = float(gap_tolerance)
         self.leg_length_noise, self.leg_rate_noise = float(leg_length_noise), float(leg_rate_noise)
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
@@ -185,7 +195,6 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
         noise = (("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))
         loads = platform_disturbance(platform_mass * model.gravity)
         chosen, truth = self._platform_scenario(loads, noise)
-        actuator = self._actuator(force_limit, actuator_time_constant)
         truth_keywords = self._sim_keywords(model, truth, solver_iterations)
         sim = UPSPlatformSim(model, actuator, **truth_keywords)
         self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))

@@ -19,7 +19,9 @@ from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
 from stewart_gym.scenarios.servo import SERVO_NOISE_BLOCKS, servo_disturbance
 from stewart_gym.sim.rss_platform import RSSPlatformSim
+from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
+from stewart_gym.tasks.pose_learning import constant_hold, servo_learning
 from stewart_gym.tasks.pose_tracking import REGULATION
 from stewart_gym.tasks.references import PoseReference
 from stewart_gym.tasks.servo_workspace import (
@@ -228,6 +230,12 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         home = self.model.home_position
         torques = self.model.gravity_servo_torques(home, np.eye(3))
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
+
+    def learning_declaration(self) -> LearningDeclaration:
+        """What a learner sees (:mod:`stewart_gym.tasks.pose_learning`) in this observation mode,
+        with the holding command as the prior."""
+        hold = constant_hold(self.hold_action())
+        return servo_learning(self.model, self.observation_layout, self.observation_mode, hold)
 
     def _mechanism_limit(self, state: Any) -> str | None:
         return self._limits.violated(state, self.sim.rod_vectors())

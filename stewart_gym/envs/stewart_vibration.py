@@ -17,6 +17,8 @@ from stewart_gym.models.rotations import rpy_to_matrix, tilted_rpy
 from stewart_gym.scenarios.isolator import isolator_scenario, sensor_noise
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
+from stewart_gym.tasks.isolation_learning import isolation_learning
+from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.rewards import ALIVE_BONUS
 
 #: the largest gap of a payload joint before the episode ends (``"loop_closure"``), m
@@ -216,6 +218,11 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
 
     def _advance(self, u: np.ndarray) -> None:
         self.sim.step(u * self.model.force_limit, self.substeps)
+
+    def learning_declaration(self) -> LearningDeclaration:
+        """What a learner sees (:mod:`stewart_gym.tasks.isolation_learning`) in this observation
+        mode: the high-passed forces as errors, no holding effort."""
+        return isolation_learning(self.observation_layout, self.observation_mode)
 
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         state, noise = self.sim.state, self.scenario.noise
