@@ -264,6 +264,14 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="the shipped bc_ppo trained on nominal only: best 747.1 at 190k steps (clone 718.6), "
         "270.8 mrad in nominal but it fell in every disturbance and uncertainty episode",
     ),
+    Recipe(
+        "StewartPosture-v0", "leg_residual_td3", "TD3", 150_000, "joint_pid", ("uncertainty",),
+        actor_warmup=20_000, hyperparams="attempts/posture_leg_residual_td3.yml",
+        not_shipped="observation=leg_lengths, ±5 % of the leg forces on joint_pid, correction_cost 0.5; "
+        "stopped at 108k steps: 2787.3 (joint_pid) fell to 2244 at the first actor updates and "
+        "recovered to 2578-2664 only; with randomized tasks on three scenarios and no warm-up, it "
+        "stayed at 2755 through 50k steps",
+    ),
     # pure networks cloned from a paper controller (agents/imitation.py), then TD3: every run lost
     # the clone at the first actor updates
     *(

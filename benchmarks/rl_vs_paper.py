@@ -3,12 +3,14 @@
     python -m benchmarks.rl_vs_paper [--episodes 3] [--seed 0] [--envs A,B] [--out docs] [--readme README.md]
 
 For each env and scenario it runs every baseline and every shipped agent (``agents/pretrained``)
-through the same harness as ``stewart-gym compare`` (same seeds, failure-aware metrics), then
+of the env's default keywords, and for each table of :data:`MODE_TABLES` (an observation mode:
+StewartPosture-v0 on its leg sensors only) the baselines and agents of that mode, through the same
+harness as ``stewart-gym compare`` (same seeds, failure-aware metrics), then
 writes ``<out>/rl_vs_paper.json`` (all metrics), ``<out>/rl_vs_paper.md`` (the main metric as
 mean ± std over episodes, with the failure rate and each agent's training budget) and
 ``<out>/learning_curves.png`` (each agent's evaluation return against training steps), and
-replaces the table between the ``rl-vs-paper`` markers of the README. With ``--envs``, only those
-envs are rerun; the other envs' rows come from the last ``rl_vs_paper.json``.
+replaces the table between the ``rl-vs-paper`` markers of the README. With ``--envs`` (env ids or
+table keys), only those tables are rerun; the others' rows come from the last ``rl_vs_paper.json``.
 """
 
 from __future__ import annotations
@@ -22,8 +24,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-from agents import list_policies, make_policy, make_policy_env
+from agents import make_policy, make_policy_env
 from agents.loading import pretrained_agents, read_metadata
+from agents.registry import policy_names
 from stewart_gym.envs import ENV_IDS
 from stewart_gym.evaluation import Evaluation, evaluate, format_value
 from stewart_gym.scenarios import SCENARIOS
@@ -37,6 +40,24 @@ MAIN_METRIC = {
     "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", "position RMSE, mm"),
 }
 MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")
+#: the tables beside one per env: table key -> (env id, env keywords). A key names an env and the
+#: keywords of an observation mode whose agents are compared on that mode only
+MODE_TABLES: dict[str, tuple[str, dict[str, Any]]] = {
+    "stewart_gym/StewartPosture-v0[observation=leg_lengths]": (
+        "stewart_gym/StewartPosture-v0",
+        {"observation": "leg_lengths"},
+    ),
+}
+
+
+def table_keys() -> list[str]:
+    """Every table: one per env (its default keywords), then the observation-mode tables."""
+    return [*ENV_IDS, *MODE_TABLES]
+
+
+def table_env(key: str) -> tuple[str, dict[str, Any]]:
+    """The env id and keywords of table ``key``."""
+    return MODE_TABLES.get(key, (key, {}))
 
 
 def _first_evaluation(folder: Path) -> int:
@@ -63,14 +84,18 @@ def _budget(env_id: str, name: str) -> str:
     return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
 
 
-def evaluate_env(env_id: str, episodes: int, seed: int) -> list[Evaluation]:
-    policies = list(list_policies(env_id))
+def evaluate_env(key: str, episodes: int, seed: int) -> list[Evaluation]:
+    """Every baseline and every fitting shipped agent of table ``key`` in every scenario."""
+    env_id, kwargs = table_env(key)
+    policies = policy_names(env_id, "all", kwargs)
     rows = []
     start = time.perf_counter()
     for k, (policy, scenario) in enumerate((p, s) for p in policies for s in SCENARIOS):
         rows.append(
             evaluate(
-                lambda policy=policy, scenario=scenario: make_policy_env(policy, env_id, scenario=scenario),
+                lambda policy=policy, scenario=scenario: make_policy_env(
+                    policy, env_id, kwargs, scenario=scenario
+                ),
                 lambda env, policy=policy: make_policy(policy, env),
                 policy,
                 scenario,
@@ -79,7 +104,7 @@ def evaluate_env(env_id: str, episodes: int, seed: int) -> list[Evaluation]:
             )
         )
         print(
-            f"[rl-vs-paper] {env_id} {k + 1}/{len(policies) * len(SCENARIOS)} {policy}/{scenario} "
+            f"[rl-vs-paper] {key} {k + 1}/{len(policies) * len(SCENARIOS)} {policy}/{scenario} "
             f"{time.perf_counter() - start:.0f} s",
             file=sys.stderr,
             flush=True,
@@ -87,8 +112,9 @@ def evaluate_env(env_id: str, episodes: int, seed: int) -> list[Evaluation]:
     return rows
 
 
-def markdown(env_id: str, rows: list[dict[str, Any]]) -> str:
-    """The env's table from its JSON rows (``Evaluation.row()``)."""
+def markdown(key: str, rows: list[dict[str, Any]]) -> str:
+    """Table ``key``'s markdown from its JSON rows (``Evaluation.row()``)."""
+    env_id, _ = table_env(key)
     metric, label = MAIN_METRIC[env_id]
     agents = set(pretrained_agents(env_id))
     cells: dict[tuple[str, str], tuple[float, str]] = {}
@@ -108,7 +134,7 @@ def markdown(env_id: str, rows: list[dict[str, Any]]) -> str:
     }
     policies = list(dict.fromkeys(r["policy"] for r in rows))
     lines = [
-        f"**{env_id.split('/')[-1]}**: {label} (failure-aware), mean ± std over seeded episodes",
+        f"**{key.split('/')[-1]}**: {label} (failure-aware), mean ± std over seeded episodes",
         "",
         "| policy | kind | " + " | ".join(SCENARIOS) + " |",
         "|---|---|" + "---|" * len(SCENARIOS),
@@ -187,8 +213,11 @@ def main(argv: list[str] | None = None) -> int:
     env_ids = (
         [e if e.startswith("stewart_gym/") else f"stewart_gym/{e}" for e in args.envs.split(",")]
         if args.envs
-        else list(ENV_IDS)
+        else table_keys()
     )
+    for key in env_ids:
+        if key not in table_keys():
+            raise SystemExit(f"unknown table {key!r}; known: {', '.join(table_keys())}")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     saved = out / "rl_vs_paper.json"
@@ -196,7 +225,7 @@ def main(argv: list[str] | None = None) -> int:
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     for env_id in env_ids:
         results[env_id] = [r.row() for r in evaluate_env(env_id, args.episodes, args.seed)]
-    tables = [markdown(env_id, results[env_id]) for env_id in ENV_IDS if env_id in results]
+    tables = [markdown(key, results[key]) for key in table_keys() if key in results]
     table = (
         f"Regenerate: `python -m benchmarks.rl_vs_paper --episodes {args.episodes} --seed {args.seed}`\n\n"
         + "\n\n".join(tables)

@@ -1,11 +1,12 @@
 # The output-feedback residual: StewartPosture-v0 with observation="leg_lengths" (the six LVDT
 # leg lengths and rates only, seed 001's sensor set), a bounded correction to joint_pid, the
 # conventional controller on the same sensors. rl-zoo3 format, read by
-# `stewart-gym train StewartPosture-v0 --algo TD3 --hyperparams agents/hyperparams/residual_td3_leg_lengths.yml`.
+# `python -m agents.pretrain StewartPosture-v0/leg_residual_td3` (not shipped: see its recipe).
 # The correction spans 5 % of the leg-force range (200 N per leg), about twice what a 10 % payload
 # error takes to hold; the learner sees the leg-length errors against the reference's inverse
-# kinematics and their leaky integrals (stewart_gym.tasks.pose_learning). Trained on the three
-# scenarios whose errors joint_pid leaves (nominal, disturbance, uncertainty), mixed.
+# kinematics and their leaky integrals (stewart_gym.tasks.pose_learning). Trained on uncertainty
+# (a first run on nominal, disturbance and uncertainty mixed with randomized tasks stayed at
+# joint_pid's return minus 1 %).
 
 stewart_gym/StewartPosture-v0:
   policy: 'MlpPolicy'
