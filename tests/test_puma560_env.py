@@ -90,7 +90,7 @@ def test_partial_stiction_stops_the_stuck_joint_and_respects_coulomb() -> None:
     q0, qd0 = Q0.copy(), np.array([0.5, -0.6, 0.7, 0.0, 0.0, 0.0])
     sim.reset(q0, qd0)
     tau = model.gravity_torques(q0)
-    sim.step(tau, 1)
+    sim.step(tau / model.torque_limit, 1)  # the simulator takes the normalised command
     friction, qd = sim.friction_torques(), sim.state.joint_velocities
     env.close()
     assert np.abs(qd[3:]).max() < 1e-9, qd

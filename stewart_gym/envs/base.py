@@ -10,9 +10,11 @@ subclass supplies those parts and three hooks; this class runs the episode:
   zero action;
 - ``step``: refuses to run before ``reset``, checks and clips the action, passes it through the
   env's :class:`~stewart_gym.envs.action_channel.ActionChannel` (control delay and actuator lag;
-  the identity by default), lets the scenario's disturbance act at the current time, calls
-  :meth:`SimEnv._advance` and :meth:`SimEnv._observe` with the applied action, moves the clock,
-  and returns the reward as the sum of the ``reward_*`` terms the observation put in ``info``.
+  the identity by default), lets the scenario's disturbance act at the current time, sends the
+  applied action to the simulator for one control period (every simulator takes the normalised
+  action, :class:`~stewart_gym.sim.protocol.Simulator`), moves the clock, calls
+  :meth:`SimEnv._observe` with the applied action and returns the reward as the sum of the
+  ``reward_*`` terms the observation put in ``info``.
 
 Time is ``step_count * control_dt``: a product, so it does not drift (a running sum ``t += dt``
 reaches 5.9999999999999 after 600 steps of 10 ms, and an event due at 6 s fires a step late).
@@ -68,8 +70,8 @@ class SimEnv(gym.Env):
 
     A subclass's constructor sets ``render_mode``, ``action_space`` and ``observation_space`` and
     then calls :meth:`_compose` with its model, simulator and scenario; the class lists
-    :attr:`reset_option_names` and :attr:`reward_terms` and implements :meth:`_begin_episode`,
-    :meth:`_advance` and :meth:`_observe`.
+    :attr:`reset_option_names` and :attr:`reward_terms` and implements :meth:`_begin_episode`
+    and :meth:`_observe`.
     """
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
@@ -156,10 +158,6 @@ class SimEnv(gym.Env):
         state; ``options`` holds only known keys. Draw any randomness from ``self.np_random``."""
         raise NotImplementedError
 
-    def _advance(self, u: np.ndarray) -> None:
-        """Send the clipped normalised action ``u`` to the simulator and step one control period."""
-        raise NotImplementedError
-
     def _observe(self, u: np.ndarray) -> Observation:
         """Observation and ``info`` after the last reset or step; ``info`` holds the reward terms
         and ``termination`` (None, or the name of the failure that ends the episode)."""
@@ -230,7 +228,7 @@ class SimEnv(gym.Env):
         disturbance = self.scenario.disturbance
         if disturbance is not None:
             disturbance.apply(self.sim, self.time)
-        self._advance(u)
+        self.sim.step(u, self.substeps)
         self._steps += 1
         obs, info = self._observe(u)
         reward = 0.0

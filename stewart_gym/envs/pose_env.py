@@ -146,10 +146,6 @@ class PoseTrackingEnv(SimEnv):
         }
 
     # ------------------------------------------------------------------ per step
-    def _advance(self, u: np.ndarray) -> None:
-        """The platforms' simulators take the normalised action (their actuators scale it)."""
-        self.sim.step(u, self.substeps)
-
     def _episode_reference(self, options: Mapping[str, Any]) -> PoseReference:
         """The reference the reset options ask for (the env's default if none)."""
         return self.task.reference(options.get("reference", self._default_reference), self.np_random)

@@ -200,9 +200,6 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
             )
         self.sim.reset(q, qd)
 
-    def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u * self._limit, self.substeps)
-
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal arm still at qz against gravity (benchmarks)."""
         return (self.model.gravity_torques(self.model.home_position) / self._limit).astype(np.float32)
@@ -233,7 +230,7 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
             **self.task.reward_terms(errors.norm, u),
             "termination": termination,
             **self.task.info(errors, sample, q_meas),
-            "joint_torques": u * self._limit,
+            "joint_torques": state.joint_torques.copy(),
             "joint_positions": q.copy(),
             "joint_velocities": qd.copy(),
         }

@@ -214,9 +214,6 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             start["initial_angular_velocity"],
         )  # the reset also clears the external wrench
 
-    def _advance(self, u: np.ndarray) -> None:
-        self.sim.step(u * self.model.force_limit, self.substeps)
-
     def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
         state, noise = self.sim.state, self.scenario.noise
         draw = None if noise is None else noise.draw(self.np_random)
@@ -240,7 +237,7 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             "reward_angular": angular,
             "reward_effort": effort,
             "termination": termination,
-            "leg_forces": u * self.model.force_limit,
+            "leg_forces": state.actuator_forces,
             "sensor_forces": state.leg_forces,
             "leg_deformations": deformation,
             "payload_acceleration": acceleration,

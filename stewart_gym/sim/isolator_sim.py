@@ -140,6 +140,9 @@ class IsolatorState:
         Payload angular velocity (rad/s, world), what the IMU's gyroscope reads.
     payload_offset, payload_rotation
         Payload centre-of-mass position relative to the base, minus home (m), and its rotation.
+    actuator_forces
+        The actuators' forces held during the last control step (N, extension positive): the
+        normalised command times ``force_limit``.
     """
 
     time: float
@@ -151,6 +154,7 @@ class IsolatorState:
     payload_angular_velocity: FloatArray
     payload_offset: FloatArray
     payload_rotation: FloatArray
+    actuator_forces: FloatArray
 
 
 class IsolatorSim(BulletSim):
@@ -271,7 +275,7 @@ class IsolatorSim(BulletSim):
         self._block: list[list[float]] = []  # base push feed-forward per physics step
         self._wrench = np.zeros(6)
         self._wrench_on = False
-        self._command = np.zeros(6)
+        self._command = readonly(np.zeros(6))
         self._lengths = lengths
         self._rates = rates
         self._forces = self._leg_forces(lengths, rates, np.zeros(6))
@@ -344,23 +348,24 @@ class IsolatorSim(BulletSim):
         self._last_forces = forces if steps else self._last_forces
         return states
 
-    def step(self, actuator_forces: FloatArray, substeps: int) -> None:
-        """Hold the actuator forces (N, extension positive) for ``substeps`` physics steps."""
-        command = np.asarray(actuator_forces, dtype=float).tolist()
-        states = self._physics_steps(command, substeps, self._wrench_on)
+    def step(self, command: FloatArray, substeps: int) -> None:
+        """Hold the normalised actuator command (``±1`` is ``±force_limit`` N, extension positive)
+        for ``substeps`` physics steps."""
+        self._command = readonly(self.model.force_limit * np.asarray(command, dtype=float))
+        states = self._physics_steps(self._command.tolist(), substeps, self._wrench_on)
         if states:
             self._lengths, self._rates, self._forces = np.array(
                 ([s[0] for s in states], [s[1] for s in states], self._last_forces)
             )
         self._finish_control_step(substeps * self.physics_dt)
 
-    def step_bare(self, actuator_forces: FloatArray, physics_steps: int) -> None:
+    def step_bare(self, command: FloatArray, physics_steps: int) -> None:
         """The least work any controller of this scene needs, the benchmark's reference time: every
-        physics step the leg elements (spring, damper, actuator) from one leg-state read, and the
-        prescribed base motion (its push from one base-state read, feed-forward precomputed); no
-        observation, no read-back of the payload."""
-        command = np.asarray(actuator_forces, dtype=float).tolist()
-        self._physics_steps(command, physics_steps, False)
+        physics step the leg elements (spring, damper, actuator of the normalised ``command``) from
+        one leg-state read, and the prescribed base motion (its push from one base-state read,
+        feed-forward precomputed); no observation, no read-back of the payload."""
+        forces = self.model.force_limit * np.asarray(command, dtype=float)
+        self._physics_steps(forces.tolist(), physics_steps, False)
 
     def _read_bodies(self) -> None:
         # One read-only buffer of everything read, and views of it: the snapshot needs no copies.
@@ -399,6 +404,7 @@ class IsolatorSim(BulletSim):
             payload_angular_velocity=self._payload_angular_velocity,
             payload_offset=readonly(self._payload_position - self._base_position - self._home),
             payload_rotation=self._payload_rotation,
+            actuator_forces=self._command,
         )
 
     # ----------------------------------------------------------------- accessors

@@ -175,14 +175,16 @@ class Puma560Sim(BulletSim):
         )
         return coulomb, a0 + inverse @ coulomb
 
-    def step(self, torques: FloatArray, substeps: int) -> None:
-        """Hold motor torques (N m, already saturated) for ``substeps`` physics steps."""
+    def step(self, command: FloatArray, substeps: int) -> None:
+        """Hold the motor torques of the normalised ``command`` (``±1`` is the joint's
+        ``torque_limit``, N m; already saturated) for ``substeps`` physics steps."""
         self.check_open()  # the bound calls below would raise a bare pybullet.error once closed
-        tau = np.asarray(torques, dtype=float) + self._disturbance
+        torques = self.model.torque_limit * np.asarray(command, dtype=float)
+        tau = torques + self._disturbance
         dt = self.physics_dt
         for _ in range(substeps):
             self._physics_step(tau, dt)
-        self._torques = np.asarray(torques, dtype=float).copy()
+        self._torques = torques
         self._read_state()
 
     def step_bare(self, action: FloatArray, physics_steps: int) -> None:
