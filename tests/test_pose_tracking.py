@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -25,14 +26,14 @@ TASK = PoseTrackingTask(
 
 def test_reference_choice_sizes_and_objects() -> None:
     rng = np.random.default_rng(0)
-    circle = TASK.reference("circle", rng)
+    circle = TASK.choose_reference("circle", rng)
     assert isinstance(circle, CircleReference) and circle.radius == 0.02
-    regulation = TASK.reference(REGULATION, rng)
+    regulation = TASK.choose_reference(REGULATION, rng)
     assert isinstance(regulation, StepReference)
     assert np.array_equal(regulation.evaluate(3.0).position, HOME)
-    assert TASK.reference(circle, rng) is circle
+    assert TASK.choose_reference(circle, rng) is circle
     with pytest.raises(ConfigurationError, match="reference must be one of regulation, circle"):
-        TASK.reference("sine", rng)
+        TASK.choose_reference("sine", rng)
 
 
 def test_errors_rewards_and_divergence() -> None:
@@ -41,7 +42,10 @@ def test_errors_rewards_and_divergence() -> None:
     errors = TASK.errors(HOME + np.array([0.003, 0.0, -0.004]), rotation, ref)
     assert errors.position_norm == pytest.approx(0.005, abs=1e-15)
     assert errors.orientation == pytest.approx([0.0, 0.0, math.radians(2.0)], abs=1e-15)
-    terms = TASK.reward_terms(errors.position_norm, errors.orientation_norm)
+    task = dataclasses.replace(TASK)
+    task.begin_episode({"reference": StepReference(HOME)}, np.random.default_rng(0))
+    state = task.state_at(0.0, HOME + np.array([0.003, 0.0, -0.004]), rotation, {}, np.zeros(6), 0.0)
+    terms = task.reward_terms(state, np.zeros(6), None)
     assert terms["reward_position"] == pytest.approx(0.5 * math.exp(-0.1) + 0.5 * math.exp(-5.0))
     assert terms["reward_orientation"] == pytest.approx(0.5 * math.exp(-0.4) + 0.5 * math.exp(-20.0))
     assert not TASK.diverged(0.3, math.radians(30.0)) and TASK.diverged(0.30001, 0.0)

@@ -1,20 +1,27 @@
 """``SimEnv``: the one reset/step loop of every env of the package.
 
-An env composes a simulator (``self.sim``, publishing ``sim.state``), a nominal model
-(``self.model``, see :class:`~stewart_gym.models.nominal.NominalModel`), a task (reference choice,
-observation, reward terms, termination) and a scenario (:mod:`stewart_gym.scenarios`). The
-subclass supplies those parts and three hooks; this class runs the episode:
+An env composes a simulator (``self.sim``, a :class:`~stewart_gym.sim.protocol.Simulator`
+publishing ``sim.state`` and taking the normalised action), a nominal model (``self.model``, a
+:class:`~stewart_gym.models.nominal.NominalModel`), a task (``self.task``, a
+:class:`~stewart_gym.tasks.task.Task`: reference choice, observation blocks, reward terms,
+termination, ``info``) and a scenario (:mod:`stewart_gym.scenarios`). The subclass supplies those
+parts, its sensors and its mechanism's limits; this class runs the episode:
 
-- ``reset``: seeds ``np_random``, checks the options against :attr:`SimEnv.reset_option_names`,
-  calls :meth:`SimEnv._begin_episode`, restarts the clock and returns :meth:`SimEnv._observe` of a
+- ``reset``: seeds ``np_random``, checks the options against the task's ``reset_option_names``,
+  lets the task begin the episode (``task.begin_episode``) and the env place its mechanism
+  (:meth:`SimEnv._begin_episode`), restarts the clock and returns :meth:`SimEnv._observe` of a
   zero action;
 - ``step``: refuses to run before ``reset``, checks and clips the action, passes it through the
   env's :class:`~stewart_gym.envs.action_channel.ActionChannel` (control delay and actuator lag;
   the identity by default), lets the scenario's disturbance act at the current time, sends the
-  applied action to the simulator for one control period (every simulator takes the normalised
-  action, :class:`~stewart_gym.sim.protocol.Simulator`), moves the clock, calls
-  :meth:`SimEnv._observe` with the applied action and returns the reward as the sum of the
-  ``reward_*`` terms the observation put in ``info``.
+  applied action to the simulator for one control period, moves the clock, calls
+  :meth:`SimEnv._observe` and returns the reward as the sum of the task's reward terms, in the
+  order of its ``reward_names``;
+- :meth:`SimEnv._observe`: the env's sensors make the task's state of this step
+  (:meth:`SimEnv._sense`); the observation is written (:meth:`SimEnv._observation`); the task
+  names the termination (its own bounds, then the env's :meth:`SimEnv._mechanism_limit`), its
+  reward terms and its ``info``; the env adds its mechanism's ``info`` entries
+  (:meth:`SimEnv._mechanism_info`) and finishes the float32 observation (:meth:`SimEnv._finish`).
 
 Time is ``step_count * control_dt``: a product, so it does not drift (a running sum ``t += dt``
 reaches 5.9999999999999 after 600 steps of 10 ms, and an event due at 6 s fires a step late).
@@ -25,7 +32,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Generic, TypeVar
 
 import gymnasium as gym
 import numpy as np
@@ -36,11 +43,17 @@ from stewart_gym.envs.action_channel import ActionChannel
 from stewart_gym.envs.checks import check_open, normalized_action, reset_options
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.models.nominal import NominalModel
 from stewart_gym.scenarios import Scenario, check_scenario
+from stewart_gym.sim.protocol import Simulator
 from stewart_gym.tasks.layout import observation_box
+from stewart_gym.tasks.task import Task
 from stewart_gym.validation import ConfigurationError, one_of
 
 Observation = tuple[np.ndarray, dict[str, Any]]
+#: the type of an env's nominal model and of its simulator
+ModelT = TypeVar("ModelT", bound=NominalModel)
+SimT = TypeVar("SimT", bound=Simulator)
 
 
 def constructor_keywords(arguments: dict[str, Any]) -> dict[str, Any]:
@@ -65,25 +78,22 @@ class CommonKeywords:
     perturbations: Perturbations
 
 
-class SimEnv(gym.Env):
+class SimEnv(gym.Env, Generic[ModelT, SimT]):
     """Base of the envs (see the module docstring).
 
-    A subclass's constructor sets ``render_mode``, ``action_space`` and ``observation_space`` and
-    then calls :meth:`_compose` with its model, simulator and scenario; the class lists
-    :attr:`reset_option_names` and :attr:`reward_terms` and implements :meth:`_begin_episode`
-    and :meth:`_observe`.
+    A subclass's constructor sets ``self.task``, the spaces (:meth:`_spaces`) and then calls
+    :meth:`_compose` with its model, simulator and scenario; it implements
+    :meth:`_begin_episode` (placing the mechanism), :meth:`_sense` (its sensors, as the task's
+    state) and, where its mechanism has limits, :meth:`_mechanism_limit`.
     """
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
-    #: the options ``reset(options=...)`` accepts
-    reset_option_names: ClassVar[tuple[str, ...]] = ()
-    #: the ``info`` keys whose sum is the reward, in the order they are added
-    reward_terms: ClassVar[tuple[str, ...]] = ()
     #: this env's defaults of the keywords of :meth:`SimEnv.__init__` (``observation`` at least)
     common_defaults: ClassVar[dict[str, Any]] = {}
 
-    model: Any
-    sim: Any
+    model: ModelT
+    sim: SimT
+    task: Task[Any]
     scenario: Scenario
     render_mode: str | None
     _steps: int = 0
@@ -95,12 +105,6 @@ class SimEnv(gym.Env):
     observation_layout: dict[str, slice]
     _obs_low: np.ndarray
     _obs_high: np.ndarray
-
-    def __init_subclass__(cls, **kwargs: Any) -> None:
-        super().__init_subclass__(**kwargs)
-        for term in cls.reward_terms:
-            if not term.startswith("reward_"):
-                raise TypeError(f"{cls.__name__}.reward_terms: {term!r} does not start with 'reward_'")
 
     @typed_keywords
     def __init__(
@@ -152,16 +156,63 @@ class SimEnv(gym.Env):
         SimEnv.__init__(self, **{**type(self).common_defaults, **arguments.get("common", {})})
         return self.common
 
+    # ------------------------------------------------------------------ the task's names
+    @property
+    def reset_option_names(self) -> tuple[str, ...]:
+        """The options ``reset(options=...)`` accepts (the task's)."""
+        return self.task.reset_option_names
+
+    @property
+    def reward_terms(self) -> tuple[str, ...]:
+        """The ``info`` keys whose sum is the reward, in the order they are added (the task's)."""
+        return self.task.reward_names
+
     # ------------------------------------------------------------------ hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        """Choose the episode's task (reference, excitation) and put the simulator in its initial
-        state; ``options`` holds only known keys. Draw any randomness from ``self.np_random``."""
+        """Put the simulator in the initial state of the episode the task has begun (its
+        reference or excitation chosen); ``options`` holds only known keys."""
         raise NotImplementedError
 
-    def _observe(self, u: np.ndarray) -> Observation:
-        """Observation and ``info`` after the last reset or step; ``info`` holds the reward terms
-        and ``termination`` (None, or the name of the failure that ends the episode)."""
+    def _sense(self) -> Any:
+        """The task's state of this step, from the simulator's state and the env's sensors (the
+        scenario's sensor noise drawn from ``self.np_random``)."""
         raise NotImplementedError
+
+    def _observation(self, state: Any) -> np.ndarray:
+        """The float64 observation the task's blocks and the sensors are written into (through
+        ``observation_layout``), before :meth:`_finish`; the task's termination reads it."""
+        obs = np.empty(self._observation_size, dtype=np.float64)
+        self.task.write_observation(obs, self.observation_layout, state)
+        return obs
+
+    def _mechanism_limit(self, state: Any) -> str | None:
+        """The name of the mechanism limit the step is past (stroke, joint stops, loop closure),
+        asked once the task's own bounds hold; None for none."""
+        return None
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        """Add the mechanism's own ``info`` entries (its efforts) from the simulator ``state``."""
+
+    def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
+        """The float32 observation from the float64 ``obs``, clipped to the space."""
+        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
+
+    def _observe(self, u: np.ndarray) -> Observation:
+        """Observation and ``info`` after the last reset or step, ``u`` the normalised action
+        applied; ``info`` holds ``time``, the reward terms, ``termination`` (None, or the name of
+        the failure that ends the episode), the task's entries and the mechanism's."""
+        task = self.task
+        state = self._sense()
+        obs = self._observation(state)
+        termination = task.termination(state, obs, lambda: self._mechanism_limit(state))
+        info = {
+            "time": self.time,
+            **task.reward_terms(state, u, termination),
+            "termination": termination,
+            **task.info(state),
+        }
+        self._mechanism_info(info, self.sim.state)
+        return self._finish(obs, termination), info
 
     # ------------------------------------------------------------------ composition
     def _spaces(
@@ -177,7 +228,7 @@ class SimEnv(gym.Env):
         self.render_mode = self.common.render_mode
 
     def _compose(
-        self, model: Any, sim: Any, scenario: Scenario, channel: ActionChannel | None = None
+        self, model: ModelT, sim: SimT, scenario: Scenario, channel: ActionChannel | None = None
     ) -> None:
         """Set the env's parts (after ``action_space``); ``metadata["render_fps"]`` follows the
         control rate. ``channel`` (None: the identity) delays and lags actions; it starts each
@@ -211,7 +262,9 @@ class SimEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> Observation:
         check_open(self._closed, type(self).__name__)
         super().reset(seed=seed)
-        self._begin_episode(reset_options(options, self.reset_option_names))
+        known = reset_options(options, self.task.reset_option_names)
+        self.task.begin_episode(known, self.np_random)
+        self._begin_episode(known)
         self._steps = 0
         self._running = True
         if self._channel is not None:
@@ -232,7 +285,7 @@ class SimEnv(gym.Env):
         self._steps += 1
         obs, info = self._observe(u)
         reward = 0.0
-        for term in self.reward_terms:
+        for term in self.task.reward_names:
             reward += info[term]
         if self.render_mode == "human":
             self.render()

@@ -4,24 +4,17 @@ from __future__ import annotations
 
 from typing import Any, ClassVar
 
-from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.base import ModelT, SimEnv, SimT
 from stewart_gym.tasks.joint_references import JointReference
-from stewart_gym.tasks.joint_tracking import (
-    JOINT_INFO_KEYS,
-    JOINT_RESET_OPTIONS,
-    JOINT_REWARD_TERMS,
-    JointTrackingTask,
-)
+from stewart_gym.tasks.joint_tracking import JOINT_INFO_KEYS, JOINT_REWARD_TERMS, JointTrackingTask
 
 
-class JointTrackingEnv(SimEnv):
+class JointTrackingEnv(SimEnv[ModelT, SimT]):
     """A :class:`~stewart_gym.envs.base.SimEnv` whose task is a
     :class:`~stewart_gym.tasks.joint_tracking.JointTrackingTask` (``self.task``): its reset options,
     reward terms, info keys, metrics and seeded random task, and the episode's reference
     (``self.reference``, the current ``JointReference`` after a reset)."""
 
-    reset_option_names = JOINT_RESET_OPTIONS
-    reward_terms = JOINT_REWARD_TERMS
     #: the ``info`` keys of the task (a subclass adds its mechanism's)
     info_keys: ClassVar[tuple[str, ...]] = ("time", *JOINT_REWARD_TERMS, "termination", *JOINT_INFO_KEYS)
     #: constructor keywords that make every episode a seeded random task (used for training)
@@ -43,4 +36,8 @@ class JointTrackingEnv(SimEnv):
     #: steps a failed episode did not live at this bound)
     failure_bounds: dict[str, float]
     task: JointTrackingTask
-    reference: JointReference | None = None
+
+    @property
+    def reference(self) -> JointReference | None:
+        """The episode's reference (None before the first reset)."""
+        return self.task.reference

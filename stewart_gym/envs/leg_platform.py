@@ -2,10 +2,10 @@
 
 What the U-P-S platforms share above their leg actuators (force legs, pneumatic cylinders): the
 episode's start on a pose inside the stroke, the sensors (leg lengths and rates; the pose and twist
-from them by forward kinematics when the sensors are noisy), the observation written block by
-block (the actuator's published state blocks included, by name), the stroke limit, and the
-tracking ``info``. A leg env supplies its actuator, its effort term (:meth:`_effort`) and its own
-``info`` entries (:meth:`_mechanism_info`).
+from them by forward kinematics when the sensors are noisy) that the pose task writes into the
+observation block by block (the actuator's published state blocks included, by name), and the
+stroke limit. A leg env supplies its actuator and its own ``info`` entries
+(:meth:`_mechanism_info`); its effort term is the pose task's default, ``-0.05 mean(u²)``.
 """
 
 from __future__ import annotations
@@ -17,20 +17,24 @@ import numpy as np
 from stewart_gym.envs.checks import vector_option
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.pose_layouts import POSE_BOUNDS
+from stewart_gym.tasks.pose_tracking import PoseState
 from stewart_gym.validation import ConfigurationError
 
 
-class LegPlatformEnv(PoseTrackingEnv):
+class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
     """Base of the U-P-S leg envs (see the module docstring); the subclass sets ``self._leg_pose``
     (a :class:`~stewart_gym.envs.leg_sensing.LegSensorPose`) after composing."""
 
     _leg_pose: LegSensorPose
 
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        self.reference = self._episode_reference(options)
-        start = self.reference.evaluate(0.0)
+        reference = self.task.reference
+        assert reference is not None, "the task begins the episode"
+        start = reference.evaluate(0.0)
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(options, "initial_rpy", None)
         rotation = start.rotation if rpy is None else rpy_to_matrix(*rpy)
@@ -52,21 +56,16 @@ class LegPlatformEnv(PoseTrackingEnv):
         """Put the actuators in their state at the start of an episode (after the mechanism is
         placed; the sim's reset has cleared them)."""
 
-    def _effort(self, u: np.ndarray) -> float:
-        """``reward_effort`` of the applied action ``u``: ``-0.05 mean(u²)``."""
-        return -0.05 * float(u @ u) / 6.0
-
     def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
         """Add the leg env's own ``info`` entries (its efforts) from the simulator ``state``."""
         info["leg_forces"] = state.efforts.copy()
 
-    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        ref = self._reference_now()
+    def _sense(self) -> PoseState:
         state = self.sim.state
-        true = self.task.errors(state.position, state.rotation, ref)
-        lengths, rates, measured = state.drive_positions, state.drive_rates, true
+        lengths, rates = state.drive_positions, state.drive_rates
         velocity, angular_velocity = state.velocity, state.angular_velocity
         actuator_state = state.actuator_state
+        measured_pose = None
         if self.scenario.noise is not None:  # the pose and twist a platform computes from its legs
             draws = self.scenario.noise.draw(self.np_random)
             lengths, rates = lengths + draws["leg_lengths"], rates + draws["leg_rates"]
@@ -77,29 +76,21 @@ class LegPlatformEnv(PoseTrackingEnv):
             position, rotation, twist = self._leg_pose.estimate(
                 lengths, rates, state.position, state.rotation
             )
-            measured = self.task.errors(position, rotation, ref)
+            measured_pose = (position, rotation)
             velocity, angular_velocity = twist[:3], twist[3:]
-        blocks = {
-            "position_error": measured.position,
-            "orientation_error": measured.orientation,
+        sensors = {
             "velocity": velocity,
             "angular_velocity": angular_velocity,
             "leg_lengths": lengths,
             "leg_rates": rates,
             **actuator_state,
         }
-        obs = np.empty(self._observation_size, dtype=np.float64)
-        self._write(obs, self.observation_layout, blocks)
-        self.task.write_reference(obs, self.observation_layout, ref)
         gap = float(self.sim.loop_closure_gaps().max())
-        termination = self._tracking_termination(obs, gap, true, state)
-        info = self._tracking_info(
-            ref, true, state.position, state.rotation, termination, gap, self._effort(u)
+        return self.task.state_at(
+            self.time, state.position, state.rotation, sensors, state.efforts, gap, measured_pose
         )
-        self._mechanism_info(info, state)
-        return self._finish(obs, termination), info
 
-    def _mechanism_limit(self, state: Any) -> str | None:
+    def _platform_limit(self) -> str | None:
         low, high = self.model.stroke
-        lengths = state.drive_positions
+        lengths = self.sim.state.drive_positions
         return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None

@@ -1,9 +1,12 @@
 """``PoseTrackingEnv``: the base of the Stewart-platform envs that follow a pose reference.
 
-It holds what every pose-tracking platform shares above its mechanism: the episode's reference,
-the observation written block by block through the layout, the divergence test and the ``info``
-of the tracking task (keys of :mod:`stewart_gym.info_keys`). A platform env adds its mechanism:
-the sensors it reads, its own limits (stroke, joint cones) and its effort term.
+It holds what every pose-tracking platform shares above its mechanism: its
+:class:`~stewart_gym.tasks.pose_tracking.PoseTrackingTask` (reference, observation blocks, reward
+terms, divergence test and ``info``, keys of :mod:`stewart_gym.info_keys`), the platform scenario,
+the loop-closure limit and the observation's finish. A platform env adds its mechanism: the
+sensors it reads (:meth:`~stewart_gym.envs.base.SimEnv._sense`), its own limits (stroke, joint
+cones: :meth:`PoseTrackingEnv._platform_limit`) and, where it is not ``-0.05 mean(u²)``, its
+effort term.
 """
 
 from __future__ import annotations
@@ -14,9 +17,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from stewart_gym.envs.base import SimEnv
+from stewart_gym.envs.base import ModelT, SimEnv, SimT
 from stewart_gym.envs.checks import check_solver_iterations
-from stewart_gym.models.rotations import tilted_rpy
 from stewart_gym.scenarios import (
     MassScale,
     Scenario,
@@ -26,41 +28,28 @@ from stewart_gym.scenarios import (
     select_scenario,
 )
 from stewart_gym.tasks.pose_tracking import (
-    POSE_RESET_OPTIONS,
     POSE_REWARD_TERMS,
-    PoseErrors,
+    POSE_TASK_INFO_KEYS,
+    PoseState,
     PoseTrackingTask,
 )
-from stewart_gym.tasks.references import PoseReference, PoseSample
-from stewart_gym.tasks.rewards import ALIVE_BONUS
+from stewart_gym.tasks.references import PoseReference
+from stewart_gym.tasks.rewards import ACTION_EFFORT, EffortTerm
 from stewart_gym.validation import ConfigurationError, one_of
 
 #: orientation kernel of every platform's reward: wide 10°, narrow 0.1°, rad
 ORIENTATION_KERNEL = (math.radians(10.0), math.radians(0.1))
 
 #: info keys of every pose-tracking env (an env adds its efforts and mechanism keys)
-POSE_INFO_KEYS: tuple[str, ...] = (
-    "time",
-    *POSE_REWARD_TERMS,
-    "termination",
-    "position_error",
-    "orientation_error",
-    "reference_position",
-    "reference_rpy",
-    "position",
-    "rpy",
-    "loop_closure_gap",
-)
+POSE_INFO_KEYS: tuple[str, ...] = ("time", *POSE_REWARD_TERMS, "termination", *POSE_TASK_INFO_KEYS)
 
 
-class PoseTrackingEnv(SimEnv):
+class PoseTrackingEnv(SimEnv[ModelT, SimT]):
     """A :class:`~stewart_gym.envs.base.SimEnv` whose task is a
     :class:`~stewart_gym.tasks.pose_tracking.PoseTrackingTask` (``self.task``): its reset options,
     reward terms and seeded random task, and the episode's reference (``self.reference``, the
     current ``PoseReference`` after a reset)."""
 
-    reset_option_names = POSE_RESET_OPTIONS
-    reward_terms = POSE_REWARD_TERMS
     #: constructor keywords that make every episode a seeded random task (used for training)
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
     #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
@@ -72,8 +61,11 @@ class PoseTrackingEnv(SimEnv):
     task: PoseTrackingTask
     #: the largest loop-closure gap of a live episode, m
     gap_tolerance: float
-    reference: PoseReference | None = None
-    _default_reference: str | PoseReference
+
+    @property
+    def reference(self) -> PoseReference | None:
+        """The episode's reference (None before the first reset)."""
+        return self.task.reference
 
     # ------------------------------------------------------------------ construction
     def _check_choices(
@@ -98,10 +90,11 @@ class PoseTrackingEnv(SimEnv):
         sizes: Mapping[str, Mapping[str, Any]],
         position_kernel: tuple[float, float],
         orientation_kernel: tuple[float, float] = ORIENTATION_KERNEL,
+        effort: EffortTerm = ACTION_EFFORT,
     ) -> None:
-        """Set ``self.task`` for this workspace (kernels: wide and narrow, m and rad); a bad size
-        keyword of a named default reference fails now, not at the first reset."""
-        self._default_reference = reference
+        """Set ``self.task`` for this workspace (kernels: wide and narrow, m and rad; ``effort``:
+        ``reward_effort``); a bad size keyword of a named default reference fails now, not at the
+        first reset."""
         self.task = PoseTrackingTask(
             home=home,
             reference_names=names,
@@ -109,10 +102,12 @@ class PoseTrackingEnv(SimEnv):
             position_kernel=position_kernel,
             orientation_kernel=orientation_kernel,
             failure_bounds=self.failure_bounds,
+            default_reference=reference,
+            effort=effort,
         )
         if isinstance(reference, str):
             try:
-                self.task.reference(reference, np.random.default_rng(0))
+                self.task.choose_reference(reference, np.random.default_rng(0))
             except TypeError as error:
                 raise ConfigurationError(
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
@@ -146,70 +141,17 @@ class PoseTrackingEnv(SimEnv):
         }
 
     # ------------------------------------------------------------------ per step
-    def _episode_reference(self, options: Mapping[str, Any]) -> PoseReference:
-        """The reference the reset options ask for (the env's default if none)."""
-        return self.task.reference(options.get("reference", self._default_reference), self.np_random)
-
-    def _reference_now(self) -> PoseSample:
-        assert self.reference is not None, "reset() chooses the reference"
-        return self.reference.evaluate(self.time)
-
-    def _write(self, obs: np.ndarray, layout: Mapping[str, slice], blocks: Mapping[str, Any]) -> None:
-        """Write the measured ``blocks`` that ``layout`` holds into ``obs``."""
-        for name, part in layout.items():
-            if name in blocks:
-                obs[part] = blocks[name]
-
-    def _tracking_termination(
-        self, obs: np.ndarray, gap: float, errors: PoseErrors, state: Any
-    ) -> str | None:
-        """``"divergence"`` for a non-finite observation or gap, or a pose error past the task's
-        bounds; else the mechanism's own limit (:meth:`_mechanism_limit`); else ``"loop_closure"``
-        for a loop-closure gap above ``gap_tolerance``; else None."""
-        if not (math.isfinite(float(obs.sum())) and math.isfinite(gap)):
-            return "divergence"
-        if self.task.diverged(errors.position_norm, errors.orientation_norm):
-            return "divergence"
-        limit = self._mechanism_limit(state)
-        if limit is None and gap > self.gap_tolerance:
+    def _mechanism_limit(self, state: PoseState) -> str | None:
+        """The platform's own limit (:meth:`_platform_limit`); else ``"loop_closure"`` for a
+        loop-closure gap above ``gap_tolerance``; else None."""
+        limit = self._platform_limit()
+        if limit is None and state.loop_closure_gap > self.gap_tolerance:
             return "loop_closure"
         return limit
 
-    def _mechanism_limit(self, state: Any) -> str | None:
-        """The name of the mechanism limit the simulator's ``state`` is past (stroke, joint
-        cones), or None."""
+    def _platform_limit(self) -> str | None:
+        """The name of the limit the simulator's state is past (stroke, joint cones), or None."""
         return None
-
-    def _tracking_info(
-        self,
-        ref: PoseSample,
-        errors: PoseErrors,
-        position: np.ndarray,
-        rotation: np.ndarray,
-        termination: str | None,
-        gap: float,
-        effort: float,
-    ) -> dict[str, Any]:
-        """The task's part of ``info``: time, reward terms (``effort`` is ``reward_effort``), the
-        termination, true pose errors, reference and pose (:data:`POSE_INFO_KEYS`)."""
-        position_norm, orientation_norm = errors.position_norm, errors.orientation_norm
-        if termination == "divergence":  # a non-finite error scores as a unit error
-            position_norm = position_norm if math.isfinite(position_norm) else 1.0
-            orientation_norm = orientation_norm if math.isfinite(orientation_norm) else 1.0
-        return {
-            "time": self.time,
-            "reward_alive": ALIVE_BONUS,
-            **self.task.reward_terms(position_norm, orientation_norm),
-            "reward_effort": effort,
-            "termination": termination,
-            "position_error": errors.position,
-            "orientation_error": errors.orientation,
-            "reference_position": ref.position,
-            "reference_rpy": ref.rpy,
-            "position": position.copy(),
-            "rpy": tilted_rpy(rotation),
-            "loop_closure_gap": gap,
-        }
 
     def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
         """The float32 observation, clipped to the space (NaN/inf zeroed on divergence); ``obs``,

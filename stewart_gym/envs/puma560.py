@@ -20,13 +20,13 @@ from stewart_gym.scenarios.puma import (
 from stewart_gym.sim.puma_sim import Puma560Sim
 from stewart_gym.tasks.joint_layouts import JOINT_BOUNDS, JOINT_LAYOUTS
 from stewart_gym.tasks.joint_references import JointReference
-from stewart_gym.tasks.joint_tracking import JointTrackingTask, check_reference
+from stewart_gym.tasks.joint_tracking import JointState, JointTrackingTask, check_reference
 from stewart_gym.validation import ConfigurationError
 
 _LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
 
 
-class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
+class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
     """Joint regulation and tracking with a PUMA 560 driven by its six joint torques (seed 004).
 
     ## Description
@@ -175,23 +175,22 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
         self.max_joint_velocity = float(max_joint_velocity)
         self.max_joint_error = float(max_joint_error)
         self.task = JointTrackingTask(
-            model.home_position, model.joint_limits, self.max_joint_error, self.max_joint_velocity
+            model.home_position,
+            model.joint_limits,
+            self.max_joint_error,
+            self.max_joint_velocity,
+            default_reference=reference,
         )
-        self._default_reference = reference
         chosen, urdf = puma_scenario(shared, payload_mass, position_noise, velocity_noise)
         sim = Puma560Sim(model, urdf, gui=shared.render_mode == "human")
         self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
-        self._limit = model.torque_limit
         self.failure_bounds = self.task.failure_bounds
         self._low = model.joint_limits[:, 0] + _LIMIT_MARGIN
         self._high = model.joint_limits[:, 1] - _LIMIT_MARGIN
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        self.reference = self.task.reference(
-            options.get("reference", self._default_reference), self.np_random
-        )
-        q, qd = self.task.initial_state(self.reference, options)
+        q, qd = self.task.initial_state(options)
         if np.any(q <= self._low) or np.any(q >= self._high):
             raise ConfigurationError(f"initial_position {np.round(q, 4)} is outside the joint limits")
         if np.any(np.abs(qd) > self.max_joint_velocity):
@@ -202,38 +201,27 @@ class Puma560TrackingEnv(JointTrackingEnv, EzPickle):
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal arm still at qz against gravity (benchmarks)."""
-        return (self.model.gravity_torques(self.model.home_position) / self._limit).astype(np.float32)
+        torques = self.model.gravity_torques(self.model.home_position)
+        return (torques / self.model.torque_limit).astype(np.float32)
 
-    # ------------------------------------------------------------------ internals
-    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        assert self.reference is not None
-        sample = self.reference.evaluate(self.time)
+    # ------------------------------------------------------------------ sensors and limits
+    def _sense(self) -> JointState:
         state = self.sim.state
         q, qd = state.joint_positions, state.joint_velocities
         q_meas, qd_meas = q, qd
         if self.scenario.noise is not None:
             noise = self.scenario.noise.draw(self.np_random)
             q_meas, qd_meas = q + noise["positions"], qd + noise["velocities"]
-        layout = self.observation_layout
-        obs = np.empty(self._observation_size, dtype=np.float64)
-        obs[layout["positions"]] = q_meas
-        if "velocities" in layout:
-            obs[layout["velocities"]] = qd_meas
-        self.task.write_observation(obs, layout, sample, q_meas, qd_meas)
-        errors = self.task.errors(q, sample[0])
-        termination = "divergence" if self.task.diverged(errors, qd, obs) else None
-        if termination is None and (np.any(q <= self._low) or np.any(q >= self._high)):
-            termination = "joint_limit"
-        obs = np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
-        return obs, {
-            "time": self.time,
-            **self.task.reward_terms(errors.norm, u),
-            "termination": termination,
-            **self.task.info(errors, sample, q_meas),
-            "joint_torques": state.joint_torques.copy(),
-            "joint_positions": q.copy(),
-            "joint_velocities": qd.copy(),
-        }
+        return self.task.state_at(self.time, q, qd, q_meas, qd_meas)
+
+    def _mechanism_limit(self, state: JointState) -> str | None:
+        q = state.positions
+        return "joint_limit" if np.any(q <= self._low) or np.any(q >= self._high) else None
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        info["joint_torques"] = state.joint_torques.copy()
+        info["joint_positions"] = state.joint_positions.copy()
+        info["joint_velocities"] = state.joint_velocities.copy()
 
 
 __all__ = ["DISTURBANCE_EVENTS", "TORQUE_LIMITS", "Puma560TrackingEnv", "disturbance_torques"]

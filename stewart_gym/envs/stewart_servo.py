@@ -20,8 +20,9 @@ from stewart_gym.models.servo_spec import ServoSpec
 from stewart_gym.scenarios.servo import SERVO_NOISE_BLOCKS, servo_disturbance
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
-from stewart_gym.tasks.pose_tracking import REGULATION
+from stewart_gym.tasks.pose_tracking import REGULATION, PoseState
 from stewart_gym.tasks.references import PoseReference
+from stewart_gym.tasks.rewards import DeliveredEffort
 from stewart_gym.tasks.servo_workspace import (
     MAX_INITIAL_RATE,
     MAX_INITIAL_SPEED,
@@ -32,7 +33,7 @@ from stewart_gym.tasks.servo_workspace import (
 from stewart_gym.validation import ConfigurationError, one_of
 
 
-class StewartServoEnv(PoseTrackingEnv, EzPickle):
+class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPickle):
     """Pose regulation and tracking with a 6-RSS Stewart platform driven by six rotary servos.
 
     ## Description
@@ -188,8 +189,14 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         if not pose:  # the joint-sensor layout is a pick of the pose one
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
         self.gap_tolerance = float(gap_tolerance)
+        effort = DeliveredEffort(0.05, servo.stall_torque)  # on the delivered torques
         self._pose_task(
-            model.home_position, reference, SERVO_REFERENCE_NAMES, SERVO_REFERENCE_KWARGS, (0.02, 2e-4)
+            model.home_position,
+            reference,
+            SERVO_REFERENCE_NAMES,
+            SERVO_REFERENCE_KWARGS,
+            (0.02, 2e-4),
+            effort=effort,
         )
         sigmas: tuple[float, ...] = (position_noise, orientation_noise, velocity_noise)
         sigmas += (angular_velocity_noise, servo_angle_noise, servo_rate_noise)
@@ -204,9 +211,10 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        reference = self._episode_reference(options)
+        reference = self.task.reference
+        assert reference is not None, "the task begins the episode"
         start = reference.evaluate(0.0)
-        regulation = options.get("reference", self._default_reference) == REGULATION
+        regulation = options.get("reference", self.task.default_reference) == REGULATION
         position = vector_option(options, "initial_position", start.position)
         rpy = vector_option(
             options, "initial_rpy", np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy
@@ -221,7 +229,6 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
             raise ConfigurationError(
                 f"initial pose (initial_position, initial_rpy) is out of reach: {error}"
             ) from None
-        self.reference = reference
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""
@@ -229,39 +236,40 @@ class StewartServoEnv(PoseTrackingEnv, EzPickle):
         torques = self.model.gravity_servo_torques(home, np.eye(3))
         return self.actuator.hold_command(torques, self.model.geometry.home_angles).astype(np.float32)
 
-    def _mechanism_limit(self, state: Any) -> str | None:
-        return self._limits.violated(state, self.sim.rod_vectors())
+    def _platform_limit(self) -> str | None:
+        return self._limits.violated(self.sim.state, self.sim.rod_vectors())
 
-    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        ref = self._reference_now()
+    def _sense(self) -> PoseState:
         state = self.sim.state
         p, R = state.position, state.rotation
-        errors = self.task.errors(p, R, ref)
-        quaternion = matrix_to_quaternion(R)
-        measured = {
+        sensors = {
             "position": p,
-            "quaternion": quaternion,
+            "quaternion": matrix_to_quaternion(R),
             "velocity": state.velocity,
             "angular_velocity": state.angular_velocity,
             "servo_angles": state.drive_positions,
             "servo_rates": state.drive_rates,
         }
-        obs = np.empty(44, dtype=np.float64)  # the pose layout; the servo_angles one is a pick of it
-        self._write(obs, SERVO_LAYOUT, measured)
         if self.scenario.noise is not None:
             noise = self.scenario.noise.draw(self.np_random)
-            obs[SERVO_LAYOUT["quaternion"]] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ R)
+            sensors["quaternion"] = matrix_to_quaternion(so3_exp(noise["orientation"]) @ R)
             for name in ("position", "velocity", "angular_velocity", "servo_angles", "servo_rates"):
-                obs[SERVO_LAYOUT[name]] += noise[name]
-        self.task.write_reference(obs, SERVO_LAYOUT, ref)
+                sensors[name] = sensors[name] + noise[name]
         gap = float(self.sim.loop_closure_gaps().max())
-        termination = self._tracking_termination(obs, gap, errors, state)
-        torques = state.efforts
-        effort = -0.05 * float(torques @ torques) / (6.0 * self.model.servo.stall_torque**2)
-        info = self._tracking_info(ref, errors, p, R, termination, gap, effort)
+        return self.task.state_at(self.time, p, R, sensors, state.efforts, gap)
+
+    def _observation(self, state: PoseState) -> np.ndarray:
+        """The pose layout's 44 values (the ``servo_angles`` observation is a pick of them)."""
+        obs = np.empty(44, dtype=np.float64)
+        self.task.write_observation(obs, SERVO_LAYOUT, state)
+        return obs
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
         info.update(
-            quaternion=quaternion, servo_angles=state.drive_positions.copy(), joint_torques=torques.copy()
+            quaternion=matrix_to_quaternion(state.rotation),
+            servo_angles=state.drive_positions.copy(),
+            joint_torques=state.efforts.copy(),
         )
-        if self._pick is not None:
-            obs = obs[self._pick]
-        return self._finish(obs, termination), info
+
+    def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
+        return super()._finish(obs if self._pick is None else obs[self._pick], termination)

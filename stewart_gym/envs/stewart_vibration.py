@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from typing import Any, ClassVar
 
@@ -13,17 +12,22 @@ from stewart_gym.envs.checks import check_solver_iterations, positive, vector_op
 from stewart_gym.envs.isolation_env import IsolationEnv
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.models.isolator import IsolatorModel
-from stewart_gym.models.rotations import rpy_to_matrix, tilted_rpy
+from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.scenarios.isolator import isolator_scenario, sensor_noise
 from stewart_gym.sim.isolator_sim import IsolatorSim
-from stewart_gym.tasks.isolation import SENSOR_BOUNDS, START_LIMITS, IsolationTask, sensor_layout
-from stewart_gym.tasks.rewards import ALIVE_BONUS
+from stewart_gym.tasks.isolation import (
+    SENSOR_BOUNDS,
+    START_LIMITS,
+    IsolationState,
+    IsolationTask,
+    sensor_layout,
+)
 
 #: the largest gap of a payload joint before the episode ends (``"loop_closure"``), m
 LOOP_CLOSURE_LIMIT = 1e-3
 
 
-class StewartVibrationEnv(IsolationEnv, EzPickle):
+class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
     """Active vibration isolation of a payload on a hexapod whose base shakes (seed 003).
 
     ## Description
@@ -183,7 +187,6 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             control_dt=shared.control_dt,
             physics_dt=shared.physics_dt,
         )
-        self._raw = np.zeros(self._obs_low.shape)  # the unclipped float64 observation
         perturbations = shared.perturbations
         chosen = isolator_scenario(
             shared.scenario, model, shared.mass_error, noise, perturbations.scenario_levels()
@@ -199,13 +202,12 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
 
     # ------------------------------------------------------------------ SimEnv hooks
     def _begin_episode(self, options: dict[str, Any]) -> None:
-        excitation = self.task.base_excitation(options, self.np_random)
+        excitation = self.task.episode_excitation
         start = {name: vector_option(options, name, None) for name in START_LIMITS}
         if start["initial_position"] is not None:
             start["initial_position"] = start["initial_position"] - self.model.home_position
         self.task.check_start(start, options)
         rpy = start["initial_rpy"]
-        self.excitation = excitation
         self.sim.reset(
             excitation,
             start["initial_position"],
@@ -214,37 +216,14 @@ class StewartVibrationEnv(IsolationEnv, EzPickle):
             start["initial_angular_velocity"],
         )  # the reset also clears the external wrench
 
-    def _observe(self, u: np.ndarray) -> tuple[np.ndarray, dict[str, Any]]:
-        state, noise = self.sim.state, self.scenario.noise
+    def _sense(self) -> IsolationState:
+        noise = self.scenario.noise
         draw = None if noise is None else noise.draw(self.np_random)
-        layout, low, high = self.observation_layout, self._obs_low, self._obs_high
-        obs, finite = self.task.observation(self._raw, layout, state, draw, low, high)
-        gap = self.sim.loop_closure_gap()
-        deformation, offset = state.leg_deformations, state.payload_offset
-        termination = None
-        if self.task.diverged(finite and math.isfinite(gap), offset):
-            termination = "divergence"
-        elif np.maximum.reduce(np.abs(deformation)) > self.leg_stroke:
-            termination = "stroke_limit"
-        elif gap > LOOP_CLOSURE_LIMIT:
-            termination = "loop_closure"
-        acceleration, base_acceleration = state.payload_acceleration, state.base_acceleration
-        linear, angular, effort = self.task.reward_terms(acceleration, state.payload_angular_acceleration, u)
-        return obs, {
-            "time": self.time,
-            "reward_alive": ALIVE_BONUS,
-            "reward_linear": linear,
-            "reward_angular": angular,
-            "reward_effort": effort,
-            "termination": termination,
-            "leg_forces": state.actuator_forces,
-            "sensor_forces": state.leg_forces,
-            "leg_deformations": deformation,
-            "payload_acceleration": acceleration,
-            "base_acceleration": base_acceleration,
-            "isolation_accelerations": np.concatenate((acceleration, base_acceleration)),
-            "payload_angular_velocity": state.payload_angular_velocity,
-            "payload_offset": offset,
-            "payload_rpy": tilted_rpy(state.payload_rotation),  # the payload tilts by milliradians
-            "loop_closure_gap": gap,
-        }
+        return IsolationState(self.sim.state, draw, self.sim.loop_closure_gap())
+
+    def _mechanism_limit(self, state: IsolationState) -> str | None:
+        if np.maximum.reduce(np.abs(state.sensors.leg_deformations)) > self.leg_stroke:
+            return "stroke_limit"
+        if state.loop_closure_gap > LOOP_CLOSURE_LIMIT:
+            return "loop_closure"
+        return None

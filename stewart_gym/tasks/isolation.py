@@ -12,15 +12,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import Any, Protocol
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
-from stewart_gym.models.rotations import FloatArray
+from stewart_gym.models.rotations import FloatArray, tilted_rpy
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
 from stewart_gym.tasks.layout import stacked_layout
-from stewart_gym.tasks.rewards import two_kernel
+from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
+from stewart_gym.tasks.task import Task
 from stewart_gym.validation import ConfigurationError, one_of, positive
 
 #: The reward terms of an isolation env, in the order they are summed.
@@ -40,6 +41,22 @@ START_LIMITS: dict[str, float] = {
 #: The reset options of an isolation env: the excitation (a name or a ``BaseExcitation``), its
 #: axis, and the initial state.
 ISOLATION_RESET_OPTIONS: tuple[str, ...] = ("excitation", "axis", *START_LIMITS)
+#: The ``info`` keys that :meth:`IsolationTask.info` writes (:mod:`stewart_gym.info_keys`).
+ISOLATION_INFO_KEYS: tuple[str, ...] = (
+    "leg_forces",
+    "sensor_forces",
+    "leg_deformations",
+    "payload_acceleration",
+    "base_acceleration",
+    "isolation_accelerations",
+    "payload_angular_velocity",
+    "payload_offset",
+    "payload_rpy",
+    "loop_closure_gap",
+)
+#: info key -> the per-step value at which a failed episode's missing steps count (a payload
+#: acceleration of norm 50 m/s², 100x the excitation)
+ISOLATION_FAILURE_BOUNDS: dict[str, float] = {"isolation_accelerations": 50.0}
 
 #: Sensor-block bounds: leg forces N, payload acceleration m/s², angular rate rad/s, deformation m.
 SENSOR_BOUNDS: dict[str, float] = {
@@ -67,16 +84,49 @@ def sensor_layout(observation: str) -> dict[str, slice]:
 
 
 class SensorState(Protocol):
-    """What the task reads of the simulator's state (``IsolatorState`` provides it)."""
+    """What the task reads of the simulator's state (``IsolatorState`` provides it; units there)."""
 
-    leg_forces: FloatArray
-    leg_deformations: FloatArray
-    payload_acceleration: FloatArray
-    payload_angular_velocity: FloatArray
+    @property
+    def leg_forces(self) -> FloatArray: ...
+    @property
+    def leg_deformations(self) -> FloatArray: ...
+    @property
+    def payload_acceleration(self) -> FloatArray: ...
+    @property
+    def base_acceleration(self) -> FloatArray: ...
+    @property
+    def payload_angular_acceleration(self) -> FloatArray: ...
+    @property
+    def payload_angular_velocity(self) -> FloatArray: ...
+    @property
+    def payload_offset(self) -> FloatArray: ...
+    @property
+    def payload_rotation(self) -> FloatArray: ...
+    @property
+    def actuator_forces(self) -> FloatArray: ...
 
 
 @dataclass(frozen=True)
-class IsolationTask:
+class IsolationState:
+    """The isolation task's state of one step.
+
+    Attributes
+    ----------
+    sensors
+        The simulator's state: each observation block is the field of its name.
+    noise
+        The sensor-noise draw of this step by block name (None: exact sensors).
+    loop_closure_gap
+        The largest gap of a payload joint, m.
+    """
+
+    sensors: SensorState
+    noise: Mapping[str, FloatArray] | None
+    loop_closure_gap: float
+
+
+@dataclass
+class IsolationTask(Task[IsolationState]):
     """Isolate the payload from the base excitation (see the module docstring).
 
     Parameters
@@ -99,7 +149,13 @@ class IsolationTask:
         Weight of ``reward_angular`` against ``reward_linear``.
     effort_weight
         ``reward_effort = -effort_weight mean(u²)`` on the normalised action.
+
+    After :meth:`begin_episode`, ``episode_excitation`` is the episode's excitation.
     """
+
+    reset_option_names: ClassVar[tuple[str, ...]] = ISOLATION_RESET_OPTIONS
+    reward_names: ClassVar[tuple[str, ...]] = ISOLATION_REWARD_TERMS
+    info_keys: ClassVar[tuple[str, ...]] = ISOLATION_INFO_KEYS
 
     excitation: str = "random"
     axis: str = "xyz"
@@ -111,6 +167,10 @@ class IsolationTask:
     angular_lever: float = 0.1
     angular_weight: float = 0.5
     effort_weight: float = 0.01
+    #: info key -> the per-step value at which a failed episode's missing steps are counted
+    #: (failure-aware metrics): a payload acceleration of norm 50 m/s², 100x the excitation
+    failure_bounds: Mapping[str, float] = field(default_factory=lambda: dict(ISOLATION_FAILURE_BOUNDS))
+    episode_excitation: BaseExcitation | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
         one_of("excitation", self.excitation, EXCITATION_NAMES)
@@ -134,6 +194,10 @@ class IsolationTask:
             params = {"amplitude": self.level, "frequency": self.sine_frequency}
         return make_excitation(str(choice), str(axis), rng=rng, **params)
 
+    def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
+        """The episode's ``episode_excitation`` (:meth:`base_excitation`)."""
+        self.episode_excitation = self.base_excitation(options, rng)
+
     @staticmethod
     def check_start(start: Mapping[str, FloatArray | None], given: Mapping[str, Any]) -> None:
         """``ConfigurationError`` unless each initial-state offset from home or rest in ``start``
@@ -143,44 +207,59 @@ class IsolationTask:
             if value is not None and np.abs(value).max() > limit:
                 raise ConfigurationError(f"{name} must stay within {limit} of home/rest, got {given[name]!r}")
 
-    @staticmethod
-    def observation(
-        raw: FloatArray,
-        layout: Mapping[str, slice],
-        state: SensorState,
-        noise: Mapping[str, FloatArray] | None,
-        low: FloatArray,
-        high: FloatArray,
-    ) -> tuple[np.ndarray, bool]:
-        """The float32 observation and whether it was finite: the sensor blocks that ``layout``
-        holds, plus the ``noise`` draw of each block it names, written into the float64 buffer
-        ``raw``; non-finite values are replaced (``np.nan_to_num``) and all clipped to ``[low, high]``."""
+    def write_observation(self, obs: np.ndarray, layout: Mapping[str, slice], state: IsolationState) -> None:
+        """The sensor blocks that ``layout`` holds, plus the noise draw of each block it names."""
+        sensors, noise = state.sensors, state.noise
         for name, part in layout.items():
-            value = getattr(state, name)
+            value = getattr(sensors, name)
             if noise is not None and name in noise:
-                np.add(value, noise[name], out=raw[part])
+                np.add(value, noise[name], out=obs[part])
             else:
-                raw[part] = value
-        finite = bool(np.isfinite(raw).all())
-        if not finite:
-            np.nan_to_num(raw, copy=False)
-        return np.minimum(np.maximum(raw, low, out=raw), high, out=raw).astype(np.float32), finite
+                obs[part] = value
 
-    def diverged(self, finite: bool, offset: FloatArray) -> bool:
-        """True when a value is non-finite or the payload is past ``divergence_offset`` from home."""
-        return not finite or float(offset @ offset) > self.divergence_offset**2
+    def failure(self, state: IsolationState, observation: np.ndarray) -> str | None:
+        """``"divergence"`` when the observation or the loop-closure gap is non-finite or the payload
+        is past ``divergence_offset`` from home; else None."""
+        finite = bool(np.isfinite(observation).all()) and math.isfinite(state.loop_closure_gap)
+        offset = state.sensors.payload_offset
+        if not finite or float(offset @ offset) > self.divergence_offset**2:
+            return "divergence"
+        return None
 
     def reward_terms(
-        self, acceleration: FloatArray, angular_acceleration: FloatArray, u: FloatArray
-    ) -> tuple[float, float, float]:
-        """``reward_linear``, ``reward_angular`` and ``reward_effort`` of the payload's linear and
-        angular accelerations and the normalised action ``u`` (a non-finite norm counts as 1e6)."""
+        self, state: IsolationState, action: np.ndarray, termination: str | None
+    ) -> dict[str, float]:
+        """``reward_alive``, ``reward_linear`` and ``reward_angular`` of the payload's linear and
+        angular accelerations (a non-finite norm counts as 1e6) and ``reward_effort`` of the
+        normalised ``action``."""
+        acceleration = state.sensors.payload_acceleration
+        angular_acceleration = state.sensors.payload_angular_acceleration
         a_sq = float(acceleration @ acceleration)
         alpha_sq = float(angular_acceleration @ angular_acceleration)
         a_norm = math.sqrt(a_sq) if math.isfinite(a_sq) else 1e6
         alpha = math.sqrt(alpha_sq) if math.isfinite(alpha_sq) else 1e6
-        return (
-            two_kernel(a_norm, *self.linear_kernel),
-            self.angular_weight * two_kernel(self.angular_lever * alpha, *self.angular_kernel),
-            -self.effort_weight * float(u @ u) / len(u),
-        )
+        angular = two_kernel(self.angular_lever * alpha, *self.angular_kernel)
+        return {
+            "reward_alive": ALIVE_BONUS,
+            "reward_linear": two_kernel(a_norm, *self.linear_kernel),
+            "reward_angular": self.angular_weight * angular,
+            "reward_effort": -self.effort_weight * float(action @ action) / len(action),
+        }
+
+    def info(self, state: IsolationState) -> dict[str, Any]:
+        """The actuator forces, the sensors, the payload's accelerations against the base's, its
+        offset and tilt, and the loop-closure gap (:data:`ISOLATION_INFO_KEYS`)."""
+        sensors = state.sensors
+        acceleration, base_acceleration = sensors.payload_acceleration, sensors.base_acceleration
+        return {
+            "leg_forces": sensors.actuator_forces,
+            "sensor_forces": sensors.leg_forces,
+            "leg_deformations": sensors.leg_deformations,
+            "payload_acceleration": acceleration,
+            "base_acceleration": base_acceleration,
+            "isolation_accelerations": np.concatenate((acceleration, base_acceleration)),
+            "payload_angular_velocity": sensors.payload_angular_velocity,
+            "payload_offset": sensors.payload_offset,
+            "payload_rpy": tilted_rpy(sensors.payload_rotation),  # the payload tilts by milliradians
+            "loop_closure_gap": state.loop_closure_gap,
+        }

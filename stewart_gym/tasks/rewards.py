@@ -17,6 +17,9 @@ the episode (the fault of the first release, where a falling policy out-scored a
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+
+import numpy as np
 
 #: reward per step survived
 ALIVE_BONUS = 1.0
@@ -30,3 +33,31 @@ def two_kernel(error: float, wide: float, narrow: float) -> float:
     if not math.isfinite(error):
         return 0.0
     return 0.5 * math.exp(-error / wide) + 0.5 * math.exp(-error / narrow)
+
+
+@dataclass(frozen=True)
+class ActionEffort:
+    """``reward_effort = -weight mean(u²)`` on the normalised action ``u`` applied."""
+
+    weight: float
+
+    def __call__(self, action: np.ndarray, efforts: np.ndarray) -> float:
+        return -self.weight * float(action @ action) / len(action)
+
+
+@dataclass(frozen=True)
+class DeliveredEffort:
+    """``reward_effort = -weight mean((e/scale)²)`` on the efforts ``e`` the actuators delivered
+    (the servo torques, whose command is an angle or a torque), ``scale`` in their unit."""
+
+    weight: float
+    scale: float
+
+    def __call__(self, action: np.ndarray, efforts: np.ndarray) -> float:
+        return -self.weight * float(efforts @ efforts) / (len(efforts) * self.scale**2)
+
+
+#: ``reward_effort`` of a step from the normalised action and the efforts the actuators delivered
+EffortTerm = ActionEffort | DeliveredEffort
+#: the effort term of the envs whose actions are the efforts: ``-0.05 mean(u²)``
+ACTION_EFFORT = ActionEffort(0.05)
