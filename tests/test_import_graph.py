@@ -18,7 +18,7 @@ FORBIDDEN = {
     "baselines": ("stewart_gym.cli", "agents"),
     "agents": ("stewart_gym.cli",),
     "stewart_gym.scenarios": ("stewart_gym.envs", "stewart_gym.tasks", "stewart_gym.sim"),
-    "stewart_gym.tasks": ("stewart_gym.envs",),
+    "stewart_gym.tasks": ("stewart_gym.envs", "stewart_gym.sim"),  # a task sees only the state it is given
 }
 
 #: scripts that sit above the CLI (they run its commands), so no module may import them
