@@ -5,7 +5,8 @@ excitation an episode follows (:mod:`stewart_gym.tasks.excitation`) and how stro
 sensor blocks of the observation (written through the env's observation layout), the reward terms
 on the payload's accelerations and on the effort, how far the starting state may be from rest,
 and the payload drift past which an episode has diverged. Mechanism limits (leg stroke, loop
-closure) stay with the env.
+closure) stay with the env. :class:`IsolationTask` is a :class:`~stewart_gym.tasks.task.Task` on
+the :class:`IsolationState` of a step.
 """
 
 from __future__ import annotations

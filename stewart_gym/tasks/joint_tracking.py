@@ -3,9 +3,11 @@
 The task knows what is being asked of the arm, not how the mechanism does it: which references
 an episode may follow (:mod:`stewart_gym.tasks.joint_references`) and where the arm starts for
 each, the joint errors, the reward terms, the error and rate bounds past which an episode has
-diverged, and the reference and error blocks of the observation (written through the env's
-observation layout, :mod:`stewart_gym.tasks.joint_layouts`). Mechanism limits (joint stops,
-torque limits) stay with the env.
+diverged, and the blocks of the observation (the measured joint state the env senses, the
+reference and the errors, written through the env's observation layout,
+:mod:`stewart_gym.tasks.joint_layouts`). Mechanism limits (joint stops, torque limits) stay with
+the env. :class:`JointTrackingTask` is a :class:`~stewart_gym.tasks.task.Task` on the
+:class:`JointState` of a step.
 """
 
 from __future__ import annotations

@@ -2,9 +2,11 @@
 
 The task knows what is being asked of the platform, not how the mechanism does it: which
 references an episode may follow and how large they are for this workspace, the pose errors, the
-tracking reward terms, the error bounds past which an episode has diverged, and the reference
-block of the observation (written through the env's observation layout). Mechanism limits (leg
-stroke, servo range, loop closure) stay with the env.
+tracking and effort reward terms, the error bounds past which an episode has diverged, and the
+blocks of the observation (the sensed errors, the env's sensor blocks and the reference, written
+through the env's observation layout). Mechanism limits (leg stroke, servo range, loop closure)
+stay with the env. :class:`PoseTrackingTask` is a :class:`~stewart_gym.tasks.task.Task` on the
+:class:`PoseState` of a step.
 """
 
 from __future__ import annotations
