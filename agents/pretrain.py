@@ -63,6 +63,10 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="imitation/posture_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
     ),
     Recipe(
+        "StewartPosture-v0", "leg_bc_ppo", "PPO", 120_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
+    ),
+    Recipe(
         "StewartServo-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
     ),
