@@ -98,7 +98,8 @@ def test_blocked_fill_time_of_the_notes_example() -> None:
 def test_blocked_piston_pressure_build_up_against_the_analytic_time(opening: float) -> None:
     """A blocked leg at mid-stroke, chambers from tank (A) and supply (B), spool stepped to
     ``opening``: A reaches 90 % of supply, and B falls to 10 %, at the analytic times (16.3 ms
-    fully open) to 0.1 %, then A sits at supply without overshoot."""
+    fully open) to 1e-6: the trapezoidal orifice step is exact for this case, at any step. Then A
+    sits at supply without overshoot."""
     spec = HydraulicLegSpec(spool_time_constant=0.0, **IDEAL)
     ps = spec.supply_pressure
     actuator = _actuator(spec)
@@ -121,10 +122,34 @@ def test_blocked_piston_pressure_build_up_against_the_analytic_time(opening: flo
     root_b = np.sqrt(np.maximum(p_b, 0.0))
     crossing_a = float(np.interp(-math.sqrt(0.1 * ps), -root_a, times))
     crossing_b = float(np.interp(-math.sqrt(0.1 * ps), -root_b, times))
-    assert crossing_a == pytest.approx(rise, rel=1e-3)
-    assert crossing_b == pytest.approx(fall, rel=1e-3)
+    assert crossing_a == pytest.approx(rise, rel=1e-6)
+    assert crossing_b == pytest.approx(fall, rel=1e-6)
     assert max(p_a) <= ps and p_a[-1] == pytest.approx(ps, abs=1.0)
     assert min(p_b) > -1e-6  # nor under the tank
+
+
+@pytest.mark.parametrize(("substeps", "tolerance"), [(1, 0.08), (10, 0.01)])
+def test_leaking_leg_against_an_open_valve_settles_at_the_closed_form(
+    substeps: int, tolerance: float
+) -> None:
+    """Blocked leg, valve fully open, internal leakage 1e-11 (m³/s)/Pa: the leak through the piston
+    equals the flow through each land, ``K √(P_s - p_A) = C_ip (p_A - p_B) = K √p_B``, so both
+    chambers sit ``d`` from their reservoirs with ``K √d + 2 C_ip d = C_ip P_s`` (d = 163 kPa).
+    The split step reaches it to 8 % of d with one step per ms (measured 6 %, under 0.1 % of supply:
+    the half leak step after the stiff orifice shifts the snapshot), to 1 % with ten."""
+    spec = HydraulicLegSpec(internal_leakage=1e-11, spool_time_constant=0.0, viscous_friction=0.0)
+    k, c, ps = spec.flow_coefficient, spec.internal_leakage, spec.supply_pressure
+    root = (-k + math.sqrt(k * k + 8.0 * c * c * ps)) / (4.0 * c)
+    gap = root * root
+    assert gap == pytest.approx(163.3e3, rel=1e-3)
+    actuator = _actuator(spec, substeps=substeps)
+    actuator.set_command(np.ones(6))
+    for _ in range(2000):
+        actuator.step(DT, np.full(6, MID), np.zeros(6))
+    p = actuator.pressures
+    assert ps - p[0] == pytest.approx(gap, rel=tolerance)
+    assert p[6] == pytest.approx(gap, rel=tolerance)
+    assert actuator.last_internal_leakage[0] == pytest.approx(k * root, rel=tolerance)
 
 
 def test_hydraulic_natural_frequency_of_the_notes_leg() -> None:
@@ -160,8 +185,8 @@ def _oscillate(spec: HydraulicLegSpec, length: float, mass: float, dt: float, pe
 def test_small_signal_oscillation_matches_the_hydraulic_natural_frequency(
     length: float, mass: float, dt: float
 ) -> None:
-    """The mass rings at ω_h of the formula to within 1 % (the symplectic step's own error is
-    ``ω_h dt / 24`` in frequency: 0.6 % at 150 kg and 1 ms)."""
+    """The mass rings at ω_h of the formula to within 1 % (the symplectic step's own error in
+    frequency is ``(ω_h dt)² / 24``: 0.2 % at 300 kg and 1 ms; measured 0.20, 0.08 and 0.03 %)."""
     spec = HydraulicLegSpec(**IDEAL)
     omega = hydraulic_natural_frequency(spec, length, STROKE, mass)
     assert 100.0 < omega < 800.0

@@ -178,8 +178,8 @@ class HydraulicActuator(LegActuator):
 
     def step(self, dt: float, leg_lengths: FloatArray, leg_rates: FloatArray) -> FloatArray:
         # Scalar arithmetic, the two chambers of a leg written out: on twelve chambers it is about
-        # six times faster than the same scheme in numpy, whose per-call overhead dominates arrays
-        # this small (17 against 101 µs per step, measured when this was written).
+        # three times faster than the same scheme in numpy, whose per-call overhead dominates
+        # arrays this small (about 35 against 100 µs per step when this was written).
         spec = self.spec
         if self._blend_dt != dt:
             tau = spec.spool_time_constant
