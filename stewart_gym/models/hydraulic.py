@@ -17,13 +17,14 @@ Sources of the defaults (:class:`HydraulicLegSpec`); tags as in ``NOTES-actuator
 
 - oil: effective bulk modulus ``β = 1.0 GPa`` (Hopsan's ``HydraulicCylinderC`` and marthoch/
   EngineeringTools' default; 0.7-1.4 GPa is the usual range, Merritt's design figure with some
-  entrained air is 0.69 GPa), density 870 kg/m³ (mineral ISO VG 32-46 oil; Hopsan uses 890);
+  entrained air is 0.69 GPa [knowledge]), density 870 kg/m³ (mineral ISO VG 32-46 oil
+  [knowledge]; Hopsan uses 890);
 - valve: critical centre, rated 38 l/min (10 US gpm) at the standard 70 bar total drop, 35 bar
   per land (the rating convention of marthoch/EngineeringTools ``proportionalValve.py``; the flow
-  is a Moog G761-3004 class servovalve's [knowledge]); discharge coefficient 0.61, the sharp-edged
-  orifice value (Merritt §3; Hopsan uses 0.67); spool first order, ``τ_v = 3 ms`` (a 53 Hz corner:
-  a flapper-nozzle servovalve's bandwidth at full stroke is 50-100 Hz [knowledge]; Hopsan's valve
-  is second order at 100 rad/s);
+  is a Moog G761-3004 class servovalve's [knowledge]); discharge coefficient 0.61, the
+  sharp-edged orifice value (Merritt §3 [knowledge]; Hopsan uses 0.67); spool first order,
+  ``τ_v = 3 ms`` (a 53 Hz corner: a flapper-nozzle servovalve's bandwidth at full stroke is
+  50-100 Hz [knowledge]; Hopsan's valve is second order at 100 rad/s);
 - cylinder: 63 mm bore, 35 mm rod (an ISO 6020/2 pair [knowledge]; the notes' simulator-size leg,
   411 rad/s at 100 kg), 0.3 l dead volume per chamber (Hopsan's default, port and hose);
 - supply 14 MPa (motion simulators run 14-21 MPa [knowledge]; the KTH exercise in the notes uses
