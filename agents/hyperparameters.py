@@ -1,8 +1,10 @@
 """Per-env hyperparameters, kept as rl-zoo3 YAML (``agents/hyperparams/<algo>.yml``).
 
 Each entry is keyed by the env id and holds SB3 constructor keywords plus the zoo's own keys:
-``n_timesteps``, ``policy``, ``normalize``, ``env_kwargs`` and ``env_wrapper`` (our :class:`LearningWrapper`
-with its ``prior``, ``action_scale``, ``leak_time`` and ``randomize_task``), so that
+``n_timesteps``, ``policy`` (default: the algorithm's, ``MlpLstmPolicy`` for RecurrentPPO),
+``n_envs`` (training envs per scenario, default 1), ``normalize``, ``env_kwargs`` and
+``env_wrapper`` (our :class:`LearningWrapper` with its ``prior``, ``action_scale``, ``leak_time``
+and ``randomize_task``), so that
 ``python -m rl_zoo3.train --algo sac --env stewart_gym/StewartPosture-v0 --gym-packages stewart_gym
 --conf-file agents/hyperparams/sac.yml`` reads the same file. ``policy_kwargs`` is a Python
 expression in the zoo's style; only ``dict(...)`` of literals and ``nn.<Activation>`` are accepted.
@@ -27,6 +29,10 @@ class Hyperparameters:
     source: Path
     parameters: dict[str, Any]
     n_timesteps: int
+    #: SB3 policy name (rl-zoo3's ``policy``); None: the algorithm's default
+    policy: str | None = None
+    #: training envs per scenario (rl-zoo3's ``n_envs``)
+    n_envs: int = 1
     prior: str = "hold"
     action_scale: float = 0.1
     leak_time: float = 2.0
@@ -69,6 +75,12 @@ def _literal_dict(entry: dict[str, Any], key: str, source: Path) -> dict[str, An
     return dict(value)
 
 
+def _n_envs(value: Any, source: Path) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        raise ConfigurationError(f"{source.name}: n_envs must be an integer >= 1, got {value!r}")
+    return value
+
+
 def load_hyperparameters(
     env_id: str, algorithm: str, residual: bool = False, path: str | Path | None = None
 ) -> Hyperparameters:
@@ -97,7 +109,8 @@ def load_hyperparameters(
         value = parameters.get(key_name)
         if isinstance(value, str) and not value.startswith("auto"):
             parameters[key_name] = float(value)
-    for int_key in ("buffer_size", "learning_starts", "batch_size", "n_steps", "n_epochs", "gradient_steps"):
+    int_keys = ("buffer_size", "learning_starts", "batch_size", "n_steps", "n_epochs", "gradient_steps")
+    for int_key in (*int_keys, "policy_delay", "top_quantiles_to_drop_per_net"):
         if int_key in parameters and not isinstance(parameters[int_key], list):
             parameters[int_key] = int(parameters[int_key])
     noise_type, noise_std = parameters.pop("noise_type", None), parameters.pop("noise_std", None)
@@ -121,6 +134,8 @@ def load_hyperparameters(
         normalize={"norm_obs": True, "norm_reward": False, **normalize},
         parameters=parameters,
         n_timesteps=int(float(entry.get("n_timesteps", 50_000))),
+        policy=None if entry.get("policy") is None else str(entry["policy"]),
+        n_envs=_n_envs(entry.get("n_envs", 1), source),
         prior=str(wrapper.get("prior", "hold")),
         action_scale=float(wrapper.get("action_scale", 0.1)),
         leak_time=float(wrapper.get("leak_time", 2.0)),

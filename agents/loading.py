@@ -16,11 +16,12 @@ from typing import Any
 
 import gymnasium as gym
 
+from agents.algorithms import LOADABLE, algorithm_class
 from agents.compatibility import check_env_id, check_spaces, warn_keyword_differences
 from agents.interface import env_name
+from agents.training_config import InterfaceSettings
 from stewart_gym.validation import ConfigurationError
 
-ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG")
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
 MODEL_FILE, NORMALIZER_FILE, METADATA_FILE = "model.zip", "vecnormalize.pkl", "metadata.json"
 
@@ -49,12 +50,19 @@ def _sb3() -> Any:
 
 
 def _load_model(path: Path, algorithm: str | None = None) -> Any:
-    sb3 = _sb3()
-    names = (algorithm,) if algorithm else ALGORITHMS
+    _sb3()
+    # the metadata's algorithm (its package must be installed: sb3-contrib for TQC, ...), else each
+    names = (algorithm,) if algorithm else LOADABLE
     errors = []
     for name in names:
         try:
-            return getattr(sb3, name).load(str(path), env=None, device="cpu")
+            cls = algorithm_class(name, "the agent's algorithm")
+        except ConfigurationError:
+            if algorithm:
+                raise
+            continue  # sb3-contrib not installed
+        try:
+            return cls.load(str(path), env=None, device="cpu")
         except Exception as error:  # noqa: BLE001 - the next algorithm may be the right one
             errors.append(f"{name}: {type(error).__name__}")
     raise ConfigurationError(f"{str(path)!r} is not a saved SB3 agent ({'; '.join(errors)})")
@@ -89,16 +97,16 @@ def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
     if (path / NORMALIZER_FILE).is_file():
         with open(path / NORMALIZER_FILE, "rb") as f:
             normalizer = pickle.load(f)
-    interface = meta["interface"]
+    interface = InterfaceSettings.from_dict(meta["interface"])
     return AgentPolicy(
         model,
         env,
-        prior=interface["prior"],
-        action_scale=float(interface["action_scale"]),
-        leak_time=float(interface["leak_time"]),
+        prior=interface.prior,
+        action_scale=interface.action_scale,
+        leak_time=interface.leak_time,
         normalizer=normalizer,
         name=name or path.name,
-        task_space=bool(interface.get("task_space", False)),
+        task_space=interface.task_space,
     )
 
 

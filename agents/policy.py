@@ -49,11 +49,14 @@ class AgentPolicy:
         self.interface: Interface = make_interface(env, prior, action_scale, leak_time, task_space)
         self.normalizer = normalizer
         self.name = name
+        self._state: Any = None
         check_spaces(name, model, feature_space(self.interface), correction_space(env))
 
     def reset(self) -> None:
-        """Forget the interface memory and the prior's controller state (episode start)."""
+        """Forget the interface memory, the prior's controller state and a recurrent network's
+        state (episode start)."""
         self.interface.reset()
+        self._state = None
 
     def features(self, observation: np.ndarray) -> np.ndarray:
         """Normalised network input for one raw observation (advances the memory)."""
@@ -69,11 +72,21 @@ class AgentPolicy:
         episode_start: np.ndarray | None = None,
         deterministic: bool = True,
     ) -> tuple[np.ndarray, Any]:
-        """SB3-style call on one raw observation (not a batch)."""
+        """SB3-style call on one raw observation (not a batch).
+
+        A recurrent network (RecurrentPPO) returns its LSTM state as ``state``; a caller that
+        passes it back follows SB3's contract, and one that passes None (the evaluation harness,
+        which treats every policy as keeping its own memory, like a baseline) gets the state
+        kept here since the last :meth:`reset` or ``episode_start``. Feed-forward networks return
+        None."""
         obs = np.asarray(observation)
         if obs.ndim != 1:
             raise ConfigurationError(f"AgentPolicy takes one observation at a time, got shape {obs.shape}")
         if episode_start is not None and bool(np.atleast_1d(episode_start)[0]):
             self.reset()
-        correction, _ = self.model.predict(self.features(obs), deterministic=deterministic)
+        carried = state if state is not None else self._state
+        correction, state = self.model.predict(
+            self.features(obs), state=carried, episode_start=episode_start, deterministic=deterministic
+        )
+        self._state = state
         return self.interface.action(obs, correction), state

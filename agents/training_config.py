@@ -1,0 +1,189 @@
+"""What a training run is: the request (:class:`TrainingConfig`), the learning interface it trains
+through (:class:`InterfaceSettings`) and the checks of both.
+
+A :class:`TrainingConfig` holds what a caller chooses (``stewart-gym train``'s options); the
+hyperparameter file fills the rest when the run is resolved (:mod:`agents.training_plan`). It is
+saved with every checkpoint as JSON, so that ``--resume DIR`` rebuilds the same run.
+
+``n_envs`` counts training envs *per training scenario*: ``--scenarios all --n-envs 2`` steps
+eight envs, two of each scenario, so the scenarios keep equal weight. With ``n_envs`` 1 the envs
+step in the training process (one per scenario, as before ``n_envs`` existed); with more, each env
+steps in a worker process of its own (SB3's ``SubprocVecEnv``). Env ``i`` is seeded ``seed + i``
+(scenario-major order), so a run repeats exactly for the same ``n_envs``, and only for it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from stewart_gym.validation import ConfigurationError, at_least
+
+#: span of a learned correction, as a fraction of the action range: (0, MAX_ACTION_SCALE]
+MAX_ACTION_SCALE = 2.0
+
+
+@dataclass(frozen=True)
+class InterfaceSettings:
+    """The learning interface an agent acts through (:func:`agents.interface.make_interface`),
+    saved as its metadata's ``"interface"`` entry with these four keys.
+
+    Attributes
+    ----------
+    prior : str
+        ``"hold"`` (a pure agent: the holding effort) or the baseline a residual corrects.
+    action_scale : float
+        Span of the correction, a fraction of the action range.
+    leak_time : float
+        Time constant of the leaky error integrals (memory), s.
+    task_space : bool
+        Platforms: the correction is a platform wrench mapped through the nominal Jacobian.
+    """
+
+    prior: str = "hold"
+    action_scale: float = 0.1
+    leak_time: float = 2.0
+    task_space: bool = False
+
+    def as_dict(self) -> dict[str, Any]:
+        """The metadata entry, also :class:`~agents.wrappers.LearningWrapper`'s keywords."""
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, entry: Mapping[str, Any]) -> InterfaceSettings:
+        """From a metadata entry (agents saved before ``task_space`` existed lack it: False)."""
+        return cls(
+            prior=str(entry["prior"]),
+            action_scale=float(entry["action_scale"]),
+            leak_time=float(entry["leak_time"]),
+            task_space=bool(entry.get("task_space", False)),
+        )
+
+
+@dataclass(frozen=True)
+class TrainingConfig:
+    """One training run as requested.
+
+    Attributes
+    ----------
+    env_id : str
+        A registered env id.
+    algorithm : str
+        One of :data:`agents.algorithms.ALGORITHMS` (any case).
+    timesteps : int
+        Environment steps in all (>= 1), over all training envs.
+    seed : int
+        Seed of the networks, the training episodes and the task draws.
+    path : str
+        Folder the agent is saved to.
+    env_kwargs : mapping
+        Env keywords; they override the hyperparameter entry's ``env_kwargs``, which override the
+        prior's (e.g. ``action_mode="angle"`` for ``servo_ik``).
+    scenarios : tuple of str
+        Training scenarios (several = domain randomisation over them).
+    prior : str, optional
+        ``"hold"`` (a pure-RL agent) or a baseline name (a residual agent); default: the file's.
+    action_scale : float, optional
+        Span of the learned correction (default from the hyperparameter file).
+    hyperparameter_file : str, optional
+        rl-zoo3-style YAML (default ``agents/hyperparams/<algo>.yml``, or ``residual_<algo>.yml``
+        for a residual prior).
+    n_envs : int, optional
+        Training envs per scenario (see the module docstring); default: the file's ``n_envs``, 1.
+    eval_every, eval_episodes, checkpoint_every, progress_s
+        Evaluation, checkpoint and progress periods (``eval_every=0``: no evaluation during
+        training, one at the end; ``checkpoint_every=0``: no periodic checkpoints, only the one
+        an interrupt leaves).
+    actor_warmup : int
+        Off-policy algorithms: steps during which only the critic learns.
+    imitate, imitation_steps
+        A pure agent only: a baseline cloned into the actor from ``imitation_steps`` teacher
+        steps before RL starts (:mod:`agents.imitation`).
+    overrides : mapping
+        SB3 constructor keywords that replace the file's (not saved for ``--resume``: a resumed
+        run reloads its model, which holds them).
+    """
+
+    env_id: str
+    algorithm: str = "SAC"
+    timesteps: int = 50_000
+    seed: int = 0
+    path: str = "agent"
+    env_kwargs: Mapping[str, Any] = field(default_factory=dict)
+    scenarios: tuple[str, ...] = ("nominal",)
+    prior: str | None = None
+    action_scale: float | None = None
+    hyperparameter_file: str | None = None
+    n_envs: int | None = None
+    eval_every: int = 5000
+    eval_episodes: int = 3
+    checkpoint_every: int = 20_000
+    progress_s: float = 10.0
+    actor_warmup: int = 0
+    imitate: str | None = None
+    imitation_steps: int = 20_000
+    overrides: Mapping[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        """The configuration as JSON values, without ``overrides``."""
+        data = dataclasses.asdict(self)
+        data.pop("overrides")
+        data["scenarios"] = list(self.scenarios)
+        data["env_kwargs"] = dict(self.env_kwargs)
+        return data
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> TrainingConfig:
+        """The inverse of :meth:`to_json`."""
+        names = {f.name for f in dataclasses.fields(cls)} - {"overrides"}
+        unknown = set(data) - names
+        if unknown:
+            raise ConfigurationError(f"unknown training configuration keys {sorted(unknown)}")
+        return cls(**{**data, "scenarios": tuple(data.get("scenarios", ("nominal",)))})
+
+
+def check_action_scale(scale: float | None, option: str = "action_scale") -> float | None:
+    """``scale`` (None: the hyperparameter file's); :class:`ConfigurationError` naming ``option``
+    unless it lies in (0, :data:`MAX_ACTION_SCALE`]."""
+    if scale is not None and not 0.0 < scale <= MAX_ACTION_SCALE:
+        raise ConfigurationError(f"{option} must be in (0, {MAX_ACTION_SCALE:g}], got {scale}")
+    return scale
+
+
+def check_baseline(env_id: str, name: str, option: str) -> str:
+    """``name``; :class:`ConfigurationError` naming ``option`` unless it is a baseline that drives
+    ``env_id`` (a residual agent's prior, an imitated teacher)."""
+    import baselines
+
+    available = baselines.baselines_for(env_id)
+    if name not in available:
+        raise ConfigurationError(f"{option} {name!r} is not a baseline of {env_id}: {', '.join(available)}")
+    return name
+
+
+def check_imitation(
+    env_id: str,
+    imitate: str | None,
+    prior: str | None,
+    steps: int,
+    options: tuple[str, str, str] = ("imitate", "prior", "imitation_steps"),
+) -> None:
+    """:class:`ConfigurationError` unless ``imitate`` (when given) is a baseline of ``env_id``
+    cloned into a pure agent (no residual ``prior``) from ``steps`` >= 1 teacher steps; the
+    message names the three ``options`` (the CLI's ``--imitate``, ``--residual``,
+    ``--imitation-steps``)."""
+    if imitate is None:
+        return
+    if prior not in (None, "hold"):
+        raise ConfigurationError(f"{options[0]} starts a pure agent; it does not combine with {options[1]}")
+    check_baseline(env_id, imitate, options[0])
+    at_least(options[2], steps, 1)
+
+
+def check_n_envs(n_envs: int | None, option: str = "n_envs") -> int | None:
+    """``n_envs`` (None: the file's); :class:`ConfigurationError` naming ``option`` unless >= 1."""
+    if n_envs is not None:
+        at_least(option, n_envs, 1)
+    return n_envs
