@@ -1,0 +1,105 @@
+# rl-zoo3 format: python -m rl_zoo3.train --algo ppo_lstm --env ENV_ID --gym-packages stewart_gym \
+#     --conf-file agents/hyperparams/recurrentppo.yml
+# sb3-contrib's RecurrentPPO (pip install 'stewart-gym[contrib]'). PPO with an LSTM policy (rl-zoo3's
+# ppo_lstm: a shared LSTM of 64 and one layer of 64 per head, ortho_init off), for observation modes
+# that lack velocities. `stewart-gym train --algo RecurrentPPO` reads the same entries (pure-RL
+# agents: the prior is the holding effort). The learning interface and the budgets are the ppo.yml
+# entries'; see README "Training speed".
+
+stewart_gym/StewartPosture-v0:
+  policy: 'MlpLstmPolicy'
+  n_timesteps: !!float 1e6
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[64]), lstm_hidden_size=64, enable_critic_lstm=True, ortho_init=False, log_std_init=-2.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 2048
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': True}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 1.0
+        leak_time: 2.0
+        randomize_task: true
+        task_space: true
+
+stewart_gym/StewartServo-v0:
+  policy: 'MlpLstmPolicy'
+  n_timesteps: !!float 1e6
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[64]), lstm_hidden_size=64, enable_critic_lstm=True, ortho_init=False, log_std_init=-2.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 2048
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': True}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 1.0
+        leak_time: 2.0
+        randomize_task: true
+        task_space: true
+
+stewart_gym/Puma560Tracking-v0:
+  policy: 'MlpLstmPolicy'
+  n_timesteps: !!float 3e5
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[64]), lstm_hidden_size=64, enable_critic_lstm=True, ortho_init=False, log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.3
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/StewartVibration-v0:
+  policy: 'MlpLstmPolicy'
+  n_timesteps: !!float 3e5
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[64]), lstm_hidden_size=64, enable_critic_lstm=True, ortho_init=False, log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.05
+        leak_time: 0.16
+        randomize_task: false
+
+# Pneumatic: valve commands about null (the trapped air holds the platform); no task space.
+stewart_gym/StewartPneumatic-v0:
+  policy: 'MlpLstmPolicy'
+  n_timesteps: !!float 1e6
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[64]), lstm_hidden_size=64, enable_critic_lstm=True, ortho_init=False, log_std_init=-2.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 2048
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': True}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.3
+        leak_time: 2.0
+        randomize_task: true

@@ -1,0 +1,119 @@
+# rl-zoo3 format: python -m rl_zoo3.train --algo tqc --env ENV_ID --gym-packages stewart_gym \
+#     --conf-file agents/hyperparams/residual_tqc.yml
+# sb3-contrib's TQC (pip install 'stewart-gym[contrib]'). SAC with a distributional critic: n_critics
+# quantile critics, the top quantiles of each dropped against overestimation (rl-zoo3: n_quantiles 25,
+# top_quantiles_to_drop_per_net 2). `stewart-gym train --algo TQC` reads the same entries (residual
+# agents: the prior is a paper baseline). The learning interface and the budgets are the
+# residual_sac.yml entries'; see README "Training speed".
+
+stewart_gym/StewartPosture-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2, n_quantiles=25, n_critics=2)"
+  learning_rate: !!float 3e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
+  top_quantiles_to_drop_per_net: 2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.25
+        leak_time: 2.0
+        randomize_task: true
+        task_space: true
+
+stewart_gym/StewartServo-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2, n_quantiles=25, n_critics=2)"
+  learning_rate: !!float 3e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
+  top_quantiles_to_drop_per_net: 2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.02
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/Puma560Tracking-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64], n_quantiles=25, n_critics=2)"
+  learning_rate: !!float 3e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
+  top_quantiles_to_drop_per_net: 2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'computed_torque'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: true
+
+stewart_gym/StewartVibration-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 1.5e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2, n_quantiles=25, n_critics=2)"
+  learning_rate: !!float 3e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
+  top_quantiles_to_drop_per_net: 2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'iff'
+        action_scale: 0.01
+        leak_time: 0.16
+        randomize_task: false
+
+# Pneumatic: valve commands about null (the trapped air holds the platform); no task space.
+stewart_gym/StewartPneumatic-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2, n_quantiles=25, n_critics=2)"
+  learning_rate: !!float 3e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
+  top_quantiles_to_drop_per_net: 2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'smc'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: false

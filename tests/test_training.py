@@ -1,0 +1,197 @@
+"""The trainer: several training envs in worker processes repeat exactly, an interrupted training
+resumes from its checkpoint with its evaluation history whole, the learning interface travels as
+one value, and the command line refuses what it cannot do."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from stewart_gym.cli import main
+
+pytest.importorskip("stable_baselines3")
+
+from agents.hyperparameters import load_hyperparameters  # noqa: E402
+from agents.loading import load_agent, pretrained_agents, read_metadata  # noqa: E402
+from agents.train import train_agent  # noqa: E402
+from agents.training_config import InterfaceSettings, TrainingConfig  # noqa: E402
+from agents.training_plan import resolve  # noqa: E402
+from stewart_gym.envs import ENV_IDS  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+POSTURE = "stewart_gym/StewartPosture-v0"
+PPO_SHORT = {"n_steps": 64, "batch_size": 32, "n_epochs": 1}
+#: a SAC that learns from the first steps and fast enough to be interrupted mid-run
+SAC_YAML = """StewartPosture-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: 1500
+  policy_kwargs: "dict(net_arch=[16, 16])"
+  buffer_size: 5000
+  batch_size: 32
+  learning_starts: 100
+  train_freq: 4
+  gradient_steps: 1
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 1.0
+        task_space: true
+"""
+
+
+def _csv(path: Path) -> np.ndarray:
+    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+def _parameters(folder: str) -> list[np.ndarray]:
+    from stable_baselines3 import PPO
+
+    model = PPO.load(Path(folder) / "final" / "model.zip", device="cpu")
+    return [p.detach().numpy().copy() for p in model.policy.parameters()]
+
+
+def test_two_runs_with_the_same_n_envs_repeat_exactly(tmp_path) -> None:
+    runs = [
+        train_agent(
+            POSTURE,
+            "PPO",
+            256,
+            seed=3,
+            path=tmp_path / name,
+            n_envs=2,
+            eval_every=128,
+            eval_episodes=1,
+            checkpoint_every=0,
+            progress_s=1e9,
+            **PPO_SHORT,
+        )  # fmt: skip
+        for name in ("a", "b")
+    ]
+    assert read_metadata(Path(runs[0].path))["n_envs"] == 2
+    for a, b in zip(_parameters(runs[0].path), _parameters(runs[1].path), strict=True):
+        np.testing.assert_array_equal(a, b)
+    curves = [_csv(Path(r.path) / "evaluations.csv") for r in runs]
+    np.testing.assert_array_equal(curves[0][:, [0, 2, 3, 4]], curves[1][:, [0, 2, 3, 4]])  # not the times
+
+
+def test_n_envs_counts_envs_per_scenario(tmp_path) -> None:
+    plan = resolve(TrainingConfig(POSTURE, "PPO", 10, scenarios=("nominal", "noise"), n_envs=3))
+    assert plan.n_envs == 3 and plan.total_envs == 6
+    # two envs of each of two scenarios collect one rollout of 4 x 64 steps
+    result = train_agent(
+        POSTURE, "PPO", 10, path=tmp_path, scenarios=("nominal", "noise"), n_envs=2, eval_every=0,
+        eval_episodes=1, checkpoint_every=0, progress_s=1e9, **PPO_SHORT,
+    )  # fmt: skip
+    assert result.timesteps == 4 * 64
+
+
+def test_the_hyperparameter_file_sets_n_envs(tmp_path) -> None:
+    source = tmp_path / "ppo.yml"
+    source.write_text("StewartPosture-v0:\n  policy: 'MlpPolicy'\n  n_envs: 2\n")
+    assert resolve(TrainingConfig(POSTURE, "PPO", 10, hyperparameter_file=str(source))).n_envs == 2
+    config = TrainingConfig(POSTURE, "PPO", 10, hyperparameter_file=str(source), n_envs=1)
+    assert resolve(config).n_envs == 1  # the request wins
+    source.write_text("StewartPosture-v0:\n  policy: 'MlpPolicy'\n  n_envs: 0\n")
+    with pytest.raises(ValueError, match="n_envs"):
+        load_hyperparameters(POSTURE, "PPO", path=source)
+
+
+def _wait_for(path: Path, process: subprocess.Popen, timeout: float = 120.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not path.is_file():
+        if process.poll() is not None:
+            raise AssertionError(f"training ended before {path.name} appeared: {process.stderr.read()}")
+        if time.monotonic() > deadline:
+            process.kill()
+            raise AssertionError(f"no {path} after {timeout} s")
+        time.sleep(0.05)
+
+
+def test_an_interrupted_training_resumes_with_its_history_whole(tmp_path) -> None:
+    from stable_baselines3 import SAC
+
+    (tmp_path / "sac.yml").write_text(SAC_YAML)
+    out = tmp_path / "run"
+    command = [
+        sys.executable, "-m", "stewart_gym.cli", "train", "StewartPosture-v0", "--out", str(out),
+        "--hyperparams", str(tmp_path / "sac.yml"), "--eval-every", "200", "--checkpoint-every", "200",
+    ]  # fmt: skip
+    env = {**os.environ, "PYTHONHASHSEED": "0", "OMP_NUM_THREADS": "1"}
+    process = subprocess.Popen(
+        command, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    _wait_for(out / "checkpoint" / "trainer_state.json", process)
+    process.send_signal(signal.SIGINT)
+    stdout, stderr = process.communicate(timeout=120)
+    assert process.returncode == 130, stderr
+    assert "--resume" in stdout
+    state = json.loads((out / "checkpoint" / "trainer_state.json").read_text())
+    stopped = state["timesteps_done"]
+    assert 200 <= stopped < 1500
+    before = _csv(out / "evaluations.csv")
+    assert before[-1, 0] <= stopped
+    assert main(["train", "StewartPosture-v0", "--resume", str(out)]) == 0
+    after = _csv(out / "evaluations.csv")
+    np.testing.assert_array_equal(after[: len(before)], before)  # the rows before the interrupt
+    assert len(after) > len(before) and np.all(np.diff(after[:, 0]) > 0)
+    assert after[-1, 0] >= 1300  # evaluated every 200 steps up to the end
+    # its step count, SAC collecting train_freq (4) steps at a time
+    assert 1500 <= read_metadata(out / "final")["timesteps_done"] < 1504
+    # the replay buffer was carried over: the last checkpoint's holds the steps of both sessions
+    # but the one the interrupt stopped in and the one the checkpoint was taken in (SB3 stores a
+    # transition after the callbacks of its step)
+    model = SAC.load(out / "checkpoint" / "model.zip", device="cpu")
+    model.load_replay_buffer(out / "checkpoint" / "replay_buffer.pkl")
+    steps = read_metadata(out / "checkpoint")["timesteps_done"]
+    assert model.replay_buffer.size() == steps - 2 > steps - stopped
+
+
+def test_resume_refuses_what_it_cannot_continue(tmp_path, capsys) -> None:
+    assert main(["train", "StewartPosture-v0", "--resume", str(tmp_path)]) == 2
+    assert "--resume" in capsys.readouterr().err
+    train_agent(
+        POSTURE, "PPO", 64, path=tmp_path, eval_every=0, eval_episodes=1, checkpoint_every=64,
+        progress_s=1e9, **PPO_SHORT,
+    )  # fmt: skip
+    assert main(["train", "StewartPosture-v0", "--resume", str(tmp_path), "--algo", "TD3"]) == 2
+    assert "--algo" in capsys.readouterr().err
+    assert main(["train", "StewartServo-v0", "--resume", str(tmp_path)]) == 2
+    assert main(["train", "StewartPosture-v0", "--resume", str(tmp_path)]) == 2  # it is at its step count
+    assert "steps" in capsys.readouterr().err
+    assert main(["train", "StewartPosture-v0", "--n-envs", "0"]) == 2
+
+
+def test_interface_settings_are_the_shipped_metadata_entries() -> None:
+    entries = [
+        read_metadata(p)["interface"] for env_id in ENV_IDS for p in pretrained_agents(env_id).values()
+    ]
+    assert entries
+    for entry in entries:
+        assert InterfaceSettings.from_dict(entry).as_dict() == entry
+
+
+def test_a_saved_config_is_the_config() -> None:
+    config = TrainingConfig(
+        POSTURE, "TD3", 123, seed=4, scenarios=("nominal", "noise"), n_envs=2, prior="fl_lqr"
+    )
+    assert TrainingConfig.from_json(json.loads(json.dumps(config.to_json()))) == config
+
+
+def test_the_agent_loads_from_every_folder_the_trainer_writes(tmp_path) -> None:
+    train_agent(
+        POSTURE, "PPO", 128, path=tmp_path, eval_every=64, eval_episodes=1, checkpoint_every=64,
+        progress_s=1e9, **PPO_SHORT,
+    )  # fmt: skip
+    env = gym.make(POSTURE)
+    for folder in (tmp_path, tmp_path / "final", tmp_path / "checkpoint"):
+        load_agent(folder, env)
+    env.close()
