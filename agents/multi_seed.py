@@ -33,7 +33,9 @@ def train_seeds(run: Callable[..., Any], seeds_text: str, out: str, executor: Ex
     outcomes = run_cells(cells, executor, progress=bar.update)
     for outcome in outcomes:
         result = outcome.result
-        if result is not None:
+        if result is not None and result.interrupted:
+            print(f"{outcome.label}: interrupted after {result.timesteps} steps (--resume {result.path})")
+        elif result is not None:
             print(
                 f"{outcome.label}: saved {result.path} after {result.timesteps} steps in "
                 f"{result.seconds:.1f} s (best evaluation: return {result.best_return:.1f}, "

@@ -265,7 +265,6 @@ def _learn(
     config = plan.config
     out = Path(config.path)
     eval_envs = make_eval_envs(plan)
-    session_start = time.perf_counter()
 
     def save_best(evaluation: Evaluation) -> None:
         writer.save(out, {"best_at_steps": evaluation.timesteps, "evaluation": evaluation.summary()})
@@ -319,7 +318,7 @@ def _learn(
     return TrainingResult(
         str(out),
         int(model.num_timesteps),
-        time.perf_counter() - session_start,
+        time.perf_counter() - writer.start,  # this session, the imitation start included
         best.mean_return if best is not None else math.nan,
         best.failure_rate if best is not None else math.nan,
         interrupted=interrupt.interrupted,
