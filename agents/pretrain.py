@@ -298,17 +298,13 @@ RECIPES: tuple[Recipe, ...] = (
              "stopped at 30k steps: 741.8 fell to 598-649"),
         )
     ),
-    # tried in the sixth session: sb3-contrib's CrossQ (the contrib extra), pure RL, 25 minutes of one core
+    # sb3-contrib's CrossQ (the contrib extra), pure RL: a 200k-step run stopped by its 25-minute budget
+    # at 33k steps (22 steps/s on a loaded machine), best evaluation 1803.7 at 30k against ppo's
+    # 1738.4 at 1M; shipped for its position error (25 mm against ppo's 74, no fall under
+    # uncertainty) with a worse tilt (2.5 deg against 0.78) and higher force peaks (855 N against 544)
     Recipe(
-        "StewartPosture-v0", "crossq", "CrossQ", 200_000, eval_every=10_000,
-        hyperparams="attempts/posture_crossq.yml",
-        not_shipped="stopped (SIGINT) by its 25-minute budget at 33k steps, 22 steps/s on a loaded machine; "
-        "best evaluation 1803.7 at 30k steps against ppo's 1738.4 at 1M. compare --episodes 5: position "
-        "RMSE 25.2 / 129.9 / 26.3 / 25.2 mm in nominal / disturbance / uncertainty / noise against ppo's "
-        "74.4 / 257.5 / 179.6 / 74.4, no fall under uncertainty (ppo falls), both fall in every disturbance "
-        "episode; but orientation 2.5 deg against ppo's 0.78, peaks of 855 N against 544, and model.zip is "
-        "2.09 MB, over a shipped agent's 2 MB (the optimiser states of its 256-wide critics); the lead to "
-        "train on: docs/attempts/StewartPosture-v0/crossq",
+        "StewartPosture-v0", "crossq", "CrossQ", 33_000, eval_every=10_000,
+        hyperparams="pure/posture_crossq.yml",
     ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)

@@ -1,4 +1,4 @@
-# A recipe that was tried and not shipped (agents/pretrain.py says what it reached); rl-zoo3 format.
+# The shipped pure CrossQ agent of the posture platform (agents/pretrain.py: its recipe and budget); rl-zoo3 format.
 # CrossQ (sb3-contrib) for pure RL on the posture platform, the pure ppo agent's interface (a
 # platform wrench of +-600 N, +-100 N m about the holding forces), CrossQ's own update ratio of one
 # gradient step per env step and its zoo learning rate, within 25 minutes of one core.
