@@ -41,7 +41,9 @@ def test_leg_length_observation_matches_pose_observation(env_id: str, make_env: 
     leg_env = make_env(env_id, observation="leg_lengths")
     pose_layout = pose_env.unwrapped.observation_layout
     leg_layout = leg_env.unwrapped.observation_layout
-    assert leg_env.observation_space.shape == (30,)
+    blocks = sum(block.size for block in leg_env.unwrapped.observation_state_blocks)  # the lag leg's 6
+    size = 30 + blocks
+    assert leg_env.observation_space.shape == (size,)
     assert set(pose_layout) - set(leg_layout) == {
         "position_error",
         "orientation_error",
@@ -57,6 +59,6 @@ def test_leg_length_observation_matches_pose_observation(env_id: str, make_env: 
         zip(_rollout(pose_env, actions, SEED), _rollout(leg_env, actions, SEED), strict=True)
     ):
         obs_pose, obs_leg = a[0], b[0]
-        assert obs_leg.shape == (30,) and leg_env.observation_space.contains(obs_leg)
+        assert obs_leg.shape == (size,) and leg_env.observation_space.contains(obs_leg)
         for key in shared:
             assert np.array_equal(obs_pose[pose_layout[key]], obs_leg[leg_layout[key]]), (k, key)
