@@ -306,6 +306,17 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartPosture-v0", "crossq", "CrossQ", 33_000, eval_every=10_000,
         hyperparams="pure/posture_crossq.yml",
     ),
+    # CrossQ, pure RL, where no pure agent ships (the crossq.yml entries), 17 minutes of one core each
+    Recipe(
+        "StewartServo-v0", "crossq", "CrossQ", 80_000, eval_every=10_000,
+        not_shipped="stopped at 61k steps: it fell in every evaluation episode (returns 66-124, 36-70 "
+        "steps; training episodes end at the linkage singularity), the holding prior's 123.9 included",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "crossq", "CrossQ", 80_000, eval_every=10_000,
+        not_shipped="stopped at 60k steps: best evaluation 544.2 at 50k, the holding prior's 543.6 "
+        "(g(q) alone); between, falls (93.6 at 40k) and 518-541 without falls; bc_ppo is far above it",
+    ),
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 
