@@ -20,7 +20,7 @@ import pytest
 
 import stewart_gym  # noqa: F401 - registers the envs
 from agents.interface import Interface, learning_declaration
-from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so3_log
+from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.tasks.learning import FiniteDifference, HighPass, QuaternionError, ReferenceLegError
 from stewart_gym.validation import ConfigurationError
 
@@ -187,8 +187,8 @@ def test_leg_errors_vanish_on_the_reference_and_match_the_jacobian() -> None:
     lengths = geometry.leg_lengths(position, rotation)
     # the leg rates of the twist by central differences of the inverse kinematics
     h = 1e-6
-    shifted = geometry.leg_lengths(position + h * twist[:3], so3_exp_matrix(h * twist[3:]) @ rotation)
-    back = geometry.leg_lengths(position - h * twist[:3], so3_exp_matrix(-h * twist[3:]) @ rotation)
+    shifted = geometry.leg_lengths(position + h * twist[:3], so3_exp(h * twist[3:]) @ rotation)
+    back = geometry.leg_lengths(position - h * twist[:3], so3_exp(-h * twist[3:]) @ rotation)
     rates = (shifted - back) / (2 * h)
     blocks = {
         "leg_lengths": lengths + 0.003,
@@ -202,9 +202,3 @@ def test_leg_errors_vanish_on_the_reference_and_match_the_jacobian() -> None:
     rate_error = ReferenceLegError(geometry, rates=True).start(0.01)(blocks.__getitem__)
     np.testing.assert_allclose(rate_error, 0.0, atol=1e-7)
     env.close()
-
-
-def so3_exp_matrix(vector: np.ndarray) -> np.ndarray:
-    from stewart_gym.models.rotations import so3_exp
-
-    return so3_exp(vector)

@@ -24,7 +24,7 @@ states with :func:`state_block_features`.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -273,18 +273,6 @@ class LearningDeclaration:
                 raise ValueError(
                     f"{owner}: learned feature {feature.name!r} reads missing block(s) {missing}"
                 )
-
-    def with_states(self, extra: Iterable[LearnedFeature]) -> LearningDeclaration:
-        """This declaration with ``extra`` states appended."""
-        return LearningDeclaration(
-            self.errors,
-            (*self.states, *extra),
-            self.hold,
-            self.integral_time,
-            self.task_space,
-            self.velocities,
-            self.training_starts,
-        )
 
 
 def state_block_features(blocks: Sequence[object]) -> tuple[LearnedFeature, ...]:
