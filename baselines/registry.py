@@ -17,7 +17,11 @@ from stewart_gym.validation import ConfigurationError
 _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
     "zero": (("baselines.policy:ZeroPolicy",), "no action: the floor to clear"),
     "joint_pid": (
-        ("baselines.joint_pid:JointPID", "baselines.pneumatic_control:ValveJointPID"),
+        (
+            "baselines.joint_pid:JointPID",
+            "baselines.pneumatic_control:ValveJointPID",
+            "baselines.hydraulic_control:HydraulicJointPID",
+        ),
         "seed 001 §2.3: inverse kinematics + one PID per leg (gravity feed-forward on force legs)",
     ),
     "fl_lqr": (
@@ -52,6 +56,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
     "smc": (
         ("baselines.pneumatic_control:PneumaticSlidingMode",),
         "seed 002 §4.2: sliding mode on s = (d/dt + λ)² e with a boundary layer",
+    ),
+    "backstepping": (
+        ("baselines.backstepping:HydraulicBackstepping",),
+        "seed 001 ch. 4: backstepping through the hydraulic force dynamics (Sirouspour & Salcudean 2001)",
     ),
     "servo_ik": (
         ("baselines.servo_control:ServoInverseKinematics",),

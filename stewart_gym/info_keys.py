@@ -20,9 +20,11 @@ one; vectors are world-axis for Cartesian quantities and per joint (or leg) othe
 | ``reference_position`` | m | reference position | pose envs |
 | ``reference_rpy`` | rad | reference roll, pitch, yaw | pose envs |
 | ``loop_closure_gap`` | m | largest gap of the closed-chain constraints | platforms |
-| ``leg_forces`` | N | axial force each leg actuator applies | posture, pneumatic, vibration |
+| ``leg_forces`` | N | axial force each leg actuator applies | posture, pneumatic, hydraulic, vibration |
 | ``chamber_pressures_p`` | Pa | absolute pressure of each leg's extend chamber | pneumatic |
 | ``chamber_pressures_n`` | Pa | absolute pressure of each leg's retract chamber | pneumatic |
+| ``chamber_pressures_a`` | Pa | gauge pressure of each hydraulic leg's cap chamber | hydraulic |
+| ``chamber_pressures_b`` | Pa | gauge pressure of each hydraulic leg's rod chamber | hydraulic |
 | ``joint_torques`` | N m | torque each actuated joint receives (servo shafts, PUMA joints) | servo, PUMA |
 | ``servo_angles`` | rad | servo arm angles (0 = horizontal) | servo |
 | ``joint_error`` | rad | q - q_d | PUMA |

@@ -1,0 +1,258 @@
+"""``stewart_gym/StewartHydraulic-v0``: pose tracking with a 6-6 Stewart platform on electrohydraulic legs."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import numpy as np
+from gymnasium.utils import EzPickle
+
+from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
+from stewart_gym.actuators.hydraulic import PRESSURE_BLOCKS, HydraulicActuator
+from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.leg_platform import LegPlatformEnv
+from stewart_gym.envs.leg_sensing import LegSensorPose
+from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS
+from stewart_gym.envs.stewart_pneumatic import PNEUMATIC_POSE_LAYOUT
+from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
+from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
+from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.platform_model import LegMassProperties
+from stewart_gym.scenarios import platform_disturbance
+from stewart_gym.sim.ups_platform import UPSPlatformSim
+from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+
+
+class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
+    """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are valve-controlled cylinders.
+
+    ## Description
+    Seed 001's hydraulic platform (chapter 4): a Gough-Stewart platform driven by six single-rod
+    cylinders, each behind a critical-centre four-way servovalve. The mechanism, payload, pose
+    references, reward and scenarios are those of ``StewartPosture-v0`` (150 kg payload on the
+    motion-simulator 6-6 layout, PyBullet closed chain); each leg's axial force is the pressure
+    force of its cylinder, integrated at the physics rate by
+    :class:`~stewart_gym.actuators.hydraulic.HydraulicActuator`: Merritt's servovalve and
+    cylinder equations (turbulent orifices to supply and tank, chamber continuity with a 1 GPa
+    bulk modulus and volumes that follow the piston, internal leakage, viscous and Coulomb piston
+    friction), a first-order spool. The thesis' §4.1 and its parameter tables are missing from
+    our copy, so the leg's data are those of :mod:`stewart_gym.models.hydraulic`, each with its
+    source: 63 mm bore, 35 mm rod, 14 MPa supply, a 38 l/min valve (rated at 70 bar), 3 ms
+    spool. The oil is a stiff spring: the platform's hydraulic modes with the valves shut lie
+    between about 260 and 750 rad/s, above the control rate's Nyquist frequency (314 rad/s at
+    100 Hz), so a controller at this rate meets them as a lightly damped, fast plant it cannot
+    cancel, as a digital controller of a simulator leg does.
+
+    The nominal model ``env.unwrapped.model`` (:class:`~stewart_gym.models.hydraulic_platform.
+    HydraulicPlatformModel`) carries the platform's data and the leg's
+    (:class:`~stewart_gym.models.hydraulic.HydraulicLegSpec`, the same figures the simulated legs
+    use: a controller designer's data sheet).
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``: servovalve commands, the spool's set point as a fraction of
+    full opening (``+1`` opens the cap chamber A to supply and the rod chamber B to tank: the leg
+    extends). Out-of-range actions are clipped; NaN/inf or a wrong shape raises ``ValueError``.
+
+    ## Observation Space
+    ``observation="pose"`` (default), 54 float32 values, world axes:
+
+    | index | quantity | unit |
+    |---|---|---|
+    | 0-2 | position error p - p_ref | m |
+    | 3-5 | orientation error, rotation vector of R R_refᵀ | rad |
+    | 6-8 | platform velocity | m/s |
+    | 9-11 | platform angular velocity | rad/s |
+    | 12-14 | reference position | m |
+    | 15-17 | reference roll, pitch, yaw (fixed axes) | rad |
+    | 18-20 | reference velocity | m/s |
+    | 21-23 | reference angular velocity | rad/s |
+    | 24-26 | reference acceleration | m/s² |
+    | 27-29 | reference angular acceleration | rad/s² |
+    | 30-35 | measured leg lengths | m |
+    | 36-41 | measured leg rates | m/s |
+    | 42-47 | cap-chamber pressures p_A (gauge) | Pa |
+    | 48-53 | rod-chamber pressures p_B (gauge) | Pa |
+
+    ``observation="leg_lengths"`` (output feedback: the LVDTs and the pressure transducers, as
+    in the thesis), 42 values: leg lengths (m), leg rates (m/s), the reference block (as indices
+    12-29 above), then the two pressure blocks (Pa). The layout is published as
+    ``env.unwrapped.observation_layout``; the pressure blocks are the actuator's published state
+    blocks (:attr:`HydraulicActuator.state_blocks`, with their learning scales). In the
+    ``noise`` scenario the leg and pressure sensors are noisy and the pose and twist come from
+    forward kinematics of the leg sensors.
+
+    ## Rewards
+    As ``StewartPosture-v0``: ``r = reward_alive + reward_position + reward_orientation +
+    reward_effort`` with ``reward_alive = 1``, ``reward_position = K(|e_p|; 100 mm, 1 mm)``,
+    ``reward_orientation = K(|e_R|; 10°, 0.1°)``, ``K(e; w, n) = 0.5 exp(-e/w) + 0.5
+    exp(-e/n)``, and ``reward_effort = -0.05 mean(u²)`` (valve opening). Every step earns at
+    least 0.95, so ending an episode early always lowers the return.
+
+    ## Starting State
+    The platform starts at rest at the reference's pose at t = 0 with every valve shut and each
+    leg's chambers at the pressures whose force holds the nominal platform there, their mean
+    midway between supply and tank. ``reset`` options as ``StewartPosture-v0``:
+    ``reference``, ``initial_position``, ``initial_rpy``, ``initial_velocity``,
+    ``initial_angular_velocity``.
+
+    ## Episode End
+    Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
+    ``gap_tolerance`` (``"loop_closure"``), or the pose error exceeds 0.3 m or 30° or a value is
+    non-finite (``"divergence"``). Truncated at 1000 steps (10 s).
+
+    ## Scenarios
+    Those of ``StewartPosture-v0``: ``nominal``; ``disturbance`` (a passenger's step load from 2 s
+    to 5 s, a lateral knock at 6 s, a yaw torque impulse at 8 s, scaled by the payload's weight); ``uncertainty`` (the simulated payload ``mass_error``
+    heavier, with its inertia); ``noise`` (leg sensors as ``StewartPosture-v0`` and pressure
+    transducers with ``pressure_noise`` standard deviation, 0.2 % of a 250 bar transducer's
+    span: a class-0.5 transducer's accuracy is 0.5 % of span, its noise below that).
+
+    ## Arguments
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``reference`` | str or PoseReference | "circle" | step, sine, circle, rotation or random; or an object |
+    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
+    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg (the piston's ends), m |
+    | ``bore`` | float | 0.063 | cylinder bore, m |
+    | ``rod_diameter`` | float | 0.035 | piston rod diameter, m |
+    | ``supply_pressure`` | float | 14000000.0 | supply, Pa gauge (tank at 0) |
+    | ``rated_flow`` | float | 38.0 | valve flow at the 70 bar rated drop, l/min |
+    | ``spool_time_constant`` | float | 0.003 | servovalve spool lag, s |
+    | ``bulk_modulus`` | float | 1000000000.0 | oil's effective bulk modulus, Pa |
+    | ``dead_volume`` | float | 0.0003 | dead volume of each chamber, m³ |
+    | ``internal_leakage`` | float | 1e-13 | cross-piston leakage coefficient, (m³/s)/Pa |
+    | ``viscous_friction`` | float | 1000.0 | piston viscous friction, N s/m |
+    | ``coulomb_friction`` | float | 150.0 | piston Coulomb friction, N |
+    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
+    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
+    | ``leg_length_noise`` | float | 0.0001 | ``noise`` scenario: leg length sigma, m |
+    | ``leg_rate_noise`` | float | 0.002 | ``noise`` scenario: leg rate sigma, m/s |
+    | ``pressure_noise`` | float | 50000.0 | ``noise`` scenario: pressure transducer sigma, Pa |
+    | ``reference_kwargs`` | dict[str, Any] or None | None | keywords of the named reference |
+    | ``observation`` | str | "pose" | "pose" or "leg_lengths" (output feedback) |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    | ``control_dt`` | float | 0.01 | control step, s |
+    | ``physics_dt`` | float | 0.001 | physics and pressure-integration step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.1 | ``uncertainty``: simulated payload this fraction heavier |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
+    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
+    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
+    | ``actuator_lag`` | float | 0.0 | robustness: action-channel command lag, s (beside the spool lag) |
+    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+
+    ``reference_kwargs`` (None: the reference's own defaults) are keywords of the named reference,
+    e.g. ``{"radius": 0.05}`` for the circle; see :mod:`stewart_gym.tasks.references`.
+
+    ## Robustness keywords
+    Those of every env (:mod:`stewart_gym.envs.perturbations`, swept by ``stewart-gym
+    robustness``): ``mass_scale``, ``noise_scale``, ``disturbance_scale``, ``actuator_lag`` (a
+    first-order lag of the valve command in the action channel, on top of the spool's own) and
+    ``control_delay``. Every default leaves the env as it was.
+
+    ## Version History
+    - v0: first release.
+    """
+
+    env_name = "StewartHydraulic-v0"
+    info_keys = (*POSE_INFO_KEYS, "leg_forces", *PRESSURE_BLOCKS)
+    robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
+    failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
+    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
+    #: valves at null trap the oil, which holds the platform (the contract suite runs it a whole
+    #: episode)
+    zero_action_is_stable = True
+    #: the actuator state blocks this env observes
+    actuator_blocks: ClassVar[tuple[str, ...]] = PRESSURE_BLOCKS
+
+    @typed_keywords
+    def __init__(
+        self,
+        reference: str | PoseReference = "circle",
+        platform_mass: float = 150.0,
+        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
+        stroke: tuple[float, float] = (0.8, 1.3),
+        bore: float = 0.063,
+        rod_diameter: float = 0.035,
+        supply_pressure: float = 14.0e6,
+        rated_flow: float = 38.0,
+        spool_time_constant: float = 3.0e-3,
+        bulk_modulus: float = 1.0e9,
+        dead_volume: float = 0.3e-3,
+        internal_leakage: float = 1.0e-13,
+        viscous_friction: float = 1000.0,
+        coulomb_friction: float = 150.0,
+        solver_iterations: int = 50,
+        gap_tolerance: float = 0.002,
+        leg_length_noise: float = 1e-4,
+        leg_rate_noise: float = 2e-3,
+        pressure_noise: float = 5.0e4,
+        reference_kwargs: dict[str, Any] | None = None,
+        **common: Any,
+    ) -> None:
+        shared = self._take_keywords(locals())
+        self._check_choices(("pose", "leg_lengths"), reference, REFERENCE_NAMES, solver_iterations)
+        arguments = locals()
+        for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "pressure_noise"):
+            non_negative(name, arguments[name])
+        spec = HydraulicLegSpec(
+            bore=bore,
+            rod_diameter=rod_diameter,
+            supply_pressure=supply_pressure,
+            rated_flow=rated_flow * LITRE_PER_MINUTE,
+            spool_time_constant=spool_time_constant,
+            bulk_modulus=bulk_modulus,
+            dead_volume=dead_volume,
+            internal_leakage=internal_leakage,
+            viscous_friction=viscous_friction,
+            coulomb_friction=coulomb_friction,
+        )
+        stroke_pair = (float(stroke[0]), float(stroke[1]))
+        actuator = HydraulicActuator(spec, stroke_pair)
+        model = HydraulicPlatformModel(
+            geometry=StewartGeometry.motion_simulator(),
+            platform_mass=platform_mass,
+            platform_inertia=np.asarray(platform_inertia, dtype=float),
+            legs=LegMassProperties(),
+            stroke=stroke_pair,
+            force_limit=spec.force_limit,
+            control_dt=shared.control_dt,
+            physics_dt=shared.physics_dt,
+            hydraulic=spec,
+        )
+        layout = PNEUMATIC_POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT
+        self._spaces(
+            *with_state_blocks(
+                layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
+            )
+        )
+        #: the actuator state blocks in the observation, with their units and learning scales
+        self.observation_state_blocks = pick_blocks(actuator.state_blocks, self.actuator_blocks)
+        self.gap_tolerance = float(gap_tolerance)
+        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
+        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
+        noise = (
+            ("leg_lengths", leg_length_noise, 6),
+            ("leg_rates", leg_rate_noise, 6),
+            *((name, pressure_noise, 6) for name in self.actuator_blocks),
+        )
+        loads = platform_disturbance(platform_mass * model.gravity)
+        chosen, truth = self._platform_scenario(loads, noise)
+        sim = UPSPlatformSim(model, actuator, **self._sim_keywords(model, truth, solver_iterations))
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
+        self._leg_pose = LegSensorPose(model.geometry)
+
+    # ------------------------------------------------------------------ hooks
+    def _start_actuators(self) -> None:
+        state = self.sim.state
+        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        info["leg_forces"] = state.efforts.copy()
+        for name in PRESSURE_BLOCKS:
+            info[name] = state.actuator_state[name].copy()
