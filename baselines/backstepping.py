@@ -128,7 +128,7 @@ class HydraulicBackstepping(BaselinePolicy):
 
     name = "backstepping"
     model_types = (HydraulicPlatformModel,)
-    effort_units = ("-",)
+    effort_units = ("mA",)
     observation_blocks: ClassVar[tuple[str, ...]] = (
         "leg_lengths",
         "leg_rates",

@@ -115,7 +115,7 @@ class HydraulicJointPID(BaselinePolicy):
 
     name = "joint_pid"
     model_types = (HydraulicPlatformModel,)
-    effort_units = ("-",)
+    effort_units = ("mA",)
     observation_blocks: ClassVar[tuple[str, ...]] = ("leg_lengths", "leg_rates", *REFERENCE_BLOCKS)
     model: HydraulicPlatformModel
 

@@ -33,6 +33,7 @@ RESIDUAL_PRIORS = {
     "stewart_gym/Puma560Tracking-v0": "computed_torque",
     "stewart_gym/StewartVibration-v0": "iff",
     "stewart_gym/StewartPneumatic-v0": "smc",
+    "stewart_gym/StewartHydraulic-v0": "backstepping",
 }
 
 
@@ -195,6 +196,7 @@ MAIN_METRIC = {
     "stewart_gym/Puma560Tracking-v0": ("rmse_joint_mrad", 0.5),
     "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", 0.7),
     "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", 0.3),
+    "stewart_gym/StewartHydraulic-v0": ("rmse_position_mm", 0.3),
 }
 
 

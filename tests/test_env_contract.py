@@ -613,7 +613,7 @@ def test_model_satisfies_the_nominal_model_protocol(env_id: str, make_env: MakeE
     assert model.gravity == STANDARD_GRAVITY  # one gravity for the whole package
     limits = np.asarray(model.effort_limits)
     assert limits.shape == (6,) and np.all(limits > 0) and np.all(np.isfinite(limits))
-    assert model.effort_unit in ("N", "N m", "V")  # forces, torques, valve voltages
+    assert model.effort_unit in ("N", "N m", "V", "mA")  # forces, torques, valve voltages, currents
     assert np.all(np.isfinite(model.home))
 
 

@@ -62,6 +62,8 @@ MODES = [
     ("StewartPosture-v0", "leg_lengths"),
     ("StewartPneumatic-v0", "pose"),
     ("StewartPneumatic-v0", "leg_lengths"),
+    ("StewartHydraulic-v0", "pose"),
+    ("StewartHydraulic-v0", "leg_lengths"),
     ("StewartServo-v0", "pose"),
     ("StewartServo-v0", "servo_angles"),
     ("Puma560Tracking-v0", "state"),

@@ -23,6 +23,7 @@ POLICY = {
     "stewart_gym/Puma560Tracking-v0": "computed_torque",
     "stewart_gym/StewartVibration-v0": "iff",
     "stewart_gym/StewartPneumatic-v0": "smc",
+    "stewart_gym/StewartHydraulic-v0": "backstepping",
 }
 STEPS = 60
 

@@ -18,6 +18,7 @@ MODES = [
     ("StewartServo-v0", "servo_angles", "measured servo rates"),
     ("Puma560Tracking-v0", "positions", "two-frame history of the encoders (finite differences)"),
     ("StewartPneumatic-v0", "leg_lengths", "measured leg rates"),
+    ("StewartHydraulic-v0", "leg_lengths", "measured leg rates"),
 ]
 
 

@@ -54,7 +54,7 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
 
     ## Action Space
     ``Box(-1, 1, (6,), float32)``: servovalve commands, the spool's set point as a fraction of
-    full opening (``+1`` opens the cap chamber A to supply and the rod chamber B to tank: the leg
+    full opening, reported as the valve current (``±1`` is ``±15 mA``; ``+1`` opens the cap chamber A to supply and the rod chamber B to tank: the leg
     extends). Out-of-range actions are clipped; NaN/inf or a wrong shape raises ``ValueError``.
 
     ## Observation Space

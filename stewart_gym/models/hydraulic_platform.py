@@ -18,10 +18,15 @@ from stewart_gym.validation import ConfigurationError
 class HydraulicPlatformModel(StewartPlatformModel):
     """A :class:`~stewart_gym.models.platform_model.StewartPlatformModel` whose legs are
     valve-controlled cylinders: ``force_limit`` is a leg's largest static force (N), the action is
-    the servovalve's normalised spool command (``effort_unit`` "-", ``±1`` full opening), and
-    ``hydraulic`` holds the leg's data (the nominal values: the simulated legs are the same)."""
+    the servovalve's command, the torque-motor current as a fraction of ``rated_current``
+    (``effort_unit`` "mA"; ``±1`` sets the spool to full opening), and ``hydraulic`` holds the
+    leg's data (the nominal values: the simulated legs are the same).
+
+    ``rated_current`` is 15 mA, the rated current of a Moog G761-series servovalve with its coils
+    in parallel [knowledge]; it only scales the reported effort."""
 
     hydraulic: HydraulicLegSpec | None = None
+    rated_current: float = 15.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -36,10 +41,10 @@ class HydraulicPlatformModel(StewartPlatformModel):
 
     @property
     def effort_limits(self) -> FloatArray:
-        """Spool opening of ``u = ±1`` per leg (full opening)."""
-        return np.ones(6)
+        """Valve current of ``u = ±1`` per leg (the spool fully open), mA."""
+        return np.full(6, float(self.rated_current))
 
-    effort_unit = "-"
+    effort_unit = "mA"
 
     def chamber_volumes(self, lengths: FloatArray) -> tuple[FloatArray, FloatArray]:
         """Chamber volumes ``(V_A, V_B)`` at leg ``lengths``, m³."""
