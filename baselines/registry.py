@@ -27,6 +27,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ),
         "seed 000: feedback linearization + alpha-stabilized LQR, Jacobian-transpose forces",
     ),
+    "smc_observer": (
+        ("baselines.smc_observer:ObserverSlidingMode",),
+        "seed 001 §3: task-space sliding mode on the §3.1 observer's pose from leg lengths alone",
+    ),
     "computed_torque": (
         ("baselines.computed_torque:ComputedTorque",),
         "seed 004: feedback linearization (computed torque) from the measured state",
