@@ -143,9 +143,7 @@ class LegLengthObserver:
         leg_wrench = np.concatenate((loads.sum(axis=0), _cross_rows(arms, loads).sum(axis=0)))
         return np.asarray(J.T @ axial + leg_wrench)
 
-    def derivative(
-        self, estimate: PlatformEstimate, forces: np.ndarray, lengths: np.ndarray
-    ) -> np.ndarray:
+    def derivative(self, estimate: PlatformEstimate, forces: np.ndarray, lengths: np.ndarray) -> np.ndarray:
         """``x̂̇`` in tangent coordinates ``(ṗ, θ̇, v̇, ω̇)``, shape (12,), for the applied leg
         forces ``u`` (N) and the measured leg lengths ``y`` (m)."""
         p, R, v, w = estimate.position, estimate.rotation, estimate.velocity, estimate.angular_velocity

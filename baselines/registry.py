@@ -83,7 +83,7 @@ def _drivers(env_id: str) -> dict[str, tuple[str, tuple[tuple[str, Any], ...]]]:
                 if kwargs not in envs:
                     try:
                         envs[kwargs] = gym.make(env_id, **dict(kwargs))
-                    except TypeError:  # the env takes no such keyword
+                    except (TypeError, ConfigurationError):  # no such keyword, or not that value
                         envs[kwargs] = None
                 env = envs[kwargs]
                 if env is not None and cls.supports(env) is None:

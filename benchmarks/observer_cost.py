@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -19,13 +20,14 @@ import numpy as np
 import baselines
 import stewart_gym  # noqa: F401  (registers the envs)
 from baselines.leg_observer import LegLengthObserver, PlatformEstimate
+from stewart_gym.models.platform_model import StewartPlatformModel
 
 
-def record(steps: int) -> tuple[object, np.ndarray, np.ndarray, np.ndarray]:
+def record(steps: int) -> tuple[StewartPlatformModel, np.ndarray, np.ndarray, np.ndarray]:
     """The model, and per step the leg lengths, leg rates and commanded leg forces."""
     env = gym.make("stewart_gym/StewartPosture-v0", observation="leg_lengths", reference="circle")
-    model = env.unwrapped.model
-    layout = env.unwrapped.observation_layout
+    base: Any = env.unwrapped  # a stewart_gym env: model and layout
+    model, layout = base.model, base.observation_layout
     policy = baselines.make("fl_lqr", env)
     policy.reset()
     obs, _ = env.reset(seed=0)
@@ -47,9 +49,9 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     model, lengths, rates, forces = record(args.steps)
     observer = LegLengthObserver(model)
-    geometry = model.geometry  # type: ignore[attr-defined]
-    dt = model.control_dt  # type: ignore[attr-defined]
-    start = PlatformEstimate(model.home_position, np.eye(3), np.zeros(3), np.zeros(3))  # type: ignore[attr-defined]
+    geometry = model.geometry
+    dt = model.control_dt
+    start = PlatformEstimate(model.home_position, np.eye(3), np.zeros(3), np.zeros(3))
     best_obs = best_fk = float("inf")
     for _ in range(args.repeats):
         estimate = start

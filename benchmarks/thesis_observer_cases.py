@@ -56,8 +56,7 @@ CASES: dict[str, dict[str, Any]] = {
 
 def run_case(policy: str, case: str, steps: int | None = None, seed: int = 0) -> EpisodeResult:
     """One episode of ``policy`` on ``case`` (``steps``: a shorter episode)."""
-    extra = {} if steps is None else {"max_episode_steps": steps}
-    env = gym.make(ENV_ID, observation="leg_lengths", **CASES[case], **extra)
+    env = gym.make(ENV_ID, max_episode_steps=steps, observation="leg_lengths", **CASES[case])
     try:
         return run_episode(env, baselines.make(policy, env), seed=seed)
     finally:
@@ -79,7 +78,10 @@ def estimation_errors(result: EpisodeResult) -> tuple[np.ndarray, np.ndarray] | 
     true_rpy = result.trajectory.stack("rpy")[:-1]
     position_error = np.linalg.norm(position - true_position, axis=1)
     rotation_error = np.array(
-        [np.linalg.norm(so3_log(rpy_to_matrix(*a) @ rpy_to_matrix(*b).T)) for a, b in zip(rpy, true_rpy)]
+        [
+            np.linalg.norm(so3_log(rpy_to_matrix(*a) @ rpy_to_matrix(*b).T))
+            for a, b in zip(rpy, true_rpy, strict=True)
+        ]
     )
     return position_error, rotation_error
 

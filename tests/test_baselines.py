@@ -137,7 +137,7 @@ def test_unknown_or_mismatched_baseline_is_refused() -> None:
     with pytest.raises(ValueError, match="unknown policy"):
         baselines.make("nope", env)
     env.close()
-    assert baselines.baselines_for(ENV_ID) == ["zero", "joint_pid", "fl_lqr"]
+    assert baselines.baselines_for(ENV_ID) == ["zero", "joint_pid", "fl_lqr", "smc_observer"]
 
 
 def test_baselines_run_under_sb3_evaluate_policy() -> None:
@@ -171,7 +171,7 @@ def test_registry_is_derived_from_supports() -> None:
     from baselines.registry import _BASELINES, _class
 
     expected = {
-        "StewartPosture-v0": ["zero", "joint_pid", "fl_lqr"],
+        "StewartPosture-v0": ["zero", "joint_pid", "fl_lqr", "smc_observer"],
         "StewartServo-v0": ["zero", "fl_lqr", "servo_ik"],
         "Puma560Tracking-v0": ["zero", "computed_torque", "computed_torque_kf", "pd_gravity"],
         "StewartVibration-v0": ["zero", "passive", "iff", "pid_force"],

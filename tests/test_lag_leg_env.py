@@ -19,7 +19,7 @@ def test_lag_leg_follows_its_first_order_law() -> None:
 
 
 def test_fl_lqr_drives_the_toy_env_through_supports() -> None:
-    assert baselines.baselines_for(ENV_ID) == ["zero", "joint_pid", "fl_lqr"]
+    assert baselines.baselines_for(ENV_ID) == ["zero", "joint_pid", "fl_lqr", "smc_observer"]
     env = gym.make(ENV_ID, reference="circle")
     policy = baselines.make("fl_lqr", env)
     obs, info = env.reset(seed=0)

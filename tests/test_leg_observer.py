@@ -119,7 +119,7 @@ def test_prediction_inverts_the_models_leg_force_mapping() -> None:
     """The observer's wrench of the actuator forces is the inverse of the model's
     ``wrench_to_leg_forces_with_legs``."""
     env = gym.make("stewart_gym/StewartPosture-v0")
-    model = env.unwrapped.model
+    model = env.unwrapped.model  # type: ignore[attr-defined]
     env.close()
     observer = LegLengthObserver(model)
     position, rotation = model.home_position + np.array([0.02, -0.01, 0.03]), so3_exp([0.02, 0.03, -0.01])

@@ -21,8 +21,9 @@ POSTURE = "stewart_gym/StewartPosture-v0"
 
 def test_list_policies_is_what_the_cli_lists(capsys) -> None:
     policies = agents.list_policies("StewartPosture-v0")
-    assert list(policies)[:3] == baselines.baselines_for(POSTURE)
-    assert list(policies)[3:] == list(pretrained_agents(POSTURE))
+    own = baselines.baselines_for(POSTURE)
+    assert list(policies)[: len(own)] == own
+    assert list(policies)[len(own) :] == list(pretrained_agents(POSTURE))
     assert main(["list"]) == 0
     out = capsys.readouterr().out
     for name, description in policies.items():
