@@ -31,6 +31,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ),
         "seed 000: feedback linearization + alpha-stabilized LQR, Jacobian-transpose forces",
     ),
+    "smc_observer": (
+        ("baselines.smc_observer:ObserverSlidingMode",),
+        "seed 001 §3: task-space sliding mode on the §3.1 observer's pose from leg lengths alone",
+    ),
     "computed_torque": (
         ("baselines.computed_torque:ComputedTorque",),
         "seed 004: feedback linearization (computed torque) from the measured state",
@@ -87,7 +91,7 @@ def _drivers(env_id: str) -> dict[str, tuple[str, tuple[tuple[str, Any], ...]]]:
                 if kwargs not in envs:
                     try:
                         envs[kwargs] = gym.make(env_id, **dict(kwargs))
-                    except TypeError:  # the env takes no such keyword
+                    except (TypeError, ConfigurationError):  # no such keyword, or not that value
                         envs[kwargs] = None
                 env = envs[kwargs]
                 if env is not None and cls.supports(env) is None:
