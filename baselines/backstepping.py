@@ -42,10 +42,11 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.hydraulic_control import HYDRAULIC_PRESSURE_BLOCKS
+from baselines.leg_observer import LegLengthObserver, PlatformEstimate
 from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
-from stewart_gym.models.rotations import so3_log
+from stewart_gym.models.rotations import rpy_to_matrix, so3_log
 from stewart_gym.validation import ConfigurationError
 
 
@@ -180,9 +181,15 @@ class HydraulicBackstepping(BaselinePolicy):
         forces = model.wrench_to_leg_forces_with_legs(state.position, state.rotation, wrench)
         return forces, twist_r
 
+    def platform_state(self, observation: np.ndarray, memory: dict[str, Any]) -> PlatformState:
+        """The pose and twist the law runs on: measured (``observation="pose"``), or in
+        ``leg_lengths`` mode by forward kinematics of the leg lengths and ``J⁻¹ l̇`` of the
+        measured leg rates (:func:`~baselines.platform_state.read_platform_state`)."""
+        return read_platform_state(observation, self.observation_layout, self.model, memory)
+
     def act(self, observation: np.ndarray, memory: dict[str, Any]) -> np.ndarray:
         model, layout = self.model, self.observation_layout
-        state = read_platform_state(observation, layout, model, memory)
+        state = self.platform_state(observation, memory)
         desired, twist_r = self.desired_leg_forces(state)
         previous = memory.get("desired_forces")
         desired_rate = np.zeros(6) if previous is None else (desired - previous) / self.dt
@@ -193,3 +200,90 @@ class HydraulicBackstepping(BaselinePolicy):
         force_rate = desired_rate - self.force_gain * (force - desired)
         reference_rates = model.geometry.jacobian(state.position, state.rotation) @ twist_r
         return spool_for_force_rate(model, force_rate, state.leg_lengths, reference_rates, p_a, p_b)
+
+
+class ObserverBackstepping(HydraulicBackstepping):
+    """Backstepping on the §3.1 observer's states: seed 001 chapter 4's scheme, the platform's pose
+    and twist from the six leg lengths alone (:class:`~baselines.leg_observer.LegLengthObserver`),
+    the force loop on the pressure transducers. The measured leg rates go unused (the thesis'
+    LVDTs measure lengths).
+
+    The observer's input is the force the legs put on the platform: each leg's pressure force,
+    the mean of its two samples at the ends of the control step, less the nominal piston friction
+    at the estimated leg rate. The first step starts the estimate at the reference's pose, at rest
+    (where every episode starts).
+
+    Parameters
+    ----------
+    env
+        ``StewartHydraulic-v0`` with ``observation="leg_lengths"``.
+    slope, damping, force_gain
+        As :class:`HydraulicBackstepping`.
+    observer_gain
+        The observer's ``K`` (12×6; default :func:`~baselines.observer_design.observer_gain`'s).
+    """
+
+    name = "backstepping_observer"
+    env_attributes: ClassVar[dict[str, Any]] = {"observation_mode": "leg_lengths"}
+    env_kwargs: ClassVar[dict[str, Any]] = {"observation": "leg_lengths"}
+
+    def __init__(
+        self,
+        env: gym.Env,
+        slope: float = 10.0,
+        damping: float = 20.0,
+        force_gain: float = 30.0,
+        observer_gain: np.ndarray | None = None,
+    ) -> None:
+        super().__init__(env, slope, damping, force_gain)
+        self.observer = LegLengthObserver(self.model, observer_gain)
+
+    def initial_memory(self) -> dict[str, Any]:
+        return {"estimate": None, "lengths": None, "forces": None}
+
+    def _applied_forces(self, observation: np.ndarray, estimate: PlatformEstimate) -> np.ndarray:
+        layout, leg = self.observation_layout, self.model.leg
+        pressure_force = np.asarray(
+            leg.pressure_force(
+                observation[layout["chamber_pressures_a"]], observation[layout["chamber_pressures_b"]]
+            ),
+            dtype=float,
+        )
+        rates = self.observer.outputs(estimate)[1]
+        friction = leg.viscous_friction * rates + leg.coulomb_friction * np.tanh(
+            rates / leg.friction_velocity
+        )
+        return pressure_force - friction
+
+    def platform_state(self, observation: np.ndarray, memory: dict[str, Any]) -> PlatformState:
+        layout = self.observation_layout
+        lengths = observation[layout["leg_lengths"]].astype(float)
+        reference_position = observation[layout["reference_position"]].astype(float)
+        reference_rotation = rpy_to_matrix(*observation[layout["reference_rpy"]])
+        if memory["estimate"] is None:
+            estimate = PlatformEstimate(reference_position, reference_rotation, np.zeros(3), np.zeros(3))
+            forces = self._applied_forces(observation, estimate)
+        else:
+            previous = memory["estimate"]
+            now = self._applied_forces(observation, previous)
+            held = 0.5 * (memory["forces"] + now)
+            estimate = self.observer.update(previous, held, memory["lengths"], lengths, self.dt)
+            forces = now
+        memory["estimate"], memory["lengths"], memory["forces"] = estimate, lengths, forces
+        rates = self.observer.outputs(estimate)[1]
+        return PlatformState(
+            position=estimate.position,
+            rotation=estimate.rotation,
+            velocity=estimate.velocity,
+            angular_velocity=estimate.angular_velocity,
+            leg_lengths=lengths,
+            leg_rates=rates,
+            reference_position=reference_position,
+            reference_rotation=reference_rotation,
+            reference_velocity=observation[layout["reference_velocity"]].astype(float),
+            reference_angular_velocity=observation[layout["reference_angular_velocity"]].astype(float),
+            reference_acceleration=observation[layout["reference_acceleration"]].astype(float),
+            reference_angular_acceleration=observation[layout["reference_angular_acceleration"]].astype(
+                float
+            ),
+        )

@@ -36,8 +36,8 @@ from stewart_gym.validation import ConfigurationError
 HYDRAULIC_PRESSURE_BLOCKS: tuple[str, ...] = ("chamber_pressures_a", "chamber_pressures_b")
 
 
-def valve_velocity_gain(spec: HydraulicLegSpec, load_pressure: float = 0.0) -> float:
-    """Extension speed of a leg per unit spool opening at a load pressure, (m/s) per unit.
+def valve_velocity_gain(spec: HydraulicLegSpec, load_pressure: float = 0.0, extending: bool = True) -> float:
+    """Speed of a leg per unit spool opening at a load pressure, (m/s) per unit.
 
     Parameters
     ----------
@@ -45,17 +45,24 @@ def valve_velocity_gain(spec: HydraulicLegSpec, load_pressure: float = 0.0) -> f
         The leg.
     load_pressure
         ``p_L = p_A - α p_B``, Pa, the pressure the load needs (``α = A_B/A_A``).
+    extending
+        The direction: extending (A fed from supply) or retracting (B fed from supply).
 
     Returns
     -------
     float
-        ``K_v = K √(ΔP_A) / A_A`` with the drop across the supply land in steady extension,
-        ``ΔP_A = (P_s - P_T - p_L) / (1 + α³)``: from ``Q_A = A_A l̇``, ``Q_B = A_B l̇`` and the
-        orifice law on both lands (Jelali & Kroll 2003, §4.4, the single-rod cylinder's
-        steady-state velocity).
+        ``K_v = K √(ΔP) / A_A`` (a speed, positive either way), from the steady flows
+        ``Q_A = A_A l̇`` and ``Q_B = A_B l̇`` through the two open lands (Jelali & Kroll 2003,
+        §4.4, the single-rod cylinder's steady-state velocity): ``ΔP = (P_s - α P_T - p_L) /
+        (1 + α³)`` extending and ``(α P_s - P_T + p_L) / (1 + α³)`` retracting, the drop across
+        the A land.
     """
     alpha = spec.area_ratio
-    drop = (spec.supply_pressure - spec.tank_pressure - load_pressure) / (1.0 + alpha**3)
+    supply, tank = spec.supply_pressure, spec.tank_pressure
+    if extending:
+        drop = (supply - alpha * tank - load_pressure) / (1.0 + alpha**3)
+    else:
+        drop = (alpha * supply - tank + load_pressure) / (1.0 + alpha**3)
     if drop <= 0.0:
         raise ConfigurationError(f"load pressure {load_pressure} Pa leaves no drop across the valve")
     return spec.flow_coefficient * math.sqrt(drop) / spec.cap_area

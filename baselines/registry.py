@@ -65,6 +65,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ("baselines.backstepping:HydraulicBackstepping",),
         "seed 001 ch. 4: backstepping through the hydraulic force dynamics (Sirouspour & Salcudean 2001)",
     ),
+    "backstepping_observer": (
+        ("baselines.backstepping:ObserverBackstepping",),
+        "seed 001 ch. 4: backstepping on the §3.1 observer's states, from leg lengths and pressures only",
+    ),
     "servo_ik": (
         ("baselines.servo_control:ServoInverseKinematics",),
         "reference inverse kinematics sent as servo angle targets (servo's own position loop)",

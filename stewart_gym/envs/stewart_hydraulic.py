@@ -42,10 +42,11 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
     friction), a first-order spool. The thesis' §4.1 and its parameter tables are missing from
     our copy, so the leg's data are those of :mod:`stewart_gym.models.hydraulic`, each with its
     source: 63 mm bore, 35 mm rod, 14 MPa supply, a 38 l/min valve (rated at 70 bar), 3 ms
-    spool. The oil is a stiff spring: the platform's hydraulic modes with the valves shut lie
-    between about 260 and 750 rad/s, above the control rate's Nyquist frequency (314 rad/s at
-    100 Hz), so a controller at this rate meets them as a lightly damped, fast plant it cannot
-    cancel, as a digital controller of a simulator leg does.
+    spool. The oil is a stiff spring: with the valves shut, the platform's hydraulic modes lie
+    between 264 and 748 rad/s (the heave mode at 633 rad/s, which the simulation reproduces
+    within 2 %), above the Nyquist frequency of the 100 Hz control rate (314 rad/s); the seals'
+    friction damps them. A controller at this rate meets them as a fast plant it cannot cancel,
+    as the digital controller of a simulator leg does.
 
     The nominal model ``env.unwrapped.model`` (:class:`~stewart_gym.models.hydraulic_platform.
     HydraulicPlatformModel`) carries the platform's data and the leg's
