@@ -55,8 +55,9 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
 
     ## Action Space
     ``Box(-1, 1, (6,), float32)``: servovalve commands, the spool's set point as a fraction of
-    full opening, reported as the valve current (``±1`` is ``±15 mA``; ``+1`` opens the cap chamber A to supply and the rod chamber B to tank: the leg
-    extends). Out-of-range actions are clipped; NaN/inf or a wrong shape raises ``ValueError``.
+    full opening, reported as the valve current (``±1`` is ``±15 mA``; ``+1`` opens the cap
+    chamber A to supply and the rod chamber B to tank: the leg extends). Out-of-range actions are clipped;
+    NaN/inf or a wrong shape raises ``ValueError``.
 
     ## Observation Space
     ``observation="pose"`` (default), 54 float32 values, world axes:
@@ -107,8 +108,9 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
 
     ## Scenarios
     Those of ``StewartPosture-v0``: ``nominal``; ``disturbance`` (a passenger's step load from 2 s
-    to 5 s, a lateral knock at 6 s, a yaw torque impulse at 8 s, scaled by the payload's weight); ``uncertainty`` (the simulated payload ``mass_error``
-    heavier, with its inertia); ``noise`` (leg sensors as ``StewartPosture-v0`` and pressure
+    to 5 s, a lateral knock at 6 s, a yaw torque impulse at 8 s, scaled by the payload's weight);
+    ``uncertainty`` (the simulated payload ``mass_error`` heavier, with its inertia); ``noise`` (leg
+    sensors as ``StewartPosture-v0`` and pressure
     transducers with ``pressure_noise`` standard deviation, 0.2 % of a 250 bar transducer's
     span: a class-0.5 transducer's accuracy is 0.5 % of span, its noise below that).
 
