@@ -24,6 +24,9 @@ class LegActuator(ABC):
     force_limit: float
     #: True when :meth:`step` needs the current leg lengths and rates (read every physics step).
     needs_leg_state: bool = False
+    #: True when :meth:`step` takes the leg lengths and rates as Python sequences as well as
+    #: arrays (the sim then hands it the lists it reads, without building arrays every physics step)
+    reads_lists: bool = False
 
     @property
     def state_blocks(self) -> tuple[StateBlock, ...]:

@@ -50,6 +50,8 @@ from stewart_gym.actuators.blocks import StateBlock
 from stewart_gym.models.hydraulic import VACUUM_GAUGE, HydraulicLegSpec
 from stewart_gym.validation import ConfigurationError
 
+_sqrt = math.sqrt
+
 #: the chamber-pressure blocks a hydraulic leg publishes (names of :attr:`HydraulicActuator.state_blocks`)
 PRESSURE_BLOCKS: tuple[str, ...] = ("chamber_pressures_a", "chamber_pressures_b")
 
@@ -69,6 +71,7 @@ class HydraulicActuator(LegActuator):
     """
 
     needs_leg_state = True
+    reads_lists = True
 
     def __init__(self, spec: HydraulicLegSpec, stroke: tuple[float, float], substeps: int = 1) -> None:
         if not (isinstance(substeps, int) and substeps >= 1):
@@ -80,19 +83,69 @@ class HydraulicActuator(LegActuator):
         self.force_limit = spec.force_limit
         self._floor = 0.1 * spec.dead_volume  # a leg past its stroke ends the episode: this keeps V > 0
         self._bounds = spec.pressure_bounds
+        # the step's constants, looked up once
+        self._constants = (
+            spec.bulk_modulus,
+            spec.supply_pressure,
+            spec.tank_pressure,
+            spec.flow_coefficient,
+            spec.cap_area,
+            spec.rod_area,
+            spec.dead_volume,
+            self._floor,
+            low,
+            high,
+            spec.internal_leakage,
+            spec.external_leakage,
+            *self._bounds,
+        )
         self._blend_dt, self._blend, self._mean_blend = -1.0, 1.0, 1.0
-        self._command = np.zeros(6)
-        self._spool = np.zeros(6)
-        self._lengths = np.full(6, 0.5 * (low + high))
-        self._pressures = np.full(12, spec.mean_pressure)
-        #: mean valve flow into each chamber over the last step (A chambers then B), m³/s
-        self.last_valve_flows = np.zeros(12)
-        #: mean internal leakage flow from A to B of each leg over the last step, m³/s
-        self.last_internal_leakage = np.zeros(6)
-        #: mean external leakage out of each chamber over the last step, m³/s
-        self.last_external_leakage = np.zeros(12)
-        #: mean flow the relief (or the vacuum floor) put into each chamber over the last step, m³/s
-        self.last_relief_flows = np.zeros(12)
+        # the state as Python lists: the step's scalar arithmetic reads and writes them without
+        # converting six- and twelve-element arrays every physics step
+        self._command = [0.0] * 6
+        self._spool = [0.0] * 6
+        self._lengths: list[float] = []
+        self._volumes: list[float] = []
+        self._set_lengths(np.full(6, 0.5 * (low + high)))
+        self._pressures = [spec.mean_pressure] * 12
+        self._raw_books: list[tuple[float, ...]] = []
+        self._books_dt = 1.0
+
+    # ------------------------------------------------------------------ the last step's oil books
+    def _books(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """Valve, internal-leakage, external-leakage and relief flows of the last step, from the
+        pressures it passed through (zeros before the first step)."""
+        valve, internal, external, relief = np.zeros(12), np.zeros(6), np.zeros(12), np.zeros(12)
+        spec, dt = self.spec, self._books_dt
+        scale = 1.0 / (spec.bulk_modulus * dt)
+        c_ex, tank = spec.external_leakage, spec.tank_pressure
+        for i, (v_a, v_b, start_a, start_b, p_a, p_b, bound_a, bound_b, moved) in enumerate(self._raw_books):
+            internal[i] = moved * v_a * scale
+            external[i], external[i + 6] = c_ex * (p_a - tank), c_ex * (p_b - tank)
+            valve[i] = (p_a - start_a) * v_a * scale + external[i] + internal[i]
+            valve[i + 6] = (p_b - start_b) * v_b * scale + external[i + 6] - internal[i]
+            relief[i], relief[i + 6] = (bound_a - p_a) * v_a * scale, (bound_b - p_b) * v_b * scale
+        return valve, internal, external, relief
+
+    @property
+    def last_valve_flows(self) -> FloatArray:
+        """Mean valve flow into each chamber over the last step (A chambers then B), m³/s."""
+        return self._books()[0]
+
+    @property
+    def last_internal_leakage(self) -> FloatArray:
+        """Mean internal leakage flow from A to B of each leg over the last step, m³/s."""
+        return self._books()[1]
+
+    @property
+    def last_external_leakage(self) -> FloatArray:
+        """Mean external leakage out of each chamber over the last step, m³/s."""
+        return self._books()[2]
+
+    @property
+    def last_relief_flows(self) -> FloatArray:
+        """Mean flow the relief (or the vacuum floor) put into each chamber over the last step, m³/s."""
+        return self._books()[3]
 
     # ------------------------------------------------------------------ declarations
     @property
@@ -116,12 +169,12 @@ class HydraulicActuator(LegActuator):
         )
 
     def published_state(self) -> dict[str, FloatArray]:
-        p = self._pressures
+        p = np.array(self._pressures)
         return {
-            "chamber_pressures_a": p[:6].copy(),
-            "chamber_pressures_b": p[6:].copy(),
+            "chamber_pressures_a": p[:6],
+            "chamber_pressures_b": p[6:],
             "load_pressures": p[:6] - self.spec.area_ratio * p[6:],
-            "spool_positions": self._spool.copy(),
+            "spool_positions": np.array(self._spool),
         }
 
     # ------------------------------------------------------------------ chamber state
@@ -134,16 +187,17 @@ class HydraulicActuator(LegActuator):
     @property
     def pressures(self) -> FloatArray:
         """The twelve chamber pressures (A then B), Pa gauge (a copy)."""
-        return self._pressures.copy()
+        return np.array(self._pressures)
 
     @property
     def spool(self) -> FloatArray:
         """The six normalised spool positions (a copy)."""
-        return self._spool.copy()
+        return np.array(self._spool)
 
     def pressure_forces(self) -> FloatArray:
         """``p_A A_A - p_B A_B`` of each leg now, N (friction excluded)."""
-        return np.asarray(self.spec.pressure_force(self._pressures[:6], self._pressures[6:]))
+        p = np.array(self._pressures)
+        return np.asarray(self.spec.pressure_force(p[:6], p[6:]))
 
     def set_chambers(self, pressures: FloatArray, lengths: FloatArray) -> None:
         """Put the chambers (A then B) at ``pressures`` (Pa gauge) and the legs at ``lengths`` (m)."""
@@ -153,28 +207,31 @@ class HydraulicActuator(LegActuator):
             raise ConfigurationError("chamber pressures must be 12 finite values in Pa")
         if np.any(pressures < low) or np.any(pressures > high):
             raise ConfigurationError(f"chamber pressures must lie within [{low}, {high}] Pa")
-        self._pressures = pressures.copy()
-        self._lengths = np.asarray(lengths, dtype=float).copy()
+        self._pressures = pressures.tolist()
+        self._set_lengths(lengths)
+
+    def _set_lengths(self, lengths: FloatArray) -> None:
+        """The legs' lengths and the chamber volumes there (the next step's starting volumes)."""
+        lengths = np.asarray(lengths, dtype=float)
+        self._lengths, self._volumes = lengths.tolist(), self.chamber_volumes(lengths).tolist()
 
     # ------------------------------------------------------------------ LegActuator
     def place(self, leg_lengths: FloatArray) -> None:
-        self._lengths = np.asarray(leg_lengths, dtype=float).copy()
+        self._set_lengths(leg_lengths)
 
     def reset(self, initial_force: FloatArray | None = None) -> None:
         """Valves shut; the chambers at :meth:`~stewart_gym.models.hydraulic.HydraulicLegSpec.
         hold_pressures` of ``initial_force`` (zero if None): mean pressure midway between supply
         and tank, pressure force equal to the requested force (clipped where it cannot be met)."""
-        self._command = np.zeros(6)
-        self._spool = np.zeros(6)
+        self._command = [0.0] * 6
+        self._spool = [0.0] * 6
         forces = np.zeros(6) if initial_force is None else np.asarray(initial_force, dtype=float)
         p_a, p_b = self.spec.hold_pressures(np.broadcast_to(forces, (6,)))
-        self._pressures = np.concatenate((p_a, p_b))
-        for book in (self.last_valve_flows, self.last_external_leakage, self.last_relief_flows):
-            book[:] = 0.0
-        self.last_internal_leakage[:] = 0.0
+        self._pressures = np.concatenate((p_a, p_b)).tolist()
+        self._raw_books = []
 
     def set_command(self, command: FloatArray) -> None:
-        self._command = np.asarray(command, dtype=float)
+        self._command = np.asarray(command, dtype=float).tolist()
 
     def step(self, dt: float, leg_lengths: FloatArray, leg_rates: FloatArray) -> FloatArray:
         # Scalar arithmetic, the two chambers of a leg written out: on twelve chambers it is about
@@ -186,36 +243,38 @@ class HydraulicActuator(LegActuator):
             self._blend_dt, self._blend = dt, 1.0 if tau == 0.0 else 1.0 - math.exp(-dt / tau)
             self._mean_blend = 1.0 - self._blend * tau / dt  # the spool's mean over the step
         blend, mean_blend, substeps = self._blend, self._mean_blend, self.substeps
-        log, exp = math.log, math.exp
-        beta, supply, tank = spec.bulk_modulus, spec.supply_pressure, spec.tank_pressure
-        gain_k, area_a, area_b = spec.flow_coefficient, spec.cap_area, spec.rod_area
-        dead, floor, (low, high) = spec.dead_volume, self._floor, self.stroke
-        c_in, c_ex = spec.internal_leakage, spec.external_leakage
-        bottom, top = self._bounds
+        log, exp, tanh = math.log, math.exp, math.tanh
+        (beta, supply, tank, gain_k, area_a, area_b, dead, floor, low, high, c_in, c_ex, bottom, top) = (
+            self._constants
+        )
+        viscous, coulomb, slip = spec.viscous_friction, spec.coulomb_friction, spec.friction_velocity
         h = dt / substeps
-        lengths = np.asarray(leg_lengths, dtype=float)
-        length_list, before = lengths.tolist(), self._lengths.tolist()
-        command, spool = self._command.tolist(), self._spool.tolist()
-        pressures = self._pressures.tolist()
-        valve, relief, external = [0.0] * 12, [0.0] * 12, [0.0] * 12
-        internal = [0.0] * 6
+        length_list = leg_lengths.tolist() if isinstance(leg_lengths, np.ndarray) else list(leg_lengths)
+        rate_list = leg_rates.tolist() if isinstance(leg_rates, np.ndarray) else list(leg_rates)
+        before, command, spool = self._volumes, self._command, list(self._spool)
+        volumes = [0.0] * 12
+        pressures = list(self._pressures)
+        forces, raw = [0.0] * 6, []
+        orifice = _orifice_step
+        leak_rate = 0.5 * h * beta * c_in
+        c_h = h * beta
         for i in range(6):
             x = spool[i] + mean_blend * (command[i] - spool[i])
             spool[i] += blend * (command[i] - spool[i])
             opening = gain_k * abs(x)
             res_a, res_b = (supply, tank) if x >= 0.0 else (tank, supply)
-            was, now = before[i], length_list[i]
+            now = length_list[i]
             v_a, v_b = dead + area_a * (now - low), dead + area_b * (high - now)
             v_a, v_b = (v_a if v_a > floor else floor), (v_b if v_b > floor else floor)
-            old_a, old_b = dead + area_a * (was - low), dead + area_b * (high - was)
-            old_a, old_b = (old_a if old_a > floor else floor), (old_b if old_b > floor else floor)
+            volumes[i], volumes[i + 6] = v_a, v_b
             # 1. piston motion, exact
-            p_a = pressures[i] + beta * log(old_a / v_a)
-            p_b = pressures[i + 6] + beta * log(old_b / v_b)
+            p_a = pressures[i] + beta * log(before[i] / v_a)
+            p_b = pressures[i + 6] + beta * log(before[i + 6] / v_b)
             start_a, start_b = p_a, p_b
             share = v_b / (v_a + v_b)
-            exchange = 1.0 - exp(-0.5 * h * beta * c_in * (1.0 / v_a + 1.0 / v_b))
-            c_a, c_b = h * beta / v_a, h * beta / v_b
+            exchange = 1.0 - exp(-leak_rate * (1.0 / v_a + 1.0 / v_b))
+            c_a, c_b = c_h / v_a, c_h / v_b
+            flow_a, flow_b, leak_a, leak_b = c_a * opening, c_b * opening, c_a * c_ex, c_b * c_ex
             moved_total = 0.0
             for _ in range(substeps):
                 # 2. internal leakage, exact at fixed volumes (V_A p_A + V_B p_B is kept), half a
@@ -224,38 +283,31 @@ class HydraulicActuator(LegActuator):
                 p_a, p_b = p_a - moved * share, p_b + moved * (1.0 - share)
                 # 3. orifice by the trapezoidal rule (backward Euler where it would cross the
                 #    reservoir), external leakage implicit; solved in y = P_r - p
-                p_a = _orifice_step(p_a, res_a, c_a * opening, c_a * c_ex, tank)
-                p_b = _orifice_step(p_b, res_b, c_b * opening, c_b * c_ex, tank)
+                p_a = orifice(p_a, res_a, flow_a, leak_a, tank)
+                p_b = orifice(p_b, res_b, flow_b, leak_b, tank)
                 later = exchange * (p_a - p_b)
                 p_a, p_b = p_a - later * share, p_b + later * (1.0 - share)
                 moved_total += (moved + later) * share
-            internal[i] = moved_total * v_a / (beta * dt)
-            external[i], external[i + 6] = c_ex * (p_a - tank), c_ex * (p_b - tank)
-            valve[i] = (p_a - start_a) * v_a / (beta * dt) + external[i] + internal[i]
-            valve[i + 6] = (p_b - start_b) * v_b / (beta * dt) + external[i + 6] - internal[i]
-            # 4. relief and vacuum floor, booked
+            # 4. relief and vacuum floor
             bound_a = bottom if p_a < bottom else (top if p_a > top else p_a)
             bound_b = bottom if p_b < bottom else (top if p_b > top else p_b)
-            relief[i] = (bound_a - p_a) * v_a / (beta * dt)
-            relief[i + 6] = (bound_b - p_b) * v_b / (beta * dt)
             pressures[i], pressures[i + 6] = bound_a, bound_b
-        self._spool, self._pressures, self._lengths = np.array(spool), np.array(pressures), lengths.copy()
-        self.last_valve_flows, self.last_relief_flows = np.array(valve), np.array(relief)
-        self.last_internal_leakage, self.last_external_leakage = np.array(internal), np.array(external)
-        rates = np.asarray(leg_rates, dtype=float)
-        friction = spec.viscous_friction * rates + spec.coulomb_friction * np.tanh(
-            rates / spec.friction_velocity
-        )
-        p = self._pressures
-        return np.asarray(area_a * p[:6] - area_b * p[6:] - friction, dtype=float)
+            # what the books need (turned into flows only when they are read)
+            raw.append((v_a, v_b, start_a, start_b, p_a, p_b, bound_a, bound_b, moved_total))
+            rate = rate_list[i]
+            forces[i] = area_a * bound_a - area_b * bound_b - (viscous * rate + coulomb * tanh(rate / slip))
+        self._spool, self._pressures, self._lengths, self._volumes = spool, pressures, length_list, volumes
+        self._raw_books, self._books_dt = raw, dt
+        return np.array(forces)
 
     def get_state(self) -> FloatArray:
-        return np.concatenate((self._command, self._spool, self._pressures, self._lengths))
+        return np.array((*self._command, *self._spool, *self._pressures, *self._lengths))
 
     def set_state(self, state: FloatArray) -> None:
         state = np.asarray(state, dtype=float)
-        self._command, self._spool = state[:6].copy(), state[6:12].copy()
-        self._pressures, self._lengths = state[12:24].copy(), state[24:30].copy()
+        self._command, self._spool = state[:6].tolist(), state[6:12].tolist()
+        self._pressures = state[12:24].tolist()
+        self._set_lengths(state[24:30])
 
 
 def _orifice_step(
@@ -271,14 +323,20 @@ def _orifice_step(
     ``c_q/2`` on the left, nothing of ``y_0``'s flow on the right) is taken instead.
     """
     y0 = reservoir - pressure
-    scale = 1.0 + leak_gain
-    drive = leak_gain * (reservoir - tank)
     half = 0.5 * flow_gain
-    r = (y0 - half * math.copysign(math.sqrt(abs(y0)), y0) + drive) / scale
-    b = half / scale
-    if r * y0 < 0.0:
-        r, b = (y0 + drive) / scale, flow_gain / scale
+    root = _sqrt(y0) if y0 >= 0.0 else -_sqrt(-y0)
+    if leak_gain == 0.0:  # the sealed chamber (the default): no leakage terms
+        r, b = y0 - half * root, half
+        if r * y0 < 0.0:
+            r, b = y0, flow_gain
+    else:
+        scale = 1.0 + leak_gain
+        drive = leak_gain * (reservoir - tank)
+        r, b = (y0 - half * root + drive) / scale, half / scale
+        if r * y0 < 0.0:
+            r, b = (y0 + drive) / scale, flow_gain / scale
     if r == 0.0:
         return reservoir
-    s = 2.0 * abs(r) / (b + math.sqrt(b * b + 4.0 * abs(r)))
-    return reservoir - math.copysign(s * s, r)
+    size = r if r > 0.0 else -r
+    s = 2.0 * size / (b + _sqrt(b * b + 4.0 * size))
+    return reservoir - s * s if r > 0.0 else reservoir + s * s

@@ -264,11 +264,15 @@ class ClosedChainPlatformSim(BulletSim):
         needs_state = actuator.needs_leg_state
         first_read = 0 if bare else 1  # after a step or reset the published state is the current one
         efforts = self._efforts
+        as_list = actuator.reads_lists
         for k in range(steps):
             if needs_state and k >= first_read:
                 states = joint_states(legs, driven)
-                positions = np.array([s[0] for s in states])
-                rates = np.array([s[1] for s in states])
+                if as_list:
+                    positions, rates = [s[0] for s in states], [s[1] for s in states]
+                else:
+                    positions = np.array([s[0] for s in states])
+                    rates = np.array([s[1] for s in states])
             efforts = actuator.step(self.physics_dt, positions, rates)
             set_motors(legs, driven, control, forces=efforts.tolist())
             if apply_load:
