@@ -57,6 +57,9 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartPneumatic-v0", "residual_ppo", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
         hyperparams="residual_ppo_linear.yml",
     ),
+    Recipe(
+        "StewartHydraulic-v0", "residual_ppo", "PPO", 300_000, "backstepping", SCENARIOS, eval_every=20_000,
+    ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,

@@ -85,3 +85,78 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
         physics_dt=float(base.model.physics_dt),
         chunks=len(env_times),
     )
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """Two envs stepped in alternating chunks: their median speeds, and the median of the paired
+    chunk time ratios (``env`` over ``reference``) with its quartiles."""
+
+    env_steps_per_s: float
+    reference_steps_per_s: float
+    ratio: float
+    ratio_quartiles: tuple[float, float]
+    chunks: int
+
+
+def _hold(env: gym.Env) -> np.ndarray:
+    base: Any = env.unwrapped
+    hold = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape or ())
+    return np.asarray(hold, dtype=np.float32)
+
+
+def _timed_chunk(env: gym.Env, action: np.ndarray, steps: int) -> float:
+    start = time.perf_counter()
+    for _ in range(steps):
+        _, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            env.reset()
+    return time.perf_counter() - start
+
+
+def measure_against(
+    env: gym.Env, reference: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int = 200
+) -> PairResult:
+    """Time ``env`` against ``reference`` in one run: chunks of ``chunk`` env steps alternate
+    between the two, each holding its platform with its own holding action (``hold_action``:
+    static forces for force legs, valves at null for fluid legs), so that a machine whose speed
+    drifts still gives a stable ratio.
+
+    Parameters
+    ----------
+    env, reference
+        The two envs (compared per env step: give them the same control step for a per-second
+        comparison).
+    steps, repeats
+        Env steps per repeat, and repeats.
+    chunk
+        Env steps per timed chunk (at most ``steps``).
+
+    Returns
+    -------
+    PairResult
+    """
+    if steps < 1 or repeats < 1 or chunk < 1:
+        raise ConfigurationError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
+    chunk = min(chunk, steps)
+    pair = (env, reference)
+    actions = [_hold(e) for e in pair]
+    for e, action in zip(pair, actions, strict=True):
+        e.reset(seed=0)
+        _timed_chunk(e, action, max(1, chunk // 4))  # warm caches
+    times = np.array(
+        [
+            [_timed_chunk(e, action, chunk) for e, action in zip(pair, actions, strict=True)]
+            for _ in range(repeats * max(1, steps // chunk))
+        ]
+    )
+    ratios = times[:, 0] / times[:, 1]
+    low, high = np.percentile(ratios, [25.0, 75.0])
+    speeds = chunk / np.median(times, axis=0)
+    return PairResult(
+        env_steps_per_s=float(speeds[0]),
+        reference_steps_per_s=float(speeds[1]),
+        ratio=float(np.median(ratios)),
+        ratio_quartiles=(float(low), float(high)),
+        chunks=len(times),
+    )

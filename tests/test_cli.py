@@ -75,6 +75,16 @@ def test_bench_reports_ratio(capsys) -> None:
     assert math.isfinite(ratio) and 0.0 < low <= ratio <= high
 
 
+def test_bench_against_a_second_env_reports_the_paired_ratio(capsys) -> None:
+    args = ["bench", "StewartHydraulic-v0", "--against", "StewartPosture-v0", "--steps", "40", "--repeats", "1"]
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    ratio = float(out.split("time per step / StewartPosture-v0")[1].split()[0])
+    low, high = (float(v) for v in out.split("quartiles ")[-1].split(")")[0].split("-"))
+    assert math.isfinite(ratio) and 0.0 < low <= ratio <= high
+    assert main(["bench", "StewartHydraulic-v0", "--against", "NoSuchEnv-v0"]) == 2
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [

@@ -18,6 +18,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_env_arguments(parser)
     parser.add_argument("--steps", type=int, default=1000)
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument(
+        "--against",
+        metavar="ENV",
+        help="also time the env against this one (default env keywords) in alternating chunks",
+    )
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -25,6 +30,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from stewart_gym.bench import measure_speed
 
     env_id = canonical_env_id(args.env)
+    against = None if args.against is None else canonical_env_id(args.against)
     at_least("--steps", args.steps, 1)
     at_least("--repeats", args.repeats, 1)
     env = make_env(env_id, env_kwargs(env_id, args.env_kwarg))
@@ -49,4 +55,26 @@ def cmd_bench(args: argparse.Namespace) -> int:
         f"env / bare physics time  {result.ratio:.3f}  (median of {result.chunks} paired chunks;"
         f" quartiles {low:.3f}-{high:.3f})"
     )
+    if against is not None:
+        _print_against(env_id, against, args)
     return 0
+
+
+def _print_against(env_id: str, against: str, args: argparse.Namespace) -> None:
+    """Time ``env_id`` (with the command's keywords) against ``against`` in one run."""
+    from stewart_gym.bench import measure_against
+
+    progress(f"[bench] {env_id} against {against}: alternating chunks of env steps, holding actions")
+    env = make_env(env_id, env_kwargs(env_id, args.env_kwarg))
+    reference = make_env(against, {})
+    try:
+        pair = measure_against(env, reference, steps=args.steps, repeats=args.repeats)
+    finally:
+        env.close()
+        reference.close()
+    low, high = pair.ratio_quartiles
+    print(f"{against:<24} {pair.reference_steps_per_s:.0f} env steps/s (same run)")
+    print(
+        f"time per step / {against.split('/')[-1]}  {pair.ratio:.2f}  (median of {pair.chunks} paired"
+        f" chunks; quartiles {low:.2f}-{high:.2f})"
+    )
