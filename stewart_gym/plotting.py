@@ -73,7 +73,8 @@ def plot_isolation(trajectory: Trajectory, path: str, title: str = "") -> None:
 
 def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
     """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response; a
-    fourth row with the legs' chamber pressures (bar) where ``info`` has them (pneumatic legs).
+    fourth row with the legs' chamber pressures (bar) where ``info`` has them (pneumatic and
+    hydraulic legs).
     Joint-space envs (info key ``reference_joint_positions``) get :func:`plot_joint_tracking`."""
     if trajectory.info and "reference_joint_positions" in trajectory.info[0]:
         plot_joint_tracking(trajectory, path, title)
@@ -88,15 +89,25 @@ def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
     )
     actual = np.hstack((trajectory.stack("position") * 1e3, np.degrees(trajectory.stack("rpy"))))
     labels = ("x [mm]", "y [mm]", "z [mm]", "roll [deg]", "pitch [deg]", "yaw [deg]")
-    pressures = bool(trajectory.info) and "chamber_pressures_p" in trajectory.info[0]
+    first = trajectory.info[0] if trajectory.info else {}
+    chambers = next(
+        (
+            rows
+            for rows in (
+                (("chamber_pressures_p", "p_p [bar abs]"), ("chamber_pressures_n", "p_n [bar abs]")),
+                (("chamber_pressures_a", "p_A [bar]"), ("chamber_pressures_b", "p_B [bar]")),
+            )
+            if rows[0][0] in first
+        ),
+        None,
+    )
+    pressures = chambers is not None
     fig, all_axes = plt.subplots(4 if pressures else 3, 2, figsize=(10, 9 if pressures else 7), sharex=True)
     axes = all_axes[:3]
-    if pressures:
-        for ax, name, side in zip(
-            all_axes[3], ("chamber_pressures_p", "chamber_pressures_n"), "pn", strict=True
-        ):
+    if chambers is not None:
+        for ax, (name, label) in zip(all_axes[3], chambers, strict=True):
             ax.plot(t, trajectory.stack(name) / 1e5, lw=0.9)
-            ax.set_ylabel(f"p_{side} [bar abs]")
+            ax.set_ylabel(label)
             ax.grid(alpha=0.3)
     for k, ax in enumerate(axes.T.flat):
         ax.plot(t, ref[:, k], "k-", lw=1.2, label="reference")
