@@ -42,6 +42,7 @@ import numpy as np
 
 from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
 from stewart_gym.models.rotations import so3_exp
 from stewart_gym.validation import ConfigurationError
@@ -104,7 +105,7 @@ class LegReference:
     accelerations: np.ndarray
 
 
-def leg_reference(model: PneumaticPlatformModel, state: PlatformState, h: float = 1e-3) -> LegReference:
+def leg_reference(model: StewartPlatformModel, state: PlatformState, h: float = 1e-3) -> LegReference:
     """Leg lengths of the reference pose and their first two time derivatives, by inverse
     kinematics of the pose carried ``±h`` s along the reference's twist and acceleration."""
     geometry = model.geometry

@@ -254,7 +254,8 @@ class HydraulicActuator(LegActuator):
         before, command, spool = self._volumes, self._command, list(self._spool)
         volumes = [0.0] * 12
         pressures = list(self._pressures)
-        forces, raw = [0.0] * 6, []
+        forces: list[float] = [0.0] * 6
+        raw: list[tuple[float, ...]] = []
         orifice = _orifice_step
         leak_rate = 0.5 * h * beta * c_in
         c_h = h * beta

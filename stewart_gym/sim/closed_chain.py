@@ -252,7 +252,8 @@ class ClosedChainPlatformSim(BulletSim):
         wrench = self._wrench
         apply_load = not bare and bool(np.any(wrench))
         force, torque = wrench[:3].tolist(), wrench[3:].tolist()
-        positions, rates = self.state.drive_positions, self.state.drive_rates
+        positions: Any = self.state.drive_positions  # an array, or lists for a list-reading actuator
+        rates: Any = self.state.drive_rates
         if actuator.holds_force and not apply_load:
             efforts = actuator.step(self.physics_dt, positions, rates)
             effort_list = efforts.tolist()
