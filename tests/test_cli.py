@@ -76,7 +76,16 @@ def test_bench_reports_ratio(capsys) -> None:
 
 
 def test_bench_against_a_second_env_reports_the_paired_ratio(capsys) -> None:
-    args = ["bench", "StewartHydraulic-v0", "--against", "StewartPosture-v0", "--steps", "40", "--repeats", "1"]
+    args = [
+        "bench",
+        "StewartHydraulic-v0",
+        "--against",
+        "StewartPosture-v0",
+        "--steps",
+        "40",
+        "--repeats",
+        "1",
+    ]
     assert main(args) == 0
     out = capsys.readouterr().out
     ratio = float(out.split("time per step / StewartPosture-v0")[1].split()[0])
