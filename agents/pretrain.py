@@ -60,6 +60,10 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartHydraulic-v0", "residual_ppo", "PPO", 300_000, "backstepping", SCENARIOS, eval_every=20_000,
     ),
+    Recipe(
+        "StewartPosture-v0", "leg_residual_ppo", "PPO", 400_000, "smc_observer", SCENARIOS, eval_every=20_000,
+        hyperparams="output_feedback/posture_leg_residual_ppo.yml",
+    ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,

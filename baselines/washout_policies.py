@@ -1,0 +1,56 @@
+"""The motion-cueing baselines on ``StewartMotionCueing-v0``: each washout algorithm (a filter
+from the vehicle's specific force and angular velocity to a platform pose,
+:class:`~stewart_gym.tasks.cueing_frames.CueCommand`) read from the observation and its command
+normalised to the env's workspace box. The algorithms themselves live in their own modules
+(:mod:`baselines.classical_washout`, :mod:`baselines.optimal_washout`,
+:mod:`baselines.fuzzy_washout`); this module only connects them to the env."""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar, Protocol
+
+import gymnasium as gym
+import numpy as np
+
+from baselines.policy import BaselinePolicy
+from stewart_gym.tasks.cueing_frames import (
+    REST_SPECIFIC_FORCE,
+    WORKSPACE_POSITION,
+    WORKSPACE_RPY,
+    CueCommand,
+)
+
+
+class WashoutFilter(Protocol):
+    """What a washout algorithm offers: a reset and one step per control period."""
+
+    def reset(self) -> None: ...
+
+    def step(self, specific_force: np.ndarray, angular_velocity: np.ndarray) -> CueCommand: ...
+
+
+class WashoutPolicy(BaselinePolicy):
+    """A washout algorithm driving the cueing env (see the module docstring); a subclass builds
+    its algorithm in :meth:`make_filter`."""
+
+    observation_blocks: ClassVar[tuple[str, ...]] = ("vehicle_specific_force", "vehicle_angular_velocity")
+
+    def __init__(self, env: gym.Env, **parameters: Any) -> None:
+        super().__init__(env)
+        self.parameters = dict(parameters)
+        self._scale = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
+
+    def make_filter(self) -> WashoutFilter:
+        """A fresh algorithm at the env's control step."""
+        raise NotImplementedError
+
+    def initial_memory(self) -> dict[str, Any]:
+        return {"filter": self.make_filter()}
+
+    def act(self, observation: np.ndarray, memory: dict[str, Any]) -> np.ndarray:
+        layout = self.observation_layout
+        force = observation[layout["vehicle_specific_force"]].astype(float) + REST_SPECIFIC_FORCE
+        rate = observation[layout["vehicle_angular_velocity"]].astype(float)
+        command = memory["filter"].step(force, rate)
+        pose = np.concatenate((command.position, command.rpy))
+        return np.clip(pose / self._scale, -1.0, 1.0)

@@ -1,0 +1,87 @@
+"""Motion-cueing metrics, measured as the field measures them (NOTES §3.5; Casas et al. 2015 on
+correlation and delay; false cues and workspace use), from the ``cueing_signals`` an env reports
+per step: ``[t, f̂_vehicle (3), ω̂_vehicle (3), f̂_simulator (3), ω̂_simulator (3), stroke use]``.
+
+Per channel (surge, sway, heave: perceived specific force, m/s²; roll, pitch, yaw: perceived
+angular velocity, reported in °/s):
+
+- ``rms_error_<ch>``, ``peak_error_<ch>``: of the sensation error, perceived vehicle minus
+  perceived simulator;
+- ``correlation_<ch>``: the Pearson correlation of the two perceived signals (NaN where either
+  is constant, e.g. a channel the maneuver does not move);
+- ``lag_<ch>_s``: the delay of the simulator's perceived signal at the maximum of the cross
+  correlation, within ±1 s (positive: the simulator lags);
+- ``false_cues_<ch>``: the number of onsets of a false cue, a perceived simulator signal above
+  the channel's perception threshold (Table 2.1) with the sign opposite to the perceived
+  vehicle's, or while the vehicle's is below threshold.
+
+Overall: ``rms_specific_force_error_mps2`` and ``rms_angular_velocity_error_degps`` (norms over
+the three channels), and ``max_stroke_use`` (the largest leg excursion from mid-stroke over half
+the stroke; 1 is a stroke end).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from stewart_gym.models.vestibular import thresholds
+
+CHANNELS: tuple[str, ...] = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+#: the lag search window, s
+MAX_LAG = 1.0
+
+
+def _thresholds() -> np.ndarray:
+    """Perception thresholds of the six channels, SI (m/s² then rad/s)."""
+    return np.concatenate(thresholds())
+
+
+def _correlation(a: np.ndarray, b: np.ndarray) -> float:
+    sa, sb = float(np.std(a)), float(np.std(b))
+    if sa < 1e-12 or sb < 1e-12:
+        return math.nan
+    return float(np.mean((a - a.mean()) * (b - b.mean())) / (sa * sb))
+
+
+def _lag(vehicle: np.ndarray, simulator: np.ndarray, dt: float) -> float:
+    if dt <= 0.0 or np.std(vehicle) < 1e-12 or np.std(simulator) < 1e-12:
+        return math.nan
+    a, b = vehicle - vehicle.mean(), simulator - simulator.mean()
+    reach = min(len(a) - 1, int(round(MAX_LAG / dt)))
+    best, best_lag = -math.inf, 0
+    for k in range(-reach, reach + 1):
+        value = float(a[: len(a) - k] @ b[k:]) if k >= 0 else float(a[-k:] @ b[: len(b) + k])
+        if value > best:
+            best, best_lag = value, k
+    return best_lag * dt
+
+
+def _false_cue_onsets(vehicle: np.ndarray, simulator: np.ndarray, threshold: float) -> int:
+    felt = np.abs(simulator) > threshold
+    wrong = felt & ((np.abs(vehicle) < threshold) | (np.sign(simulator) != np.sign(vehicle)))
+    return int(np.count_nonzero(wrong[1:] & ~wrong[:-1]) + int(wrong[0]))
+
+
+def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
+    """The metrics of the module docstring from the stacked ``cueing_signals`` (steps, 14)."""
+    times = rows[:, 0]
+    dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
+    vehicle, simulator = rows[:, 1:7], rows[:, 7:13]
+    error = vehicle - simulator
+    thresholds = _thresholds()
+    metrics: dict[str, float] = {
+        "rms_specific_force_error_mps2": float(np.sqrt(np.mean(np.sum(error[:, :3] ** 2, axis=1)))),
+        "rms_angular_velocity_error_degps": math.degrees(float(np.sqrt(np.mean(np.sum(error[:, 3:] ** 2, axis=1))))),
+        "max_stroke_use": float(np.max(rows[:, 13])),
+    }
+    for k, channel in enumerate(CHANNELS):
+        scale, unit = (1.0, "mps2") if k < 3 else (180.0 / math.pi, "degps")
+        e = error[:, k]
+        metrics[f"rms_error_{channel}_{unit}"] = scale * float(np.sqrt(np.mean(e**2)))
+        metrics[f"peak_error_{channel}_{unit}"] = scale * float(np.max(np.abs(e)))
+        metrics[f"correlation_{channel}"] = _correlation(vehicle[:, k], simulator[:, k])
+        metrics[f"lag_{channel}_s"] = _lag(vehicle[:, k], simulator[:, k], dt)
+        metrics[f"false_cues_{channel}"] = float(_false_cue_onsets(vehicle[:, k], simulator[:, k], thresholds[k]))
+    return metrics

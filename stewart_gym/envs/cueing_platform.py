@@ -1,0 +1,163 @@
+"""The motion platform under a motion-cueing policy: the posture platform with its own pose
+controller inside the simulator step.
+
+A cueing policy commands a pose; a motion system's own controller makes the platform follow it
+(the simulator's "inner loop"). :class:`CommandPrefilter` turns the commanded pose into a smooth
+desired trajectory (position, velocity, acceleration: a critically damped second-order filter per
+axis, exact per control step), and :class:`PoseCommandTracker` computes the leg forces that follow
+it on the nominal rigid-body model: the desired acceleration fed forward with a PD correction,
+``W = M (a_d + 2ζω (v_d - v) + ω² (p_d - p)) + G + [0; ω × I ω]``, the rotation error the rotation
+vector of ``R_d Rᵀ``, mapped to the legs with their own weight
+(:meth:`~stewart_gym.models.platform_model.StewartPlatformModel.wrench_to_leg_forces_with_legs`).
+This is the computed-torque law of ``StewartPosture-v0``'s ``fl_lqr`` baseline in its simplest
+form; it reads the simulator's true pose and twist (a motion system's own pose sensing, taken as
+ideal: the ``noise`` scenario perturbs what the cueing policy observes).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from stewart_gym.models.platform_model import StewartPlatformModel
+from stewart_gym.models.rotations import FloatArray, rpy_to_matrix, so3_log
+from stewart_gym.sim.ups_platform import UPSPlatformSim
+from stewart_gym.tasks.cueing_frames import WORKSPACE_POSITION, WORKSPACE_RPY
+from stewart_gym.validation import positive
+
+
+class CommandPrefilter:
+    """Six critically damped second-order filters ``ω_f² / (s + ω_f)²`` from the commanded pose
+    coordinates (displacement m, roll-pitch-yaw rad) to a desired trajectory with its first two
+    derivatives; the command is held over each control step (exact zero-order-hold update).
+
+    Parameters
+    ----------
+    bandwidth
+        ``ω_f``, rad/s (the filter's lag at low frequency is ``2/ω_f``).
+    dt
+        Control step, s.
+    """
+
+    def __init__(self, bandwidth: float, dt: float) -> None:
+        w = positive("prefilter_bandwidth", bandwidth)
+        A = np.array([[0.0, 1.0], [-w * w, -2.0 * w]])
+        B = np.array([0.0, w * w])
+        # exact discretisation of [A B; 0 0] (the matrix exponential by its Jordan form)
+        e, h = math.exp(-w * dt), dt
+        self._Ad = e * np.array([[1.0 + w * h, h], [-w * w * h, 1.0 - w * h]])
+        self._Bd = np.array([1.0 - e * (1.0 + w * h), w * w * h * e])
+        self._A, self._B = A, B
+        self._x = np.zeros((6, 2))
+
+    def reset(self, pose: FloatArray) -> None:
+        """At rest at ``pose`` (6,)."""
+        self._x = np.zeros((6, 2))
+        self._x[:, 0] = pose
+
+    def step(self, command: FloatArray) -> None:
+        """Advance one control step with ``command`` (6,) held."""
+        self._x = self._x @ self._Ad.T + np.outer(command, self._Bd)
+
+    def desired(self, command: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Desired pose coordinates, their rates and accelerations now, for ``command`` held."""
+        x = self._x
+        acceleration = x @ self._A[1] + self._B[1] * command
+        return x[:, 0].copy(), x[:, 1].copy(), acceleration
+
+
+class PoseCommandTracker:
+    """Leg forces that make the platform follow a desired pose trajectory (module docstring).
+
+    Parameters
+    ----------
+    model
+        The nominal platform model.
+    bandwidth
+        ``ω`` of the PD error dynamics, rad/s; ``damping`` its ``ζ``.
+    """
+
+    def __init__(self, model: StewartPlatformModel, bandwidth: float, damping: float = 1.0) -> None:
+        self.model = model
+        self.kp = positive("tracker_bandwidth", bandwidth) ** 2
+        self.kd = 2.0 * positive("tracker_damping", damping) * bandwidth
+
+    def leg_forces(
+        self,
+        position: FloatArray,
+        rotation: FloatArray,
+        velocity: FloatArray,
+        angular_velocity: FloatArray,
+        desired: tuple[FloatArray, FloatArray, FloatArray],
+    ) -> FloatArray:
+        """Leg forces (N) for the platform's state and the desired pose coordinates, rates and
+        accelerations (displacement from home and roll-pitch-yaw; rpy rates taken as the angular
+        velocity, exact to first order in the small cueing angles)."""
+        model = self.model
+        pose, rates, accelerations = desired
+        target_position = model.home_position + pose[:3]
+        target_rotation = rpy_to_matrix(*pose[3:])
+        e_p = target_position - position
+        e_r = so3_log(target_rotation @ rotation.T)
+        linear = accelerations[:3] + self.kd * (rates[:3] - velocity) + self.kp * e_p
+        angular = accelerations[3:] + self.kd * (rates[3:] - angular_velocity) + self.kp * e_r
+        inertia = model.inertia_world(rotation)
+        force = model.platform_mass * (linear + np.array([0.0, 0.0, model.gravity]))
+        torque = inertia @ angular + np.cross(angular_velocity, inertia @ angular_velocity)
+        wrench = np.concatenate((force, torque))
+        return np.asarray(model.wrench_to_leg_forces_with_legs(position, rotation, wrench), dtype=float)
+
+
+class CueingPlatformSim(UPSPlatformSim):
+    """The U-P-S platform whose command is a normalised pose (``u ∈ [-1, 1]⁶`` times the workspace
+    box of :mod:`stewart_gym.tasks.cueing_frames`), followed by the prefilter and the tracker at
+    every control step (the legs are the ideal force legs of ``StewartPosture-v0``)."""
+
+    def __init__(
+        self,
+        nominal: StewartPlatformModel,
+        *args: Any,
+        prefilter_bandwidth: float = 30.0,
+        tracker_bandwidth: float = 20.0,
+        **kwargs: Any,
+    ) -> None:
+        super().__init__(nominal, *args, **kwargs)
+        self.nominal = nominal
+        self.prefilter = CommandPrefilter(prefilter_bandwidth, nominal.control_dt)
+        self.tracker = PoseCommandTracker(nominal, tracker_bandwidth)
+        self._scale = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
+        #: the last command (normalised, as applied), its pose coordinates (displacement m,
+        #: roll-pitch-yaw rad) and the leg forces it gave (N)
+        self.last_normalized = np.zeros(6)
+        self.last_command = np.zeros(6)
+        self.last_forces = np.zeros(6)
+
+    def command_pose(self, command: FloatArray) -> FloatArray:
+        """The pose coordinates of a normalised command."""
+        return np.asarray(command, dtype=float) * self._scale
+
+    def reset_tracking(self, pose: FloatArray) -> None:
+        """Start the prefilter at rest at ``pose`` (after the platform is placed there)."""
+        self.prefilter.reset(np.asarray(pose, dtype=float))
+        self.last_command = np.asarray(pose, dtype=float).copy()
+        self.last_normalized = self.last_command / self._scale
+
+    def _forces_for(self, command: FloatArray) -> FloatArray:
+        self.last_normalized = np.asarray(command, dtype=float).copy()
+        pose = self.command_pose(command)
+        state = self.state
+        forces = self.tracker.leg_forces(
+            state.position, state.rotation, state.velocity, state.angular_velocity, self.prefilter.desired(pose)
+        )
+        self.prefilter.step(pose)
+        self.last_command, self.last_forces = pose, forces
+        limit = self.nominal.force_limit
+        return np.clip(forces / limit, -1.0, 1.0)
+
+    def step(self, command: FloatArray, substeps: int) -> None:
+        super().step(self._forces_for(command), substeps)
+
+    def step_bare(self, command: FloatArray, physics_steps: int) -> None:
+        super().step_bare(self._forces_for(command), physics_steps)

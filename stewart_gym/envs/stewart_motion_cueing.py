@@ -1,0 +1,299 @@
+"""``stewart_gym/StewartMotionCueing-v0``: motion cueing for a driving simulator on the posture platform."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import numpy as np
+from gymnasium.utils import EzPickle
+
+from stewart_gym.actuators.force import IdealForceActuator
+from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.cueing_platform import CueingPlatformSim
+from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
+from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.models.rotations import matrix_to_rpy
+from stewart_gym.scenarios import platform_disturbance
+from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CueingState, MotionCueingTask
+from stewart_gym.tasks.cueing_learning import cueing_learning
+from stewart_gym.tasks.learning import LearningDeclaration
+from stewart_gym.tasks.layout import stacked_layout
+from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
+from stewart_gym.validation import ConfigurationError
+
+#: observation bounds per block (the float32 box; values beyond are clipped)
+CUEING_BOUNDS: dict[str, float] = {
+    "vehicle_specific_force": 30.0,
+    "vehicle_angular_velocity": 5.0,
+    "preview": 30.0,
+    "perceived_vehicle": 30.0,
+    "perceived_simulator": 30.0,
+    "platform_offset": 1.0,
+    "platform_rpy": math.pi,
+    "platform_velocity": 5.0,
+    "platform_angular_velocity": 10.0,
+    "stroke_use": 2.0,
+    "command": 1.0,
+}
+
+
+class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatformSim], EzPickle):
+    """Motion cueing for a driving simulator: the policy is the motion-cueing algorithm.
+
+    ## Description
+    Seed 001's second subject (its chapter 5 is missing from our copy): the motion platform of a
+    driving simulator must make its occupant *feel* a virtual vehicle's motion within a workspace
+    of decimetres and degrees. Each episode drives one vehicle maneuver
+    (:mod:`stewart_gym.tasks.maneuvers`). The platform is ``StewartPosture-v0``'s (150 kg, the
+    6-6 motion-simulator layout, ideal force legs, PyBullet closed chain); the policy commands its
+    pose, which the platform's own controller tracks (:mod:`stewart_gym.envs.cueing_platform`: a
+    ``prefilter_bandwidth`` second-order command prefilter, then computed torque with a
+    ``tracker_bandwidth`` PD on the nominal model, at the control rate). The simulator's specific
+    force and angular velocity are taken at the occupant's head, ``head_height`` above the
+    platform's centre of mass, from the *simulated* motion (the head's acceleration is the
+    backward difference of its velocity over the control step), in the head frame, so that tilt is
+    felt as acceleration. Vehicle and simulator signals pass through the same vestibular model
+    (seed 001 §2.4, Table 2.1; :mod:`stewart_gym.models.vestibular`).
+
+    Frames and signs are :mod:`stewart_gym.tasks.cueing_frames`': x forward, y left, z up,
+    ``f = a - g`` (``(0, 0, +g₀)`` at rest).
+
+    ## Action Space
+    ``Box(-1, 1, (6,), float32)``: the commanded platform pose, normalised to the workspace box
+    of :mod:`stewart_gym.tasks.cueing_frames` (±0.20, ±0.20, ±0.10 m; ±15°, ±15°, ±20° roll,
+    pitch, yaw), displacement from the neutral pose in world axes and fixed-axis roll-pitch-yaw.
+    NaN/inf or a wrong shape raises ``ValueError``; values beyond ±1 are clipped.
+
+    ## Observation Space
+    ``6 (preview_steps + 1) + 42`` float32 values (48 at the default ``preview_steps = 0``),
+    the layout in ``env.unwrapped.observation_layout``:
+
+    | block | size | quantity | unit |
+    |---|---|---|---|
+    | ``vehicle_specific_force`` | 3 | the vehicle's specific force less its rest value ``(0, 0, g₀)`` | m/s² |
+    | ``vehicle_angular_velocity`` | 3 | the vehicle's angular velocity | rad/s |
+    | ``preview`` | 6k | the two above at ``preview_dt, ..., k preview_dt`` ahead (only if ``preview_steps = k > 0``) | m/s², rad/s |
+    | ``perceived_vehicle`` | 6 | vestibular output of the vehicle's motion (specific force, angular velocity) | m/s², rad/s |
+    | ``perceived_simulator`` | 6 | the same of the simulated platform's motion at the head | m/s², rad/s |
+    | ``platform_offset`` | 3 | platform displacement from neutral | m |
+    | ``platform_rpy`` | 3 | platform roll, pitch, yaw | rad |
+    | ``platform_velocity`` | 3 | platform velocity | m/s |
+    | ``platform_angular_velocity`` | 3 | platform angular velocity | rad/s |
+    | ``stroke_use`` | 6 | each leg's distance from mid-stroke over half the stroke (1: at an end) | - |
+    | ``command`` | 6 | the normalised command applied last | - |
+
+    ## Rewards
+    ``r = reward_alive + reward_specific_force + reward_angular_velocity + reward_workspace +
+    reward_command_rate`` with ``reward_alive = 1``, ``reward_specific_force = K(|e_f|; 1,
+    0.17 m/s²)`` and ``reward_angular_velocity = K(|e_ω|; 0.2 rad/s, 3 °/s)`` on the sensation
+    error ``e`` (perceived vehicle minus perceived simulator; the narrow kernels are Table 2.1's
+    surge and canal thresholds), ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``,
+    ``reward_workspace = -0.05 mean((pose / workspace)²)`` and ``reward_command_rate = -0.05
+    min(1, mean((Δu / 0.1)²))``. Every step earns at least 0.9.
+
+    ## Starting State
+    The platform at rest at its neutral pose (home), the command prefilter at rest there, both
+    vestibular filter banks at rest. ``reset`` option: ``maneuver`` (a name of
+    :data:`~stewart_gym.tasks.maneuvers.MANEUVERS`, with its default sizes, or a ``Maneuver``).
+
+    ## Episode End
+    Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
+    ``gap_tolerance`` (``"loop_closure"``) or a value is non-finite (``"divergence"``).
+    Truncated at 1500 steps (15 s; a maneuver shorter than that holds its last state).
+
+    ## Scenarios
+    ``nominal``; ``disturbance`` (``StewartPosture-v0``'s loads on the payload: a passenger's
+    step load from 2 s to 5 s, a knock at 6 s, a yaw impulse at 8 s); ``uncertainty`` (the payload
+    ``mass_error`` heavier: the inner controller's model stays nominal); ``noise`` (the platform's
+    pose and twist in the observation noisy with ``pose_noise`` and ``twist_noise``).
+
+    ## Arguments
+    | parameter | type | default | description |
+    |---|---|---|---|
+    | ``maneuver`` | str or Maneuver | "braking_step" | the default maneuver (:data:`~stewart_gym.tasks.maneuvers.MANEUVERS`) |
+    | ``maneuver_kwargs`` | dict[str, Any] or None | None | keywords of the named default maneuver |
+    | ``preview_steps`` | int | 0 | vehicle samples ahead in the observation |
+    | ``preview_dt`` | float | 0.1 | spacing of the preview samples, s |
+    | ``head_height`` | float | 0.8 | occupant's head above the platform's centre of mass, m |
+    | ``prefilter_bandwidth`` | float | 30.0 | command prefilter ``ω_f``, rad/s |
+    | ``tracker_bandwidth`` | float | 20.0 | inner pose controller's PD bandwidth, rad/s |
+    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
+    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    | ``force_limit`` | float | 4000.0 | leg force limit, N |
+    | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg, m |
+    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
+    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
+    | ``pose_noise`` | float | 0.0001 | ``noise``: platform offset (m) and angle (rad) sigma |
+    | ``twist_noise`` | float | 0.002 | ``noise``: platform velocity (m/s) and rate (rad/s) sigma |
+    | ``observation`` | str | "cueing" | the one observation mode |
+    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    | ``control_dt`` | float | 0.01 | control step, s |
+    | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
+    | ``mass_error`` | float | 0.1 | ``uncertainty``: payload this fraction heavier |
+    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
+    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
+    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
+    | ``actuator_lag`` | float | 0.0 | robustness: action-channel command lag, s |
+    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+
+    ## Robustness keywords
+    Those of every env (:mod:`stewart_gym.envs.perturbations`): ``mass_scale``, ``noise_scale``,
+    ``disturbance_scale``, ``actuator_lag`` (a lag of the pose command) and ``control_delay``.
+
+    ## Version History
+    - v0: first release.
+    """
+
+    env_name = "StewartMotionCueing-v0"
+    info_keys = (*CUEING_INFO_KEYS, "leg_forces", "loop_closure_gap")
+    robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
+    failure_bounds: ClassVar[dict[str, float]] = {}
+    common_defaults: ClassVar[dict[str, Any]] = {"observation": "cueing"}
+    randomized_task_kwargs: ClassVar[dict[str, Any]] = {"maneuver": "random_drive"}
+    main_metric: ClassVar[tuple[str, str]] = (
+        "rms_specific_force_error_mps2",
+        "RMS perceived specific-force error, m/s²",
+    )
+    #: the neutral pose command holds the platform still
+    zero_action_is_stable = True
+
+    @typed_keywords
+    def __init__(
+        self,
+        maneuver: str | Maneuver = "braking_step",
+        maneuver_kwargs: dict[str, Any] | None = None,
+        preview_steps: int = 0,
+        preview_dt: float = 0.1,
+        head_height: float = 0.8,
+        prefilter_bandwidth: float = 30.0,
+        tracker_bandwidth: float = 20.0,
+        platform_mass: float = 150.0,
+        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
+        force_limit: float = 4000.0,
+        stroke: tuple[float, float] = (0.8, 1.3),
+        solver_iterations: int = 50,
+        gap_tolerance: float = 0.002,
+        pose_noise: float = 1e-4,
+        twist_noise: float = 2e-3,
+        **common: Any,
+    ) -> None:
+        shared = self._take_keywords(locals())
+        self._check_choices(("cueing",), "step", ("step",), solver_iterations)
+        if isinstance(maneuver, str) and maneuver not in MANEUVERS:
+            raise ConfigurationError(f"maneuver must be one of {', '.join(MANEUVERS)}, got {maneuver!r}")
+        if not (isinstance(preview_steps, int) and preview_steps >= 0):
+            raise ConfigurationError(f"preview_steps must be an integer >= 0, got {preview_steps!r}")
+        arguments = locals()
+        for name in ("gap_tolerance", "pose_noise", "twist_noise", "head_height"):
+            non_negative(name, arguments[name])
+        model = StewartPlatformModel(
+            geometry=StewartGeometry.motion_simulator(),
+            platform_mass=platform_mass,
+            platform_inertia=np.asarray(platform_inertia, dtype=float),
+            legs=LegMassProperties(),
+            stroke=(float(stroke[0]), float(stroke[1])),
+            force_limit=force_limit,
+            control_dt=shared.control_dt,
+            physics_dt=shared.physics_dt,
+        )
+        sizes: dict[str, int] = {"vehicle_specific_force": 3, "vehicle_angular_velocity": 3}
+        if preview_steps:
+            sizes["preview"] = 6 * preview_steps
+        sizes.update(
+            {
+                "perceived_vehicle": 6,
+                "perceived_simulator": 6,
+                "platform_offset": 3,
+                "platform_rpy": 3,
+                "platform_velocity": 3,
+                "platform_angular_velocity": 3,
+                "stroke_use": 6,
+                "command": 6,
+            }
+        )
+        layout = stacked_layout(sizes)
+        self._spaces(layout, CUEING_BOUNDS, ("stroke_use",))
+        self.gap_tolerance = float(gap_tolerance)
+        self.head_height = float(head_height)
+        self.task = MotionCueingTask(
+            shared.control_dt,
+            maneuver,
+            maneuver_kwargs,
+            preview_steps,
+            preview_dt,
+            self.failure_bounds,
+        )
+        noise = (
+            ("platform_offset", pose_noise, 3),
+            ("platform_rpy", pose_noise, 3),
+            ("platform_velocity", twist_noise, 3),
+            ("platform_angular_velocity", twist_noise, 3),
+        )
+        loads = platform_disturbance(platform_mass * model.gravity)
+        chosen, truth = self._platform_scenario(loads, noise)
+        sim = CueingPlatformSim(
+            model,
+            IdealForceActuator(force_limit, 0.0),
+            prefilter_bandwidth=prefilter_bandwidth,
+            tracker_bandwidth=tracker_bandwidth,
+            **self._sim_keywords(model, truth, solver_iterations),
+        )
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
+        self._head_velocity = np.zeros(3)
+        self._previous_command = np.zeros(6)
+
+    # ------------------------------------------------------------------ hooks
+    def _begin_episode(self, options: dict[str, Any]) -> None:
+        model = self.model
+        self.sim.reset(model.home_position, np.eye(3), None, None)
+        self.sim.reset_actuator(model.gravity_leg_forces(model.home_position, np.eye(3)))
+        self.sim.reset_tracking(np.zeros(6))
+        self._head_velocity = np.zeros(3)
+        self._previous_command = np.zeros(6)
+
+    def _sense(self) -> CueingState:
+        state = self.sim.state
+        R, omega = state.rotation, state.angular_velocity
+        arm = R @ np.array([0.0, 0.0, self.head_height])
+        head_velocity = state.velocity + np.cross(omega, arm)
+        advance = self._steps > 0
+        acceleration = (head_velocity - self._head_velocity) / self.dt if advance else np.zeros(3)
+        self._head_velocity = head_velocity
+        force = R.T @ (acceleration + np.array([0.0, 0.0, self.model.gravity]))
+        rate = R.T @ omega
+        offset, rpy = state.position - self.model.home_position, matrix_to_rpy(R)
+        velocity, angular_velocity = state.velocity, omega
+        if self.scenario.noise is not None:
+            draws = self.scenario.noise.draw(self.np_random)
+            offset, rpy = offset + draws["platform_offset"], rpy + draws["platform_rpy"]
+            velocity = velocity + draws["platform_velocity"]
+            angular_velocity = angular_velocity + draws["platform_angular_velocity"]
+        low, high = self.model.stroke
+        middle, half = 0.5 * (low + high), 0.5 * (high - low)
+        stroke_use = np.abs(state.drive_positions - middle) / half
+        self._gap = float(self.sim.loop_closure_gaps().max())
+        command, previous = self.sim.last_normalized.copy(), self._previous_command
+        self._previous_command = command
+        return self.task.state_at(
+            self.time, force, rate, (offset, rpy, velocity, angular_velocity), stroke_use, command, previous, advance
+        )
+
+    def _mechanism_limit(self, state: Any) -> str | None:
+        low, high = self.model.stroke
+        lengths = self.sim.state.drive_positions
+        if float(lengths.min()) <= low or float(lengths.max()) >= high:
+            return "stroke_limit"
+        return "loop_closure" if self._gap > self.gap_tolerance else None
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        info["leg_forces"] = state.efforts.copy()
+        info["loop_closure_gap"] = self._gap
+
+    def learning_declaration(self) -> LearningDeclaration:
+        """What a learner sees (:mod:`stewart_gym.tasks.cueing_learning`)."""
+        return cueing_learning(self.observation_layout, self.observation_mode)

@@ -1,0 +1,267 @@
+"""The motion-cueing task: make the occupant of a motion platform feel a vehicle's motion.
+
+Each episode drives one vehicle maneuver (:mod:`stewart_gym.tasks.maneuvers`). The vehicle's
+specific force and angular velocity at the driver's head, and the simulator's at the occupant's
+head (from the simulated platform motion, supplied by the env), both pass through the same
+vestibular model (:class:`~stewart_gym.models.vestibular.VestibularFilterBank`); the task scores
+the difference of the two *perceived* signals, the sensation error, per channel. Specific forces
+enter the vestibular filters relative to rest (``f - (0, 0, g₀)``): the filters are linear, so the
+sensation error is the same, and the heave channel starts at its steady state.
+
+:class:`MotionCueingTask` is a :class:`~stewart_gym.tasks.task.Task` on the :class:`CueingState`
+of a step; it never reads the simulator.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import numpy as np
+
+from stewart_gym.models.rotations import FloatArray
+from stewart_gym.models.vestibular import VestibularFilterBank
+from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
+from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
+from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
+from stewart_gym.tasks.task import Task
+from stewart_gym.validation import ConfigurationError, one_of
+
+#: the reward terms, in the order they are summed
+CUEING_REWARD_TERMS: tuple[str, ...] = (
+    "reward_alive",
+    "reward_specific_force",
+    "reward_angular_velocity",
+    "reward_workspace",
+    "reward_command_rate",
+)
+#: the ``info`` keys the task writes (:mod:`stewart_gym.info_keys`)
+CUEING_INFO_KEYS: tuple[str, ...] = (
+    "vehicle_specific_force",
+    "vehicle_angular_velocity",
+    "simulator_specific_force",
+    "simulator_angular_velocity",
+    "sensation_error",
+    "cueing_signals",
+    "platform_offset",
+    "platform_rpy",
+    "stroke_use",
+)
+#: specific-force (m/s²) and angular-velocity (rad/s) kernels, wide and narrow: the narrow ones
+#: are the otolith's surge threshold and about the canals' (Table 2.1, 0.17 m/s², 3 °/s)
+SPECIFIC_FORCE_KERNEL = (1.0, 0.17)
+ANGULAR_VELOCITY_KERNEL = (0.2, math.radians(3.0))
+
+
+@dataclass(frozen=True)
+class CueingState:
+    """The cueing task's state of one step (:meth:`MotionCueingTask.state_at`).
+
+    Attributes
+    ----------
+    time
+        Time since the episode began, s.
+    vehicle_force, vehicle_rate
+        The vehicle's specific force (m/s², gravity included) and angular velocity (rad/s),
+        vehicle axes.
+    simulator_force, simulator_rate
+        The same at the occupant's head on the platform, head axes.
+    perceived
+        ``[f̂_vehicle, ω̂_vehicle, f̂_simulator, ω̂_simulator]`` (12,), the vestibular outputs.
+    preview
+        The vehicle's specific force and angular velocity at the preview times (k, 6).
+    offset, rpy, velocity, angular_velocity
+        The platform's displacement from neutral (m), roll-pitch-yaw (rad) and twist.
+    stroke_use
+        Each leg's distance from its mid-stroke over its half stroke, in [0, 1] inside the stroke.
+    command
+        The normalised command applied this step (6,).
+    previous_command
+        The one before it.
+    """
+
+    time: float
+    vehicle_force: FloatArray
+    vehicle_rate: FloatArray
+    simulator_force: FloatArray
+    simulator_rate: FloatArray
+    perceived: FloatArray
+    preview: FloatArray
+    offset: FloatArray
+    rpy: FloatArray
+    velocity: FloatArray
+    angular_velocity: FloatArray
+    stroke_use: FloatArray
+    command: FloatArray
+    previous_command: FloatArray
+
+    @property
+    def sensation_error(self) -> FloatArray:
+        """Perceived vehicle minus perceived simulator: specific force (3, m/s²) then angular
+        velocity (3, rad/s)."""
+        return self.perceived[:6] - self.perceived[6:]
+
+
+class MotionCueingTask(Task[CueingState]):
+    """Motion cueing of one maneuver per episode (see the module docstring).
+
+    Parameters
+    ----------
+    dt
+        Control step, s (the vestibular filters' step).
+    default_maneuver
+        The maneuver of an episode whose reset names none.
+    maneuver_kwargs
+        Keywords of the named default maneuver.
+    preview_steps, preview_dt
+        Preview window: the vehicle signals at ``preview_dt, 2 preview_dt, ...`` ahead.
+    failure_bounds
+        The env's bounds (none of the task's own but non-finite values).
+    """
+
+    reset_option_names: ClassVar[tuple[str, ...]] = ("maneuver",)
+    reward_names = CUEING_REWARD_TERMS
+    info_keys = CUEING_INFO_KEYS
+
+    def __init__(
+        self,
+        dt: float,
+        default_maneuver: str | Maneuver,
+        maneuver_kwargs: Mapping[str, Any] | None = None,
+        preview_steps: int = 0,
+        preview_dt: float = 0.1,
+        failure_bounds: Mapping[str, float] | None = None,
+    ) -> None:
+        self.dt = float(dt)
+        self.failure_bounds = dict(failure_bounds or {})
+        self.default_maneuver = default_maneuver
+        self.maneuver_kwargs = dict(maneuver_kwargs or {})
+        self.preview_steps, self.preview_dt = int(preview_steps), float(preview_dt)
+        self.vehicle_bank = VestibularFilterBank(dt=self.dt)
+        self.simulator_bank = VestibularFilterBank(dt=self.dt)
+        for bank in (self.vehicle_bank, self.simulator_bank):
+            bank.reset(np.zeros(3), np.zeros(3))
+        self.maneuver: Maneuver = self._make(default_maneuver, self.maneuver_kwargs, np.random.default_rng(0))
+        self._perceived = np.zeros(12)
+
+    @staticmethod
+    def _make(choice: str | Maneuver, kwargs: Mapping[str, Any], rng: np.random.Generator) -> Maneuver:
+        if not isinstance(choice, str):
+            return choice
+        one_of("maneuver", choice, tuple(MANEUVERS))
+        factory: Callable[..., Maneuver] = MANEUVERS[choice]
+        keywords = dict(kwargs)
+        if choice == "random_drive" and "seed" not in keywords:
+            keywords["seed"] = int(rng.integers(2**31))
+        try:
+            return factory(**keywords)
+        except TypeError as error:
+            raise ConfigurationError(f"maneuver_kwargs do not fit the {choice!r} maneuver: {error}") from None
+
+    # ------------------------------------------------------------------ Task
+    def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
+        choice = options.get("maneuver", self.default_maneuver)
+        kwargs = self.maneuver_kwargs if choice == self.default_maneuver else {}
+        self.maneuver = self._make(choice, kwargs, rng)
+        # the filters take specific force relative to rest (the module docstring): at rest, zero
+        self.vehicle_bank.reset(np.zeros(3), np.zeros(3))
+        self.simulator_bank.reset(np.zeros(3), np.zeros(3))
+
+    def vehicle_at(self, time: float) -> tuple[FloatArray, FloatArray]:
+        """The vehicle's specific force and angular velocity at ``time``."""
+        motion = self.maneuver.evaluate(time)
+        return np.asarray(motion.specific_force, dtype=float), np.asarray(motion.angular_velocity, dtype=float)
+
+    def state_at(
+        self,
+        time: float,
+        simulator_force: FloatArray,
+        simulator_rate: FloatArray,
+        platform: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
+        stroke_use: FloatArray,
+        command: FloatArray,
+        previous_command: FloatArray,
+        advance: bool,
+    ) -> CueingState:
+        """The step's state: the vehicle at ``time``, both through the vestibular filters (advanced
+        by one step when ``advance``; at reset they are read at rest), the preview window."""
+        vehicle_force, vehicle_rate = self.vehicle_at(time)
+        if advance:
+            f_v, w_v = self.vehicle_bank.step(vehicle_force - REST_SPECIFIC_FORCE, vehicle_rate)
+            f_s, w_s = self.simulator_bank.step(simulator_force - REST_SPECIFIC_FORCE, simulator_rate)
+            self._perceived = np.concatenate((f_v, w_v, f_s, w_s))
+        elif time == 0.0:
+            self._perceived = np.zeros(12)
+        preview = np.array(
+            [np.concatenate(self.vehicle_at(time + k * self.preview_dt)) for k in range(1, self.preview_steps + 1)]
+        ).reshape(self.preview_steps, 6)
+        offset, rpy, velocity, angular_velocity = platform
+        return CueingState(
+            time=time,
+            vehicle_force=vehicle_force,
+            vehicle_rate=vehicle_rate,
+            simulator_force=np.asarray(simulator_force, dtype=float),
+            simulator_rate=np.asarray(simulator_rate, dtype=float),
+            perceived=self._perceived.copy(),
+            preview=preview,
+            offset=offset,
+            rpy=rpy,
+            velocity=velocity,
+            angular_velocity=angular_velocity,
+            stroke_use=np.asarray(stroke_use, dtype=float),
+            command=np.asarray(command, dtype=float),
+            previous_command=np.asarray(previous_command, dtype=float),
+        )
+
+    def write_observation(self, obs: np.ndarray, layout: Mapping[str, slice], state: CueingState) -> None:
+        blocks = {
+            "vehicle_specific_force": state.vehicle_force - REST_SPECIFIC_FORCE,
+            "vehicle_angular_velocity": state.vehicle_rate,
+            "perceived_vehicle": state.perceived[:6],
+            "perceived_simulator": state.perceived[6:],
+            "platform_offset": state.offset,
+            "platform_rpy": state.rpy,
+            "platform_velocity": state.velocity,
+            "platform_angular_velocity": state.angular_velocity,
+            "stroke_use": state.stroke_use,
+            "command": state.command,
+        }
+        if "preview" in layout:
+            preview = state.preview.copy()
+            preview[:, :3] -= REST_SPECIFIC_FORCE
+            blocks["preview"] = preview.ravel()
+        for name, part in layout.items():
+            obs[part] = blocks[name]
+
+    def failure(self, state: CueingState, observation: np.ndarray) -> str | None:
+        if not (np.all(np.isfinite(observation)) and np.all(np.isfinite(state.perceived))):
+            return "divergence"
+        return None
+
+    def reward_terms(self, state: CueingState, action: np.ndarray, termination: str | None) -> dict[str, float]:
+        error = state.sensation_error
+        pose = np.concatenate((state.offset / WORKSPACE_POSITION, state.rpy / WORKSPACE_RPY))
+        change = (state.command - state.previous_command) / 0.1
+        return {
+            "reward_alive": ALIVE_BONUS,
+            "reward_specific_force": two_kernel(float(np.linalg.norm(error[:3])), *SPECIFIC_FORCE_KERNEL),
+            "reward_angular_velocity": two_kernel(float(np.linalg.norm(error[3:])), *ANGULAR_VELOCITY_KERNEL),
+            "reward_workspace": -0.05 * float(np.mean(pose**2)),
+            "reward_command_rate": -0.05 * min(1.0, float(np.mean(change**2))),
+        }
+
+    def info(self, state: CueingState) -> dict[str, Any]:
+        signals = np.concatenate(([state.time], state.perceived, [float(np.max(state.stroke_use))]))
+        return {
+            "vehicle_specific_force": state.vehicle_force.copy(),
+            "vehicle_angular_velocity": state.vehicle_rate.copy(),
+            "simulator_specific_force": state.simulator_force.copy(),
+            "simulator_angular_velocity": state.simulator_rate.copy(),
+            "sensation_error": state.sensation_error,
+            "cueing_signals": signals,
+            "platform_offset": state.offset.copy(),
+            "platform_rpy": state.rpy.copy(),
+            "stroke_use": state.stroke_use.copy(),
+        }

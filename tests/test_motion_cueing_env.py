@@ -1,0 +1,97 @@
+"""StewartMotionCueing-v0 against closed forms: tilt felt as acceleration, the specific force and
+angular velocity of a commanded sinusoid at the head, the neutral command that holds; the task's
+reward and the washouts against the floor."""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import stewart_gym  # noqa: F401  (registers the envs)
+from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
+
+ENV_ID = "stewart_gym/StewartMotionCueing-v0"
+G0 = REST_SPECIFIC_FORCE[2]
+
+
+def _normalised(position=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)) -> np.ndarray:
+    return np.concatenate((np.asarray(position) / WORKSPACE_POSITION, np.asarray(rpy) / WORKSPACE_RPY)).astype(
+        np.float32
+    )
+
+
+def test_the_neutral_command_holds_the_platform_and_the_occupant_feels_rest() -> None:
+    env = gym.make(ENV_ID, max_episode_steps=200)
+    env.reset(seed=0)
+    for _ in range(200):
+        _, reward, terminated, _, info = env.step(np.zeros(6, dtype=np.float32))
+        assert not terminated and reward >= 0.9
+    assert np.linalg.norm(info["platform_offset"]) < 1e-4
+    np.testing.assert_allclose(info["simulator_specific_force"], REST_SPECIFIC_FORCE, atol=0.02)
+    np.testing.assert_allclose(info["simulator_angular_velocity"], 0.0, atol=1e-3)
+    env.close()
+
+
+def test_a_held_tilt_is_felt_as_the_specific_force_of_gravity_in_the_head_frame() -> None:
+    """Pitched nose-up by 5° and held: ``f = Rᵀ (0, 0, g₀) = (g₀ sin 5°, 0, g₀ cos 5°)`` at the
+    head, from PyBullet's motion (cueing_frames' signs), within 0.02 m/s²."""
+    env = gym.make(ENV_ID, max_episode_steps=300)
+    env.reset(seed=0)
+    action = _normalised(rpy=(0.0, math.radians(-5.0), 0.0))
+    for _ in range(300):
+        _, _, terminated, _, info = env.step(action)
+        assert not terminated
+    expected = G0 * np.array([math.sin(math.radians(5.0)), 0.0, math.cos(math.radians(5.0))])
+    np.testing.assert_allclose(info["simulator_specific_force"], expected, atol=0.02)
+    assert info["platform_rpy"][1] == pytest.approx(math.radians(-5.0), abs=2e-4)
+    env.close()
+
+
+@pytest.mark.parametrize(("axis", "amplitude"), [(0, 0.05), (5, math.radians(5.0))])
+def test_a_commanded_sinusoid_is_felt_with_the_prefilters_closed_form_gain(axis: int, amplitude: float) -> None:
+    """A surge displacement ``A sin ωt`` gives the head ``f_x = -A ω² |H| sin(ωt + ∠H)``, a yaw
+    angle ``A sin ωt`` the rate ``A ω |H| cos(ωt + ∠H)``, with ``H = ω_f² / (jω + ω_f)²`` the
+    command prefilter (30 rad/s): the fitted amplitude within 3 % (ω = 2π rad/s, 4 s)."""
+    env = gym.make(ENV_ID, max_episode_steps=400)
+    env.reset(seed=0)
+    w, steps, dt = 2.0 * math.pi, 400, 0.01
+    pose = np.zeros(6)
+    measured, times = [], []
+    for k in range(steps):
+        t = (k + 1) * dt
+        pose[axis] = amplitude * math.sin(w * k * dt)
+        _, _, terminated, _, info = env.step(_normalised(pose[:3], pose[3:]))
+        assert not terminated
+        times.append(t)
+        measured.append(
+            info["simulator_specific_force"][0] if axis == 0 else info["simulator_angular_velocity"][2]
+        )
+    t, y = np.array(times[100:]), np.array(measured[100:])
+    basis = np.column_stack((np.sin(w * t), np.cos(w * t), np.ones_like(t)))
+    coefficients = np.linalg.lstsq(basis, y, rcond=None)[0]
+    fitted = math.hypot(coefficients[0], coefficients[1])
+    gain = 30.0**2 / (w**2 + 30.0**2)
+    expected = amplitude * w**2 * gain if axis == 0 else amplitude * w * gain
+    assert fitted == pytest.approx(expected, rel=0.03)
+    env.close()
+
+
+@pytest.mark.parametrize("policy", ["classical_washout", "optimal_washout"])
+def test_washouts_beat_the_still_platform_and_stay_in_the_workspace(policy: str) -> None:
+    """On the braking step a washout's RMS perceived specific-force error is below the still
+    platform's (zero: the sensation error is the perceived vehicle itself), with no leg at a
+    stroke end."""
+    import baselines
+    from stewart_gym.evaluation import run_episode
+
+    results = {}
+    for name in ("zero", policy):
+        env = gym.make(ENV_ID, maneuver="braking_step", max_episode_steps=1000)
+        results[name] = run_episode(env, baselines.make(name, env), seed=0).metrics
+        env.close()
+    assert results[policy]["failure_rate"] == 0.0
+    assert results[policy]["max_stroke_use"] < 1.0
+    assert results[policy]["rms_specific_force_error_mps2"] < 0.8 * results["zero"]["rms_specific_force_error_mps2"]
