@@ -267,7 +267,9 @@ class MPCWashout:
         parameters: VestibularParameters = REID_NAHON_1985,
     ) -> None:
         if not (horizon >= 1 and model_dt > 0.0 and dt > 0.0):
-            raise ConfigurationError(f"horizon must be >= 1 and the steps positive, got {horizon}, {model_dt}, {dt}")
+            raise ConfigurationError(
+                f"horizon must be >= 1 and the steps positive, got {horizon}, {model_dt}, {dt}"
+            )
         w = weights or MPCWeights()
 
         def abc(system: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -298,7 +300,15 @@ class MPCWashout:
                 tilt_rate,
             ),
             "heave": _ChannelMPC(
-                None, abc(otolith_state_space(parameters, 2)), None, (box_x[2], None), w, dt, model_dt, horizon, 0.0
+                None,
+                abc(otolith_state_space(parameters, 2)),
+                None,
+                (box_x[2], None),
+                w,
+                dt,
+                model_dt,
+                horizon,
+                0.0,
             ),
             "yaw": _ChannelMPC(
                 None,

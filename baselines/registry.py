@@ -69,6 +69,18 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ("baselines.backstepping:ObserverBackstepping",),
         "seed 001 ch. 4: backstepping on the §3.1 observer's states, from leg lengths and pressures only",
     ),
+    "classical_washout": (
+        ("baselines.washout_policies:ClassicalWashoutPolicy",),
+        "Reid & Nahon: high-passed translation, rate-limited tilt coordination, high-passed rotation",
+    ),
+    "optimal_washout": (
+        ("baselines.washout_policies:OptimalWashoutPolicy",),
+        "Sivan et al. 1982: optimal washout, vestibular sensation error against motion by a Riccati design",
+    ),
+    "mpc_washout": (
+        ("baselines.washout_policies:MPCWashoutPolicy",),
+        "model-predictive cueing: vestibular and platform models, workspace constraints, OSQP each step",
+    ),
     "servo_ik": (
         ("baselines.servo_control:ServoInverseKinematics",),
         "reference inverse kinematics sent as servo angle targets (servo's own position loop)",

@@ -54,3 +54,37 @@ class WashoutPolicy(BaselinePolicy):
         command = memory["filter"].step(force, rate)
         pose = np.concatenate((command.position, command.rpy))
         return np.clip(pose / self._scale, -1.0, 1.0)
+
+
+class ClassicalWashoutPolicy(WashoutPolicy):
+    """Reid & Nahon's classical washout (:class:`~baselines.classical_washout.ClassicalWashout`,
+    its defaults)."""
+
+    name = "classical_washout"
+
+    def make_filter(self) -> WashoutFilter:
+        from baselines.classical_washout import ClassicalWashout
+
+        return ClassicalWashout(self.dt, **self.parameters)
+
+
+class OptimalWashoutPolicy(WashoutPolicy):
+    """Sivan's optimal washout (:class:`~baselines.optimal_washout.OptimalWashout`)."""
+
+    name = "optimal_washout"
+
+    def make_filter(self) -> WashoutFilter:
+        from baselines.optimal_washout import OptimalWashout
+
+        return OptimalWashout(self.dt, **self.parameters)
+
+
+class MPCWashoutPolicy(WashoutPolicy):
+    """Model-predictive cueing (:class:`~baselines.mpc_washout.MPCWashout`)."""
+
+    name = "mpc_washout"
+
+    def make_filter(self) -> WashoutFilter:
+        from baselines.mpc_washout import MPCWashout
+
+        return MPCWashout(self.dt, **self.parameters)

@@ -73,7 +73,9 @@ def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
     thresholds = _thresholds()
     metrics: dict[str, float] = {
         "rms_specific_force_error_mps2": float(np.sqrt(np.mean(np.sum(error[:, :3] ** 2, axis=1)))),
-        "rms_angular_velocity_error_degps": math.degrees(float(np.sqrt(np.mean(np.sum(error[:, 3:] ** 2, axis=1))))),
+        "rms_angular_velocity_error_degps": math.degrees(
+            float(np.sqrt(np.mean(np.sum(error[:, 3:] ** 2, axis=1))))
+        ),
         "max_stroke_use": float(np.max(rows[:, 13])),
     }
     for k, channel in enumerate(CHANNELS):
@@ -83,5 +85,7 @@ def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
         metrics[f"peak_error_{channel}_{unit}"] = scale * float(np.max(np.abs(e)))
         metrics[f"correlation_{channel}"] = _correlation(vehicle[:, k], simulator[:, k])
         metrics[f"lag_{channel}_s"] = _lag(vehicle[:, k], simulator[:, k], dt)
-        metrics[f"false_cues_{channel}"] = float(_false_cue_onsets(vehicle[:, k], simulator[:, k], thresholds[k]))
+        metrics[f"false_cues_{channel}"] = float(
+            _false_cue_onsets(vehicle[:, k], simulator[:, k], thresholds[k])
+        )
     return metrics

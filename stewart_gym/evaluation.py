@@ -19,6 +19,7 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
+from stewart_gym.cueing_metrics import cueing_metrics
 from stewart_gym.validation import ConfigurationError
 
 AXES_POSITION = ("x", "y", "z")
@@ -111,6 +112,7 @@ def _isolation_metrics(pairs: np.ndarray) -> dict[str, float]:
 
 
 METRIC_EXTRACTORS["isolation_accelerations"] = _isolation_metrics
+METRIC_EXTRACTORS["cueing_signals"] = cueing_metrics
 
 
 def _failure_padding(key: str, values: np.ndarray, bound: float, missing: int) -> np.ndarray:

@@ -18,9 +18,9 @@ G0 = REST_SPECIFIC_FORCE[2]
 
 
 def _normalised(position=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)) -> np.ndarray:
-    return np.concatenate((np.asarray(position) / WORKSPACE_POSITION, np.asarray(rpy) / WORKSPACE_RPY)).astype(
-        np.float32
-    )
+    return np.concatenate(
+        (np.asarray(position) / WORKSPACE_POSITION, np.asarray(rpy) / WORKSPACE_RPY)
+    ).astype(np.float32)
 
 
 def test_the_neutral_command_holds_the_platform_and_the_occupant_feels_rest() -> None:
@@ -51,7 +51,9 @@ def test_a_held_tilt_is_felt_as_the_specific_force_of_gravity_in_the_head_frame(
 
 
 @pytest.mark.parametrize(("axis", "amplitude"), [(0, 0.05), (5, math.radians(5.0))])
-def test_a_commanded_sinusoid_is_felt_with_the_prefilters_closed_form_gain(axis: int, amplitude: float) -> None:
+def test_a_commanded_sinusoid_is_felt_with_the_prefilters_closed_form_gain(
+    axis: int, amplitude: float
+) -> None:
     """A surge displacement ``A sin ωt`` gives the head ``f_x = -A ω² |H| sin(ωt + ∠H)``, a yaw
     angle ``A sin ωt`` the rate ``A ω |H| cos(ωt + ∠H)``, with ``H = ω_f² / (jω + ω_f)²`` the
     command prefilter (30 rad/s): the fitted amplitude within 3 % (ω = 2π rad/s, 4 s)."""
@@ -94,4 +96,7 @@ def test_washouts_beat_the_still_platform_and_stay_in_the_workspace(policy: str)
         env.close()
     assert results[policy]["failure_rate"] == 0.0
     assert results[policy]["max_stroke_use"] < 1.0
-    assert results[policy]["rms_specific_force_error_mps2"] < 0.8 * results["zero"]["rms_specific_force_error_mps2"]
+    assert (
+        results[policy]["rms_specific_force_error_mps2"]
+        < 0.8 * results["zero"]["rms_specific_force_error_mps2"]
+    )

@@ -20,6 +20,7 @@ _ENVS: dict[str, tuple[str, int]] = {
     "StewartServo-v0": ("stewart_gym.envs.stewart_servo:StewartServoEnv", 1000),
     "StewartPneumatic-v0": ("stewart_gym.envs.stewart_pneumatic:StewartPneumaticEnv", 1000),
     "StewartHydraulic-v0": ("stewart_gym.envs.stewart_hydraulic:StewartHydraulicEnv", 1000),
+    "StewartMotionCueing-v0": ("stewart_gym.envs.stewart_motion_cueing:StewartMotionCueingEnv", 2000),
 }
 
 ENV_IDS: tuple[str, ...] = tuple(f"{NAMESPACE}/{name}" for name in _ENVS)

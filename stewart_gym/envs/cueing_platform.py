@@ -28,6 +28,11 @@ from stewart_gym.tasks.cueing_frames import WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.validation import positive
 
 
+def cross3(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``a × b`` of two 3-vectors (numpy's ``cross`` costs ten times more on arrays this small)."""
+    return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]))
+
+
 class CommandPrefilter:
     """Six critically damped second-order filters ``ω_f² / (s + ω_f)²`` from the commanded pose
     coordinates (displacement m, roll-pitch-yaw rad) to a desired trajectory with its first two
@@ -105,7 +110,7 @@ class PoseCommandTracker:
         angular = accelerations[3:] + self.kd * (rates[3:] - angular_velocity) + self.kp * e_r
         inertia = model.inertia_world(rotation)
         force = model.platform_mass * (linear + np.array([0.0, 0.0, model.gravity]))
-        torque = inertia @ angular + np.cross(angular_velocity, inertia @ angular_velocity)
+        torque = inertia @ angular + cross3(angular_velocity, inertia @ angular_velocity)
         wrench = np.concatenate((force, torque))
         return np.asarray(model.wrench_to_leg_forces_with_legs(position, rotation, wrench), dtype=float)
 
@@ -149,7 +154,11 @@ class CueingPlatformSim(UPSPlatformSim):
         pose = self.command_pose(command)
         state = self.state
         forces = self.tracker.leg_forces(
-            state.position, state.rotation, state.velocity, state.angular_velocity, self.prefilter.desired(pose)
+            state.position,
+            state.rotation,
+            state.velocity,
+            state.angular_velocity,
+            self.prefilter.desired(pose),
         )
         self.prefilter.step(pose)
         self.last_command, self.last_forces = pose, forces

@@ -10,7 +10,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.checks import non_negative
-from stewart_gym.envs.cueing_platform import CueingPlatformSim
+from stewart_gym.envs.cueing_platform import CueingPlatformSim, cross3
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.pose_env import PoseTrackingEnv
@@ -20,8 +20,8 @@ from stewart_gym.models.rotations import matrix_to_rpy
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CueingState, MotionCueingTask
 from stewart_gym.tasks.cueing_learning import cueing_learning
-from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.layout import stacked_layout
+from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.validation import ConfigurationError
 
@@ -103,7 +103,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     ## Episode End
     Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
     ``gap_tolerance`` (``"loop_closure"``) or a value is non-finite (``"divergence"``).
-    Truncated at 1500 steps (15 s; a maneuver shorter than that holds its last state).
+    Truncated at 2000 steps (20 s, the maneuvers' default length; a shorter maneuver holds its last state).
 
     ## Scenarios
     ``nominal``; ``disturbance`` (``StewartPosture-v0``'s loads on the payload: a passenger's
@@ -260,7 +260,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         state = self.sim.state
         R, omega = state.rotation, state.angular_velocity
         arm = R @ np.array([0.0, 0.0, self.head_height])
-        head_velocity = state.velocity + np.cross(omega, arm)
+        head_velocity = state.velocity + cross3(omega, arm)
         advance = self._steps > 0
         acceleration = (head_velocity - self._head_velocity) / self.dt if advance else np.zeros(3)
         self._head_velocity = head_velocity
@@ -280,7 +280,14 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         command, previous = self.sim.last_normalized.copy(), self._previous_command
         self._previous_command = command
         return self.task.state_at(
-            self.time, force, rate, (offset, rpy, velocity, angular_velocity), stroke_use, command, previous, advance
+            self.time,
+            force,
+            rate,
+            (offset, rpy, velocity, angular_velocity),
+            stroke_use,
+            command,
+            previous,
+            advance,
         )
 
     def _mechanism_limit(self, state: Any) -> str | None:

@@ -172,7 +172,9 @@ class MotionCueingTask(Task[CueingState]):
     def vehicle_at(self, time: float) -> tuple[FloatArray, FloatArray]:
         """The vehicle's specific force and angular velocity at ``time``."""
         motion = self.maneuver.evaluate(time)
-        return np.asarray(motion.specific_force, dtype=float), np.asarray(motion.angular_velocity, dtype=float)
+        return np.asarray(motion.specific_force, dtype=float), np.asarray(
+            motion.angular_velocity, dtype=float
+        )
 
     def state_at(
         self,
@@ -195,7 +197,10 @@ class MotionCueingTask(Task[CueingState]):
         elif time == 0.0:
             self._perceived = np.zeros(12)
         preview = np.array(
-            [np.concatenate(self.vehicle_at(time + k * self.preview_dt)) for k in range(1, self.preview_steps + 1)]
+            [
+                np.concatenate(self.vehicle_at(time + k * self.preview_dt))
+                for k in range(1, self.preview_steps + 1)
+            ]
         ).reshape(self.preview_steps, 6)
         offset, rpy, velocity, angular_velocity = platform
         return CueingState(
@@ -240,7 +245,9 @@ class MotionCueingTask(Task[CueingState]):
             return "divergence"
         return None
 
-    def reward_terms(self, state: CueingState, action: np.ndarray, termination: str | None) -> dict[str, float]:
+    def reward_terms(
+        self, state: CueingState, action: np.ndarray, termination: str | None
+    ) -> dict[str, float]:
         error = state.sensation_error
         pose = np.concatenate((state.offset / WORKSPACE_POSITION, state.rpy / WORKSPACE_RPY))
         change = (state.command - state.previous_command) / 0.1
