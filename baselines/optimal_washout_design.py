@@ -97,9 +97,12 @@ class ChannelWeights:
     effort: tuple[float, ...]
     noise_bandwidth: float = 1.0
 
-    def scaled_platform(self, factor: float) -> ChannelWeights:
-        """These weights with ``R_d`` multiplied by ``factor``."""
-        return replace(self, platform=tuple(factor * w for w in self.platform))
+    def scaled_platform(self, factor: float, entries: tuple[int, ...] | None = None) -> ChannelWeights:
+        """These weights with the ``R_d`` entries ``entries`` (default all) multiplied by ``factor``."""
+        chosen = range(len(self.platform)) if entries is None else entries
+        return replace(
+            self, platform=tuple(factor * w if i in chosen else w for i, w in enumerate(self.platform))
+        )
 
 
 @dataclass(frozen=True)
@@ -108,8 +111,9 @@ class ChannelDesign:
 
     ``K`` (LQR gain on ``X``), ``S`` (Riccati solution), ``E`` (closed-loop eigenvalues of the
     controllable design, ``A - B K``), ``A``, ``B``, ``Q`` (state weight), ``R`` of the design
-    problem, and ``filter``: the washout ``W`` as a :class:`control.StateSpace` from the vehicle
-    inputs of the channel to the outputs ``[u_s, x_d]`` (``output_names`` names them).
+    problem, ``C_e`` (sensation error ``e = C_e X``), and ``filter``: the washout ``W`` as a
+    :class:`control.StateSpace` from the vehicle inputs of the channel to the outputs
+    ``[u_s, x_d]`` (``output_names`` names them).
     """
 
     K: FloatArray
@@ -119,6 +123,7 @@ class ChannelDesign:
     B: FloatArray
     Q: FloatArray
     R: FloatArray
+    C_e: FloatArray
     filter: control.StateSpace
     output_names: tuple[str, ...]
 
@@ -188,9 +193,9 @@ def design_channel(
     -------
     ChannelDesign
         ``K, S, E`` of :func:`control.lqr` on the design state ``[x_n, x_vv, x_vs, x_d]``, the
-        design matrices, and the filter ``W``: inputs the channel's vehicle signals (``[f, ω]``,
-        ``[f_z - g₀]`` or ``[ω_z]``), outputs ``[u_s, x_d]`` (simulator acceleration and/or angular
-        velocity, then the platform states).
+        design matrices, the sensation-error map ``C_e`` (``e = C_e X``), and the filter ``W``:
+        inputs the channel's vehicle signals (``[f, ω]``, ``[f_z - g₀]`` or ``[ω_z]``), outputs
+        ``[u_s, x_d]`` (simulator acceleration and/or angular velocity, then the platform states).
 
     Raises
     ------
@@ -235,7 +240,20 @@ def design_channel(
     )
     output_names = tuple(inputs + names)
     w = control.ss(a_w, b_w, c_w, d_w)
-    return ChannelDesign(k, np.asarray(s), np.asarray(e), a, b, q, r, w, output_names)
+    return ChannelDesign(k, np.asarray(s), np.asarray(e), a, b, q, r, err, w, output_names)
+
+
+def sensation_error_covariance(design: ChannelDesign) -> FloatArray:
+    """Stationary covariance of the sensation error ``e`` of the closed-loop design when the
+    shaping filters are driven by unit-intensity white noise: ``C_e X C_eᵀ`` with
+    ``(A - B K) X + X (A - B K)ᵀ + G Gᵀ = 0``, ``G`` feeding the noise into ``x_n``. Its diagonal is
+    the error variance the optimisation trades against platform motion and effort."""
+    m = design.B.shape[1]
+    a_cl = design.A - design.B @ design.K
+    g = np.zeros((design.A.shape[0], m))
+    g[:m] = np.eye(m)
+    x = scipy.linalg.solve_continuous_lyapunov(a_cl, -g @ g.T)
+    return np.asarray(design.C_e @ x @ design.C_e.T)
 
 
 def _check_weights(weights: ChannelWeights, m: int, n_d: int) -> None:
