@@ -16,6 +16,10 @@ nose-up tilt of 2.96° (0.0517 rad, half the full tilt coordination ``asin(1/g�
 displacements are 40 mm (surge) and 177 mm (braking). The linear design has no tilt-rate limit:
 the tilt rate peaks at 13 °/s on the 1 m/s² surge (it is penalised only as perceived pitch rate),
 above the ≈3 °/s perception-based limit used for classical tilt coordination.
+
+Heave (``Q = 10``, ``R_d = (1, 10, 3)``, ``R = 0.1``) peaks at 88 mm on a 1 m/s², 4 s step
+(limit 100 mm); yaw (``Q = 100``, ``R_d = (1, 10)``, ``R = 30``) is strongly washed: a 10 °/s,
+4 s yaw rate gives at most 2.2° of platform yaw. Both were checked, not tuned.
 """
 
 from __future__ import annotations
