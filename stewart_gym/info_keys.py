@@ -39,6 +39,15 @@ one; vectors are world-axis for Cartesian quantities and per joint (or leg) othe
 | ``payload_angular_velocity`` | rad/s | payload angular rate | vibration |
 | ``payload_offset`` | m | payload position relative to the base frame's rest pose | vibration |
 | ``payload_rpy`` | rad | payload roll, pitch, yaw | vibration |
+| ``vehicle_specific_force`` | m/s² | vehicle's specific force f = a - g, vehicle axes | cueing |
+| ``vehicle_angular_velocity`` | rad/s | the vehicle's angular velocity, vehicle axes | cueing |
+| ``simulator_specific_force`` | m/s² | specific force at the occupant's head, head axes | cueing |
+| ``simulator_angular_velocity`` | rad/s | angular velocity of the occupant's head, head axes | cueing |
+| ``sensation_error`` | m/s², rad/s | perceived vehicle minus perceived simulator (f, then ω) | cueing |
+| ``cueing_signals`` | mixed | t, perceived vehicle (6), perceived simulator (6), stroke use | cueing |
+| ``platform_offset`` | m | platform displacement from its neutral pose | cueing |
+| ``platform_rpy`` | rad | platform roll, pitch, yaw | cueing |
+| ``stroke_use`` | - | each leg's distance from mid-stroke over half the stroke | cueing |
 | ``base_acceleration`` | m/s² | base (shaker) linear acceleration | vibration |
 | ``isolation_accelerations`` | m/s² | payload then base acceleration, the metrics' input | vibration |
 """

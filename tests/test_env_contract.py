@@ -497,7 +497,8 @@ def test_keywords_take_numpy_scalars_and_lists(env_id: str, make_env: MakeEnv) -
             given[name] = [np.float32(v) for v in default]
     assert given
     plain, typed = make_env(env_id), make_env(env_id, **given)
-    assert np.array_equal(plain.reset(seed=SEED)[0], typed.reset(seed=SEED)[0])
+    # float32 lists carry float32 rounding (a stroke of 0.800000012 m moves the stroke use by 1e-8)
+    np.testing.assert_allclose(plain.reset(seed=SEED)[0], typed.reset(seed=SEED)[0], rtol=1e-6, atol=1e-6)
 
 
 @pytest.mark.parametrize("options", [5, "reference", [("reference", "step")], 1.0, True])
@@ -674,7 +675,10 @@ def test_good_controller_is_truncated_at_max_episode_steps(
     env_id: str, make_env: MakeEnv, scenario: str
 ) -> None:
     _stewart_model(make_env(env_id))
-    env = make_env(env_id, scenario=scenario, observation="leg_lengths")
+    try:
+        env = make_env(env_id, scenario=scenario, observation="leg_lengths")
+    except ConfigurationError:
+        pytest.skip("no leg_lengths observation mode (the cueing env's actions are poses)")
     model = _stewart_model(env)
     if model.effort_unit != "N":  # a valve-driven leg: its own test drives it with its baselines
         pytest.skip("the leg PD commands forces; this platform's legs take valve commands")

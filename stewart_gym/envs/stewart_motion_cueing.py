@@ -18,7 +18,7 @@ from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_rpy
 from stewart_gym.scenarios import platform_disturbance
-from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CueingState, MotionCueingTask
+from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CUEING_REWARD_TERMS, CueingState, MotionCueingTask
 from stewart_gym.tasks.cueing_learning import cueing_learning
 from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.learning import LearningDeclaration
@@ -74,10 +74,10 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
 
     | block | size | quantity | unit |
     |---|---|---|---|
-    | ``vehicle_specific_force`` | 3 | the vehicle's specific force less its rest value ``(0, 0, g₀)`` | m/s² |
+    | ``vehicle_specific_force`` | 3 | the vehicle's specific force less ``(0, 0, g₀)`` | m/s² |
     | ``vehicle_angular_velocity`` | 3 | the vehicle's angular velocity | rad/s |
-    | ``preview`` | 6k | the two above at ``preview_dt, ..., k preview_dt`` ahead (only if ``preview_steps = k > 0``) | m/s², rad/s |
-    | ``perceived_vehicle`` | 6 | vestibular output of the vehicle's motion (specific force, angular velocity) | m/s², rad/s |
+    | ``preview`` | 6k | the two above, ``preview_dt`` to ``k preview_dt`` ahead (k > 0) | m/s², rad/s |
+    | ``perceived_vehicle`` | 6 | vestibular output of the vehicle's f and ω | m/s², rad/s |
     | ``perceived_simulator`` | 6 | the same of the simulated platform's motion at the head | m/s², rad/s |
     | ``platform_offset`` | 3 | platform displacement from neutral | m |
     | ``platform_rpy`` | 3 | platform roll, pitch, yaw | rad |
@@ -114,7 +114,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     ## Arguments
     | parameter | type | default | description |
     |---|---|---|---|
-    | ``maneuver`` | str or Maneuver | "braking_step" | the default maneuver (:data:`~stewart_gym.tasks.maneuvers.MANEUVERS`) |
+    | ``maneuver`` | str or Maneuver | "braking_step" | the default maneuver (``MANEUVERS``) |
     | ``maneuver_kwargs`` | dict[str, Any] or None | None | keywords of the named default maneuver |
     | ``preview_steps`` | int | 0 | vehicle samples ahead in the observation |
     | ``preview_dt`` | float | 0.1 | spacing of the preview samples, s |
@@ -150,7 +150,14 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     """
 
     env_name = "StewartMotionCueing-v0"
-    info_keys = (*CUEING_INFO_KEYS, "leg_forces", "loop_closure_gap")
+    info_keys = (
+        "time",
+        "termination",
+        *CUEING_REWARD_TERMS,
+        *CUEING_INFO_KEYS,
+        "leg_forces",
+        "loop_closure_gap",
+    )
     robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
     failure_bounds: ClassVar[dict[str, float]] = {}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "cueing"}
@@ -186,8 +193,9 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         self._check_choices(("cueing",), "step", ("step",), solver_iterations)
         if isinstance(maneuver, str) and maneuver not in MANEUVERS:
             raise ConfigurationError(f"maneuver must be one of {', '.join(MANEUVERS)}, got {maneuver!r}")
-        if not (isinstance(preview_steps, int) and preview_steps >= 0):
+        if not (float(preview_steps).is_integer() and preview_steps >= 0):
             raise ConfigurationError(f"preview_steps must be an integer >= 0, got {preview_steps!r}")
+        preview_steps = int(preview_steps)
         arguments = locals()
         for name in ("gap_tolerance", "pose_noise", "twist_noise", "head_height"):
             non_negative(name, arguments[name])
