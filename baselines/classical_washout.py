@@ -133,8 +133,19 @@ class ClassicalWashoutParameters:
 #: takes the platform 0.21 m sideways, past the 0.20 m box; at 0.4, 0.17 m.
 DEFAULT_PARAMETERS = ClassicalWashoutParameters()
 
-#: the tuned variant (grid search of ``benchmarks/tune_classical_washout.py``): see that script
-TUNED_PARAMETERS = DEFAULT_PARAMETERS
+#: the tuned variant: a grid search per axis (``python -m benchmarks.tune_classical_washout``:
+#: k_f 0.3-0.7, ω_n 2-4 rad/s, ω_b 0.5-1.5 rad/s) on the mean RMS of the raw specific-force error
+#: ``f_vehicle - f_platform`` over the registry's maneuvers, inside 95 % of the workspace. Surge:
+#: k_f 0.6, ω_n 4, ω_b 1.5 (0.445 m/s² against 0.457 at the defaults); sway: k_f 0.3, ω_n 2,
+#: ω_b 0.5 (0.926 against 0.989 m/s²). Both surge values and the sway frequencies lie on the
+#: grid's edge: this raw-force cost rewards tilt and punishes the high pass's false return cues,
+#: so it drives the translational channel towards doing little (no sway cue at all scores 0.960).
+#: A perceived-error cost through the vestibular model may well choose differently.
+TUNED_PARAMETERS = ClassicalWashoutParameters(
+    specific_force_scale=(0.6, 0.3, 0.5),
+    translational_omega=(4.0, 2.0, 3.0),
+    return_omega=(1.5, 0.5, 1.0),
+)
 
 
 def _high_pass_position(omega: float, damping: float, return_omega: float) -> tuple[np.ndarray, ...]:

@@ -408,7 +408,9 @@ def slalom(
     Path ``Y = amplitude · e(X) · cos(π (X - X₁) / spacing)`` (``X₁`` the first cone): the car
     passes each cone ``amplitude`` m (1 m) to its side, alternating (left of the first), so one
     full left-right cycle takes two cone spacings: the lateral acceleration has period
-    ``2 · spacing / v`` (2.59 s at 50 km/h) and changes sign once per ``spacing / v``. The
+    ``2 · spacing / v`` (2.59 s at 50 km/h) and changes sign once per ``spacing / v`` (times the
+    ratio of arc length to road length, 1.0076 at the defaults, as ``v`` is the speed along the
+    path). The
     envelope ``e`` rises from 0 to 1 over the two spacings before the
     first cone and falls over the two after the last (a quintic smoothstep), so the car enters
     and leaves straight. Lateral acceleration between the cones ``amplitude (π v / spacing)²``:
