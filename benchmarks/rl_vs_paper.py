@@ -39,6 +39,10 @@ MAIN_METRIC = {
     "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", "RMS payload acceleration, m/s²"),
     "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", "position RMSE, mm"),
     "stewart_gym/StewartHydraulic-v0": ("rmse_position_mm", "position RMSE, mm"),
+    "stewart_gym/StewartMotionCueing-v0": (
+        "rms_specific_force_error_mps2",
+        "RMS perceived specific-force error, m/s²",
+    ),
 }
 MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")
 #: the tables beside one per env: table key -> (env id, env keywords). A key names an env and the

@@ -34,6 +34,7 @@ RESIDUAL_PRIORS = {
     "stewart_gym/StewartVibration-v0": "iff",
     "stewart_gym/StewartPneumatic-v0": "smc",
     "stewart_gym/StewartHydraulic-v0": "backstepping",
+    "stewart_gym/StewartMotionCueing-v0": "optimal_washout",
 }
 
 
@@ -197,6 +198,7 @@ MAIN_METRIC = {
     "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", 0.7),
     "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", 0.3),
     "stewart_gym/StewartHydraulic-v0": ("rmse_position_mm", 0.3),
+    "stewart_gym/StewartMotionCueing-v0": ("rms_specific_force_error_mps2", 0.8),
 }
 
 

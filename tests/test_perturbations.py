@@ -24,6 +24,7 @@ POLICY = {
     "stewart_gym/StewartVibration-v0": "iff",
     "stewart_gym/StewartPneumatic-v0": "smc",
     "stewart_gym/StewartHydraulic-v0": "backstepping",
+    "stewart_gym/StewartMotionCueing-v0": "classical_washout",
 }
 STEPS = 60
 
@@ -78,7 +79,12 @@ def test_every_env_takes_every_parameter_as_a_documented_keyword(env_id: str) ->
     for parameter in ROBUSTNESS_PARAMETERS:
         keyword = robustness_keyword(cls, parameter)
         assert f"``{keyword}``" in cls.__doc__.split("## Robustness keywords")[1], (env_id, keyword)
-    assert cls.main_metric[0] in {"rmse_position_mm", "rmse_joint_mrad", "rms_payload_acceleration_mps2"}
+    assert cls.main_metric[0] in {
+        "rmse_position_mm",
+        "rmse_joint_mrad",
+        "rms_payload_acceleration_mps2",
+        "rms_specific_force_error_mps2",
+    }
 
 
 def test_main_metric_is_the_rl_vs_paper_table_s() -> None:

@@ -122,3 +122,25 @@ stewart_gym/StewartHydraulic-v0:
         action_scale: 0.05
         leak_time: 2.0
         randomize_task: false
+
+
+# Motion cueing: the pneumatic entry's settings; the action is the platform's pose in the
+# workspace box (pure agents about the neutral pose, residuals on optimal_washout).
+stewart_gym/StewartMotionCueing-v0:
+  policy: 'MlpLstmPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[64]), lstm_hidden_size=64, enable_critic_lstm=True, ortho_init=False, log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'optimal_washout'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: false

@@ -69,29 +69,33 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     NaN/inf or a wrong shape raises ``ValueError``; values beyond ±1 are clipped.
 
     ## Observation Space
-    ``6 (preview_steps + 1) + 42`` float32 values (48 at the default ``preview_steps = 0``),
-    the layout in ``env.unwrapped.observation_layout``:
+    ``42 + 6 k`` float32 values, ``k = preview_steps`` (42 by default), the layout in
+    ``env.unwrapped.observation_layout``; at ``k = 0``:
 
-    | block | size | quantity | unit |
-    |---|---|---|---|
-    | ``vehicle_specific_force`` | 3 | the vehicle's specific force less ``(0, 0, g₀)`` | m/s² |
-    | ``vehicle_angular_velocity`` | 3 | the vehicle's angular velocity | rad/s |
-    | ``preview`` | 6k | the two above, ``preview_dt`` to ``k preview_dt`` ahead (k > 0) | m/s², rad/s |
-    | ``perceived_vehicle`` | 6 | vestibular output of the vehicle's f and ω | m/s², rad/s |
-    | ``perceived_simulator`` | 6 | the same of the simulated platform's motion at the head | m/s², rad/s |
-    | ``platform_offset`` | 3 | platform displacement from neutral | m |
-    | ``platform_rpy`` | 3 | platform roll, pitch, yaw | rad |
-    | ``platform_velocity`` | 3 | platform velocity | m/s |
-    | ``platform_angular_velocity`` | 3 | platform angular velocity | rad/s |
-    | ``stroke_use`` | 6 | each leg's distance from mid-stroke over half the stroke (1: at an end) | - |
-    | ``command`` | 6 | the normalised command applied last | - |
+    | index | quantity | unit |
+    |---|---|---|
+    | 0-2 | the vehicle's specific force less ``(0, 0, g₀)`` | m/s² |
+    | 3-5 | the vehicle's angular velocity | rad/s |
+    | 6-11 | perceived vehicle: vestibular output of its specific force, then angular velocity | m/s², rad/s |
+    | 12-17 | perceived simulator: the same of the platform's motion at the head | m/s², rad/s |
+    | 18-20 | platform displacement from neutral | m |
+    | 21-23 | platform roll, pitch, yaw | rad |
+    | 24-26 | platform velocity | m/s |
+    | 27-29 | platform angular velocity | rad/s |
+    | 30-35 | each leg's distance from mid-stroke over half the stroke (1: at an end) | - |
+    | 36-41 | the normalised command applied last | - |
+
+    With ``k > 0`` a ``preview`` block of ``6 k`` values follows index 5: the vehicle's specific
+    force (less rest) and angular velocity at ``preview_dt, ..., k preview_dt`` ahead.
 
     ## Rewards
     ``r = reward_alive + reward_specific_force + reward_angular_velocity + reward_workspace +
     reward_command_rate`` with ``reward_alive = 1``, ``reward_specific_force = K(|e_f|; 1,
-    0.17 m/s²)`` and ``reward_angular_velocity = K(|e_ω|; 0.2 rad/s, 3 °/s)`` on the sensation
-    error ``e`` (perceived vehicle minus perceived simulator; the narrow kernels are Table 2.1's
-    surge and canal thresholds), ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``,
+    0.17 m/s²)`` and ``reward_angular_velocity = K(|e_ω|; 0.2 rad/s, 3 °/s)`` on the *noticed*
+    sensation error ``e``: perceived vehicle minus perceived simulator, each through the
+    perception thresholds first (the dead zone ``sgn(y) max(|y| - threshold, 0)`` per channel,
+    Table 2.1), so that a tilt perceived below the canal threshold costs nothing, as tilt
+    coordination intends (the narrow kernels are the surge and canal thresholds), ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``,
     ``reward_workspace = -0.05 mean((pose / workspace)²)`` and ``reward_command_rate = -0.05
     min(1, mean((Δu / 0.1)²))``. Every step earns at least 0.9.
 
@@ -152,8 +156,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     env_name = "StewartMotionCueing-v0"
     info_keys = (
         "time",
-        "termination",
         *CUEING_REWARD_TERMS,
+        "termination",
         *CUEING_INFO_KEYS,
         "leg_forces",
         "loop_closure_gap",

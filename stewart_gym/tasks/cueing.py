@@ -22,7 +22,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
-from stewart_gym.models.vestibular import VestibularFilterBank
+from stewart_gym.models.vestibular import VestibularFilterBank, apply_thresholds
 from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
@@ -96,6 +96,16 @@ class CueingState:
     stroke_use: FloatArray
     command: FloatArray
     previous_command: FloatArray
+
+    @property
+    def noticed_error(self) -> FloatArray:
+        """The sensation error of what the occupant notices: each perceived signal through the
+        perception thresholds (:func:`~stewart_gym.models.vestibular.apply_thresholds`, the
+        continuous dead zone) before the difference, so that a tilt whose perceived rotation stays
+        below the canal threshold costs nothing, as tilt coordination intends."""
+        f_v, w_v = apply_thresholds(self.perceived[:3], self.perceived[3:6], shift=True)
+        f_s, w_s = apply_thresholds(self.perceived[6:9], self.perceived[9:], shift=True)
+        return np.concatenate((f_v - f_s, w_v - w_s))
 
     @property
     def sensation_error(self) -> FloatArray:
@@ -248,7 +258,7 @@ class MotionCueingTask(Task[CueingState]):
     def reward_terms(
         self, state: CueingState, action: np.ndarray, termination: str | None
     ) -> dict[str, float]:
-        error = state.sensation_error
+        error = state.noticed_error
         pose = np.concatenate((state.offset / WORKSPACE_POSITION, state.rpy / WORKSPACE_RPY))
         change = (state.command - state.previous_command) / 0.1
         return {
