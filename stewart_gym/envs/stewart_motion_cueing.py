@@ -95,7 +95,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     sensation error ``e``: perceived vehicle minus perceived simulator, each through the
     perception thresholds first (the dead zone ``sgn(y) max(|y| - threshold, 0)`` per channel,
     Table 2.1), so that a tilt perceived below the canal threshold costs nothing, as tilt
-    coordination intends (the narrow kernels are the surge and canal thresholds), ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``,
+    coordination intends (the narrow kernels are the surge and canal thresholds),
+    ``K(e; w, n) = 0.5 exp(-e/w) + 0.5 exp(-e/n)``,
     ``reward_workspace = -0.05 mean((pose / workspace)²)`` and ``reward_command_rate = -0.05
     min(1, mean((Δu / 0.1)²))``. Every step earns at least 0.9.
 
