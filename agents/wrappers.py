@@ -14,7 +14,9 @@ large initial errors it meets in evaluation:
   (posture) or 4 mm / 2° (servo) off its pose at t = 0;
 - PUMA 560: the seed 004 set point from qz, or a random set point within 0.6 rad (arm) / 0.3 rad
   (wrist) of qz started up to 0.2 rad from qz;
-- isolator: the env's seeded random excitation (every episode differs already).
+- isolator: the env's seeded random excitation (every episode differs already);
+- motion cueing: each episode one maneuver of the registry, uniformly (the random drive seeded by
+  the env).
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ import numpy as np
 
 from agents.interface import FEATURE_CLIP, correction_space, feature_space, make_interface
 from stewart_gym.tasks.joint_references import SetPoint
-from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread
+from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread, TaskOptionMix
 from stewart_gym.validation import ConfigurationError, non_negative
 
 #: the largest ``error_cost``: with errors clipped at FEATURE_CLIP, a step still earns 0.9 - 0.9 > 0
@@ -206,6 +208,8 @@ class LearningWrapper(gym.Wrapper):
             return options or None
         if isinstance(starts, PoseStartSpread):
             return self._offset_start(_platform_options(rng, starts.reach, starts.tilt), seed)
+        if isinstance(starts, TaskOptionMix):
+            return {starts.option: starts.choices[int(rng.integers(len(starts.choices)))]}
         return None
 
     def _offset_start(self, options: dict[str, Any], seed: int | None) -> dict[str, Any]:

@@ -7,7 +7,8 @@
   window where the env has one, both perceived signals (1), the platform's displacement and angles
   (0.1 m, 0.1 rad), its twist (0.2), each leg's stroke use (1) and the last command (1).
 
-Hold: the neutral pose (zero). A washout keeps state of its own (its filters); a memoryless
+Training tasks: every maneuver of the registry, one an episode. Hold: the neutral pose (zero). A
+washout keeps state of its own (its filters); a memoryless
 policy gets the vestibular filters' outputs and the error's leaky integral instead.
 """
 
@@ -15,7 +16,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from stewart_gym.tasks.learning import Difference, LearnedFeature, LearningDeclaration, features
+from stewart_gym.tasks.learning import (
+    Difference,
+    LearnedFeature,
+    LearningDeclaration,
+    TaskOptionMix,
+    features,
+)
+from stewart_gym.tasks.maneuvers import MANEUVERS
 
 
 def cueing_learning(layout: Mapping[str, slice], mode: str) -> LearningDeclaration:
@@ -42,6 +50,7 @@ def cueing_learning(layout: Mapping[str, slice], mode: str) -> LearningDeclarati
             ),
         ),
         velocities="measured platform twist",
+        training_starts=TaskOptionMix("maneuver", tuple(MANEUVERS)),
     )
     declaration.check(layout, f"observation={mode!r}")
     return declaration

@@ -239,6 +239,16 @@ class PoseStartSpread:
 
 
 @dataclass(frozen=True)
+class TaskOptionMix:
+    """Training starts drawn from a list of reset options: each episode one of ``choices`` (a
+    reset ``option`` value, e.g. a maneuver's name), uniformly, so that a learner meets every
+    evaluated task and the seeded random ones."""
+
+    option: str
+    choices: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class JointSetPointSpread:
     """Training starts of a joint-tracking arm: half the episodes on the env's own task, half a
     set point drawn within ``spread`` (rad, per joint) of home, started up to ``start`` (rad)
@@ -263,7 +273,7 @@ class LearningDeclaration:
     #: how the learner gets the rates a memoryless policy needs, for the docs and errors
     velocities: str = "measured"
     #: the training tasks that cover the evaluated ones (None: the env's own draws)
-    training_starts: PoseStartSpread | JointSetPointSpread | None = None
+    training_starts: PoseStartSpread | JointSetPointSpread | TaskOptionMix | None = None
 
     def check(self, layout: Mapping[str, slice], owner: str) -> None:
         """``ValueError`` naming ``owner`` if a feature reads a block the layout lacks."""
