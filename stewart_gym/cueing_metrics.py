@@ -8,7 +8,8 @@ angular velocity, reported in °/s):
 - ``rms_error_<ch>``, ``peak_error_<ch>``: of the sensation error, perceived vehicle minus
   perceived simulator;
 - ``correlation_<ch>``: the Pearson correlation of the two perceived signals (NaN where either
-  is constant, e.g. a channel the maneuver does not move);
+  is still: its standard deviation below 1 % of the channel's threshold, e.g. a channel the
+  maneuver does not move);
 - ``lag_<ch>_s``: the delay of the simulator's perceived signal at the maximum of the cross
   correlation, within ±1 s (positive: the simulator lags);
 - ``false_cues_<ch>``: the number of onsets of a false cue, a perceived simulator signal above
@@ -31,6 +32,10 @@ from stewart_gym.models.vestibular import thresholds
 CHANNELS: tuple[str, ...] = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 #: the lag search window, s
 MAX_LAG = 1.0
+#: a perceived signal whose standard deviation is below this fraction of its channel's threshold
+#: counts as still: its correlation and lag are NaN (the still platform's numerical noise is not
+#: a cue)
+STILL_FRACTION = 0.01
 
 
 def _thresholds() -> np.ndarray:
@@ -38,15 +43,15 @@ def _thresholds() -> np.ndarray:
     return np.concatenate(thresholds())
 
 
-def _correlation(a: np.ndarray, b: np.ndarray) -> float:
+def _correlation(a: np.ndarray, b: np.ndarray, still: float) -> float:
     sa, sb = float(np.std(a)), float(np.std(b))
-    if sa < 1e-12 or sb < 1e-12:
+    if sa < still or sb < still:
         return math.nan
     return float(np.mean((a - a.mean()) * (b - b.mean())) / (sa * sb))
 
 
-def _lag(vehicle: np.ndarray, simulator: np.ndarray, dt: float) -> float:
-    if dt <= 0.0 or np.std(vehicle) < 1e-12 or np.std(simulator) < 1e-12:
+def _lag(vehicle: np.ndarray, simulator: np.ndarray, dt: float, still: float) -> float:
+    if dt <= 0.0 or np.std(vehicle) < still or np.std(simulator) < still:
         return math.nan
     a, b = vehicle - vehicle.mean(), simulator - simulator.mean()
     reach = min(len(a) - 1, int(round(MAX_LAG / dt)))
@@ -83,8 +88,9 @@ def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
         e = error[:, k]
         metrics[f"rms_error_{channel}_{unit}"] = scale * float(np.sqrt(np.mean(e**2)))
         metrics[f"peak_error_{channel}_{unit}"] = scale * float(np.max(np.abs(e)))
-        metrics[f"correlation_{channel}"] = _correlation(vehicle[:, k], simulator[:, k])
-        metrics[f"lag_{channel}_s"] = _lag(vehicle[:, k], simulator[:, k], dt)
+        still = STILL_FRACTION * limits[k]
+        metrics[f"correlation_{channel}"] = _correlation(vehicle[:, k], simulator[:, k], still)
+        metrics[f"lag_{channel}_s"] = _lag(vehicle[:, k], simulator[:, k], dt, still)
         metrics[f"false_cues_{channel}"] = float(
             _false_cue_onsets(vehicle[:, k], simulator[:, k], thresholds[k])
         )

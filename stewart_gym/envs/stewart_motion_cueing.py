@@ -171,6 +171,25 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         "rms_specific_force_error_mps2",
         "RMS perceived specific-force error, m/s²",
     )
+    #: the columns of ``stewart-gym compare``: overall sensation errors, the longitudinal mode's
+    #: channels (surge and pitch: seed 001's chapter 5 comparison) with their correlation, lag and
+    #: false cues, the sway channel, and the workspace used (every metric is in the JSON and CSV)
+    table_metrics: ClassVar[tuple[str, ...]] = (
+        "rms_specific_force_error_mps2",
+        "rms_angular_velocity_error_degps",
+        "rms_error_surge_mps2",
+        "peak_error_surge_mps2",
+        "correlation_surge",
+        "lag_surge_s",
+        "false_cues_surge",
+        "rms_error_pitch_degps",
+        "false_cues_pitch",
+        "rms_error_sway_mps2",
+        "correlation_sway",
+        "max_stroke_use",
+        "failure_rate",
+        "return",
+    )
     #: the neutral pose command holds the platform still
     zero_action_is_stable = True
 
