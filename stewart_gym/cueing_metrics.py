@@ -75,7 +75,7 @@ def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
     dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
     vehicle, simulator = rows[:, 1:7], rows[:, 7:13]
     error = vehicle - simulator
-    thresholds = _thresholds()
+    limits = _thresholds()
     metrics: dict[str, float] = {
         "rms_specific_force_error_mps2": float(np.sqrt(np.mean(np.sum(error[:, :3] ** 2, axis=1)))),
         "rms_angular_velocity_error_degps": math.degrees(
@@ -91,7 +91,5 @@ def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
         still = STILL_FRACTION * limits[k]
         metrics[f"correlation_{channel}"] = _correlation(vehicle[:, k], simulator[:, k], still)
         metrics[f"lag_{channel}_s"] = _lag(vehicle[:, k], simulator[:, k], dt, still)
-        metrics[f"false_cues_{channel}"] = float(
-            _false_cue_onsets(vehicle[:, k], simulator[:, k], thresholds[k])
-        )
+        metrics[f"false_cues_{channel}"] = float(_false_cue_onsets(vehicle[:, k], simulator[:, k], limits[k]))
     return metrics
