@@ -200,8 +200,8 @@ class _ChannelMPC:
             eps_abs=1e-5,
             eps_rel=1e-5,
             max_iter=400,
-            polish=False,
-            warm_start=True,
+            polishing=False,
+            warm_starting=True,
         )
         self._indices = (i_x, i_v, i_th)
         # the linear term and the free response of the constrained states are linear in (x0, w):
@@ -231,7 +231,7 @@ class _ChannelMPC:
         q = self._q_x @ x0 + self._q_w @ w
         lower, upper = self._bounds(x0, w)
         self._solver.update(q=q, l=lower, u=upper)
-        result = self._solver.solve()
+        result = self._solver.solve(raise_error=False)
         solution = result.x
         if solution is None or not np.all(np.isfinite(solution)):
             solution = np.zeros(self._N * self._m)

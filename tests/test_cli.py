@@ -131,3 +131,27 @@ def test_compare_of_every_policy_leaks_no_numpy_warning(env_id: str) -> None:
     table = done.stdout.splitlines()[2:]
     policies = {line.split()[0] for line in table}
     assert len(table) == 2 * len(policies) and {"zero"} < policies, done.stdout
+
+
+def test_compare_gives_one_table_per_maneuver(capsys, tmp_path) -> None:
+    rows_file = tmp_path / "rows.json"
+    args = ["compare", "StewartMotionCueing-v0", "--maneuver", "braking_step,slalom", "--policies", "zero"]
+    args += ["--scenarios", "nominal", "--episodes", "1", "--env-kwarg", "max_episode_steps=30"]
+    assert main([*args, "--json", str(rows_file)]) == 0
+    out = capsys.readouterr().out
+    assert "maneuver braking_step" in out and "maneuver slalom" in out
+    assert out.count("rms_specific_force_error_mps2") == 2
+    rows = json.loads(rows_file.read_text())
+    assert [row["maneuver"] for row in rows] == ["braking_step", "slalom"]
+
+
+@pytest.mark.parametrize(
+    ("env", "maneuver", "message"),
+    [
+        ("StewartPosture-v0", "braking_step", "has no maneuvers"),
+        ("StewartMotionCueing-v0", "nosuch", "unknown nosuch"),
+    ],
+)
+def test_compare_refuses_a_maneuver_it_cannot_run(capsys, env: str, maneuver: str, message: str) -> None:
+    assert main(["compare", env, "--maneuver", maneuver]) == 2
+    assert message in capsys.readouterr().err
