@@ -77,6 +77,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ("baselines.washout_policies:OptimalWashoutPolicy",),
         "Sivan et al. 1982: optimal washout, vestibular sensation error against motion by a Riccati design",
     ),
+    "fuzzy_washout": (
+        ("baselines.washout_policies:FuzzyWashoutPolicy",),
+        "seed 001 §5.3: the optimal washout with a fuzzy compensator on sensation error and input rate",
+    ),
     "mpc_washout": (
         ("baselines.washout_policies:MPCWashoutPolicy",),
         "model-predictive cueing: vestibular and platform models, workspace constraints, OSQP each step",

@@ -79,6 +79,17 @@ class OptimalWashoutPolicy(WashoutPolicy):
         return OptimalWashout(self.dt, **self.parameters)
 
 
+class FuzzyWashoutPolicy(WashoutPolicy):
+    """The optimal washout with the fuzzy compensator (:class:`~baselines.fuzzy_washout.FuzzyWashout`)."""
+
+    name = "fuzzy_washout"
+
+    def make_filter(self) -> WashoutFilter:
+        from baselines.fuzzy_washout import FuzzyWashout
+
+        return FuzzyWashout(self.dt, **self.parameters)
+
+
 class MPCWashoutPolicy(WashoutPolicy):
     """Model-predictive cueing (:class:`~baselines.mpc_washout.MPCWashout`)."""
 
