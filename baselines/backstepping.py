@@ -217,25 +217,18 @@ class ObserverBackstepping(HydraulicBackstepping):
     ----------
     env
         ``StewartHydraulic-v0`` with ``observation="leg_lengths"``.
-    slope, damping, force_gain
-        As :class:`HydraulicBackstepping`.
     observer_gain
         The observer's ``K`` (12×6; default :func:`~baselines.observer_design.observer_gain`'s).
+    **gains
+        ``slope``, ``damping``, ``force_gain``: as :class:`HydraulicBackstepping`.
     """
 
     name = "backstepping_observer"
     env_attributes: ClassVar[dict[str, Any]] = {"observation_mode": "leg_lengths"}
     env_kwargs: ClassVar[dict[str, Any]] = {"observation": "leg_lengths"}
 
-    def __init__(
-        self,
-        env: gym.Env,
-        slope: float = 10.0,
-        damping: float = 20.0,
-        force_gain: float = 30.0,
-        observer_gain: np.ndarray | None = None,
-    ) -> None:
-        super().__init__(env, slope, damping, force_gain)
+    def __init__(self, env: gym.Env, observer_gain: np.ndarray | None = None, **gains: float) -> None:
+        super().__init__(env, **gains)
         self.observer = LegLengthObserver(self.model, observer_gain)
 
     def initial_memory(self) -> dict[str, Any]:

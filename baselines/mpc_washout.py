@@ -276,51 +276,26 @@ class MPCWashout:
             return np.asarray(system.A), np.asarray(system.B), np.asarray(system.C)  # type: ignore[attr-defined]
 
         box_x, box_r = 0.9 * WORKSPACE_POSITION, 0.9 * WORKSPACE_RPY
+        # group: (tilt sign, otolith axis, canal axis, displacement limit, angle limit, rate limit)
+        layout = {
+            "surge_pitch": (-1.0, 0, 1, box_x[0], box_r[1], tilt_rate),
+            "sway_roll": (1.0, 1, 0, box_x[1], box_r[0], tilt_rate),
+            "heave": (None, 2, None, box_x[2], None, 0.0),
+            "yaw": (None, None, 2, None, box_r[2], math.radians(20.0)),
+        }
         self.groups = {
-            "surge_pitch": _ChannelMPC(
-                -1.0,
-                abc(otolith_state_space(parameters, 0)),
-                abc(canal_state_space(parameters, 1)),
-                (box_x[0], box_r[1]),
+            name: _ChannelMPC(
+                sign,
+                None if otolith is None else abc(otolith_state_space(parameters, otolith)),
+                None if canal is None else abc(canal_state_space(parameters, canal)),
+                (displacement, angle),
                 w,
                 dt,
                 model_dt,
                 horizon,
-                tilt_rate,
-            ),
-            "sway_roll": _ChannelMPC(
-                1.0,
-                abc(otolith_state_space(parameters, 1)),
-                abc(canal_state_space(parameters, 0)),
-                (box_x[1], box_r[0]),
-                w,
-                dt,
-                model_dt,
-                horizon,
-                tilt_rate,
-            ),
-            "heave": _ChannelMPC(
-                None,
-                abc(otolith_state_space(parameters, 2)),
-                None,
-                (box_x[2], None),
-                w,
-                dt,
-                model_dt,
-                horizon,
-                0.0,
-            ),
-            "yaw": _ChannelMPC(
-                None,
-                None,
-                abc(canal_state_space(parameters, 2)),
-                (None, box_r[2]),
-                w,
-                dt,
-                model_dt,
-                horizon,
-                math.radians(20.0),
-            ),
+                rate,
+            )
+            for name, (sign, otolith, canal, displacement, angle, rate) in layout.items()
         }
         self.gravity = STANDARD_GRAVITY
 

@@ -7,6 +7,7 @@ normalised to the env's workspace box. The algorithms themselves live in their o
 
 from __future__ import annotations
 
+import importlib
 from typing import Any, ClassVar, Protocol
 
 import gymnasium as gym
@@ -31,7 +32,7 @@ class WashoutFilter(Protocol):
 
 class WashoutPolicy(BaselinePolicy):
     """A washout algorithm driving the cueing env (see the module docstring); a subclass builds
-    its algorithm in :meth:`make_filter`."""
+    its algorithm from :attr:`algorithm`."""
 
     observation_blocks: ClassVar[tuple[str, ...]] = ("vehicle_specific_force", "vehicle_angular_velocity")
 
@@ -40,9 +41,12 @@ class WashoutPolicy(BaselinePolicy):
         self.parameters = dict(parameters)
         self._scale = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
 
+    #: the algorithm's class, ``"module:Class"`` (imported when first built)
+    algorithm: ClassVar[str] = ""
+
     def make_filter(self) -> WashoutFilter:
-        """A fresh algorithm at the env's control step."""
-        raise NotImplementedError
+        """A fresh algorithm at the env's control step, with the policy's keywords."""
+        return _algorithm(self.algorithm)(self.dt, **self.parameters)  # type: ignore[no-any-return]
 
     def initial_memory(self) -> dict[str, Any]:
         return {"filter": self.make_filter()}
@@ -56,46 +60,34 @@ class WashoutPolicy(BaselinePolicy):
         return np.clip(pose / self._scale, -1.0, 1.0)
 
 
+def _algorithm(path: str) -> Any:
+    module, name = path.split(":")
+    return getattr(importlib.import_module(module), name)
+
+
 class ClassicalWashoutPolicy(WashoutPolicy):
-    """Reid & Nahon's classical washout (:class:`~baselines.classical_washout.ClassicalWashout`,
-    its defaults)."""
+    """Reid & Nahon's classical washout (:class:`~baselines.classical_washout.ClassicalWashout`)."""
 
     name = "classical_washout"
-
-    def make_filter(self) -> WashoutFilter:
-        from baselines.classical_washout import ClassicalWashout
-
-        return ClassicalWashout(self.dt, **self.parameters)
+    algorithm = "baselines.classical_washout:ClassicalWashout"
 
 
 class OptimalWashoutPolicy(WashoutPolicy):
     """Sivan's optimal washout (:class:`~baselines.optimal_washout.OptimalWashout`)."""
 
     name = "optimal_washout"
-
-    def make_filter(self) -> WashoutFilter:
-        from baselines.optimal_washout import OptimalWashout
-
-        return OptimalWashout(self.dt, **self.parameters)
+    algorithm = "baselines.optimal_washout:OptimalWashout"
 
 
 class FuzzyWashoutPolicy(WashoutPolicy):
     """The optimal washout with the fuzzy compensator (:class:`~baselines.fuzzy_washout.FuzzyWashout`)."""
 
     name = "fuzzy_washout"
-
-    def make_filter(self) -> WashoutFilter:
-        from baselines.fuzzy_washout import FuzzyWashout
-
-        return FuzzyWashout(self.dt, **self.parameters)
+    algorithm = "baselines.fuzzy_washout:FuzzyWashout"
 
 
 class MPCWashoutPolicy(WashoutPolicy):
     """Model-predictive cueing (:class:`~baselines.mpc_washout.MPCWashout`)."""
 
     name = "mpc_washout"
-
-    def make_filter(self) -> WashoutFilter:
-        from baselines.mpc_washout import MPCWashout
-
-        return MPCWashout(self.dt, **self.parameters)
+    algorithm = "baselines.mpc_washout:MPCWashout"

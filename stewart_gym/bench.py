@@ -19,6 +19,11 @@ import numpy as np
 from stewart_gym.validation import ConfigurationError
 
 
+def _check_counts(steps: int, repeats: int, chunk: int) -> None:
+    if steps < 1 or repeats < 1 or chunk < 1:
+        raise ConfigurationError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
+
+
 @dataclass(frozen=True)
 class BenchResult:
     """Median speeds, the median paired env / bare time ratio and its quartiles."""
@@ -52,8 +57,7 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
     -------
     BenchResult
     """
-    if steps < 1 or repeats < 1 or chunk < 1:
-        raise ConfigurationError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
+    _check_counts(steps, repeats, chunk)
     base: Any = env.unwrapped  # a stewart_gym env: model, sim, dt
     hold = base.hold_action() if hasattr(base, "hold_action") else np.zeros(env.action_space.shape or ())
     action = np.asarray(hold, dtype=np.float32)
@@ -136,8 +140,7 @@ def measure_against(
     -------
     PairResult
     """
-    if steps < 1 or repeats < 1 or chunk < 1:
-        raise ConfigurationError(f"steps, repeats and chunk must be >= 1, got {steps}, {repeats}, {chunk}")
+    _check_counts(steps, repeats, chunk)
     chunk = min(chunk, steps)
     pair = (env, reference)
     actions = [_hold(e) for e in pair]
