@@ -71,16 +71,47 @@ def plot_isolation(trajectory: Trajectory, path: str, title: str = "") -> None:
     plt.close(fig)
 
 
+def plot_cueing(trajectory: Trajectory, path: str, title: str = "") -> None:
+    """Perceived vehicle against perceived simulator: specific force (m/s², relative to rest) in
+    surge, sway, heave and angular velocity (°/s) in roll, pitch, yaw, with each channel's RMS
+    sensation error in the legend (info key ``cueing_signals``)."""
+    plt = _pyplot()
+    signals = trajectory.stack("cueing_signals")
+    t = signals[:, 0]
+    vehicle, simulator = signals[:, 1:7], signals[:, 7:13]
+    names = ("surge [m/s²]", "sway [m/s²]", "heave [m/s²]", "roll [°/s]", "pitch [°/s]", "yaw [°/s]")
+    fig, axes = plt.subplots(3, 2, figsize=(10, 7), sharex=True)
+    for k, ax in enumerate(axes.T.flat):
+        scale = 1.0 if k < 3 else 180.0 / np.pi
+        v, s = vehicle[:, k] * scale, simulator[:, k] * scale
+        rms = float(np.sqrt(np.mean((v - s) ** 2)))
+        ax.plot(t, v, "k-", lw=1.2, label="perceived vehicle")
+        ax.plot(t, s, "--", color="tab:orange", lw=1.2, label=f"perceived simulator (RMS error {rms:.3g})")
+        ax.set_ylabel(names[k])
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plot_tracking(trajectory: Trajectory, path: str, title: str = "") -> None:
     """Six panels (x, y, z in mm; roll, pitch, yaw in deg): reference and measured response; a
     fourth row with the legs' chamber pressures (bar) where ``info`` has them (pneumatic and
     hydraulic legs).
-    Joint-space envs (info key ``reference_joint_positions``) get :func:`plot_joint_tracking`."""
+    Joint-space envs (info key ``reference_joint_positions``) get :func:`plot_joint_tracking`, the
+    isolator :func:`plot_isolation`, motion cueing :func:`plot_cueing`."""
     if trajectory.info and "reference_joint_positions" in trajectory.info[0]:
         plot_joint_tracking(trajectory, path, title)
         return
     if trajectory.info and "base_acceleration" in trajectory.info[0]:  # vibration isolation
         plot_isolation(trajectory, path, title)
+        return
+    if trajectory.info and "cueing_signals" in trajectory.info[0]:  # motion cueing
+        plot_cueing(trajectory, path, title)
         return
     plt = _pyplot()
     t = np.asarray(trajectory.time)
