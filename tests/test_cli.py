@@ -133,6 +133,14 @@ def test_compare_of_every_policy_leaks_no_numpy_warning(env_id: str) -> None:
     assert len(table) == 2 * len(policies) and {"zero"} < policies, done.stdout
 
 
+def test_run_plots_the_perceived_signals_of_the_cueing_env(tmp_path, capsys) -> None:
+    pytest.importorskip("matplotlib")
+    plot = tmp_path / "cueing.png"
+    args = ["run", "StewartMotionCueing-v0", "--policy", "classical_washout", "--plot", str(plot)]
+    assert main([*args, "--env-kwarg", "max_episode_steps=100"]) == 0
+    assert plot.stat().st_size > 10_000
+
+
 def test_compare_gives_one_table_per_maneuver(capsys, tmp_path) -> None:
     rows_file = tmp_path / "rows.json"
     args = ["compare", "StewartMotionCueing-v0", "--maneuver", "braking_step,slalom", "--policies", "zero"]
