@@ -64,6 +64,10 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartPosture-v0", "leg_residual_ppo", "PPO", 400_000, "smc_observer", SCENARIOS, eval_every=20_000,
         hyperparams="output_feedback/posture_leg_residual_ppo.yml",
     ),
+    Recipe(
+        "StewartMotionCueing-v0", "residual_ppo", "PPO", 400_000, "optimal_washout", eval_every=20_000,
+        hyperparams="cueing/residual_ppo.yml",
+    ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
