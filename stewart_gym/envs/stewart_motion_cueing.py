@@ -252,7 +252,9 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         self._spaces(layout, CUEING_BOUNDS, ("stroke_use",))
         self.gap_tolerance = float(gap_tolerance)
         self.head_height = float(head_height)
-        self.task = MotionCueingTask(
+        #: the env's task (also ``self.task``, which :class:`PoseTrackingEnv` types as the pose
+        #: task: this env takes that class's platform scenario and clipping, not its task)
+        self.cueing_task = MotionCueingTask(
             shared.control_dt,
             maneuver,
             maneuver_kwargs,
@@ -260,6 +262,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
             preview_dt,
             self.failure_bounds,
         )
+        self.task = self.cueing_task  # type: ignore[assignment]
         noise = (
             ("platform_offset", pose_noise, 3),
             ("platform_rpy", pose_noise, 3),
@@ -311,7 +314,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         self._gap = float(self.sim.loop_closure_gaps().max())
         command, previous = self.sim.last_normalized.copy(), self._previous_command
         self._previous_command = command
-        return self.task.state_at(
+        return self.cueing_task.state_at(
             self.time,
             force,
             rate,
