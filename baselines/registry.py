@@ -73,6 +73,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ("baselines.washout_policies:ClassicalWashoutPolicy",),
         "Reid & Nahon: high-passed translation, rate-limited tilt coordination, high-passed rotation",
     ),
+    "classical_washout_tuned": (
+        ("baselines.washout_policies:TunedClassicalWashoutPolicy",),
+        "the classical washout tuned for this workspace (a grid search per axis on the maneuvers)",
+    ),
     "optimal_washout": (
         ("baselines.washout_policies:OptimalWashoutPolicy",),
         "Sivan et al. 1982: optimal washout, vestibular sensation error against motion by a Riccati design",

@@ -72,6 +72,20 @@ class ClassicalWashoutPolicy(WashoutPolicy):
     algorithm = "baselines.classical_washout:ClassicalWashout"
 
 
+class TunedClassicalWashoutPolicy(WashoutPolicy):
+    """The classical washout with its tuned parameters
+    (:data:`~baselines.classical_washout.TUNED_PARAMETERS`), so that the comparison is also against
+    a classical design tuned for this workspace."""
+
+    name = "classical_washout_tuned"
+    algorithm = "baselines.classical_washout:ClassicalWashout"
+
+    def make_filter(self) -> WashoutFilter:
+        from baselines.classical_washout import TUNED_PARAMETERS
+
+        return _algorithm(self.algorithm)(self.dt, **{"parameters": TUNED_PARAMETERS, **self.parameters})  # type: ignore[no-any-return]
+
+
 class OptimalWashoutPolicy(WashoutPolicy):
     """Sivan's optimal washout (:class:`~baselines.optimal_washout.OptimalWashout`)."""
 
