@@ -67,6 +67,8 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartMotionCueing-v0", "residual_ppo", "PPO", 400_000, "optimal_washout", eval_every=20_000,
         hyperparams="cueing/residual_ppo.yml",
+        not_shipped="1-2 % better than optimal_washout on the longitudinal maneuvers (braking step 0.414 "
+        "against 0.418 m/s²), tied on the lateral ones: short of the 10 % a shipped residual must gain",
     ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
