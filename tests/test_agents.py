@@ -272,6 +272,38 @@ def test_every_shipped_residual_beats_its_baseline_where_it_was_trained(
     )
 
 
+def _mixed_residuals() -> list[tuple[str, str, str, tuple[str, ...]]]:
+    from agents.pretrain import SHIPPED
+
+    return [
+        (f"stewart_gym/{r.env}", r.agent, r.residual, r.scenarios)
+        for r in SHIPPED
+        if r.residual is not None and len(r.scenarios) > 1
+    ]
+
+
+@pytest.mark.parametrize(("env_id", "name", "baseline", "scenarios"), _mixed_residuals())
+def test_every_residual_trained_on_mixed_scenarios_beats_its_baseline_over_them(
+    env_id: str, name: str, baseline: str, scenarios: tuple[str, ...]
+) -> None:
+    """A residual trained on several scenarios at once was trained on their mix: its main metric
+    summed over them (seed-0 episodes) is 10 % below its baseline's, and it never fails."""
+    from agents.loading import pretrained_agents
+
+    metric, _ = MAIN_METRIC[env_id]
+    folder = pretrained_agents(env_id)[name]
+    totals = {"agent": 0.0, "prior": 0.0}
+    for scenario in scenarios:
+        env = gym.make(env_id, scenario=scenario, **agent_env_kwargs(folder))
+        agent = run_episode(env, load_agent(folder, env), seed=0)
+        prior = run_episode(env, baselines.make(baseline, env), seed=0)
+        env.close()
+        assert agent.termination is None, scenario
+        totals["agent"] += agent.metrics[metric]
+        totals["prior"] += prior.metrics[metric]
+    assert totals["agent"] < 0.9 * totals["prior"], totals
+
+
 def test_every_recipe_reads_a_hyperparameter_entry_with_its_prior() -> None:
     from agents.pretrain import RECIPES, command
 
