@@ -35,6 +35,8 @@ class WashoutPolicy(BaselinePolicy):
     its algorithm from :attr:`algorithm`."""
 
     observation_blocks: ClassVar[tuple[str, ...]] = ("vehicle_specific_force", "vehicle_angular_velocity")
+    #: a washout commands poses
+    env_attributes: ClassVar[dict[str, Any]] = {"action_mode": "pose"}
 
     def __init__(self, env: gym.Env, **parameters: Any) -> None:
         super().__init__(env)

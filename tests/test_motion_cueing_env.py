@@ -102,3 +102,31 @@ def test_washouts_beat_the_still_platform_and_stay_in_the_workspace(policy: str)
         results[policy]["rms_specific_force_error_mps2"]
         < 0.8 * results["zero"]["rms_specific_force_error_mps2"]
     )
+
+
+def test_the_rates_action_integrates_jerk_into_the_pose_command() -> None:
+    """``action="rates"``: a held jerk ``j = u · jerk_limit`` gives after ``n`` steps of ``h`` the
+    command ``a = j n h``, ``v = j h² n(n+1)/2``, ``x = j h³ n(n+1)(n+2)/6`` (the explicit sums
+    of ``j t``, ``j t²/2``, ``j t³/6``), the platform follows it, and the washouts, which command
+    poses, refuse the mode."""
+    import baselines
+
+    env = gym.make(ENV_ID, action="rates", max_episode_steps=200)
+    layout = env.unwrapped.observation_layout
+    assert layout["command_rates"] == slice(42, 51)
+    obs, _ = env.reset(seed=0)
+    u = np.array([0.2, 0.0, 0.0, 0.0, 0.0, 0.0], dtype=np.float32)
+    steps = 50
+    for _ in range(steps):
+        obs, _, terminated, _, info = env.step(u)
+        assert not terminated
+    n, h, jerk = steps, 0.01, 0.2 * 10.0
+    rates = obs[layout["command_rates"]]
+    position = jerk * h**3 * n * (n + 1) * (n + 2) / 6.0
+    assert rates[0] == pytest.approx(jerk * n * h, rel=1e-5)
+    assert rates[3] == pytest.approx(jerk * h * h * n * (n + 1) / 2.0, rel=1e-5)
+    assert obs[layout["command"]][0] * WORKSPACE_POSITION[0] == pytest.approx(position, rel=1e-5)
+    assert info["platform_offset"][0] > 0.5 * position
+    with pytest.raises(Exception, match="action_mode"):
+        baselines.make("classical_washout", env)
+    env.close()

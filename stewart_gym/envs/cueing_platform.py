@@ -115,6 +115,56 @@ class PoseCommandTracker:
         return np.asarray(model.wrench_to_leg_forces_with_legs(position, rotation, wrench), dtype=float)
 
 
+class RateCommand:
+    """The ``action="rates"`` command of the cueing env (after Scheidel et al. 2024, whose PPO
+    agent acts on the rates of change of the platform's acceleration and angular velocity, for
+    stable exploration): ``u[:3]`` sets the jerk (``u · jerk_limit``, m/s³) and ``u[3:]`` the
+    angular acceleration (``u · angular_acceleration_limit``, rad/s²), integrated per control step
+    into the commanded acceleration, velocity and displacement, and angular velocity and angles
+    (small angles: the rpy rates are the angular velocity). A coordinate that reaches the
+    workspace box stops there, its rate and acceleration zeroed.
+
+    Parameters
+    ----------
+    dt
+        Control step, s.
+    jerk_limit, angular_acceleration_limit
+        The command's jerk (m/s³) and angular acceleration (rad/s²) of ``|u| = 1``.
+    """
+
+    def __init__(self, dt: float, jerk_limit: float, angular_acceleration_limit: float) -> None:
+        self.dt = positive("control_dt", dt)
+        self.scale = np.array(
+            [positive("jerk_limit", jerk_limit)] * 3
+            + [positive("angular_acceleration_limit", angular_acceleration_limit)] * 3
+        )
+        self._box = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
+        self.reset()
+
+    def reset(self) -> None:
+        """At rest at neutral."""
+        #: the commanded pose (6), its rates (6) and the translational acceleration (3)
+        self.pose, self.rates, self.acceleration = np.zeros(6), np.zeros(6), np.zeros(3)
+
+    def step(self, u: FloatArray) -> FloatArray:
+        """Integrate one control step of the normalised ``u`` (6,); return the pose coordinates."""
+        dt, change = self.dt, np.asarray(u, dtype=float) * self.scale
+        self.acceleration = self.acceleration + change[:3] * dt
+        self.rates[:3] += self.acceleration * dt
+        self.rates[3:] += change[3:] * dt
+        self.pose = self.pose + self.rates * dt
+        held = np.abs(self.pose) >= self._box
+        if np.any(held):
+            self.pose = np.clip(self.pose, -self._box, self._box)
+            self.rates[held] = 0.0
+            self.acceleration[held[:3]] = 0.0
+        return self.pose.copy()
+
+    def state(self) -> FloatArray:
+        """``[acceleration (3), velocity (3), angular velocity (3)]`` of the command."""
+        return np.concatenate((self.acceleration, self.rates[:3], self.rates[3:]))
+
+
 class CueingPlatformSim(UPSPlatformSim):
     """The U-P-S platform whose command is a normalised pose (``u ∈ [-1, 1]⁶`` times the workspace
     box of :mod:`stewart_gym.tasks.cueing_frames`), followed by the prefilter and the tracker at
@@ -126,10 +176,13 @@ class CueingPlatformSim(UPSPlatformSim):
         *args: Any,
         prefilter_bandwidth: float = 30.0,
         tracker_bandwidth: float = 20.0,
+        rates: RateCommand | None = None,
         **kwargs: Any,
     ) -> None:
         super().__init__(nominal, *args, **kwargs)
         self.nominal = nominal
+        #: the rate command of ``action="rates"`` (None: the command is the normalised pose)
+        self.rates = rates
         self.prefilter = CommandPrefilter(prefilter_bandwidth, nominal.control_dt)
         self.tracker = PoseCommandTracker(nominal, tracker_bandwidth)
         self._scale = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
@@ -148,8 +201,12 @@ class CueingPlatformSim(UPSPlatformSim):
         self.prefilter.reset(np.asarray(pose, dtype=float))
         self.last_command = np.asarray(pose, dtype=float).copy()
         self.last_normalized = self.last_command / self._scale
+        if self.rates is not None:
+            self.rates.reset()
 
     def _forces_for(self, command: FloatArray) -> FloatArray:
+        if self.rates is not None:  # the action is the rate of change; the command, the pose
+            command = self.rates.step(command) / self._scale
         self.last_normalized = np.asarray(command, dtype=float).copy()
         pose = self.command_pose(command)
         state = self.state

@@ -10,7 +10,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.checks import non_negative
-from stewart_gym.envs.cueing_platform import CueingPlatformSim, cross3
+from stewart_gym.envs.cueing_platform import CueingPlatformSim, RateCommand, cross3
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.pose_env import PoseTrackingEnv
@@ -23,7 +23,7 @@ from stewart_gym.tasks.cueing_learning import cueing_learning
 from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import ConfigurationError, one_of
 
 #: observation bounds per block (the float32 box; values beyond are clipped)
 CUEING_BOUNDS: dict[str, float] = {
@@ -38,6 +38,7 @@ CUEING_BOUNDS: dict[str, float] = {
     "platform_angular_velocity": 10.0,
     "stroke_use": 2.0,
     "command": 1.0,
+    "command_rates": 10.0,
 }
 
 
@@ -68,6 +69,13 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     pitch, yaw), displacement from the neutral pose in world axes and fixed-axis roll-pitch-yaw.
     NaN/inf or a wrong shape raises ``ValueError``; values beyond ±1 are clipped.
 
+    With ``action="rates"`` (Scheidel et al. 2024's action design, for stable exploration) the
+    action is instead the rate of change of the command: ``u[:3] · jerk_limit`` is the jerk of the
+    commanded translation (m/s³), ``u[3:] · angular_acceleration_limit`` the angular acceleration
+    of the commanded rotation (rad/s²), integrated per control step into the pose command
+    (:class:`~stewart_gym.envs.cueing_platform.RateCommand`; a coordinate that reaches the box
+    stops there). The washout baselines command poses and drive the ``pose`` mode only.
+
     ## Observation Space
     ``42 + 6 k`` float32 values, ``k = preview_steps`` (42 by default), the layout in
     ``env.unwrapped.observation_layout``; at ``k = 0``:
@@ -85,6 +93,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     | 30-35 | each leg's distance from mid-stroke over half the stroke (1: at an end) | - |
     | 36-41 | the normalised command applied last | - |
 
+    With ``action="rates"`` a ``command_rates`` block of 9 values ends the observation: the
+    command's acceleration (m/s²), velocity (m/s) and angular velocity (rad/s).
     With ``k > 0`` a ``preview`` block of ``6 k`` values follows index 5: the vehicle's specific
     force (less rest) and angular velocity at ``preview_dt, ..., k preview_dt`` ahead.
 
@@ -134,6 +144,9 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
     | ``pose_noise`` | float | 0.0001 | ``noise``: platform offset (m) and angle (rad) sigma |
     | ``twist_noise`` | float | 0.002 | ``noise``: platform velocity (m/s) and rate (rad/s) sigma |
+    | ``action`` | str | "pose" | "pose" or "rates" (the action section) |
+    | ``jerk_limit`` | float | 10.0 | ``rates``: command jerk of ``u = 1``, m/s³ |
+    | ``angular_acceleration_limit`` | float | 1.0 | ``rates``: angular acceleration of ``u = 1``, rad/s² |
     | ``observation`` | str | "cueing" | the one observation mode |
     | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
     | ``control_dt`` | float | 0.01 | control step, s |
@@ -211,10 +224,16 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         gap_tolerance: float = 0.002,
         pose_noise: float = 1e-4,
         twist_noise: float = 2e-3,
+        action: str = "pose",
+        jerk_limit: float = 10.0,
+        angular_acceleration_limit: float = 1.0,
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
         self._check_choices(("cueing",), "step", ("step",), solver_iterations)
+        one_of("action", action, ("pose", "rates"))
+        #: what the action is: the normalised pose ("pose") or its rates of change ("rates")
+        self.action_mode = action
         if isinstance(maneuver, str) and maneuver not in MANEUVERS:
             raise ConfigurationError(f"maneuver must be one of {', '.join(MANEUVERS)}, got {maneuver!r}")
         if not (float(preview_steps).is_integer() and preview_steps >= 0):
@@ -248,6 +267,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
                 "command": 6,
             }
         )
+        if action == "rates":
+            sizes["command_rates"] = 9
         layout = stacked_layout(sizes)
         self._spaces(layout, CUEING_BOUNDS, ("stroke_use",))
         self.gap_tolerance = float(gap_tolerance)
@@ -271,11 +292,17 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         )
         loads = platform_disturbance(platform_mass * model.gravity)
         chosen, truth = self._platform_scenario(loads, noise)
+        rates = (
+            RateCommand(shared.control_dt, jerk_limit, angular_acceleration_limit)
+            if action == "rates"
+            else None
+        )
         sim = CueingPlatformSim(
             model,
             IdealForceActuator(force_limit, 0.0),
             prefilter_bandwidth=prefilter_bandwidth,
             tracker_bandwidth=tracker_bandwidth,
+            rates=rates,
             **self._sim_keywords(model, truth, solver_iterations),
         )
         self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
@@ -323,6 +350,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
             command,
             previous,
             advance,
+            None if self.sim.rates is None else self.sim.rates.state(),
         )
 
     def _mechanism_limit(self, state: Any) -> str | None:

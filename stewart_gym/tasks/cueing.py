@@ -96,6 +96,7 @@ class CueingState:
     stroke_use: FloatArray
     command: FloatArray
     previous_command: FloatArray
+    command_rates: FloatArray | None = None
 
     @property
     def noticed_error(self) -> FloatArray:
@@ -196,6 +197,7 @@ class MotionCueingTask(Task[CueingState]):
         command: FloatArray,
         previous_command: FloatArray,
         advance: bool,
+        command_rates: FloatArray | None = None,
     ) -> CueingState:
         """The step's state: the vehicle at ``time``, both through the vestibular filters (advanced
         by one step when ``advance``; at reset they are read at rest), the preview window."""
@@ -228,6 +230,7 @@ class MotionCueingTask(Task[CueingState]):
             stroke_use=np.asarray(stroke_use, dtype=float),
             command=np.asarray(command, dtype=float),
             previous_command=np.asarray(previous_command, dtype=float),
+            command_rates=None if command_rates is None else np.asarray(command_rates, dtype=float),
         )
 
     def write_observation(self, obs: np.ndarray, layout: Mapping[str, slice], state: CueingState) -> None:
@@ -243,6 +246,8 @@ class MotionCueingTask(Task[CueingState]):
             "stroke_use": state.stroke_use,
             "command": state.command,
         }
+        if state.command_rates is not None:
+            blocks["command_rates"] = state.command_rates
         if "preview" in layout:
             preview = state.preview.copy()
             preview[:, :3] -= REST_SPECIFIC_FORCE

@@ -29,6 +29,7 @@ from stewart_gym.tasks.maneuvers import MANEUVERS
 def cueing_learning(layout: Mapping[str, slice], mode: str) -> LearningDeclaration:
     """The declaration of the cueing env (the module docstring) over ``layout`` of ``mode``."""
     preview = features(("preview", 2.0)) if "preview" in layout else ()
+    rates = features(("command_rates", 0.5)) if "command_rates" in layout else ()
     declaration = LearningDeclaration(
         errors=(
             LearnedFeature(
@@ -48,6 +49,7 @@ def cueing_learning(layout: Mapping[str, slice], mode: str) -> LearningDeclarati
                 ("stroke_use", 1.0),
                 ("command", 1.0),
             ),
+            *rates,
         ),
         velocities="measured platform twist",
         training_starts=TaskOptionMix("maneuver", tuple(MANEUVERS)),
