@@ -35,7 +35,6 @@ the control step; the spool's 3 ms lag is left out of the design (a third of the
 
 from __future__ import annotations
 
-import math
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -47,7 +46,7 @@ from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platf
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix, so3_log
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import positive
 
 
 def spool_for_force_rate(
@@ -148,11 +147,8 @@ class HydraulicBackstepping(BaselinePolicy):
         force_gain: float = 30.0,
     ) -> None:
         super().__init__(env)
-        for name, value in (("slope", slope), ("damping", damping), ("force_gain", force_gain)):
-            if not (math.isfinite(value) and value > 0.0):
-                raise ConfigurationError(f"{name} must be positive, got {value}")
-        self.slope, self.damping = float(slope), float(damping)
-        self.force_gain = float(force_gain)
+        self.slope, self.damping = positive("slope", slope), positive("damping", damping)
+        self.force_gain = positive("force_gain", force_gain)
 
     def initial_memory(self) -> dict[str, Any]:
         return {}

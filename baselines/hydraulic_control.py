@@ -30,7 +30,7 @@ from baselines.pneumatic_control import leg_reference
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.hydraulic import HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import ConfigurationError, non_negative, positive
 
 #: the pressure blocks the backstepping's force loop reads
 HYDRAULIC_PRESSURE_BLOCKS: tuple[str, ...] = ("chamber_pressures_a", "chamber_pressures_b")
@@ -87,9 +87,7 @@ def leg_position_gain(spec: HydraulicLegSpec, bandwidth: float, load_pressure: f
         hydraulic and spool modes (Merritt 1967, §7.2), so ``x_v = k_p e`` closes the loop at
         ``s = -k_p K_v``. Merritt's rule keeps ``ω_c`` well below ``2 ζ_h ω_h``.
     """
-    if not (math.isfinite(bandwidth) and bandwidth > 0.0):
-        raise ConfigurationError(f"bandwidth must be positive, got {bandwidth}")
-    return bandwidth / valve_velocity_gain(spec, load_pressure)
+    return positive("bandwidth", bandwidth) / valve_velocity_gain(spec, load_pressure)
 
 
 def _hold_load_pressure(model: HydraulicPlatformModel) -> float:
@@ -134,10 +132,8 @@ class HydraulicJointPID(BaselinePolicy):
         derivative_time: float = 0.0,
     ) -> None:
         super().__init__(env)
-        if not (math.isfinite(integral_time) and integral_time > 0.0):
-            raise ConfigurationError(f"integral_time must be positive, got {integral_time}")
-        if not (math.isfinite(derivative_time) and derivative_time >= 0.0):
-            raise ConfigurationError(f"derivative_time must be >= 0, got {derivative_time}")
+        integral_time = positive("integral_time", integral_time)
+        derivative_time = non_negative("derivative_time", derivative_time)
         self.kp = leg_position_gain(self.model.leg, bandwidth, _hold_load_pressure(self.model))
         self.ki, self.kd = self.kp / integral_time, self.kp * derivative_time
 

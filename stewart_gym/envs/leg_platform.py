@@ -116,3 +116,20 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         low, high = self.model.stroke
         lengths = self.sim.state.drive_positions
         return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None
+
+
+class FluidLegPlatformEnv(LegPlatformEnv):
+    """A U-P-S platform on fluid legs (pneumatic, hydraulic): each episode starts with the chambers
+    holding the static leg forces of the initial pose, and ``info`` carries the leg forces and the
+    actuator's observed state blocks (:attr:`actuator_blocks`, e.g. the chamber pressures)."""
+
+    actuator_blocks: ClassVar[tuple[str, ...]] = ()
+
+    def _start_actuators(self) -> None:
+        state = self.sim.state
+        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
+
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        info["leg_forces"] = state.efforts.copy()
+        for name in self.actuator_blocks:
+            info[name] = state.actuator_state[name].copy()

@@ -12,7 +12,7 @@ from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.hydraulic import PRESSURE_BLOCKS, HydraulicActuator
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.leg_platform import LegPlatformEnv
+from stewart_gym.envs.leg_platform import FluidLegPlatformEnv
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
@@ -27,7 +27,7 @@ from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 
 
-class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
+class StewartHydraulicEnv(FluidLegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are valve-controlled cylinders.
 
     ## Description
@@ -249,13 +249,3 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
         sim = UPSPlatformSim(model, actuator, **self._sim_keywords(model, truth, solver_iterations))
         self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
         self._leg_pose = LegSensorPose(model.geometry)
-
-    # ------------------------------------------------------------------ hooks
-    def _start_actuators(self) -> None:
-        state = self.sim.state
-        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
-
-    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
-        info["leg_forces"] = state.efforts.copy()
-        for name in PRESSURE_BLOCKS:
-            info[name] = state.actuator_state[name].copy()

@@ -13,7 +13,7 @@ from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.pneumatic import PRESSURE_BLOCKS, PneumaticActuator
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.leg_platform import LegPlatformEnv
+from stewart_gym.envs.leg_platform import FluidLegPlatformEnv
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
@@ -39,7 +39,7 @@ PNEUMATIC_POSE_LAYOUT: dict[str, slice] = stacked_layout(
 )
 
 
-class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
+class StewartPneumaticEnv(FluidLegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are pneumatic cylinders.
 
     ## Description
@@ -301,13 +301,3 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         force = (0.0, 0.0, -impulse / control_dt)
         events = tuple(WrenchEvent(float(t), 0.5 * control_dt, force, (0.0, 0.0, 0.0)) for t in times)
         return WrenchSchedule(events)
-
-    # ------------------------------------------------------------------ hooks
-    def _start_actuators(self) -> None:
-        state = self.sim.state
-        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
-
-    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
-        info["leg_forces"] = state.efforts.copy()
-        for name in PRESSURE_BLOCKS:
-            info[name] = state.actuator_state[name].copy()
