@@ -69,7 +69,10 @@ def _literal_dict(entry: dict[str, Any], key: str, source: Path) -> dict[str, An
     """``entry[key]``, a dict or the zoo's string form of one (``"{'a': 1}"``); {} when absent."""
     value = entry.get(key) or {}
     if isinstance(value, str):
-        value = ast.literal_eval(value)
+        try:
+            value = ast.literal_eval(value)
+        except (ValueError, SyntaxError) as error:
+            raise ConfigurationError(f"{source.name}: {key} is not a Python literal: {value!r}") from error
     if not isinstance(value, dict):
         raise ConfigurationError(f"{source.name}: {key} must be a dict, got {value!r}")
     return dict(value)

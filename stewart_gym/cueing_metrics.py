@@ -19,6 +19,13 @@ angular velocity, reported in °/s):
 Overall: ``rms_specific_force_error_mps2`` and ``rms_angular_velocity_error_degps`` (norms over
 the three channels), and ``max_stroke_use`` (the largest leg excursion from mid-stroke over half
 the stroke; 1 is a stroke end).
+
+Failure-aware like every env's metrics (:mod:`stewart_gym.evaluation`): the steps an episode that
+ended at a stroke limit did not live are rows of :func:`failure_padding`, a sensation error at the
+env's bound (specific force, m/s²) and at :data:`FAILURE_ANGULAR_VELOCITY_ERROR` on every step,
+at the stroke end. They weigh in the RMS and peak errors and the stroke use; correlation, lag and
+false cues describe the cue the occupant felt, so they are taken over the lived steps only (the
+padding's time is NaN).
 """
 
 from __future__ import annotations
@@ -36,6 +43,24 @@ MAX_LAG = 1.0
 #: counts as still: its correlation and lag are NaN (the still platform's numerical noise is not
 #: a cue)
 STILL_FRACTION = 0.01
+
+
+#: the angular-velocity sensation error norm of a step a failed episode did not live, rad/s
+#: (17 °/s: above the 12.9 °/s RMS that the still platform leaves on the slalom, the most of any
+#: maneuver; the specific-force bound is the env's)
+FAILURE_ANGULAR_VELOCITY_ERROR = 0.3
+
+
+def failure_padding(values: np.ndarray, bound: float, missing: int) -> np.ndarray:
+    """``missing`` ``cueing_signals`` rows for the steps a failed episode did not live: the
+    simulator still, the vehicle perceived at the error norm ``bound`` (m/s², equal on the three
+    axes) and :data:`FAILURE_ANGULAR_VELOCITY_ERROR`, the stroke use 1, the time NaN."""
+    row = np.zeros(values.shape[1])
+    row[0] = math.nan
+    row[1:4] = bound / math.sqrt(3.0)
+    row[4:7] = FAILURE_ANGULAR_VELOCITY_ERROR / math.sqrt(3.0)
+    row[13] = 1.0
+    return np.repeat(row[None, :], missing, axis=0)
 
 
 def _thresholds() -> np.ndarray:
@@ -70,11 +95,13 @@ def _false_cue_onsets(vehicle: np.ndarray, simulator: np.ndarray, threshold: flo
 
 
 def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
-    """The metrics of the module docstring from the stacked ``cueing_signals`` (steps, 14)."""
-    times = rows[:, 0]
+    """The metrics of the module docstring from the stacked ``cueing_signals`` (steps, 14); rows
+    with a NaN time are :func:`failure_padding`."""
+    lived = np.isfinite(rows[:, 0])
+    times = rows[lived, 0]
     dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
-    vehicle, simulator = rows[:, 1:7], rows[:, 7:13]
-    error = vehicle - simulator
+    error = rows[:, 1:7] - rows[:, 7:13]
+    vehicle, simulator = rows[lived, 1:7], rows[lived, 7:13]
     limits = _thresholds()
     metrics: dict[str, float] = {
         "rms_specific_force_error_mps2": float(np.sqrt(np.mean(np.sum(error[:, :3] ** 2, axis=1)))),

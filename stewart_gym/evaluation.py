@@ -19,7 +19,7 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
-from stewart_gym.cueing_metrics import cueing_metrics
+from stewart_gym.cueing_metrics import cueing_metrics, failure_padding
 from stewart_gym.validation import ConfigurationError
 
 AXES_POSITION = ("x", "y", "z")
@@ -118,8 +118,11 @@ METRIC_EXTRACTORS["cueing_signals"] = cueing_metrics
 def _failure_padding(key: str, values: np.ndarray, bound: float, missing: int) -> np.ndarray:
     """``missing`` rows that stand for the steps a failed episode did not live: each at the error
     norm ``bound`` (equal on every axis). For ``isolation_accelerations`` only the payload half is
-    set to the bound; the base half repeats the episode's RMS base acceleration per axis."""
+    set to the bound; the base half repeats the episode's RMS base acceleration per axis; for
+    ``cueing_signals`` they are :func:`stewart_gym.cueing_metrics.failure_padding`'s."""
     width = values.shape[1]
+    if key == "cueing_signals":
+        return failure_padding(values, bound, missing)
     if key == "isolation_accelerations":
         row = np.empty(width)
         row[:3] = bound / math.sqrt(3.0)

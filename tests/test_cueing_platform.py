@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from stewart_gym.envs.cueing_platform import CommandPrefilter, PoseCommandTracker
+from stewart_gym.envs.cueing_platform import CommandPrefilter, PoseCommandTracker, RateCommand
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.validation import ConfigurationError
@@ -58,3 +58,26 @@ def test_tracker_puts_the_model_wrench_on_the_platform() -> None:
     wrench = J.T @ (forces - model.legs.rod_mass * model.gravity * J[:, 2]) + model.leg_gravity_wrench(p, R)
     np.testing.assert_allclose(wrench[:3], 150.0 * (accelerations[:3] + [0.0, 0.0, model.gravity]), rtol=1e-9)
     np.testing.assert_allclose(wrench[3:], model.inertia_world(R) @ accelerations[3:], rtol=1e-9, atol=1e-9)
+
+
+def test_rate_command_return_leaks_to_neutral_on_the_closed_forms() -> None:
+    """``rates_return_bandwidth`` ``ω``: from a displaced command at rest a zero action returns the
+    translation as ``(s+ω)³``'s free response ``p₀ e^{-ωt}(1 + ωt + (ωt)²/2)`` and the rotation as
+    ``(s+ω)²``'s ``θ₀ e^{-ωt}(1 + ωt)`` (within 1 % of the start: the step integration at
+    ``ωh = 0.01``); a held action settles at ``u J/ω³`` and ``u A/ω²``."""
+    w, dt = 1.0, 0.01
+    command = RateCommand(dt, 10.0, 1.0, return_bandwidth=w)
+    command.pose = np.array([0.1, 0.0, 0.0, 0.0, 0.1, 0.0])
+    for k in range(1, 501):
+        pose = command.step(np.zeros(6))
+        wt = w * k * dt
+        assert pose[0] == pytest.approx(0.1 * math.exp(-wt) * (1 + wt + wt * wt / 2), abs=1e-3)
+        assert pose[4] == pytest.approx(0.1 * math.exp(-wt) * (1 + wt), abs=1e-3)
+    command.reset()
+    u = np.array([0.002, 0.0, 0.0, 0.0, 0.05, 0.0])
+    for _ in range(3000):
+        pose = command.step(u)
+    assert pose[0] == pytest.approx(0.002 * 10.0 / w**3, rel=1e-3)
+    assert pose[4] == pytest.approx(0.05 * 1.0 / w**2, rel=1e-3)
+    with pytest.raises(ConfigurationError, match="rates_return_bandwidth"):
+        RateCommand(dt, 10.0, 1.0, return_bandwidth=-1.0)

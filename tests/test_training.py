@@ -103,6 +103,10 @@ def test_the_hyperparameter_file_sets_n_envs(tmp_path) -> None:
     source.write_text("StewartPosture-v0:\n  policy: 'MlpPolicy'\n  n_envs: 0\n")
     with pytest.raises(ValueError, match="n_envs"):
         load_hyperparameters(POSTURE, "PPO", path=source)
+    # an rl-zoo-style string that is no Python literal names its key instead of a parser traceback
+    source.write_text("StewartPosture-v0:\n  policy: 'MlpPolicy'\n  env_kwargs: \"dict(action='x')\"\n")
+    with pytest.raises(ValueError, match="env_kwargs is not a Python literal"):
+        load_hyperparameters(POSTURE, "PPO", path=source)
 
 
 def _wait_for(path: Path, process: subprocess.Popen, timeout: float = 120.0) -> None:

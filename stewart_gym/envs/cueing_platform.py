@@ -25,7 +25,7 @@ from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, rpy_to_matrix, so3_log
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.cueing_frames import WORKSPACE_POSITION, WORKSPACE_RPY
-from stewart_gym.validation import positive
+from stewart_gym.validation import non_negative, positive
 
 
 def cross3(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -124,20 +124,31 @@ class RateCommand:
     (small angles: the rpy rates are the angular velocity). A coordinate that reaches the
     workspace box stops there, its rate and acceleration zeroed.
 
+    With ``return_bandwidth`` ``ω > 0`` the integrators leak back to neutral, as a washout's return
+    stage does: the jerk is ``u · jerk_limit - 3ω a - 3ω² v - ω³ p`` (a triple pole at ``-ω``) and
+    the angular acceleration ``u · angular_acceleration_limit - 2ω θ̇ - ω² θ`` (a double pole), so
+    that a zero action returns the command to neutral and white exploration noise keeps a bounded
+    spread, where the pure integrators drift as ``t^2.5``.
+
     Parameters
     ----------
     dt
         Control step, s.
     jerk_limit, angular_acceleration_limit
         The command's jerk (m/s³) and angular acceleration (rad/s²) of ``|u| = 1``.
+    return_bandwidth
+        ``ω``, rad/s; 0 (the default): pure integrators.
     """
 
-    def __init__(self, dt: float, jerk_limit: float, angular_acceleration_limit: float) -> None:
+    def __init__(
+        self, dt: float, jerk_limit: float, angular_acceleration_limit: float, return_bandwidth: float = 0.0
+    ) -> None:
         self.dt = positive("control_dt", dt)
         self.scale = np.array(
             [positive("jerk_limit", jerk_limit)] * 3
             + [positive("angular_acceleration_limit", angular_acceleration_limit)] * 3
         )
+        self.return_bandwidth = non_negative("rates_return_bandwidth", return_bandwidth)
         self._box = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
         self.reset()
 
@@ -149,6 +160,10 @@ class RateCommand:
     def step(self, u: FloatArray) -> FloatArray:
         """Integrate one control step of the normalised ``u`` (6,); return the pose coordinates."""
         dt, change = self.dt, np.asarray(u, dtype=float) * self.scale
+        w = self.return_bandwidth
+        if w > 0.0:
+            change[:3] -= 3.0 * w * self.acceleration + 3.0 * w**2 * self.rates[:3] + w**3 * self.pose[:3]
+            change[3:] -= 2.0 * w * self.rates[3:] + w**2 * self.pose[3:]
         self.acceleration = self.acceleration + change[:3] * dt
         self.rates[:3] += self.acceleration * dt
         self.rates[3:] += change[3:] * dt

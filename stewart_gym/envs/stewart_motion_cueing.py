@@ -74,7 +74,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     commanded translation (m/s³), ``u[3:] · angular_acceleration_limit`` the angular acceleration
     of the commanded rotation (rad/s²), integrated per control step into the pose command
     (:class:`~stewart_gym.envs.cueing_platform.RateCommand`; a coordinate that reaches the box
-    stops there). The washout baselines command poses and drive the ``pose`` mode only.
+    stops there; with ``rates_return_bandwidth`` > 0 the integrators leak back to neutral, a
+    washout's return stage). The washout baselines command poses and drive the ``pose`` mode only.
 
     ## Observation Space
     ``42 + 6 k`` float32 values, ``k = preview_steps`` (42 by default), the layout in
@@ -147,6 +148,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     | ``action`` | str | "pose" | "pose" or "rates" (the action section) |
     | ``jerk_limit`` | float | 10.0 | ``rates``: command jerk of ``u = 1``, m/s³ |
     | ``angular_acceleration_limit`` | float | 1.0 | ``rates``: angular acceleration of ``u = 1``, rad/s² |
+    | ``rates_return_bandwidth`` | float | 0.0 | ``rates``: the integrators' leak to neutral, rad/s |
     | ``observation`` | str | "cueing" | the one observation mode |
     | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
     | ``control_dt`` | float | 0.01 | control step, s |
@@ -177,7 +179,10 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         "loop_closure_gap",
     )
     robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
-    failure_bounds: ClassVar[dict[str, float]] = {}
+    #: failure-aware metrics (:mod:`stewart_gym.cueing_metrics`): a step a failed episode did not
+    #: live counts at a 2 m/s² specific-force error, above the 1.64 m/s² RMS that the still platform
+    #: leaves on the slalom, the most of any maneuver
+    failure_bounds: ClassVar[dict[str, float]] = {"cueing_signals": 2.0}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "cueing"}
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"maneuver": "random_drive"}
     main_metric: ClassVar[tuple[str, str]] = (
@@ -227,6 +232,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         action: str = "pose",
         jerk_limit: float = 10.0,
         angular_acceleration_limit: float = 1.0,
+        rates_return_bandwidth: float = 0.0,
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
@@ -293,7 +299,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         loads = platform_disturbance(platform_mass * model.gravity)
         chosen, truth = self._platform_scenario(loads, noise)
         rates = (
-            RateCommand(shared.control_dt, jerk_limit, angular_acceleration_limit)
+            RateCommand(shared.control_dt, jerk_limit, angular_acceleration_limit, rates_return_bandwidth)
             if action == "rates"
             else None
         )

@@ -45,7 +45,8 @@ class Task(ABC, Generic[StateT]):
     #: ``termination`` and its mechanism's keys)
     info_keys: ClassVar[tuple[str, ...]] = ()
     #: info key -> the value at which an episode terminates (failure-aware metrics count the steps
-    #: a failed episode did not live at this bound)
+    #: a failed episode did not live at this bound); for a key that is no error, the error its
+    #: padding stands for (``cueing_signals``: :func:`stewart_gym.cueing_metrics.failure_padding`)
     failure_bounds: Mapping[str, float]
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
