@@ -14,6 +14,8 @@ teacher is not part of it.
 
 from __future__ import annotations
 
+import sys
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -105,6 +107,7 @@ def imitate(
         raise ConfigurationError("imitation starts a pure agent: prior 'hold', joint-space actions")
     teachers = [baselines.make(teacher_name, w.env) for w in wrappers]
     rng = np.random.default_rng(seed)
+    start = time.perf_counter()
     buffer = getattr(model, "replay_buffer", None)
     network = model.actor if hasattr(model, "actor") else model.policy
     optimizer = torch.optim.Adam(network.parameters(), lr=1e-3)
@@ -146,6 +149,12 @@ def imitate(
                 optimizer.zero_grad()
                 loss.backward()
                 optimizer.step()
+        print(
+            f"[imitation] round {round_index + 1}/{rounds}: {len(x)} labelled steps, last batch mse "
+            f"{float(loss):.2e}, {time.perf_counter() - start:.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )
     venv.training = False  # the statistics the actor was fitted under
     with torch.no_grad():
         mse = float(torch.mean((_actor_output(model, x) - y) ** 2))

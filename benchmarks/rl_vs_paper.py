@@ -5,7 +5,8 @@
 For each env and scenario it runs every baseline and every shipped agent (``agents/pretrained``)
 of the env's default keywords, and for each table of :data:`MODE_TABLES` (an observation mode:
 StewartPosture-v0 on its leg sensors only) the baselines and agents of that mode, through the same
-harness as ``stewart-gym compare`` (same seeds, failure-aware metrics), then
+harness as ``stewart-gym compare`` (same seeds, failure-aware metrics); a table of
+:data:`COLUMN_TABLES` has other columns than the scenarios (the cueing env's maneuvers), then
 writes ``<out>/rl_vs_paper.json`` (all metrics), ``<out>/rl_vs_paper.md`` (the main metric as
 mean ± std over episodes, with the failure rate and each agent's training budget) and
 ``<out>/learning_curves.png`` (each agent's evaluation return against training steps), and
@@ -30,6 +31,7 @@ from agents.registry import policy_names
 from stewart_gym.envs import ENV_IDS
 from stewart_gym.evaluation import Evaluation, evaluate, format_value
 from stewart_gym.scenarios import SCENARIOS
+from stewart_gym.tasks.maneuvers import MANEUVERS
 
 #: env -> (main metric, its label); lower is better for all of them
 MAIN_METRIC = {
@@ -55,14 +57,36 @@ MODE_TABLES: dict[str, tuple[str, dict[str, Any]]] = {
 }
 
 
+#: tables whose columns are env keywords in the nominal scenario, not the scenarios: table key ->
+#: (env id, keyword, its values); the cueing env's per maneuver, as the field compares washouts
+COLUMN_TABLES: dict[str, tuple[str, str, tuple[str, ...]]] = {
+    "stewart_gym/StewartMotionCueing-v0[maneuver]": (
+        "stewart_gym/StewartMotionCueing-v0",
+        "maneuver",
+        tuple(MANEUVERS),
+    ),
+}
+
+
 def table_keys() -> list[str]:
-    """Every table: one per env (its default keywords), then the observation-mode tables."""
-    return [*ENV_IDS, *MODE_TABLES]
+    """Every table: one per env (its default keywords), the observation-mode tables, then the
+    tables of other columns."""
+    return [*ENV_IDS, *MODE_TABLES, *COLUMN_TABLES]
 
 
 def table_env(key: str) -> tuple[str, dict[str, Any]]:
     """The env id and keywords of table ``key``."""
+    if key in COLUMN_TABLES:
+        return COLUMN_TABLES[key][0], {}
     return MODE_TABLES.get(key, (key, {}))
+
+
+def table_columns(key: str) -> list[tuple[str, str, dict[str, Any]]]:
+    """Table ``key``'s columns: (label, scenario, env keywords beside the table's)."""
+    if key in COLUMN_TABLES:
+        _, keyword, values = COLUMN_TABLES[key]
+        return [(value, "nominal", {keyword: value}) for value in values]
+    return [(scenario, scenario, {}) for scenario in SCENARIOS]
 
 
 def _first_evaluation(folder: Path) -> int:
@@ -89,27 +113,28 @@ def _budget(env_id: str, name: str) -> str:
     return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
 
 
-def evaluate_env(key: str, episodes: int, seed: int) -> list[Evaluation]:
-    """Every baseline and every fitting shipped agent of table ``key`` in every scenario."""
+def evaluate_env(key: str, episodes: int, seed: int) -> list[dict[str, Any]]:
+    """Every baseline and every fitting shipped agent of table ``key`` in every column: the JSON
+    rows (``Evaluation.row()``, with the ``column`` label where it is no scenario)."""
     env_id, kwargs = table_env(key)
     policies = policy_names(env_id, "all", kwargs)
+    columns = table_columns(key)
     rows = []
     start = time.perf_counter()
-    for k, (policy, scenario) in enumerate((p, s) for p in policies for s in SCENARIOS):
-        rows.append(
-            evaluate(
-                lambda policy=policy, scenario=scenario: make_policy_env(
-                    policy, env_id, kwargs, scenario=scenario
-                ),
-                lambda env, policy=policy: make_policy(policy, env),
-                policy,
-                scenario,
-                episodes=episodes,
-                seed=seed,
-            )
+    for k, (policy, (label, scenario, extra)) in enumerate((p, c) for p in policies for c in columns):
+        evaluation: Evaluation = evaluate(
+            lambda policy=policy, scenario=scenario, extra=extra: make_policy_env(
+                policy, env_id, {**kwargs, **extra}, scenario=scenario
+            ),
+            lambda env, policy=policy: make_policy(policy, env),
+            policy,
+            scenario,
+            episodes=episodes,
+            seed=seed,
         )
+        rows.append(evaluation.row() if label == scenario else {"column": label, **evaluation.row()})
         print(
-            f"[rl-vs-paper] {key} {k + 1}/{len(policies) * len(SCENARIOS)} {policy}/{scenario} "
+            f"[rl-vs-paper] {key} {k + 1}/{len(policies) * len(columns)} {policy}/{label} "
             f"{time.perf_counter() - start:.0f} s",
             file=sys.stderr,
             flush=True,
@@ -132,29 +157,32 @@ def markdown(key: str, rows: list[dict[str, Any]]) -> str:
         )
         if fail > 0:
             text += f" (fails {fail:.0%})"
-        cells[(r["policy"], r["scenario"])] = (mean if fail == 0 else float("inf"), text)
+        cells[(r["policy"], r.get("column", r["scenario"]))] = (mean if fail == 0 else float("inf"), text)
+    columns = [column for column, _, _ in table_columns(key)]
     best = {
         sc: min((v[0], p) for (p, s), v in cells.items() if s == sc and p not in agents and p != "zero")[1]
-        for sc in SCENARIOS
+        for sc in columns
     }
     policies = list(dict.fromkeys(r["policy"] for r in rows))
+    where = " (nominal scenario), per maneuver" if key in COLUMN_TABLES else ""
     lines = [
-        f"**{key.split('/')[-1]}**: {label} (failure-aware), mean ± std over seeded episodes",
+        f"**{key.split('/')[-1]}**: {label} (failure-aware){where}, mean ± std over seeded episodes",
         "",
-        "| policy | kind | " + " | ".join(SCENARIOS) + " |",
-        "|---|---|" + "---|" * len(SCENARIOS),
+        "| policy | kind | " + " | ".join(columns) + " |",
+        "|---|---|" + "---|" * len(columns),
     ]
     for p in policies:
         kind = _budget(env_id, p) if p in agents else "paper baseline" if p != "zero" else "floor"
         row = []
-        for sc in SCENARIOS:
+        for sc in columns:
             value, text = cells[(p, sc)]
             if p in agents and value < cells[(best[sc], sc)][0]:
                 text = f"**{text}**"
             row.append(text)
         lines.append(f"| `{p}` | {kind} | " + " | ".join(row) + " |")
     lines.append("")
-    lines.append("Bold: an agent better than the best paper baseline of that scenario.")
+    column_kind = "maneuver" if where else "scenario"
+    lines.append(f"Bold: an agent better than the best paper baseline of that {column_kind}.")
     return "\n".join(lines)
 
 
@@ -229,7 +257,7 @@ def main(argv: list[str] | None = None) -> int:
     # an env subset replaces those envs' rows and keeps the others' from the last full run
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     for env_id in env_ids:
-        results[env_id] = [r.row() for r in evaluate_env(env_id, args.episodes, args.seed)]
+        results[env_id] = evaluate_env(env_id, args.episodes, args.seed)
     tables = [markdown(key, results[key]) for key in table_keys() if key in results]
     table = (
         f"Regenerate: `python -m benchmarks.rl_vs_paper --episodes {args.episodes} --seed {args.seed}`\n\n"
