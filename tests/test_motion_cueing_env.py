@@ -130,3 +130,22 @@ def test_the_rates_action_integrates_jerk_into_the_pose_command() -> None:
     with pytest.raises(Exception, match="action_mode"):
         baselines.make("classical_washout", env)
     env.close()
+
+
+def test_the_rates_command_stops_short_of_the_stroke_ends() -> None:
+    """A held rate toward a corner of the workspace box, where the legs leave their stroke (the
+    pose action's ``-1`` corner ends an episode within 0.2 s), parks the rate command at the stroke
+    guard: the episode lives its 20 s and no leg passes 0.92 of its half stroke."""
+    for leak in (0.0, 1.0):
+        env = gym.make(ENV_ID, action="rates", rates_return_bandwidth=leak)
+        layout = env.unwrapped.observation_layout
+        env.reset(seed=0)
+        worst = 0.0
+        for _ in range(2000):
+            obs, _, terminated, truncated, _ = env.step(np.full(6, -0.3, dtype=np.float32))
+            assert not terminated
+            worst = max(worst, float(obs[layout["stroke_use"]].max()))
+            if truncated:
+                break
+        env.close()
+        assert 0.85 < worst < 0.92, (leak, worst)

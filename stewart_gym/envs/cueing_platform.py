@@ -175,15 +175,33 @@ class RateCommand:
             self.acceleration[held[:3]] = 0.0
         return self.pose.copy()
 
+    def stop_at(self, pose: FloatArray) -> None:
+        """Hold the command at ``pose``, at rest (the stroke guard of :class:`CueingPlatformSim`)."""
+        self.pose = np.asarray(pose, dtype=float).copy()
+        self.rates[:] = 0.0
+        self.acceleration[:] = 0.0
+
     def state(self) -> FloatArray:
         """``[acceleration (3), velocity (3), angular velocity (3)]`` of the command."""
         return np.concatenate((self.acceleration, self.rates[:3], self.rates[3:]))
 
 
+#: the rate command's stroke guard: a step of the integrated command that would put a leg beyond
+#: this fraction of its half stroke from mid-stroke is not taken (the command stops where it was)
+RATE_STROKE_GUARD = 0.9
+
+
 class CueingPlatformSim(UPSPlatformSim):
     """The U-P-S platform whose command is a normalised pose (``u ∈ [-1, 1]⁶`` times the workspace
     box of :mod:`stewart_gym.tasks.cueing_frames`), followed by the prefilter and the tracker at
-    every control step (the legs are the ideal force legs of ``StewartPosture-v0``)."""
+    every control step (the legs are the ideal force legs of ``StewartPosture-v0``).
+
+    With a :class:`RateCommand` the integrated command has a stroke guard, as a motion system's
+    command limiter: a step that would take a leg past :data:`RATE_STROKE_GUARD` of its half
+    stroke (the inverse kinematics of the commanded pose) is not taken, and the command stops at
+    rest where it was. The workspace box alone does not keep the legs in their stroke (some of its
+    corners are outside it), and integrated rates reach the box's corners.
+    """
 
     def __init__(
         self,
@@ -211,6 +229,14 @@ class CueingPlatformSim(UPSPlatformSim):
         """The pose coordinates of a normalised command."""
         return np.asarray(command, dtype=float) * self._scale
 
+    def stroke_use(self, pose: FloatArray) -> float:
+        """The largest leg excursion from mid-stroke over half the stroke at the pose coordinates
+        ``pose`` (the inverse kinematics of the nominal model; 1 is a stroke end)."""
+        model = self.nominal
+        lengths = model.geometry.leg_lengths(model.home_position + pose[:3], rpy_to_matrix(*pose[3:]))
+        low, high = model.stroke
+        return float(np.max(np.abs(lengths - 0.5 * (low + high))) / (0.5 * (high - low)))
+
     def reset_tracking(self, pose: FloatArray) -> None:
         """Start the prefilter at rest at ``pose`` (after the platform is placed there)."""
         self.prefilter.reset(np.asarray(pose, dtype=float))
@@ -221,7 +247,12 @@ class CueingPlatformSim(UPSPlatformSim):
 
     def _forces_for(self, command: FloatArray) -> FloatArray:
         if self.rates is not None:  # the action is the rate of change; the command, the pose
-            command = self.rates.step(command) / self._scale
+            previous = self.rates.pose.copy()
+            pose = self.rates.step(command)
+            if self.stroke_use(pose) > RATE_STROKE_GUARD:
+                self.rates.stop_at(previous)
+                pose = previous
+            command = pose / self._scale
         self.last_normalized = np.asarray(command, dtype=float).copy()
         pose = self.command_pose(command)
         state = self.state

@@ -74,8 +74,9 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     commanded translation (m/s³), ``u[3:] · angular_acceleration_limit`` the angular acceleration
     of the commanded rotation (rad/s²), integrated per control step into the pose command
     (:class:`~stewart_gym.envs.cueing_platform.RateCommand`; a coordinate that reaches the box
-    stops there; with ``rates_return_bandwidth`` > 0 the integrators leak back to neutral, a
-    washout's return stage). The washout baselines command poses and drive the ``pose`` mode only.
+    stops there; a step that would take a leg past 0.9 of its half stroke is not taken, the
+    command's stroke guard; with ``rates_return_bandwidth`` > 0 the integrators leak back to
+    neutral, a washout's return stage). The washout baselines command poses and drive the ``pose`` mode only.
 
     ## Observation Space
     ``42 + 6 k`` float32 values, ``k = preview_steps`` (42 by default), the layout in
