@@ -70,6 +70,19 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="1-2 % better than optimal_washout on the longitudinal maneuvers (braking step 0.414 "
         "against 0.418 m/s²), tied on the lateral ones: short of the 10 % a shipped residual must gain",
     ),
+    # pure PPO on the rates of the platform command (Scheidel et al. 2024's action design), from scratch
+    Recipe(
+        "StewartMotionCueing-v0", "ppo_rates", "PPO", 700_000, eval_every=25_000,
+        hyperparams="cueing/ppo_rates.yml",
+        not_shipped="run before the env's stroke guard; stopped at 225k steps: evaluation returns "
+        "5156-5235, the still platform's 5244.8 on the braking step (it learned to keep still)",
+    ),
+    Recipe(
+        "StewartMotionCueing-v0", "ppo_rates_wide", "PPO", 700_000, eval_every=25_000,
+        hyperparams="cueing/ppo_rates_wide.yml",
+        not_shipped="run before the env's stroke guard; stopped at 175k steps: evaluation returns "
+        "1444-5119 (three of seven ended at a stroke limit), below the still platform's 5244.8",
+    ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
@@ -86,6 +99,10 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "Puma560Tracking-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque", imitation_steps=40_000,
+    ),
+    Recipe(
+        "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
     ),
     Recipe(
         "StewartPneumatic-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
