@@ -18,7 +18,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from stewart_gym.envs.keywords import keyword_defaults
+from stewart_gym.envs.keywords import env_class, keyword_defaults
 from stewart_gym.validation import ConfigurationError
 
 #: keywords that choose the evaluation conditions, never the agent's inputs or outputs
@@ -78,14 +78,20 @@ def keyword_differences(meta: dict[str, Any], env: gym.Env) -> dict[str, tuple[A
 def keyword_differences_of(
     meta: dict[str, Any], env_id: str, env_kwargs: dict[str, Any]
 ) -> dict[str, tuple[Any, Any]]:
-    """:func:`keyword_differences` of an env ``env_id`` that ``env_kwargs`` would build."""
+    """:func:`keyword_differences` of an env ``env_id`` that ``env_kwargs`` would build. An agent
+    trained on randomized tasks was trained on every value of the env's
+    ``task_keywords_trained_whole`` (the cueing env's maneuvers, one an episode): those are
+    conditions too."""
     defaults = keyword_defaults(env_id)
     trained = {**defaults, **meta.get("eval_env_kwargs", {})}
     now = {**defaults, **env_kwargs}
+    conditions = set(CONDITION_KEYWORDS)
+    if meta.get("training_tasks") == "randomized":
+        conditions |= set(getattr(env_class(env_id), "task_keywords_trained_whole", ()))
     return {
         key: (trained.get(key), now.get(key))
         for key in sorted(set(trained) | set(now))
-        if key not in CONDITION_KEYWORDS and _plain(trained.get(key)) != _plain(now.get(key))
+        if key not in conditions and _plain(trained.get(key)) != _plain(now.get(key))
     }
 
 

@@ -72,6 +72,19 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     # pure PPO on the rates of the platform command (Scheidel et al. 2024's action design), from scratch
     Recipe(
+        "StewartMotionCueing-v0", "sac_rates", "SAC", 300_000, eval_every=25_000,
+        hyperparams="cueing/sac_rates.yml",
+        not_shipped="stopped at 175k steps: evaluation returns 4229-5084 against the still platform's "
+        "5244.8 on the braking step; the policy parks the command at the stroke guard (1.43 m/s² "
+        "against the still platform's 1.02, with false sway cues)",
+    ),
+    Recipe(
+        "StewartMotionCueing-v0", "sac_rates_long", "SAC", 300_000, eval_every=25_000,
+        hyperparams="cueing/sac_rates_long.yml",
+        not_shipped="gamma 0.995; stopped at 100k steps: evaluation returns 4238-4669 against the still "
+        "platform's 5244.8 on the braking step",
+    ),
+    Recipe(
         "StewartMotionCueing-v0", "ppo_rates", "PPO", 700_000, eval_every=25_000,
         hyperparams="cueing/ppo_rates.yml",
         not_shipped="run before the env's stroke guard; stopped at 225k steps: evaluation returns "

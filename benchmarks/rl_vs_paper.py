@@ -164,7 +164,7 @@ def markdown(key: str, rows: list[dict[str, Any]]) -> str:
         for sc in columns
     }
     policies = list(dict.fromkeys(r["policy"] for r in rows))
-    where = " (nominal scenario), per maneuver" if key in COLUMN_TABLES else ""
+    where = ", nominal scenario, per maneuver" if key in COLUMN_TABLES else ""
     lines = [
         f"**{key.split('/')[-1]}**: {label} (failure-aware){where}, mean ± std over seeded episodes",
         "",

@@ -213,3 +213,19 @@ def test_a_sweep_warns_once_per_agent_in_the_cli_form_also_from_workers(tmp_path
     warned = [line for line in done.stderr.splitlines() if "warning" in line.lower()]
     expected = f"agent 'sb3:{folder}' drives an env built with mass_scale=1.5/2.0/3.0 (trained with 1.0)"
     assert warned == [f"stewart-gym: warning: {expected}"], done.stderr
+
+
+def test_a_maneuver_is_a_condition_for_a_cueing_agent_trained_on_all_of_them() -> None:
+    """The cueing env's randomized training drives every maneuver: evaluating such an agent on
+    another maneuver than the env's default warns of nothing; one trained on the default only is
+    warned."""
+    from agents.compatibility import keyword_differences_of
+
+    cueing = "stewart_gym/StewartMotionCueing-v0"
+    randomized = {"eval_env_kwargs": {}, "training_tasks": "randomized"}
+    assert keyword_differences_of(randomized, cueing, {"maneuver": "slalom"}) == {}
+    assert keyword_differences_of(randomized, cueing, {"head_height": 1.0}) == {"head_height": (0.8, 1.0)}
+    default = {"eval_env_kwargs": {}, "training_tasks": "default"}
+    assert keyword_differences_of(default, cueing, {"maneuver": "slalom"}) == {
+        "maneuver": ("braking_step", "slalom")
+    }

@@ -186,6 +186,10 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     failure_bounds: ClassVar[dict[str, float]] = {"cueing_signals": 2.0}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "cueing"}
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"maneuver": "random_drive"}
+    #: keywords whose every value an agent trained on randomized tasks has seen (its training
+    #: drives every maneuver of the registry, :mod:`stewart_gym.tasks.cueing_learning`): an agent
+    #: driving another maneuver than its evaluation's is not off its training conditions
+    task_keywords_trained_whole: ClassVar[tuple[str, ...]] = ("maneuver",)
     main_metric: ClassVar[tuple[str, str]] = (
         "rms_specific_force_error_mps2",
         "RMS perceived specific-force error, m/s²",
