@@ -72,6 +72,12 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     # pure PPO on the rates of the platform command (Scheidel et al. 2024's action design), from scratch
     Recipe(
+        "StewartMotionCueing-v0", "ppo_rates_guard", "PPO", 800_000, eval_every=25_000,
+        hyperparams="cueing/ppo_rates_guard.yml",
+        not_shipped="800k steps, 38 min: evaluation returns 4962-5224 against the still platform's "
+        "5244.8 on the braking step, the best evaluation the untrained start",
+    ),
+    Recipe(
         "StewartMotionCueing-v0", "sac_rates", "SAC", 300_000, eval_every=25_000,
         hyperparams="cueing/sac_rates.yml",
         not_shipped="stopped at 175k steps: evaluation returns 4229-5084 against the still platform's "
@@ -116,6 +122,13 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
+    ),
+    Recipe(
+        "StewartMotionCueing-v0", "bc_ppo_free", "PPO", 300_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/cueing_bc_ppo_free.yml", imitate="fuzzy_washout", imitation_steps=40_000,
+        not_shipped="best evaluation 5471.5 at 60k steps against the clone's 5466.3: 1 % better on the "
+        "braking step it was selected on (0.383 m/s² against bc_ppo's 0.387), 6-22 % worse on the "
+        "other maneuvers (slalom 1.72 against 1.42)",
     ),
     Recipe(
         "StewartPneumatic-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
