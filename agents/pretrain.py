@@ -70,37 +70,26 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="1-2 % better than optimal_washout on the longitudinal maneuvers (braking step 0.414 "
         "against 0.418 m/s²), tied on the lateral ones: short of the 10 % a shipped residual must gain",
     ),
-    # pure PPO on the rates of the platform command (Scheidel et al. 2024's action design), from scratch
-    Recipe(
-        "StewartMotionCueing-v0", "ppo_rates_guard", "PPO", 800_000, eval_every=25_000,
-        hyperparams="cueing/ppo_rates_guard.yml",
-        not_shipped="800k steps, 38 min: evaluation returns 4962-5224 against the still platform's "
-        "5244.8 on the braking step, the best evaluation the untrained start",
-    ),
-    Recipe(
-        "StewartMotionCueing-v0", "sac_rates", "SAC", 300_000, eval_every=25_000,
-        hyperparams="cueing/sac_rates.yml",
-        not_shipped="stopped at 175k steps: evaluation returns 4229-5084 against the still platform's "
-        "5244.8 on the braking step; the policy parks the command at the stroke guard (1.43 m/s² "
-        "against the still platform's 1.02, with false sway cues)",
-    ),
-    Recipe(
-        "StewartMotionCueing-v0", "sac_rates_long", "SAC", 300_000, eval_every=25_000,
-        hyperparams="cueing/sac_rates_long.yml",
-        not_shipped="gamma 0.995; stopped at 100k steps: evaluation returns 4238-4669 against the still "
-        "platform's 5244.8 on the braking step",
-    ),
-    Recipe(
-        "StewartMotionCueing-v0", "ppo_rates", "PPO", 700_000, eval_every=25_000,
-        hyperparams="cueing/ppo_rates.yml",
-        not_shipped="run before the env's stroke guard; stopped at 225k steps: evaluation returns "
-        "5156-5235, the still platform's 5244.8 on the braking step (it learned to keep still)",
-    ),
-    Recipe(
-        "StewartMotionCueing-v0", "ppo_rates_wide", "PPO", 700_000, eval_every=25_000,
-        hyperparams="cueing/ppo_rates_wide.yml",
-        not_shipped="run before the env's stroke guard; stopped at 175k steps: evaluation returns "
-        "1444-5119 (three of seven ended at a stroke limit), below the still platform's 5244.8",
+    # pure RL on the rates of the platform command (Scheidel et al. 2024's action design), from
+    # scratch; none beat the still platform's 5244.8 (the braking step's evaluation return)
+    *(
+        Recipe(
+            "StewartMotionCueing-v0", name, algorithm, steps, eval_every=25_000,
+            hyperparams=f"cueing/{name}.yml", not_shipped=reached,
+        )
+        for name, algorithm, steps, reached in (
+            ("ppo_rates_guard", "PPO", 800_000, "800k steps, 38 min: evaluation returns 4962-5224, the "
+             "best evaluation the untrained start"),
+            ("sac_rates", "SAC", 300_000, "stopped at 175k steps: evaluation returns 4229-5084; the "
+             "policy parks the command at the stroke guard (1.43 m/s² against the still platform's 1.02, "
+             "with false sway cues)"),
+            ("sac_rates_long", "SAC", 300_000, "gamma 0.995; stopped at 100k steps: evaluation returns "
+             "4238-4669"),
+            ("ppo_rates", "PPO", 700_000, "run before the env's stroke guard; stopped at 225k steps: "
+             "evaluation returns 5156-5235 (it learned to keep still)"),
+            ("ppo_rates_wide", "PPO", 700_000, "run before the env's stroke guard; stopped at 175k steps: "
+             "evaluation returns 1444-5119, three of seven ended at a stroke limit"),
+        )
     ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
