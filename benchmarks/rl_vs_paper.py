@@ -164,7 +164,8 @@ def markdown(key: str, rows: list[dict[str, Any]]) -> str:
         for sc in columns
     }
     policies = list(dict.fromkeys(r["policy"] for r in rows))
-    where = ", nominal scenario, per maneuver" if key in COLUMN_TABLES else ""
+    column_kind = COLUMN_TABLES[key][1] if key in COLUMN_TABLES else "scenario"
+    where = f", nominal scenario, per {column_kind}" if key in COLUMN_TABLES else ""
     lines = [
         f"**{key.split('/')[-1]}**: {label} (failure-aware){where}, mean ± std over seeded episodes",
         "",
@@ -181,7 +182,6 @@ def markdown(key: str, rows: list[dict[str, Any]]) -> str:
             row.append(text)
         lines.append(f"| `{p}` | {kind} | " + " | ".join(row) + " |")
     lines.append("")
-    column_kind = "maneuver" if where else "scenario"
     lines.append(f"Bold: an agent better than the best paper baseline of that {column_kind}.")
     return "\n".join(lines)
 

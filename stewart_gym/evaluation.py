@@ -115,21 +115,27 @@ METRIC_EXTRACTORS["isolation_accelerations"] = _isolation_metrics
 METRIC_EXTRACTORS["cueing_signals"] = cueing_metrics
 
 
-def _failure_padding(key: str, values: np.ndarray, bound: float, missing: int) -> np.ndarray:
-    """``missing`` rows that stand for the steps a failed episode did not live: each at the error
-    norm ``bound`` (equal on every axis). For ``isolation_accelerations`` only the payload half is
-    set to the bound; the base half repeats the episode's RMS base acceleration per axis; for
-    ``cueing_signals`` they are :func:`stewart_gym.cueing_metrics.failure_padding`'s."""
+def _uniform_padding(values: np.ndarray, bound: float, missing: int) -> np.ndarray:
+    """``missing`` rows at the error norm ``bound``, equal on every axis."""
     width = values.shape[1]
-    if key == "cueing_signals":
-        return failure_padding(values, bound, missing)
-    if key == "isolation_accelerations":
-        row = np.empty(width)
-        row[:3] = bound / math.sqrt(3.0)
-        row[3:] = np.sqrt(np.mean(values[:, 3:] ** 2, axis=0))
-    else:
-        row = np.full(width, bound / math.sqrt(width))
+    return np.repeat(np.full((1, width), bound / math.sqrt(width)), missing, axis=0)
+
+
+def _isolation_padding(values: np.ndarray, bound: float, missing: int) -> np.ndarray:
+    """``missing`` ``isolation_accelerations`` rows: the payload half at the norm ``bound``, the
+    base half repeating the episode's RMS base acceleration per axis."""
+    row = np.empty(values.shape[1])
+    row[:3] = bound / math.sqrt(3.0)
+    row[3:] = np.sqrt(np.mean(values[:, 3:] ** 2, axis=0))
     return np.repeat(row[None, :], missing, axis=0)
+
+
+#: info key -> the rows that stand for the steps a failed episode did not live, from the episode's
+#: stacked values, the env's bound and the missing step count (default: :func:`_uniform_padding`)
+FAILURE_PADDINGS: dict[str, Callable[[np.ndarray, float, int], np.ndarray]] = {
+    "isolation_accelerations": _isolation_padding,
+    "cueing_signals": failure_padding,
+}
 
 
 def tracking_metrics(
@@ -150,7 +156,8 @@ def tracking_metrics(
         if key in first:
             values = trajectory.stack(key)
             if missing_steps > 0 and key in bounds:
-                values = np.vstack((values, _failure_padding(key, values, bounds[key], missing_steps)))
+                padding = FAILURE_PADDINGS.get(key, _uniform_padding)
+                values = np.vstack((values, padding(values, bounds[key], missing_steps)))
             metrics.update(extract(values))
     return metrics
 

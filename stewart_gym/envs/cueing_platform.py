@@ -234,8 +234,7 @@ class CueingPlatformSim(UPSPlatformSim):
         ``pose`` (the inverse kinematics of the nominal model; 1 is a stroke end)."""
         model = self.nominal
         lengths = model.geometry.leg_lengths(model.home_position + pose[:3], rpy_to_matrix(*pose[3:]))
-        low, high = model.stroke
-        return float(np.max(np.abs(lengths - 0.5 * (low + high))) / (0.5 * (high - low)))
+        return float(np.max(model.stroke_use(lengths)))
 
     def reset_tracking(self, pose: FloatArray) -> None:
         """Start the prefilter at rest at ``pose`` (after the platform is placed there)."""

@@ -346,9 +346,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
             offset, rpy = offset + draws["platform_offset"], rpy + draws["platform_rpy"]
             velocity = velocity + draws["platform_velocity"]
             angular_velocity = angular_velocity + draws["platform_angular_velocity"]
-        low, high = self.model.stroke
-        middle, half = 0.5 * (low + high), 0.5 * (high - low)
-        stroke_use = np.abs(state.drive_positions - middle) / half
+        stroke_use = self.model.stroke_use(state.drive_positions)
         self._gap = float(self.sim.loop_closure_gaps().max())
         command, previous = self.sim.last_normalized.copy(), self._previous_command
         self._previous_command = command

@@ -80,6 +80,12 @@ class StewartPlatformModel(PlatformTiming):
                 f"home pose leg lengths {np.round(home_lengths, 4)} are outside the stroke {self.stroke}"
             )
 
+    def stroke_use(self, lengths: FloatArray) -> FloatArray:
+        """Each leg's distance from mid-stroke over half the stroke (1: at an end)."""
+        low, high = self.stroke
+        middle, half = 0.5 * (low + high), 0.5 * (high - low)
+        return np.abs(np.asarray(lengths, dtype=float) - middle) / half
+
     @property
     def effort_limits(self) -> FloatArray:
         """Leg force of ``u = ±1`` per action channel, N."""
