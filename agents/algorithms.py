@@ -1,5 +1,5 @@
 """The learning algorithms ``stewart-gym train --algo`` offers and the loader reads: stable-baselines3's
-SAC, TD3 and PPO, and sb3-contrib's TQC, CrossQ and RecurrentPPO (the ``contrib`` extra).
+SAC, TD3 and PPO, and sb3-contrib's TQC, CrossQ and RecurrentPPO (both packages in the ``rl`` extra).
 
 Each is named once here with its package, its default policy (RecurrentPPO's ``MlpLstmPolicy``
 keeps an LSTM state between steps) and whether it learns off-policy (a replay buffer, which a
@@ -56,15 +56,23 @@ def algorithm_info(name: str) -> Algorithm:
     return ALGORITHMS[name]
 
 
+#: the extra of this package's ``pyproject.toml`` that installs each learning package
+EXTRAS = {"stable_baselines3": "rl", "sb3_contrib": "rl"}
+
+
+def extra_of(package: str) -> str:
+    """The ``stewart-gym`` extra that installs ``package`` (``"rl"`` for sb3-contrib)."""
+    return EXTRAS[package]
+
+
 def _package(package: str, option: str, name: str) -> Any:
     import importlib
 
     try:
         return importlib.import_module(package)
     except ImportError as error:
-        extra = "contrib" if package == "sb3_contrib" else "rl"
         raise ConfigurationError(
-            f"{option} {name} needs the {package} package: pip install 'stewart-gym[{extra}]'"
+            f"{option} {name} needs the {package} package: pip install 'stewart-gym[{extra_of(package)}]'"
         ) from error
 
 

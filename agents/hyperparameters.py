@@ -20,6 +20,21 @@ from typing import Any
 from stewart_gym.validation import ConfigurationError
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
+#: the folder that holds the ``agents`` package: recorded paths are relative to it
+PACKAGE_ROOT = HYPERPARAMS_DIR.parent.parent
+
+
+def recorded_path(source: str | Path) -> str:
+    """How an agent's metadata names its hyperparameter file: relative to the folder holding the
+    ``agents`` package (``agents/hyperparams/ppo.yml``) when inside it, else by its file name, so
+    that no shipped file carries a path of the machine it was trained on."""
+    path = Path(source).resolve()
+    try:
+        return path.relative_to(PACKAGE_ROOT).as_posix()
+    except ValueError:
+        return path.name
+
+
 WRAPPER = "agents.wrappers.LearningWrapper"
 _ZOO_ONLY = ("n_timesteps", "policy", "normalize", "env_wrapper", "n_envs", "env_kwargs")
 

@@ -25,6 +25,7 @@ from typing import Any
 import gymnasium as gym
 
 import baselines
+from agents.algorithms import ALGORITHMS, extra_of
 from agents.compatibility import AgentKeywordWarning, warn_sweep_differences
 from agents.loading import METADATA_FILE, agent_env_kwargs, load_agent, pretrained_agents, read_metadata
 from stewart_gym.cells import EvaluationCell
@@ -35,11 +36,14 @@ from stewart_gym.validation import ConfigurationError
 
 __all__ = [
     "SAVED_PREFIX",
+    "AgentsLeftOutWarning",
     "agents_available",
     "check_policies",
     "fitting_agents",
     "evaluation_cell",
     "list_policies",
+    "loadable_agents",
+    "missing_package",
     "make_policy",
     "make_policy_env",
     "policy_env_kwargs",
@@ -76,7 +80,11 @@ def _describe_agent(env_id: str, name: str) -> str:
         kind = f"pure network about the holding effort, cloned from {meta['imitation']['teacher']}"
     steps = meta.get("training_timesteps", meta.get("timesteps_done"))
     minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
-    return f"pretrained {meta['algorithm']} agent, {kind}, {steps} steps ({minutes:.0f} min, 1 core)"
+    text = f"pretrained {meta['algorithm']} agent, {kind}, {steps} steps ({minutes:.0f} min, 1 core)"
+    missing = missing_package(env_id, name)
+    if missing is not None:
+        text += f"; not loadable here: needs {missing} (pip install 'stewart-gym[{extra_of(missing)}]')"
+    return text
 
 
 def list_policies(env_id: str) -> dict[str, str]:
@@ -102,10 +110,49 @@ def _unknown(name: str, env_id: str) -> ConfigurationError:
     )
 
 
+class AgentsLeftOutWarning(UserWarning):
+    """Shipped agents a default policy list left out because a package they need is missing."""
+
+
+def _installed(package: str) -> bool:
+    try:
+        return importlib.util.find_spec(package) is not None
+    except ImportError:  # an import hook that refuses the package
+        return False
+
+
 def agents_available() -> bool:
     """True when shipped agents can be loaded here (the ``rl`` extra, stable-baselines3, is
     installed)."""
-    return importlib.util.find_spec("stable_baselines3") is not None
+    return _installed("stable_baselines3")
+
+
+def missing_package(env_id: str, name: str) -> str | None:
+    """The first package that shipped agent ``name`` of ``env_id`` needs and that is not
+    installed here (``stable_baselines3``, or its algorithm's: ``sb3_contrib`` for CrossQ),
+    None when it can be loaded."""
+    meta = read_metadata(pretrained_agents(_env_id(env_id))[name])
+    algorithm = ALGORITHMS.get(meta.get("algorithm", ""))
+    needed = ["stable_baselines3"] + ([algorithm.package] if algorithm is not None else [])
+    return next((package for package in needed if not _installed(package)), None)
+
+
+def loadable_agents(env_id: str, names: Sequence[str]) -> list[str]:
+    """The shipped agents among ``names`` that can be loaded here; one
+    :class:`AgentsLeftOutWarning` names the others and the extra that brings them."""
+    missing = {name: missing_package(env_id, name) for name in names}
+    left_out = {name: package for name, package in missing.items() if package is not None}
+    if left_out:
+        packages = sorted(set(left_out.values()))
+        extras = sorted({extra_of(package) for package in packages})
+        warnings.warn(
+            AgentsLeftOutWarning(
+                f"left out the shipped agent(s) {', '.join(left_out)} of {_env_id(env_id)}: they need "
+                f"{', '.join(packages)} (pip install 'stewart-gym[{','.join(extras)}]')"
+            ),
+            stacklevel=3,
+        )
+    return [name for name in names if missing[name] is None]
 
 
 def fitting_agents(env_id: str, env_kwargs: dict[str, Any] | None = None) -> list[str]:
@@ -133,10 +180,11 @@ def policy_names(
 ) -> list[str]:
     """The policies a comma-separated list names (``--policies``), each checked to be a baseline
     of ``env_id``, one of its shipped agents or ``sb3:PATH``; ``"all"``: every baseline and the
-    shipped agents that fit ``env_kwargs`` (:func:`fitting_agents`); None: the env's baselines,
-    and with ``agents_by_default`` also those agents when they can be loaded here
-    (:func:`agents_available`), so that ``stewart-gym compare ENV`` sets the papers' controllers
-    against the trained agents.
+    shipped agents that fit ``env_kwargs`` (:func:`fitting_agents`) and can be loaded here
+    (:func:`loadable_agents`: one warning names those left out); None: the env's baselines, and
+    with ``agents_by_default`` also those agents, so that ``stewart-gym compare ENV`` sets the
+    papers' controllers against the trained agents with whatever extras are installed. An agent
+    named explicitly is not filtered: loading it raises the error naming its extra.
 
     Raises
     ------
@@ -146,11 +194,10 @@ def policy_names(
     env_id = _env_id(env_id)
     available = baselines.baselines_for(env_id)
     agents = shipped_agents(env_id)
-    if text == "all":
-        return [*available, *fitting_agents(env_id, env_kwargs)]
+    if text == "all" or (not text and agents_by_default):
+        return [*available, *loadable_agents(env_id, fitting_agents(env_id, env_kwargs))]
     if not text:
-        default = fitting_agents(env_id, env_kwargs) if agents_by_default and agents_available() else []
-        return [*available, *default]
+        return list(available)
     names = text.split(",")
     for name in names:
         if not name.startswith(SAVED_PREFIX) and name not in available and name not in agents:

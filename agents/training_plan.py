@@ -18,7 +18,7 @@ from typing import Any
 import gymnasium as gym
 
 from agents.algorithms import algorithm_info, check_algorithm
-from agents.hyperparameters import load_hyperparameters
+from agents.hyperparameters import load_hyperparameters, recorded_path
 from agents.training_config import (
     InterfaceSettings,
     TrainingConfig,
@@ -128,7 +128,7 @@ def resolve(config: TrainingConfig) -> TrainingPlan:
         policy=file.policy or info.policy,
         parameters={**file.parameters, **config.overrides},
         n_envs=n_envs,
-        source=str(file.source),
+        source=recorded_path(file.source),
     )
 
 

@@ -47,7 +47,8 @@ def test_short_learn_saves_an_agent_that_loads_and_runs(tmp_path, algorithm: str
     result = _train(tmp_path, algorithm)
     assert result.timesteps >= 200
     meta = json.loads((tmp_path / "metadata.json").read_text())
-    assert meta["algorithm"] == algorithm and meta["hyperparameter_file"].endswith(f"{algorithm.lower()}.yml")
+    assert meta["algorithm"] == algorithm
+    assert meta["hyperparameter_file"] == f"agents/hyperparams/{algorithm.lower()}.yml"  # no machine path
     env = gym.make(POSTURE)
     for folder in (tmp_path, tmp_path / "final"):
         episode = run_episode(env, load_agent(folder, env), seed=0)
@@ -110,7 +111,7 @@ def test_a_missing_sb3_contrib_names_the_option(monkeypatch, capsys) -> None:
     monkeypatch.setitem(sys.modules, "sb3_contrib", None)  # import sb3_contrib raises ImportError
     assert main(["train", "StewartPosture-v0", "--algo", "tqc"]) == 2
     message = capsys.readouterr().err
-    assert "--algo TQC" in message and "stewart-gym[contrib]" in message
+    assert "--algo TQC" in message and "stewart-gym[rl]" in message
 
 
 @pytest.mark.parametrize("algorithm", CONTRIB)

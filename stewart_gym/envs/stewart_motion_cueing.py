@@ -9,7 +9,7 @@ import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
-from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.checks import non_negative, positive
 from stewart_gym.envs.cueing_platform import CueingPlatformSim, RateCommand, cross3
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
@@ -251,8 +251,10 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
             raise ConfigurationError(f"preview_steps must be an integer >= 0, got {preview_steps!r}")
         preview_steps = int(preview_steps)
         arguments = locals()
-        for name in ("gap_tolerance", "pose_noise", "twist_noise", "head_height"):
+        for name in ("gap_tolerance", "pose_noise", "twist_noise", "head_height", "rates_return_bandwidth"):
             non_negative(name, arguments[name])
+        for name in ("preview_dt", "jerk_limit", "angular_acceleration_limit"):
+            positive(name, arguments[name])
         model = StewartPlatformModel(
             geometry=StewartGeometry.motion_simulator(),
             platform_mass=platform_mass,

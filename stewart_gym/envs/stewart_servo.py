@@ -9,7 +9,7 @@ import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
-from stewart_gym.envs.checks import positive, vector_option
+from stewart_gym.envs.checks import non_negative, positive, vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.envs.servo_limits import LinkageLimits
@@ -33,6 +33,16 @@ from stewart_gym.tasks.servo_workspace import (
     SERVO_REFERENCE_NAMES,
 )
 from stewart_gym.validation import ConfigurationError, one_of
+
+#: the noise keywords' stems (``position_noise``, ...), in the order of ``SERVO_NOISE_BLOCKS``
+SERVO_NOISE_KEYWORDS = (
+    "position",
+    "orientation",
+    "velocity",
+    "angular_velocity",
+    "servo_angle",
+    "servo_rate",
+)
 
 
 class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPickle):
@@ -175,6 +185,9 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
         self._check_choices(("pose", "servo_angles"), reference, SERVO_REFERENCE_NAMES, solver_iterations)
         one_of("action_mode", action_mode, ACTION_MODES)
         positive("gap_tolerance", gap_tolerance)
+        arguments = locals()
+        for name in ("servo_armature", *(f"{block}_noise" for block in SERVO_NOISE_KEYWORDS)):
+            non_negative(name, arguments[name])
         servo = ServoSpec(stall_torque=stall_torque, no_load_speed=no_load_speed, armature=servo_armature)
         model = ServoPlatformModel(
             geometry=RSSGeometry.seed000_hobby(),
