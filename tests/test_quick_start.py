@@ -7,7 +7,6 @@ import importlib.metadata
 import re
 import subprocess
 import sys
-import tomllib
 from pathlib import Path
 
 import pytest
@@ -68,8 +67,10 @@ def _distribution(requirement: str) -> str:
 def test_the_quick_start_extras_load_every_shipped_agent() -> None:
     """Every package a shipped agent needs (stable-baselines3 and its algorithm's) is a
     requirement of the extras the quick start's first command installs."""
-    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
-    optional = pyproject["project"]["optional-dependencies"]
+    tomllib = pytest.importorskip("tomllib")  # Python 3.11
+    optional = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"][
+        "optional-dependencies"
+    ]
     installed = {_distribution(r) for extra in _extras(_commands()[0]) for r in optional[extra]}
     module_dists = importlib.metadata.packages_distributions()
     checked = 0
