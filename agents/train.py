@@ -310,6 +310,8 @@ def _learn(
             f"[train] stopped at {model.num_timesteps}/{config.timesteps} steps; checkpoint saved in {folder}"
         )
     else:
+        if config.checkpoint_every:  # the step callback's last one may precede the last update (PPO)
+            writer.save_checkpoint(out, trainer_state())
         _finish(model, writer, history, eval_envs, out, config.eval_episodes)
     for env in eval_envs:
         env.close()

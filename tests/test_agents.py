@@ -12,9 +12,12 @@ import pytest
 import baselines
 from stewart_gym.cli import main
 from stewart_gym.envs import ENV_IDS
+from stewart_gym.envs.keywords import mode_combinations
 from stewart_gym.evaluation import run_episode
 
 pytest.importorskip("stable_baselines3")
+
+from agent_checks import assert_reproduces_its_evaluation  # noqa: E402
 
 from agents.hyperparameters import load_hyperparameters  # noqa: E402
 from agents.loading import agent_env_kwargs, load_agent  # noqa: E402
@@ -60,23 +63,28 @@ def _actions(policy, env_id: str, steps: int = 20, seed: int = 3) -> np.ndarray:
     return np.array(actions)
 
 
-@pytest.mark.parametrize("algorithm", ["SAC", "PPO"])
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_short_learn_saves_an_agent_that_loads_and_runs(tmp_path, env_id: str, algorithm: str) -> None:
-    result = _train(tmp_path, env_id, algorithm)
+#: (env, modes, algorithm): PPO in every observation and action mode an env declares, SAC in its
+#: default modes
+SHORT_LEARNS = [
+    (env_id, modes, algorithm)
+    for env_id in ENV_IDS
+    for k, modes in enumerate(mode_combinations(env_id))
+    for algorithm in (("PPO", "SAC") if k == 0 else ("PPO",))
+]
+
+
+@pytest.mark.parametrize(("env_id", "modes", "algorithm"), SHORT_LEARNS)
+def test_short_learn_saves_an_agent_that_loads_and_runs(tmp_path, env_id: str, modes, algorithm: str) -> None:
+    result = _train(tmp_path, env_id, algorithm, env_kwargs=modes)
     assert result.timesteps >= 128
     meta = json.loads((tmp_path / "metadata.json").read_text())
     for key in ("env_id", "algorithm", "hyperparameters", "seed", "timesteps_done", "wall_time_s",
                 "package_version", "evaluation", "interface", "eval_env_kwargs"):  # fmt: skip
         assert key in meta, key
     assert meta["env_id"] == env_id and meta["algorithm"] == algorithm
+    assert {k: meta["eval_env_kwargs"].get(k, v) for k, v in modes.items()} == modes
     assert (tmp_path / "vecnormalize.pkl").is_file()
-    env = gym.make(env_id)
-    agent = load_agent(tmp_path, env)
-    episode = run_episode(env, agent, seed=0)
-    env.close()
-    assert episode.metrics["episode_length"] >= 1
-    assert np.all(np.abs(np.array(episode.trajectory.actions)) <= 1.0)
+    assert_reproduces_its_evaluation(tmp_path, env_id)
 
 
 @pytest.mark.parametrize("algorithm", ["SAC", "PPO"])
@@ -128,13 +136,33 @@ def test_residual_with_zero_correction_reproduces_its_baseline(tmp_path, env_id:
     assert with_agent.metrics == with_baseline.metrics
 
 
-def test_domain_randomised_training_steps_one_env_per_scenario(tmp_path) -> None:
+def test_domain_randomised_training_steps_one_env_per_scenario(tmp_path, monkeypatch) -> None:
+    import agents.training_plan as training_plan
     from stewart_gym.scenarios import SCENARIOS
 
-    result = _train(tmp_path, "stewart_gym/StewartVibration-v0", "SAC", scenarios=SCENARIOS)
+    built, stepped = [], []
+    make_training_env = training_plan.make_training_env
+
+    def spy(env_id, env_kwargs, scenario, *args, **kwargs):
+        env = make_training_env(env_id, env_kwargs, scenario, *args, **kwargs)
+        built.append(scenario)
+        inner_step = env.step
+
+        def step(action):
+            stepped.append(env.unwrapped.scenario.name)
+            return inner_step(action)
+
+        env.step = step
+        return env
+
+    monkeypatch.setattr(training_plan, "make_training_env", spy)
+    # PPO collects n_steps (64) from every env before it stops: 4 x 64 steps with four envs
+    result = _train(tmp_path, "stewart_gym/StewartVibration-v0", "PPO", scenarios=SCENARIOS)
     meta = json.loads((tmp_path / "metadata.json").read_text())
     assert meta["training_scenarios"] == list(SCENARIOS)
-    assert result.timesteps >= 128  # four envs stepped together
+    assert built == list(SCENARIOS)
+    assert result.timesteps == 4 * SHORT["PPO"]["n_steps"]
+    assert {name: stepped.count(name) for name in SCENARIOS} == dict.fromkeys(SCENARIOS, 64)
 
 
 def test_loader_refuses_an_agent_of_another_env(tmp_path) -> None:

@@ -18,6 +18,8 @@ from stewart_gym.evaluation import run_episode
 
 pytest.importorskip("stable_baselines3")
 
+from agent_checks import assert_reproduces_its_evaluation  # noqa: E402
+
 from agents.hyperparameters import load_hyperparameters  # noqa: E402
 from agents.loading import load_agent  # noqa: E402
 from agents.train import train_agent  # noqa: E402
@@ -49,12 +51,12 @@ def test_short_learn_saves_an_agent_that_loads_and_runs(tmp_path, algorithm: str
     meta = json.loads((tmp_path / "metadata.json").read_text())
     assert meta["algorithm"] == algorithm
     assert meta["hyperparameter_file"] == f"agents/hyperparams/{algorithm.lower()}.yml"  # no machine path
+    # the saved agent (the best evaluation) earns what the trainer recorded, through the harness
+    assert_reproduces_its_evaluation(tmp_path, POSTURE)
     env = gym.make(POSTURE)
-    for folder in (tmp_path, tmp_path / "final"):
-        episode = run_episode(env, load_agent(folder, env), seed=0)
-        assert episode.metrics["episode_length"] >= 1
-        assert np.all(np.abs(np.array(episode.trajectory.actions)) <= 1.0)
+    final = run_episode(env, load_agent(tmp_path / "final", env), seed=0)
     env.close()
+    assert final.metrics["episode_length"] >= 1
 
 
 @pytest.mark.parametrize("algorithm", CONTRIB)

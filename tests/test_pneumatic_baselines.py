@@ -34,7 +34,11 @@ def test_third_order_gains_place_the_poles() -> None:
     assert (k1, k2, k3) == pytest.approx((36.0, 432.0, 1728.0))
     np.testing.assert_allclose(np.sort(placed.real), [-12.0] * 3, atol=1e-3)
     k1, k2, k3, placed = third_order_gains((-5.0, -10.0, -20.0))
-    np.testing.assert_allclose(np.poly(placed).real, [1.0, k1, k2, k3], rtol=1e-9)
+    # (s + 5)(s + 10)(s + 20) = s³ + 35 s² + 350 s + 1000, by hand
+    assert (k1, k2, k3) == pytest.approx((35.0, 350.0, 1000.0), rel=1e-9)
+    np.testing.assert_allclose(np.sort(placed.real), [-20.0, -10.0, -5.0], rtol=1e-9)
+    # the gains place those poles on the error equation itself, not only on python-control's A - BK
+    np.testing.assert_allclose(np.sort(np.roots([1.0, k1, k2, k3]).real), [-20.0, -10.0, -5.0], rtol=1e-9)
     with pytest.raises(ConfigurationError, match="poles"):
         third_order_gains((-1.0, 2.0, -3.0))
 
@@ -104,15 +108,21 @@ def test_phase_two_both_recover_from_the_impulse_at_either_time(impulse_time: fl
         assert hit["final"] == pytest.approx(calm["final"], rel=0.05)
 
 
-def test_phase_three_heavier_moving_mass_degrades_fl_more_than_smc_and_neither_fails() -> None:
-    """Phase III (+10 % payload and pistons): fl's error grows more than fourfold into an offset
-    that stays (its model's leg acceleration is off by the mass error), smc stays the more
-    accurate by a fifth at least; neither goes unstable, contrary to seed 002's fl."""
+def test_phase_three_heavier_moving_mass_costs_both_an_offset_smc_stays_ahead_and_neither_fails() -> None:
+    """Phase III (+10 % payload and pistons): neither goes unstable, contrary to seed 002's fl.
+    Both errors grow more than fourfold into an offset that stays (fl's model's leg acceleration
+    is off by the mass error; smc's boundary layer lets the same error through). Relative to its
+    own nominal error smc degrades more (5.7x against 4.5x here), but from half fl's error, so it
+    stays the more accurate by a fifth at least: the paper's claim holds in absolute error only."""
     fl, smc = _phase("fl", "uncertainty"), _phase("smc", "uncertainty")
+    fl_nominal, smc_nominal = _phase("fl", "nominal"), _phase("smc", "nominal")
     assert not fl["failed"] and not smc["failed"]
-    assert fl["rmse"] > 4.0 * _phase("fl", "nominal")["rmse"]
-    assert smc["rmse"] < 0.8 * fl["rmse"]
-    assert fl["final"] > 3.0 * _phase("fl", "nominal")["final"]  # an offset that stays, not a transient
+    fl_growth, smc_growth = fl["rmse"] / fl_nominal["rmse"], smc["rmse"] / smc_nominal["rmse"]
+    assert fl_growth > 4.0 and smc_growth > 4.0
+    assert smc_growth > fl_growth  # smc degrades more relative to itself
+    assert smc["rmse"] < 0.8 * fl["rmse"]  # and stays ahead in absolute error
+    assert fl["final"] > 3.0 * fl_nominal["final"]  # an offset that stays, not a transient
+    assert smc["final"] > 3.0 * smc_nominal["final"]
 
 
 def test_conventional_leg_pid_tracks_but_far_behind_the_model_based_controllers() -> None:

@@ -4,6 +4,7 @@ one value, and the command line refuses what it cannot do."""
 
 from __future__ import annotations
 
+import csv
 import json
 import os
 import signal
@@ -150,13 +151,13 @@ def test_an_interrupted_training_resumes_with_its_history_whole(tmp_path) -> Non
     assert after[-1, 0] >= 1300  # evaluated every 200 steps up to the end
     # its step count, SAC collecting train_freq (4) steps at a time
     assert 1500 <= read_metadata(out / "final")["timesteps_done"] < 1504
-    # the replay buffer was carried over: the last checkpoint's holds the steps of both sessions
-    # but the one the interrupt stopped in and the one the checkpoint was taken in (SB3 stores a
-    # transition after the callbacks of its step)
+    # the replay buffer was carried over: the checkpoint written at the end of the run holds the
+    # steps of both sessions but the one the interrupt stopped in (SB3 stores a transition after
+    # the callbacks of its step)
     model = SAC.load(out / "checkpoint" / "model.zip", device="cpu")
     model.load_replay_buffer(out / "checkpoint" / "replay_buffer.pkl")
     steps = read_metadata(out / "checkpoint")["timesteps_done"]
-    assert model.replay_buffer.size() == steps - 2 > steps - stopped
+    assert model.replay_buffer.size() == steps - 1 > steps - stopped
 
 
 def test_resume_refuses_what_it_cannot_continue(tmp_path, capsys) -> None:
@@ -196,6 +197,23 @@ def test_the_agent_loads_from_every_folder_the_trainer_writes(tmp_path) -> None:
         progress_s=1e9, **PPO_SHORT,
     )  # fmt: skip
     env = gym.make(POSTURE)
+    obs, _ = env.reset(seed=0)
+    observations = [obs]
+    for _ in range(19):
+        obs, *_ = env.step(env.action_space.sample())
+        observations.append(obs)
+    actions = {}
     for folder in (tmp_path, tmp_path / "final", tmp_path / "checkpoint"):
-        load_agent(folder, env)
+        policy = load_agent(folder, env)
+        actions[folder.name] = np.array([policy.predict(o)[0] for o in observations])
+        assert actions[folder.name].shape == (20, *env.action_space.shape)
     env.close()
+    # the checkpoint is the last step's agent, which final/ is too
+    np.testing.assert_array_equal(actions["final"], actions["checkpoint"])
+    assert read_metadata(tmp_path / "final")["timesteps_done"] == 128
+    assert read_metadata(tmp_path / "checkpoint")["timesteps_done"] == 128
+    # the folder itself holds the best evaluation of evaluations.csv
+    with open(tmp_path / "evaluations.csv", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    best = max(rows, key=lambda row: float(row["mean_return"]))  # the first of equals
+    assert len(rows) >= 3 and read_metadata(tmp_path)["best_at_steps"] == int(best["timesteps"])

@@ -90,6 +90,10 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
     metadata: dict[str, Any] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
     #: this env's defaults of the keywords of :meth:`SimEnv.__init__` (``observation`` at least)
     common_defaults: ClassVar[dict[str, Any]] = {}
+    #: the keywords that choose an observation or action mode, each with every value it takes
+    #: (the default first); the constructor checks against these, and tests and tools enumerate
+    #: an env's modes from them
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {}
 
     model: ModelT
     sim: SimT

@@ -102,3 +102,13 @@ def make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
     kwargs = {**env_kwargs, **extra}
     check_env_keywords(env_id, kwargs)
     return gym.make(env_id, **kwargs)
+
+
+def mode_combinations(env_id: str) -> list[dict[str, str]]:
+    """Every combination of ``env_id``'s mode keywords (``mode_keywords``: observation and
+    action modes), the default one first: ``[{"observation": "pose"}, {"observation":
+    "leg_lengths"}]``."""
+    import itertools
+
+    modes: dict[str, tuple[str, ...]] = getattr(env_class(env_id), "mode_keywords", {})
+    return [dict(zip(modes, values, strict=True)) for values in itertools.product(*modes.values())]

@@ -150,6 +150,7 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
     )
 
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "state"}
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": tuple(JOINT_LAYOUTS)}
 
     @typed_keywords
     def __init__(
@@ -163,7 +164,7 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        one_of("observation", shared.observation, tuple(JOINT_LAYOUTS))
+        one_of("observation", shared.observation, self.mode_keywords["observation"])
         check_reference(reference)
         velocity_noise = scenario_keywords(
             shared.mass_error, payload_mass, position_noise, velocity_noise, shared.control_dt

@@ -185,6 +185,10 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     #: leaves on the slalom, the most of any maneuver
     failure_bounds: ClassVar[dict[str, float]] = {"cueing_signals": 2.0}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "cueing"}
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {
+        "observation": ("cueing",),
+        "action": ("pose", "rates"),
+    }
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"maneuver": "random_drive"}
     #: keywords whose every value an agent trained on randomized tasks has seen (its training
     #: drives every maneuver of the registry, :mod:`stewart_gym.tasks.cueing_learning`): an agent
@@ -241,8 +245,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(("cueing",), "step", ("step",), solver_iterations)
-        one_of("action", action, ("pose", "rates"))
+        self._check_choices(self.mode_keywords["observation"], "step", ("step",), solver_iterations)
+        one_of("action", action, self.mode_keywords["action"])
         #: what the action is: the normalised pose ("pose") or its rates of change ("rates")
         self.action_mode = action
         if isinstance(maneuver, str) and maneuver not in MANEUVERS:

@@ -183,6 +183,7 @@ class StewartPneumaticEnv(FluidLegPlatformEnv, EzPickle):
     robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": ("pose", "leg_lengths")}
     #: valves at null trap the air, which holds the platform (the contract suite runs it a whole
     #: episode)
     zero_action_is_stable = True
@@ -218,7 +219,7 @@ class StewartPneumaticEnv(FluidLegPlatformEnv, EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(("pose", "leg_lengths"), reference, REFERENCE_NAMES, solver_iterations)
+        self._check_choices(self.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations)
         arguments = locals()
         for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "pressure_noise", "impulse"):
             non_negative(name, arguments[name])

@@ -144,6 +144,7 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
     }
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": ("pose", "leg_lengths")}
     #: the actuator state blocks (``LegActuator.state_blocks``) the observation carries, at its
     #: end: none for the ideal force legs; an env with stateful legs names its blocks here
     actuator_blocks: ClassVar[tuple[str, ...]] = ()
@@ -165,7 +166,7 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(("pose", "leg_lengths"), reference, REFERENCE_NAMES, solver_iterations)
+        self._check_choices(self.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations)
         arguments = locals()
         for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "actuator_time_constant"):
             non_negative(name, arguments[name])

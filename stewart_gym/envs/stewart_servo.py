@@ -160,6 +160,10 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
     info_keys = (*POSE_INFO_KEYS, "quaternion", "servo_angles", "joint_torques")
     failure_bounds = {"position_error": 0.05, "orientation_error": math.radians(30)}
     common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose", "mass_error": 0.2}
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {
+        "observation": ("pose", "servo_angles"),
+        "action_mode": ACTION_MODES,
+    }
 
     @typed_keywords
     def __init__(
@@ -182,8 +186,10 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(("pose", "servo_angles"), reference, SERVO_REFERENCE_NAMES, solver_iterations)
-        one_of("action_mode", action_mode, ACTION_MODES)
+        self._check_choices(
+            self.mode_keywords["observation"], reference, SERVO_REFERENCE_NAMES, solver_iterations
+        )
+        one_of("action_mode", action_mode, self.mode_keywords["action_mode"])
         positive("gap_tolerance", gap_tolerance)
         arguments = locals()
         for name in ("servo_armature", *(f"{block}_noise" for block in SERVO_NOISE_KEYWORDS)):

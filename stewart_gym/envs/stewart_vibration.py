@@ -17,6 +17,7 @@ from stewart_gym.scenarios.isolator import isolator_scenario, sensor_noise
 from stewart_gym.sim.isolator_sim import IsolatorSim
 from stewart_gym.tasks.isolation import (
     SENSOR_BOUNDS,
+    SENSOR_LAYOUTS,
     START_LIMITS,
     IsolationState,
     IsolationTask,
@@ -150,6 +151,7 @@ class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
         "physics_dt": 0.00025,
         "mass_error": 0.2,
     }
+    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": tuple(SENSOR_LAYOUTS)}
     env_name = "StewartVibration-v0"
     #: the keys of every ``info`` this env returns (:mod:`stewart_gym.info_keys`)
     info_keys: ClassVar[tuple[str, ...]] = (
