@@ -18,8 +18,9 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import stewart_gym  # noqa: F401 - registers the envs
+import stewart_gym
 from agents.interface import Interface, learning_declaration
+from stewart_gym.envs import env_class
 from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.tasks.learning import FiniteDifference, HighPass, QuaternionError, ReferenceLegError
 from stewart_gym.validation import ConfigurationError
@@ -30,8 +31,23 @@ pytest.importorskip("stable_baselines3")
 
 
 def _shipped() -> list[tuple[str, str]]:
+    """Every shipped agent, from what ``agents/pretrained`` holds (not from the golden file)."""
+    from agents.loading import pretrained_agents
+
+    return [
+        (env_id.split("/")[-1], agent)
+        for env_id in stewart_gym.ENV_IDS
+        for agent in pretrained_agents(env_id)
+    ]
+
+
+def test_the_golden_file_covers_every_shipped_agent() -> None:
     with np.load(GOLDEN) as data:
-        return sorted({tuple(key.split("/")[:2]) for key in data.files})  # type: ignore[misc]
+        recorded = {tuple(key.split("/")[:2]) for key in data.files}
+    assert len(_shipped()) >= 16
+    assert set(_shipped()) <= recorded, (
+        "record the new agents: python tests/golden/record_interface_features.py --missing"
+    )
 
 
 @pytest.mark.parametrize(("env_name", "agent"), _shipped())
@@ -57,19 +73,11 @@ def test_shipped_agents_features_and_actions_are_bit_identical(env_name: str, ag
     env.close()
 
 
+#: every observation mode every env declares
 MODES = [
-    ("StewartPosture-v0", "pose"),
-    ("StewartPosture-v0", "leg_lengths"),
-    ("StewartPneumatic-v0", "pose"),
-    ("StewartPneumatic-v0", "leg_lengths"),
-    ("StewartHydraulic-v0", "pose"),
-    ("StewartHydraulic-v0", "leg_lengths"),
-    ("StewartServo-v0", "pose"),
-    ("StewartServo-v0", "servo_angles"),
-    ("Puma560Tracking-v0", "state"),
-    ("Puma560Tracking-v0", "positions"),
-    ("StewartVibration-v0", "forces"),
-    ("StewartVibration-v0", "forces_deformations"),
+    (env_id.split("/")[-1], mode)
+    for env_id in stewart_gym.ENV_IDS
+    for mode in env_class(env_id).mode_keywords["observation"]
 ]
 
 
