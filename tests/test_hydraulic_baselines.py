@@ -4,6 +4,8 @@ conventional leg PID, regulation and sinusoid, every scenario), with numbers."""
 
 from __future__ import annotations
 
+import functools
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -20,6 +22,7 @@ ENV_ID = "stewart_gym/StewartHydraulic-v0"
 STEPS = 400  # 4 s: the disturbance scenario's step load (from 2 s) falls inside
 
 
+@functools.cache  # deterministic: the PID's sinusoid serves two tests
 def _rmse_mm(policy: str, reference: str, scenario: str, observation: str = "pose") -> float:
     env = gym.make(
         ENV_ID, reference=reference, scenario=scenario, observation=observation, max_episode_steps=STEPS
@@ -71,40 +74,54 @@ def test_joint_pid_gain_closes_the_leg_loop_at_its_bandwidth() -> None:
     env.close()
 
 
+# The figures below are seed 0's, measured when the tests were written; the environment is
+# deterministic, so each bound sits a few per cent beyond the worst scenario's figure: room for
+# floating-point drift between machines, not for a law that lost that much of its accuracy.
+
+
 @pytest.mark.parametrize("scenario", SCENARIOS)
-def test_backstepping_tracks_the_sinusoid_sixteen_times_closer_than_the_leg_pid(scenario: str) -> None:
-    """Sinusoid, 4 s: backstepping 0.24-0.25 mm RMSE in every scenario, the leg PID 3.90 mm (its
-    leg loops lag the moving reference; backstepping feeds the reference twist's flow and the
-    platform's dynamics forward)."""
+def test_backstepping_tracks_the_sinusoid_fifteen_times_closer_than_the_leg_pid(scenario: str) -> None:
+    """Sinusoid, 4 s: backstepping 0.239-0.251 mm RMSE in every scenario (asserted within
+    0.23-0.26 mm), the leg PID 3.898-3.900 mm (its leg loops lag the moving reference;
+    backstepping feeds the reference twist's flow and the platform's dynamics forward): 15.5-16.3
+    times closer, asserted as the ratio over 15 (3.5 % under the worst, ``noise``)."""
     pid = _rmse_mm("joint_pid", "sine", scenario)
     stepping = _rmse_mm("backstepping", "sine", scenario)
     assert pid == pytest.approx(3.90, abs=0.05)
-    assert stepping < 0.27
-    assert stepping < pid / 14.0
+    assert 0.23 < stepping < 0.26
+    assert pid / stepping > 15.0
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS)
 def test_regulation_both_hold_the_step_and_the_pid_integrator_wins_but_under_noise(scenario: str) -> None:
-    """Regulation (the step reference), 4 s. Both hold the platform within 0.045 mm RMS in every
-    scenario. The leg PID's integrator leaves no offset (0.0014-0.0020 mm), where backstepping,
-    without integral action, keeps 4-35 µm; under sensor noise backstepping's filtered force
-    loop is the quieter (0.040 against 0.079 mm)."""
+    """Regulation (the step reference), 4 s. Backstepping holds the platform within 0.045 mm RMS in
+    every scenario (4.4-40 µm: without integral action it keeps an offset; the bound is 12 % over
+    the worst, ``noise``). The leg PID's integrator leaves none: 1.4-2.0 µm without sensor noise
+    (asserted under 2.5 µm), at least three times closer than backstepping (3.1-17 times,
+    ``uncertainty`` the closest call: asserted as the ratio over 3). Under sensor noise the PID
+    measures 0.079 mm (asserted to 3 %: a 5 % change of its gain moves it by 3.4 %) and
+    backstepping's filtered force loop is the quieter, by 1.97 times (0.040 mm; asserted as the
+    ratio over 1.9)."""
     pid = _rmse_mm("joint_pid", "step", scenario)
     stepping = _rmse_mm("backstepping", "step", scenario)
-    assert stepping < 0.045 and pid < 0.09
+    assert stepping < 0.045
     if scenario == "noise":
-        assert stepping < 0.6 * pid
+        assert pid == pytest.approx(0.079, rel=0.03)
+        assert pid / stepping > 1.9
     else:
-        assert pid < stepping
+        assert pid < 2.5e-3
+        assert stepping / pid > 3.0
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS)
 def test_backstepping_on_the_observer_tracks_from_leg_lengths_and_pressures(scenario: str) -> None:
     """Output feedback (``observation="leg_lengths"``): the §3.1 observer's pose and twist from the
     six leg lengths, the force loop on the pressures. The sinusoid within 1.1 mm RMS in every
-    scenario (0.60-1.02 mm; the full-state law 0.24-0.25), still 3.8 times closer than the leg
-    PID."""
-    assert _rmse_mm("backstepping_observer", "sine", scenario, "leg_lengths") < 1.1
+    scenario (0.60-1.02 mm, ``uncertainty`` the worst; the full-state law 0.24-0.25), and still
+    3.8-6.5 times closer than the leg PID (asserted as the ratio over 3.7, 3 % under the worst)."""
+    observer = _rmse_mm("backstepping_observer", "sine", scenario, "leg_lengths")
+    assert observer < 1.1
+    assert _rmse_mm("joint_pid", "sine", scenario) / observer > 3.7
 
 
 def test_backstepping_on_the_observer_reads_no_leg_rates() -> None:

@@ -306,30 +306,67 @@ def test_blocked_legs_stay_between_tank_and_supply_at_any_step(dt: float) -> Non
             assert np.all(actuator.last_relief_flows == 0.0)
 
 
-def test_shut_leg_round_a_cycle_comes_back_and_leakage_keeps_the_oil() -> None:
-    """Valve shut, no leakage: the chambers are oil springs, and a whole cycle of the piston brings
-    the pressures back. With internal leakage at fixed length, V_A p_A + V_B p_B (the oil at the
-    linear compressibility) stays put while the pressures equalise."""
-    actuator = _actuator(HydraulicLegSpec(**IDEAL))
-    start = actuator.pressures
-    for k in range(1, 1001):
-        length = MID + 0.5e-3 * math.sin(2 * math.pi * k / 1000)
-        actuator.step(DT, np.full(6, length), np.zeros(6))
-        if k == 250:  # 0.5 mm out: the rod chamber squeezed, the cap chamber relieved, by ~1.4 MPa
-            assert actuator.pressures[6] > start[6] + 1e6 and actuator.pressures[0] < start[0] - 1e6
-    np.testing.assert_allclose(actuator.pressures, start, rtol=1e-9)
+def _hand_volumes(spec: HydraulicLegSpec, length: float) -> np.ndarray:
+    """Cap and rod chamber volumes at ``length`` from the cylinder's data, by hand, m³."""
+    cap, annulus = math.pi / 4 * spec.bore**2, math.pi / 4 * (spec.bore**2 - spec.rod_diameter**2)
+    return np.array(
+        [spec.dead_volume + cap * (length - STROKE[0]), spec.dead_volume + annulus * (STROKE[1] - length)]
+    )
 
-    leaky = _actuator(HydraulicLegSpec(internal_leakage=1e-11))
+
+def test_shut_leg_follows_the_closed_form_oil_spring_along_a_piston_path() -> None:
+    """Valve shut, no leakage: each chamber is a sealed oil spring, ``ṗ = -β V̇ / V`` at constant
+    β, whose closed form is ``p = p₀ + β ln(V₀/V)``. Along an aperiodic piston path (0.8 mm in to
+    0.7 mm out of mid-stroke, the chambers swinging by about ±2 MPa) the actuator's pressures,
+    with the volumes from the cylinder's data, are that closed form to 1 mPa at every step
+    (measured 4 µPa, rounding): tight enough to tell it from the linearised ``β ΔV / V``, 2.7 kPa
+    off at the path's ends (asserted over 2 kPa). The frictionless leg force is the closed
+    form's pressure force."""
+    spec = HydraulicLegSpec(**IDEAL)
+    actuator = _actuator(spec)
+    beta, start = spec.bulk_modulus, actuator.pressures[[0, 6]]
+    start_volumes = _hand_volumes(spec, MID)
+    worst_linear, pressure_swing = 0.0, []
+    for k in range(1, 1201):
+        t = k * DT
+        length = MID + 0.6e-3 * math.sin(2 * math.pi * 1.3 * t) + 0.2e-3 * math.sin(2 * math.pi * 3.1 * t)
+        force = actuator.step(DT, np.full(6, length), np.zeros(6))[0]
+        volumes = _hand_volumes(spec, length)
+        closed_form = start + beta * np.log(start_volumes / volumes)
+        p = actuator.pressures[[0, 6]]
+        np.testing.assert_allclose(p, closed_form, rtol=0.0, atol=1e-3)
+        assert force == pytest.approx(float(spec.pressure_force(*closed_form)), abs=1e-2)
+        linear = start + beta * (start_volumes - volumes) / volumes
+        worst_linear = max(worst_linear, float(np.max(np.abs(linear - closed_form))))
+        pressure_swing.extend(p - start)
+    assert worst_linear > 2e3  # the log and the linear law are told apart
+    assert np.min(pressure_swing) < -1.9e6 and np.max(pressure_swing) > 1.7e6  # the path did squeeze
+
+
+def test_internal_leakage_decays_the_pressure_difference_at_the_closed_form_rate() -> None:
+    """Valve shut, piston still, internal leakage 1e-11 (m³/s)/Pa: Merritt's continuity,
+    ``(V_A/β) ṗ_A = -C_ip (p_A - p_B) = -(V_B/β) ṗ_B``, makes the difference decay as
+    ``e^(-λ t)`` with ``λ = β C_ip (1/V_A + 1/V_B)`` (21.2 1/s at mid-stroke) about the
+    volume-weighted mean, which stays put. The actuator's pressures are that closed form at every
+    step to 1e-9 of the starting difference, and the leakage it books over a step is the closed
+    form's mean flow over that step, ``C_ip Δ(t-dt) (1 - e^(-λ dt)) / (λ dt)``, to 1e-9."""
+    c_ip = 1e-11
+    spec = HydraulicLegSpec(internal_leakage=c_ip)
+    leaky = _actuator(spec)
     leaky.set_chambers(np.repeat([10e6, 2e6], 6), np.full(6, MID))
-    volumes = leaky.chamber_volumes(np.full(6, MID))
-    oil = float(volumes[0] * 10e6 + volumes[6] * 2e6)
-    for _ in range(500):
+    v_a, v_b = _hand_volumes(spec, MID)
+    rate = spec.bulk_modulus * c_ip * (1 / v_a + 1 / v_b)
+    assert rate == pytest.approx(21.19, abs=0.01)
+    mean, gap = (v_a * 10e6 + v_b * 2e6) / (v_a + v_b), 8e6
+    for k in range(1, 501):
         leaky.step(DT, np.full(6, MID), np.zeros(6))
-    p = leaky.pressures
-    assert p[0] - p[6] < 0.5 * 8e6  # the leak has halved the difference and more
-    assert float(volumes[0] * p[0] + volumes[6] * p[6]) == pytest.approx(oil, rel=1e-12)
-    # the booked leakage is the closed form C_ip (p_A - p_B) at the end of the step, to its decay
-    assert leaky.last_internal_leakage[0] == pytest.approx(1e-11 * (p[0] - p[6]), rel=0.05)
+        difference = gap * math.exp(-rate * k * DT)
+        expected = [mean + v_b / (v_a + v_b) * difference, mean - v_a / (v_a + v_b) * difference]
+        np.testing.assert_allclose(leaky.pressures[[0, 6]], expected, rtol=0.0, atol=1e-9 * gap)
+        before = gap * math.exp(-rate * (k - 1) * DT)
+        booked = c_ip * before * (1 - math.exp(-rate * DT)) / (rate * DT)
+        assert leaky.last_internal_leakage[0] == pytest.approx(booked, rel=1e-9)
+    assert difference < 1e-4 * gap  # 0.5 s is ten time constants: the pressures have met
 
 
 def test_reset_makes_the_requested_forces_at_the_mean_pressure() -> None:

@@ -83,11 +83,19 @@ def test_a_commanded_sinusoid_is_felt_with_the_prefilters_gain(
     env.close()
 
 
-@pytest.mark.parametrize("policy", ["classical_washout", "optimal_washout"])
-def test_washouts_beat_the_still_platform_and_stay_in_the_workspace(policy: str) -> None:
-    """On the braking step a washout's RMS perceived specific-force error is below the still
-    platform's (zero: the sensation error is the perceived vehicle itself), with no leg at a
-    stroke end."""
+@pytest.mark.parametrize(("policy", "ratio"), [("classical_washout", 0.780), ("optimal_washout", 0.412)])
+def test_washouts_cut_the_still_platforms_error_by_their_measured_ratio_in_the_workspace(
+    policy: str, ratio: float
+) -> None:
+    """On the braking step (10 s, seed 0), a washout's RMS perceived specific-force error over the
+    still platform's (``zero``, 1.433 m/s²: its sensation error is the perceived vehicle itself):
+    classical 0.780, optimal 0.412 (the README's 20 s figures give the same, 0.792/1.02 = 0.78 and
+    0.418/1.02 = 0.41), each asserted to ±0.005. The env is deterministic, so the tolerance is
+    set by what it must catch: a 5 % change of the classical filter's surge scale or tilt-rate
+    limit, or of the optimal design's surge error or tilt weight, moves the ratio by 0.0054-0.013
+    (measured; the surge high pass's corner and the pitch-rate weight move it by 0.002 and less,
+    so this figure does not guard them). No leg reaches a stroke end (the most used stroke 0.28
+    and 0.35), and no episode fails."""
     import baselines
     from stewart_gym.evaluation import run_episode
 
@@ -96,12 +104,11 @@ def test_washouts_beat_the_still_platform_and_stay_in_the_workspace(policy: str)
         env = gym.make(ENV_ID, maneuver="braking_step", max_episode_steps=1000)
         results[name] = run_episode(env, baselines.make(name, env), seed=0).metrics
         env.close()
+    floor = results["zero"]["rms_specific_force_error_mps2"]
+    assert floor == pytest.approx(1.433, rel=0.01)
     assert results[policy]["failure_rate"] == 0.0
     assert results[policy]["max_stroke_use"] < 1.0
-    assert (
-        results[policy]["rms_specific_force_error_mps2"]
-        < 0.8 * results["zero"]["rms_specific_force_error_mps2"]
-    )
+    assert results[policy]["rms_specific_force_error_mps2"] / floor == pytest.approx(ratio, abs=0.005)
 
 
 def test_the_rates_action_integrates_jerk_into_the_pose_command() -> None:

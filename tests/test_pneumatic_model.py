@@ -1,6 +1,7 @@
 """The pneumatic leg against closed forms: the orifice law's constants and a published flow, the
-choked fill time, an independent integration of the fill, mass and energy balance, the
-isentropic cycle, and the seed 002 constants derived from the truth."""
+choked fill time, independent integrations of the fill and of the mass and energy balances of
+a valve-driven cycle, the isentropic closed form with the valves shut, and the seed 002
+constants derived from the truth."""
 
 from __future__ import annotations
 
@@ -108,62 +109,139 @@ def test_blocked_piston_fill_against_the_closed_form_and_an_independent_integrat
     assert trace[-1] <= spec.supply_pressure and trace[-1] > 0.99 * spec.supply_pressure
 
 
-def _cycle(actuator: PneumaticActuator, command: float, steps: int, dt: float = DT) -> dict[str, float]:
-    """Move every piston through one sine cycle of ±60 mm about mid-stroke over ``steps`` steps
-    with a sinusoidal valve command of amplitude ``command``, and book mass, enthalpy and work
-    (the work as the test's own trapezoidal sum of p dV over the leg-length path)."""
-    omega = 2 * math.pi / (steps * dt)
-    last_volumes = actuator.chamber_volumes(np.full(6, MID))
-    mass0 = actuator.masses.sum()
-    energy0 = float((actuator.pressures * last_volumes).sum()) / (AIR.heat_ratio - 1)
-    inflow = enthalpy = work = 0.0
-    for k in range(1, steps + 1):
-        t = k * dt
-        length = MID + 0.06 * math.sin(omega * t)
-        rate = 0.06 * omega * math.cos(omega * t)
-        before = actuator.pressures
-        actuator.set_command(np.full(6, command * math.sin(3 * omega * t)))
-        actuator.step(dt, np.full(6, length), np.full(6, rate))
-        volumes = actuator.chamber_volumes(np.full(6, length))
-        inflow += float(actuator.last_mass_flows.sum()) * dt
-        enthalpy += float(actuator.last_enthalpy_flows.sum()) * dt
-        work += float((0.5 * (before + actuator.pressures) * (volumes - last_volumes)).sum())
-        last_volumes = volumes
-    energy = float((actuator.pressures * last_volumes).sum()) / (AIR.heat_ratio - 1)
-    return {
-        "mass_change": actuator.masses.sum() - mass0,
-        "inflow": inflow,
-        "energy_change": energy - energy0,
-        "enthalpy": enthalpy,
-        "work": work,
-    }
+def _hand_volumes(spec: PneumaticLegSpec, length: float) -> tuple[float, float]:
+    """Extend and retract chamber volumes at ``length`` from the cylinder's data, by hand (the
+    through-rod piston's annulus on both sides), m³."""
+    annulus = math.pi / 4 * (spec.bore**2 - spec.rod_diameter**2)
+    return (
+        spec.dead_volume + annulus * (length - STROKE[0]),
+        spec.dead_volume + annulus * (STROKE[1] - length),
+    )
 
 
-def test_mass_and_energy_balance_over_a_cycle() -> None:
-    """A valve-driven cycle of moving pistons: the gas mass changes by what the orifices passed
-    (to rounding), and the internal energy pV/(k-1) by the enthalpy in minus the work on the
-    pistons (to 0.2 % of the enthalpy throughput: the work is the test's own trapezoidal sum)."""
-    actuator = _blocked(PneumaticLegSpec(), (4.0e5, 3.0e5))
-    book = _cycle(actuator, command=0.3, steps=2000)
-    assert book["mass_change"] == pytest.approx(book["inflow"], rel=1e-9, abs=1e-12)
-    assert abs(book["inflow"]) > 1e-4  # the valve did move air
-    balance = book["energy_change"] - (book["enthalpy"] - book["work"])
-    assert abs(balance) < 2e-3 * abs(book["enthalpy"])
+def _reference_chamber(
+    spec: PneumaticLegSpec, p: float, volume: float, mass: float, supply_area: float, exhaust_area: float
+) -> tuple[float, float]:
+    """Net mass flow (kg/s) and enthalpy flow over c_p (kg K/s) into one chamber through its supply
+    and exhaust orifices (R&H's orifice law, each oriented by its pressures: inflow at the supply
+    temperature, outflow at the chamber's own ``T = p V / (m R)``)."""
+    T, T_s = p * volume / (mass * AIR.gas_constant), spec.supply_temperature
+    flow = heat = 0.0
+    for area, reservoir in ((supply_area, spec.supply_pressure), (exhaust_area, spec.exhaust_pressure)):
+        if area == 0.0:
+            continue
+        if p <= reservoir:
+            q = float(orifice_mass_flow(area, reservoir, p, T_s))
+            flow, heat = flow + q, heat + q * T_s
+        else:
+            q = float(orifice_mass_flow(area, p, reservoir, T))
+            flow, heat = flow - q, heat - q * T
+    return flow, heat
 
 
-def test_shut_valves_give_an_isentropic_cycle() -> None:
-    """With the valves shut and no leak each chamber is a closed adiabatic gas spring: after a
-    whole cycle of the piston its pressure and temperature return to where they started, and
-    along the way p V^k stays constant."""
-    actuator = _blocked(PneumaticLegSpec(null_leak=0.0), (4.0e5, 3.0e5))
-    start_p, start_t = actuator.pressures, actuator.temperatures()
-    invariant = start_p * actuator.chamber_volumes(np.full(6, MID)) ** AIR.heat_ratio
-    book = _cycle(actuator, command=0.0, steps=1000)
-    assert book["inflow"] == 0.0
-    np.testing.assert_allclose(actuator.pressures, start_p, rtol=1e-6)
-    np.testing.assert_allclose(actuator.temperatures(), start_t, rtol=1e-6)
-    now = actuator.pressures * actuator.chamber_volumes(np.full(6, MID)) ** AIR.heat_ratio
-    np.testing.assert_allclose(now, invariant, rtol=1e-9)
+def _valve_cycle(dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """One leg's two chambers over a 0.5 s cycle: the piston on ``MID + 60 mm sin ωt``, the valve
+    commanded ``0.3 sin 3ωt`` (held over each step), from 4 and 3 bar. Returns, per step, the
+    actuator's (m_p, U_p, m_n, U_n, H) with ``U = pV/(k-1)`` at the hand volumes and ``H`` the
+    enthalpy it booked in, summed; and the same from scipy's integration, at rtol 1e-10, of the
+    conservation laws in their own form: ``ṁ = Σ ṁ_o``, ``U̇ = c_p Σ ṁ_o T_o - p V̇``, and the
+    spool's lag ``ẋ = (u - x) / τ``."""
+    spec = PneumaticLegSpec()
+    actuator = _blocked(spec, (4.0e5, 3.0e5))
+    k, R, tau = AIR.heat_ratio, AIR.gas_constant, spec.valve_time_constant
+    cp = k * R / (k - 1)
+    period, amplitude = 0.5, 0.06
+    omega = 2 * math.pi / period
+    annulus = math.pi / 4 * (spec.bore**2 - spec.rod_diameter**2)
+
+    def rhs(t: float, y: np.ndarray, command: float) -> list[float]:
+        spool, m_p, u_p, m_n, u_n, _ = y
+        v_p, v_n = _hand_volumes(spec, MID + amplitude * math.sin(omega * t))
+        dv = annulus * amplitude * omega * math.cos(omega * t)  # dV_p/dt = -dV_n/dt
+        p_p, p_n = (k - 1) * u_p / v_p, (k - 1) * u_n / v_n
+        opening = spec.valve_area * abs(spool)
+        to_supply, to_exhaust = (opening, 0.0) if spool > 0.0 else (0.0, opening)
+        flow_p, heat_p = _reference_chamber(spec, p_p, v_p, m_p, to_supply, to_exhaust)
+        flow_n, heat_n = _reference_chamber(spec, p_n, v_n, m_n, to_exhaust, to_supply)
+        return [
+            (command - spool) / tau,
+            flow_p,
+            cp * heat_p - p_p * dv,
+            flow_n,
+            cp * heat_n + p_n * dv,
+            cp * (heat_p + heat_n),
+        ]
+
+    v_p, v_n = _hand_volumes(spec, MID)
+    T_s = spec.supply_temperature
+    y = np.array([0.0, 4.0e5 * v_p / (R * T_s), 4.0e5 * v_p / (k - 1), 3.0e5 * v_n / (R * T_s)])
+    y = np.append(y, [3.0e5 * v_n / (k - 1), 0.0])
+    ours, reference, enthalpy = [], [], 0.0
+    for step in range(1, round(period / dt) + 1):
+        t = step * dt
+        command = 0.3 * math.sin(3 * omega * t)
+        length = MID + amplitude * math.sin(omega * t)
+        actuator.set_command(np.full(6, command))
+        actuator.step(dt, np.full(6, length), np.zeros(6))
+        enthalpy += float(actuator.last_enthalpy_flows[[0, 6]].sum()) * dt
+        tolerance = 1e-14 * np.abs(y) + 1e-15
+        y = solve_ivp(rhs, (t - dt, t), y, args=(command,), rtol=1e-10, atol=tolerance).y[:, -1]
+        v_p, v_n = _hand_volumes(spec, length)
+        p, m = actuator.pressures, actuator.masses
+        ours.append([m[0], p[0] * v_p / (k - 1), m[6], p[6] * v_n / (k - 1), enthalpy])
+        reference.append(y[1:])
+    return np.array(ours), np.array(reference)
+
+
+def test_valve_cycle_keeps_mass_and_energy_as_an_independent_integration_of_the_balances() -> None:
+    """A valve-driven cycle of a moving piston (chambers filling choked and subsonic, venting
+    choked, the extend chamber pushed briefly past the supply and flowing back): each chamber's
+    gas mass and internal energy pV/(k-1), and the enthalpy the actuator books in, follow
+    scipy's tight integration of the mass and energy balances written in conservation form (the
+    actuator steps pressure and mass instead, split into a closed-form piston stroke and an
+    explicit flow step). At 1 ms the largest error is under 1 % of each quantity's swing over the
+    cycle (measured 0.37-0.55 %; 0.05-0.10 % of the values themselves: the bound is twice the
+    worst, and a flow, heat or pressure-rate term 5 % off makes 2-6 %), and halving the step
+    halves it (measured ratios 0.51-0.53, asserted 0.5 ± 0.1: the split is first order)."""
+    errors = []
+    for dt in (1e-3, 5e-4):
+        ours, reference = _valve_cycle(dt)
+        swing = np.ptp(reference, axis=0)
+        assert swing[0] > 0.05 * reference[0, 0] and swing[2] > 0.05 * reference[0, 2]  # air did move
+        errors.append(np.max(np.abs(ours - reference), axis=0) / swing)
+    coarse, fine = errors
+    assert np.all(coarse < 1e-2), coarse
+    np.testing.assert_allclose(fine / coarse, 0.5, atol=0.1)
+
+
+def test_shut_valves_follow_the_isentropic_closed_form_along_a_piston_path() -> None:
+    """Valves shut, no leak: each chamber is a closed adiabatic gas spring, so at every step of
+    an aperiodic piston path (up to 150 mm either way of mid-stroke: the extend chamber's volume
+    swings 3.3:1, its pressure from 2.4 to 12.6 bar) its pressure is ``p₀ (V₀/V)^k`` and its
+    temperature ``T₀ (V₀/V)^(k-1)``, with the volumes from the cylinder's data, to 1e-12
+    (measured 4e-15, rounding); no mass moves; and the frictionless leg force is the closed
+    form's pressure force. (A whole cycle back to the start, the old form of this test, cannot
+    tell: any per-step pressure ratio that depends on the volumes alone comes back.)"""
+    spec = PneumaticLegSpec(null_leak=0.0, viscous_friction=0.0, coulomb_friction=0.0)
+    actuator = _blocked(spec, (4.0e5, 3.0e5))
+    k, T_s = AIR.heat_ratio, spec.supply_temperature
+    start_p, start_v = np.array([4.0e5, 3.0e5]), np.array(_hand_volumes(spec, MID))
+    mass = actuator.masses
+    annulus = math.pi / 4 * (spec.bore**2 - spec.rod_diameter**2)
+    ratios = []
+    for step in range(1, 801):
+        t = step * DT
+        length = MID + 0.11 * math.sin(2 * math.pi * 1.3 * t) + 0.04 * math.sin(2 * math.pi * 3.1 * t)
+        force = actuator.step(DT, np.full(6, length), np.full(6, 0.1))[0]
+        ratio = start_v / np.array(_hand_volumes(spec, length))
+        ratios.append(ratio)
+        p = actuator.pressures[[0, 6]]
+        np.testing.assert_allclose(p, start_p * ratio**k, rtol=1e-12)
+        np.testing.assert_allclose(actuator.temperatures()[[0, 6]], T_s * ratio ** (k - 1), rtol=1e-12)
+        assert force == pytest.approx(annulus * (p[0] - p[1]), rel=1e-9)
+    np.testing.assert_array_equal(actuator.masses, mass)
+    extend = np.array(ratios)[:, 0]
+    assert extend.max() / extend.min() > 3.2  # the path did squeeze the gas
 
 
 def test_no_nan_or_negative_pressure_over_the_command_range() -> None:
