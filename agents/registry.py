@@ -32,6 +32,7 @@ from stewart_gym.cells import EvaluationCell
 from stewart_gym.envs import canonical_env_id, env_class
 from stewart_gym.envs.keywords import make_env
 from stewart_gym.evaluation import Policy
+from stewart_gym.protocols import check_protocol, draw_episode
 from stewart_gym.validation import ConfigurationError
 
 __all__ = [
@@ -302,11 +303,17 @@ def evaluation_cell(
     scenario: str,
     episodes: int,
     seed: int,
+    protocol: str = "paper",
 ) -> EvaluationCell:
     """Policy ``name`` on ``env_id`` in ``scenario`` for ``episodes`` episodes seeded ``seed,
-    seed + 1, ...``, as a picklable cell (:mod:`stewart_gym.cells`) a worker process can run."""
+    seed + 1, ...``, as a picklable cell (:mod:`stewart_gym.cells`) a worker process can run;
+    under the ``benchmark`` protocol each episode's task and scenario magnitudes are drawn
+    (:mod:`stewart_gym.protocols`)."""
     env_id = _env_id(env_id)
     kwargs = policy_env_kwargs(name, env_id, env_kwargs)
+    draw = (
+        partial(draw_episode, env_id, kwargs, scenario) if check_protocol(protocol) == "benchmark" else None
+    )
     return EvaluationCell(
         partial(make_env, env_id, kwargs, scenario=scenario),
         partial(make_policy_quietly, name),
@@ -314,4 +321,5 @@ def evaluation_cell(
         scenario,
         episodes,
         seed,
+        draw,
     )

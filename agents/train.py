@@ -148,7 +148,14 @@ def _base_metadata(plan: TrainingPlan, params: dict[str, Any]) -> dict[str, Any]
         "env_id": config.env_id,
         "eval_env_kwargs": plan.env_kwargs,
         "training_scenarios": list(config.scenarios),
-        "training_tasks": "randomized" if plan.randomize_task else "default",
+        "training_tasks": (
+            "benchmark training distribution"
+            if plan.task_draws
+            else "randomized"
+            if plan.randomize_task
+            else "default"
+        ),
+        "protocol": config.protocol,
         **plan.costs,
         "algorithm": config.algorithm,
         "hyperparameters": {

@@ -101,6 +101,11 @@ class TrainingConfig:
     imitate, imitation_steps
         A pure agent only: a baseline cloned into the actor from ``imitation_steps`` teacher
         steps before RL starts (:mod:`agents.imitation`).
+    protocol : str
+        ``"paper"``: training tasks as the hyperparameter file's ``randomize_task`` says (the
+        env's own task, half of them moved to a random start); ``"benchmark"``: every training
+        and model-selection episode's task drawn from the env's training distribution
+        (:mod:`stewart_gym.protocols`, the evaluation episodes on fixed seeds of it).
     overrides : mapping
         SB3 constructor keywords that replace the file's (not saved for ``--resume``: a resumed
         run reloads its model, which holds them).
@@ -124,6 +129,7 @@ class TrainingConfig:
     actor_warmup: int = 0
     imitate: str | None = None
     imitation_steps: int = 20_000
+    protocol: str = "paper"
     overrides: Mapping[str, Any] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:

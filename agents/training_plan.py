@@ -28,6 +28,7 @@ from agents.training_config import (
     check_n_envs,
 )
 from agents.wrappers import LearningWrapper
+from stewart_gym.protocols import check_protocol
 from stewart_gym.validation import ConfigurationError, at_least
 
 
@@ -71,6 +72,12 @@ class TrainingPlan:
     source: str = ""
 
     @property
+    def task_draws(self) -> str | None:
+        """The split the training wrappers draw their tasks from (``"training"`` under the
+        benchmark protocol), None for the paper protocol's."""
+        return "training" if self.config.protocol == "benchmark" else None
+
+    @property
     def total_envs(self) -> int:
         """Training envs in all: ``n_envs`` per scenario."""
         return self.n_envs * len(self.config.scenarios)
@@ -86,6 +93,7 @@ def resolve(config: TrainingConfig) -> TrainingPlan:
     check_action_scale(config.action_scale)
     check_n_envs(config.n_envs)
     at_least("timesteps", config.timesteps, 1)
+    check_protocol(config.protocol)
     if not config.scenarios:
         raise ConfigurationError("scenarios must name at least one scenario")
     residual = config.prior not in (None, "hold")
@@ -140,6 +148,7 @@ def make_training_env(
     randomize: bool,
     costs: dict[str, Any],
     in_worker: bool = False,
+    task_draws: str | None = None,
 ) -> gym.Env:
     """One training env (``costs``: the training-only LearningWrapper keywords). In a worker
     process (``in_worker``) Ctrl-C is left to the training process, which stops the run and
@@ -149,7 +158,10 @@ def make_training_env(
     if in_worker:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
     env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
-    return Monitor(LearningWrapper(env, randomize_task=randomize, **costs, **interface.as_dict()))
+    wrapped = LearningWrapper(
+        env, randomize_task=randomize, task_draws=task_draws, **costs, **interface.as_dict()
+    )
+    return Monitor(wrapped)
 
 
 def make_vec_env(plan: TrainingPlan) -> Any:
@@ -168,6 +180,7 @@ def make_vec_env(plan: TrainingPlan) -> Any:
             plan.randomize_task,
             plan.costs,
             in_worker,
+            plan.task_draws,
         )
 
     factories = [factory(s) for s in config.scenarios for _ in range(plan.n_envs)]
@@ -180,6 +193,7 @@ def make_eval_envs(plan: TrainingPlan) -> list[gym.Env]:
         LearningWrapper(
             gym.make(plan.config.env_id, **{**plan.env_kwargs, "scenario": s}),
             randomize_task=False,
+            task_draws=plan.task_draws,
             reward_weights=plan.costs["reward_weights"],  # the objective; the costs only shape training
             **plan.interface.as_dict(),
         )

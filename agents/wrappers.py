@@ -27,6 +27,7 @@ import gymnasium as gym
 import numpy as np
 
 from agents.interface import FEATURE_CLIP, correction_space, feature_space, make_interface
+from stewart_gym.protocols import task_rng
 from stewart_gym.tasks.joint_references import SetPoint
 from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread, TaskOptionMix
 from stewart_gym.validation import ConfigurationError, non_negative
@@ -108,6 +109,10 @@ class LearningWrapper(gym.Wrapper):
         controller).
     imitation_cost : float
         Weight of that cost (needs ``teacher``).
+    task_draws : str, optional
+        ``"training"`` (or ``"test"``): every episode reset without options draws its task from
+        that split of the env's task distribution (:mod:`stewart_gym.protocols`; a seeded reset
+        restarts the draws from ``task_rng(split, seed)``), in place of ``randomize_task``.
     """
 
     def __init__(
@@ -123,8 +128,11 @@ class LearningWrapper(gym.Wrapper):
         reward_weights: dict[str, float] | None = None,
         teacher: str | None = None,
         imitation_cost: float = 0.0,
+        task_draws: str | None = None,
     ) -> None:
         super().__init__(env)
+        #: the split of the env's task distribution each episode is drawn from (None: not drawn)
+        self.task_draws = task_draws
         self.reward_weights = _checked_weights(env, reward_weights or {})
         self.imitation_cost = non_negative("imitation_cost", imitation_cost)
         if self.imitation_cost and (teacher is None or prior != "hold"):
@@ -150,9 +158,14 @@ class LearningWrapper(gym.Wrapper):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
-        if seed is not None:
+        if self.task_draws is not None:
+            if seed is not None:
+                self._task_rng = task_rng(self.task_draws, seed)
+            if options is None:
+                options = self.env.unwrapped.task.draw_options(self._task_rng, self.task_draws)
+        elif seed is not None:
             self._task_rng = np.random.default_rng(seed)
-        if options is None and self.randomize_task:
+        if options is None and self.randomize_task and self.task_draws is None:
             options = self._training_options(seed)
             seed = None if options is not None and "initial_rpy" in options else seed  # already seeded
         obs, info = self.env.reset(seed=seed, options=options)

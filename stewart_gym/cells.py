@@ -6,6 +6,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import gymnasium as gym
 
@@ -20,7 +21,8 @@ class EvaluationCell:
     """:func:`~stewart_gym.evaluation.evaluate` of one policy, as a picklable callable.
 
     ``make_env`` and ``make_policy`` must pickle (module-level functions or ``functools.partial``
-    of them); episode ``k`` is seeded ``seed + k`` whichever worker runs it.
+    of them); episode ``k`` is seeded ``seed + k`` whichever worker runs it. ``draw`` (the
+    benchmark protocol) builds each episode's env instead of ``make_env``.
     """
 
     make_env: Callable[[], gym.Env]
@@ -29,6 +31,7 @@ class EvaluationCell:
     scenario: str
     episodes: int
     seed: int
+    draw: Callable[[int], tuple[Any, gym.Env]] | None = None
 
     def __call__(self) -> Evaluation:
         return evaluate(
@@ -38,6 +41,7 @@ class EvaluationCell:
             self.scenario,
             episodes=self.episodes,
             seed=self.seed,
+            draw=self.draw,
         )
 
 

@@ -16,11 +16,13 @@ import numpy as np
 
 from stewart_gym.envs import env_class
 from stewart_gym.evaluation import Evaluation, format_value
+from stewart_gym.statistics import Interval
 
 __all__ = [
     "TABLE_METRICS",
     "add_reduction_vs_reference",
     "comparison_table",
+    "format_interval",
     "format_table",
     "write_csv",
 ]
@@ -38,27 +40,36 @@ TABLE_METRICS = (
     "failure_rate",
     "return",
 )
+#: the statistics of a metric a CSV row carries (the JSON row has its per-episode values too)
+CSV_STATS = ("mean", "std", "worst", "ci95_low", "ci95_high")
 
 
 def format_table(rows: Sequence[Evaluation], columns: Sequence[str] = TABLE_METRICS) -> str:
     """One line per evaluation: policy, scenario and each of ``columns`` that some row has, as
-    ``mean±std`` over episodes (the mean alone where the episodes agree), ``-`` where missing."""
+    ``mean [low, high]`` over episodes, the 95 % bootstrap interval of the mean (the mean alone
+    where the episodes agree), ``-`` where missing."""
     present = [m for m in columns if any(m in r.summary() for r in rows)]
     header = ["policy", "scenario", *present]
     lines = [header]
     for r in rows:
-        s = r.summary()
+        intervals = r.intervals()
         cells = [r.policy, r.scenario]
         for m in present:
-            if m not in s:
+            if m not in intervals:
                 cells.append("-")
-            elif len(r.episodes) > 1 and s[m]["std"] > 1e-9 * max(abs(s[m]["mean"]), 1e-12):
-                cells.append(f"{format_value(s[m]['mean'])}±{format_value(s[m]['std'])}")
             else:
-                cells.append(format_value(s[m]["mean"]))
+                cells.append(format_interval(intervals[m]))
         lines.append(cells)
     widths = [max(len(str(line[k])) for line in lines) for k in range(len(header))]
     return "\n".join("  ".join(str(c).rjust(w) for c, w in zip(line, widths, strict=True)) for line in lines)
+
+
+def format_interval(interval: Interval) -> str:
+    """``mean [low, high]``, or the mean alone for a point interval (episodes that agree)."""
+    mean = format_value(interval.estimate)
+    if not interval.high - interval.low > 1e-9 * max(abs(interval.estimate), 1e-12):  # NaN too
+        return mean
+    return f"{mean} [{format_value(interval.low)}, {format_value(interval.high)}]"
 
 
 def add_reduction_vs_reference(rows: Sequence[Evaluation], reference: str, metric: str) -> None:
@@ -89,16 +100,17 @@ def comparison_table(env_id: str, rows: Sequence[Evaluation]) -> str:
 
 def write_csv(rows: Sequence[dict[str, Any]], path: str) -> None:
     """The JSON rows of a comparison (:meth:`Evaluation.row`) as CSV: policy, scenario, episodes,
-    then ``<metric>.mean/std/worst`` for every metric of any row (empty where a row lacks it)."""
+    then ``<metric>.mean/std/worst/ci95_low/ci95_high`` for every metric of any row (empty where
+    a row lacks it)."""
     metrics = sorted({k for r in rows for k, v in r.items() if isinstance(v, dict)})
     fields = ["policy", "scenario", "episodes"]
-    fields += [f"{m}.{stat}" for m in metrics for stat in ("mean", "std", "worst")]
+    fields += [f"{m}.{stat}" for m in metrics for stat in CSV_STATS]
     with open(path, "w", newline="", encoding="utf-8") as f:
         writer = csv.DictWriter(f, fieldnames=fields)
         writer.writeheader()
         for r in rows:
             flat = {k: r[k] for k in ("policy", "scenario", "episodes")}
             for m in metrics:
-                for stat in ("mean", "std", "worst"):
+                for stat in CSV_STATS:
                     flat[f"{m}.{stat}"] = r[m][stat] if m in r else ""
             writer.writerow(flat)

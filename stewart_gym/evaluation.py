@@ -20,6 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 from stewart_gym.cueing_metrics import cueing_metrics, failure_padding
+from stewart_gym.statistics import Interval, mean_interval
 from stewart_gym.validation import ConfigurationError
 
 AXES_POSITION = ("x", "y", "z")
@@ -230,14 +231,27 @@ class Evaluation:
     def summary(self) -> dict[str, dict[str, float]]:
         return summarize(self.episodes)
 
+    def intervals(self) -> dict[str, Interval]:
+        """Each metric's mean over episodes with its 95 % percentile-bootstrap interval
+        (:func:`stewart_gym.statistics.mean_interval`)."""
+        names = sorted({k for e in self.episodes for k in e})
+        return {name: _interval([e[name] for e in self.episodes if name in e]) for name in names}
+
     def row(self) -> dict[str, Any]:
-        """One JSON row of ``stewart-gym compare``: policy, scenario, episodes, then metrics."""
-        return {
-            "policy": self.policy,
-            "scenario": self.scenario,
-            "episodes": len(self.episodes),
-            **self.summary(),
+        """One JSON row of ``stewart-gym compare``: policy, scenario, episodes, then per metric
+        ``{mean, std, worst, ci95_low, ci95_high, values}`` (``values``: one per episode, in
+        seed order, so that two rows of the same seeds pair up)."""
+        summary, intervals = self.summary(), self.intervals()
+        metrics = {
+            name: {
+                **stats,
+                "ci95_low": intervals[name].low,
+                "ci95_high": intervals[name].high,
+                "values": [float(e[name]) for e in self.episodes if name in e],
+            }
+            for name, stats in summary.items()
         }
+        return {"policy": self.policy, "scenario": self.scenario, "episodes": len(self.episodes), **metrics}
 
 
 def evaluate(
@@ -248,10 +262,16 @@ def evaluate(
     episodes: int = 3,
     seed: int = 0,
     progress: Callable[[int, int, EpisodeResult], None] | None = None,
+    draw: Callable[[int], tuple[Any, gym.Env]] | None = None,
 ) -> Evaluation:
-    """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) in one env instance."""
+    """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) in one env instance; with
+    ``draw`` (the benchmark protocol, :func:`stewart_gym.protocols.draw_episode` bound to an env
+    and scenario), each episode in the env ``draw(seed + k)`` builds, with its own policy, reset
+    seed and options."""
     if episodes < 1:
         raise ConfigurationError(f"episodes must be >= 1, got {episodes}")
+    if draw is not None:
+        return _evaluate_drawn(draw, make_policy, policy_name, scenario, episodes, seed, progress)
     env = make_env()
     try:
         policy = make_policy(env)
@@ -265,6 +285,39 @@ def evaluate(
                 progress(k + 1, episodes, result)
     finally:
         env.close()
+    return Evaluation(policy_name, scenario, results, terminations)
+
+
+def _interval(values: list[float]) -> Interval:
+    """:func:`mean_interval`, or the mean with no interval (NaN ends) where a value is not finite
+    (a correlation of a still signal, say)."""
+    if all(math.isfinite(v) for v in values):
+        return mean_interval(values)
+    mean = float(np.mean(values))
+    return Interval(mean, math.nan, math.nan)
+
+
+def _evaluate_drawn(
+    draw: Callable[[int], tuple[Any, gym.Env]],
+    make_policy: Callable[[gym.Env], Policy],
+    policy_name: str,
+    scenario: str,
+    episodes: int,
+    seed: int,
+    progress: Callable[[int, int, EpisodeResult], None] | None,
+) -> Evaluation:
+    results: list[dict[str, float]] = []
+    terminations: list[str | None] = []
+    for k in range(episodes):
+        episode, env = draw(seed + k)
+        try:
+            result = run_episode(env, make_policy(env), seed=episode.seed, options=episode.options)
+        finally:
+            env.close()
+        results.append(result.metrics)
+        terminations.append(result.termination)
+        if progress is not None:
+            progress(k + 1, episodes, result)
     return Evaluation(policy_name, scenario, results, terminations)
 
 

@@ -48,7 +48,7 @@ def test_compare_writes_stable_json_and_csv(tmp_path, capsys) -> None:
         ("fl_lqr", "nominal", 1),
     ]
     for key in ("rmse_position_mm", "rmse_orientation_deg", "peak_force_n", "failure_rate", "return"):
-        assert set(rows[1][key]) == {"mean", "std", "worst"}
+        assert set(rows[1][key]) == {"mean", "std", "worst", "ci95_low", "ci95_high", "values"}
     assert rows[0]["failure_rate"]["mean"] == 1.0 and rows[1]["failure_rate"]["mean"] == 0.0
     assert rows[1]["rmse_position_mm"]["mean"] < 0.2
     with open(csv_path, newline="") as f:

@@ -22,8 +22,9 @@ from stewart_gym.comparison import comparison_table, write_csv
 from stewart_gym.envs import canonical_env_id, env_class
 from stewart_gym.evaluation import Evaluation
 from stewart_gym.outputs import check_output, check_outputs, write_outputs
+from stewart_gym.protocols import PROTOCOLS, TASK_KEYWORDS, check_protocol
 from stewart_gym.scenarios import SCENARIOS, check_scenario
-from stewart_gym.validation import at_least
+from stewart_gym.validation import ConfigurationError, at_least
 
 HELP = "table of policies x scenarios"
 
@@ -40,6 +41,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--episodes", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
+        "--protocol",
+        help="benchmark (the default): each episode's task and scenario magnitudes drawn from the "
+        "env's test distribution; paper (the default where --maneuver or a task keyword such as "
+        "reference names the task): the papers' fixed tasks, the seed varying the sensor noise only",
+    )
+    parser.add_argument(
         "--maneuver",
         help="envs with maneuvers (motion cueing): comma-separated names or 'all', one table each "
         "(default: the env's own)",
@@ -53,7 +60,7 @@ def _print_table(
     env_id: str, args: argparse.Namespace, rows: Sequence[Evaluation], maneuver: str | None = None
 ) -> None:
     where = "" if maneuver is None else f", maneuver {maneuver}"
-    print(f"{env_id}: {args.episodes} episode(s) per cell, seed {args.seed}{where}")
+    print(f"{env_id}: {args.protocol} protocol, {args.episodes} episode(s) per cell, seed {args.seed}{where}")
     print(comparison_table(env_id, rows), flush=True)
 
 
@@ -75,6 +82,24 @@ def _maneuvers(env_id: str, choice: str | None, kwargs: dict[str, object]) -> li
     return list(names)
 
 
+def _protocol(choice: str | None, kwargs: dict[str, object], maneuver: str | None) -> str:
+    """``--protocol``, checked; by default ``benchmark``, or ``paper`` where the task is named
+    (``--maneuver``, or a task keyword such as ``reference``), which the benchmark would draw."""
+    named = [key for key in TASK_KEYWORDS if key in kwargs] + (["--maneuver"] if maneuver else [])
+    if choice is None:
+        return "paper" if named else PROTOCOLS[0]
+    try:
+        check_protocol(choice)
+    except ConfigurationError as error:
+        raise UsageError(f"--{error}") from None
+    if choice == "benchmark" and named:
+        raise UsageError(
+            f"--protocol benchmark draws each episode's task: it takes no {', '.join(named)} "
+            "(those name the paper protocol's task)"
+        )
+    return choice
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
     """Check everything, run the cells, print the table (also the finished part of an
     interrupted run), then write the files; exit 1 when a cell failed, the others kept. With
@@ -89,6 +114,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     policies = policy_names(env_id, args.policies, kwargs, agents_by_default=True)
     at_least("--episodes", args.episodes, 1)
     at_least("--seed", args.seed, 0)
+    args.protocol = _protocol(args.protocol, kwargs, args.maneuver)
     check_outputs([("--json", args.json, check_output), ("--csv", args.csv, check_output)])
     check_policies(env_id, policies, kwargs)
     json_rows: list[dict[str, object]] = []
@@ -124,7 +150,7 @@ def _compare_cells(
     cells = [
         (
             f"{policy}/{scenario}" if maneuver is None else f"{maneuver}/{policy}/{scenario}",
-            evaluation_cell(policy, env_id, kwargs, scenario, args.episodes, args.seed),
+            evaluation_cell(policy, env_id, kwargs, scenario, args.episodes, args.seed, args.protocol),
         )
         for policy in policies
         for scenario in scenarios

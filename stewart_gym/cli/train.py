@@ -30,7 +30,7 @@ DEFAULTS: dict[str, Any] = {
     "algo": "SAC", "seed": 0, "seeds": None, "out": "agent", "residual": None, "residual_scale": None,
     "scenarios": "nominal", "hyperparams": None, "eval_every": 5000, "checkpoint_every": 20_000,
     "actor_warmup": 0, "imitate": None, "imitation_steps": 20_000, "n_envs": None, "env_kwarg": None,
-    "workers": 1, "ray": None,
+    "workers": 1, "ray": None, "protocol": "paper",
 }  # fmt: skip
 
 
@@ -59,6 +59,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--hyperparams", metavar="YAML", help="rl-zoo3-style file (default: agents/hyperparams)"
+    )
+    parser.add_argument(
+        "--protocol",
+        default=DEFAULTS["protocol"],
+        help="paper (default): the env's own tasks; benchmark: every training and model-selection "
+        "episode's task drawn from the env's training distribution",
     )
     parser.add_argument(
         "--n-envs",
@@ -196,6 +202,7 @@ def cmd_train(args: argparse.Namespace) -> int:
             actor_warmup=args.actor_warmup,
             imitate=args.imitate,
             imitation_steps=args.imitation_steps,
+            protocol=args.protocol,
         ),
     )
     if args.seeds is not None:

@@ -24,6 +24,7 @@ import numpy as np
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.vestibular import VestibularFilterBank, apply_thresholds
 from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
+from stewart_gym.tasks.distributions import cueing_options
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.tasks.task import Task
@@ -172,6 +173,11 @@ class MotionCueingTask(Task[CueingState]):
             raise ConfigurationError(f"maneuver_kwargs do not fit the {choice!r} maneuver: {error}") from None
 
     # ------------------------------------------------------------------ Task
+    def draw_options(self, rng: np.random.Generator, split: str) -> dict[str, Any]:
+        """A maneuver of any kind, sized about its default
+        (:func:`~stewart_gym.tasks.distributions.cueing_options`)."""
+        return cueing_options(rng, split)
+
     def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
         choice = options.get("maneuver", self.default_maneuver)
         kwargs = self.maneuver_kwargs if choice == self.default_maneuver else {}

@@ -19,6 +19,7 @@ from typing import Any, ClassVar, Protocol
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray, tilted_rpy
+from stewart_gym.tasks.distributions import isolation_options
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
 from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
@@ -194,6 +195,11 @@ class IsolationTask(Task[IsolationState]):
         elif choice == "sine":
             params = {"amplitude": self.level, "frequency": self.sine_frequency}
         return make_excitation(str(choice), str(axis), rng=rng, **params)
+
+    def draw_options(self, rng: np.random.Generator, split: str) -> dict[str, Any]:
+        """A base excitation about this task's level
+        (:func:`~stewart_gym.tasks.distributions.isolation_options`)."""
+        return isolation_options(self.level, rng, split)
 
     def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
         """The episode's ``episode_excitation`` (:meth:`base_excitation`)."""

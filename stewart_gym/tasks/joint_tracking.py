@@ -19,6 +19,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from stewart_gym.tasks.distributions import joint_options
 from stewart_gym.tasks.joint_references import (
     JOINT_REFERENCE_NAMES,
     FloatArray,
@@ -143,6 +144,11 @@ class JointTrackingTask(Task[JointState]):
         if isinstance(choice, JointReference):
             return choice
         return make_joint_reference(choice, self.home, self.joint_limits, rng)
+
+    def draw_options(self, rng: np.random.Generator, split: str) -> dict[str, Any]:
+        """A random move or multi-joint sines about ``home``
+        (:func:`~stewart_gym.tasks.distributions.joint_options`)."""
+        return joint_options(self.home, self.joint_limits, rng, split)
 
     def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
         """The episode's ``reference``: the one the reset options name, else the default."""

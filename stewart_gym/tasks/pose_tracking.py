@@ -26,6 +26,7 @@ from stewart_gym.models.rotations import (
     so3_log,
     tilted_rpy,
 )
+from stewart_gym.tasks.distributions import pose_options
 from stewart_gym.tasks.references import PoseReference, PoseSample, StepReference, make_reference
 from stewart_gym.tasks.rewards import ACTION_EFFORT, ALIVE_BONUS, EffortTerm, two_kernel
 from stewart_gym.tasks.task import Task
@@ -166,6 +167,11 @@ class PoseTrackingTask(Task[PoseState]):
         if choice == REGULATION:
             return StepReference(self.home)
         return make_reference(choice, self.home, rng=rng, **self.reference_sizes.get(choice, {}))
+
+    def draw_options(self, rng: np.random.Generator, split: str) -> dict[str, Any]:
+        """A reference of the benchmark's pose families sized about this task's
+        (:func:`~stewart_gym.tasks.distributions.pose_options`)."""
+        return pose_options(self.home, self.reference_sizes, self.reference_names, rng, split)
 
     def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
         """The episode's ``reference``: the one the reset options name, else the default."""

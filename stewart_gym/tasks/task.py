@@ -55,6 +55,12 @@ class Task(ABC, Generic[StateT]):
             if not term.startswith("reward_"):
                 raise TypeError(f"{cls.__name__}.reward_names: {term!r} does not start with 'reward_'")
 
+    def draw_options(self, rng: np.random.Generator, split: str) -> dict[str, Any]:
+        """The reset options of one episode of the benchmark protocol, drawn from ``rng`` out of
+        the task's ``"test"`` or ``"training"`` distribution (:mod:`stewart_gym.tasks.distributions`
+        gives the ranges). A task without a distribution draws none: every episode is its own."""
+        return {}
+
     @abstractmethod
     def begin_episode(self, options: Mapping[str, Any], rng: np.random.Generator) -> None:
         """Choose the episode's reference or excitation from the reset ``options`` (only known

@@ -1,0 +1,114 @@
+"""The two evaluation protocols every env offers.
+
+- ``paper``: the seeds' fixed tasks (the paper's trajectory, disturbance times, payload error);
+  the seed of an episode changes only its sensor noise. The papers' claims and their tests use
+  it.
+- ``benchmark``: each episode's task and scenario magnitudes drawn from the env's declared test
+  distribution, so that every seed is another episode in every scenario. Agents train on the
+  training distribution, declared the same way and drawn from another random stream.
+
+An episode of the benchmark protocol with seed ``s`` draws from ``task_rng("test", s)``:
+
+1. the scenario's magnitudes (:func:`scenario_keywords`): ``uncertainty`` the payload error's
+   sign and size, U(0.5, 1.0) times the env's own ``mass_error`` either way; ``disturbance`` the
+   loads' size, ``disturbance_scale`` U(0.5, 1.5) (their times stay the paper's); ``noise`` the
+   noise level, ``noise_scale`` U(0.5, 1.5), and a fresh noise draw; ``nominal`` nothing;
+2. the task (:meth:`stewart_gym.tasks.task.Task.draw_options`, ranges in
+   :mod:`stewart_gym.tasks.distributions`), given to ``reset(seed=s, options=...)``.
+
+The two splits' generators are ``numpy.random.default_rng([STREAMS[split], s])``: a test draw
+and a training draw never share a stream, whatever their seeds, and test episodes use the seeds
+from :data:`TEST_SEED_BASE` on, above every seed the trainer resets with.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from stewart_gym.validation import ConfigurationError, one_of
+
+__all__ = [
+    "PROTOCOLS",
+    "STREAMS",
+    "TASK_KEYWORDS",
+    "TEST_SEED_BASE",
+    "EpisodeDraw",
+    "check_protocol",
+    "draw_episode",
+    "scenario_keywords",
+    "task_rng",
+]
+
+#: the protocols, the default first
+PROTOCOLS = ("benchmark", "paper")
+#: env keywords that name one episode's task: given, they ask for the paper protocol's fixed task
+TASK_KEYWORDS = ("reference", "maneuver", "maneuver_kwargs", "excitation", "axis")
+#: the random stream of each split (the first entry of the generator's seed sequence)
+STREAMS = {"test": 2029, "training": 1029}
+#: a benchmark table's episode ``k`` of ``--seed S`` resets with seed ``TEST_SEED_BASE + S + k``;
+#: the trainer resets its envs with seeds below 2_000_000 (its evaluation from 1_000_000)
+TEST_SEED_BASE = 10_000_000
+
+
+def check_protocol(protocol: str) -> str:
+    """``protocol`` itself; :class:`ConfigurationError` naming ``protocol`` unless it is one of
+    :data:`PROTOCOLS`."""
+    return one_of("protocol", protocol, PROTOCOLS)
+
+
+def task_rng(split: str, seed: int) -> np.random.Generator:
+    """The generator of one episode's draws in ``split`` (``"test"`` or ``"training"``)."""
+    one_of("split", split, tuple(STREAMS))
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ConfigurationError(f"seed must be an integer >= 0, got {seed!r}")
+    return np.random.default_rng([STREAMS[split], int(seed)])
+
+
+def scenario_keywords(scenario: str, mass_error: float, rng: np.random.Generator) -> dict[str, Any]:
+    """The env keywords of one episode's scenario magnitudes (see the module docstring);
+    ``mass_error`` is the env's own (its default or the caller's)."""
+    if scenario == "uncertainty":
+        sign = 1.0 if rng.uniform() < 0.5 else -1.0
+        return {"mass_error": sign * float(rng.uniform(0.5, 1.0)) * abs(mass_error)}
+    if scenario == "disturbance":
+        return {"disturbance_scale": float(rng.uniform(0.5, 1.5))}
+    if scenario == "noise":
+        return {"noise_scale": float(rng.uniform(0.5, 1.5))}
+    return {}
+
+
+@dataclass(frozen=True)
+class EpisodeDraw:
+    """One benchmark episode: the env keywords it adds, its reset seed and reset options."""
+
+    env_kwargs: dict[str, Any]
+    seed: int
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+def draw_episode(
+    env_id: str, env_kwargs: dict[str, Any], scenario: str, seed: int, split: str = "test"
+) -> tuple[EpisodeDraw, gym.Env]:
+    """Draw benchmark episode ``seed`` of ``env_id`` built with ``env_kwargs`` in ``scenario``:
+    the env built with the drawn magnitudes (the caller closes it) and the draw. The task's
+    options are drawn from the env's own task, so they fit its geometry."""
+    from stewart_gym.envs.keywords import keyword_defaults, make_env
+
+    rng = task_rng(split, seed)
+    mass_error = float(env_kwargs.get("mass_error", keyword_defaults(env_id).get("mass_error", 0.1)))
+    extra = scenario_keywords(scenario, mass_error, rng)
+    for name in ("noise_scale", "disturbance_scale"):  # a caller's level scales the drawn one
+        if name in extra and env_kwargs.get(name) is not None:
+            extra[name] *= float(env_kwargs[name])
+    env = make_env(env_id, {**env_kwargs, **extra}, scenario=scenario)
+    try:
+        options = env.unwrapped.task.draw_options(rng, split)
+    except BaseException:
+        env.close()
+        raise
+    reset_seed = TEST_SEED_BASE + seed if split == "test" else seed
+    return EpisodeDraw(extra, reset_seed, options), env

@@ -1,0 +1,107 @@
+"""The benchmark protocol: two seeds give two different tasks in every scenario of every env,
+drawn within the declared ranges, and the training and test draws never share a stream."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+import stewart_gym
+from agents.callbacks import EVAL_SEED
+from agents.registry import evaluation_cell
+from stewart_gym.protocols import (
+    STREAMS,
+    TEST_SEED_BASE,
+    check_protocol,
+    draw_episode,
+    scenario_keywords,
+    task_rng,
+)
+from stewart_gym.scenarios import SCENARIOS
+from stewart_gym.validation import ConfigurationError
+
+#: the steps traced: 1.5 s (past the cueing maneuvers' 1 s lead-in), at most 300
+MAX_STEPS = 300
+
+
+def _trace(env_id: str, scenario: str, seed: int) -> tuple[dict, np.ndarray]:
+    """The drawn keywords and the observations of 1.5 s (at most :data:`MAX_STEPS` steps) at
+    the holding action."""
+    episode, env = draw_episode(env_id, {}, scenario, seed)
+    try:
+        obs, _ = env.reset(seed=episode.seed, options=episode.options)
+        hold = env.unwrapped.hold_action()
+        observations = [obs]
+        for _ in range(min(MAX_STEPS, int(1.5 / env.unwrapped.dt))):
+            obs, _, terminated, truncated, _ = env.step(hold)
+            observations.append(obs)
+            if terminated or truncated:
+                break
+    finally:
+        env.close()
+    return episode.env_kwargs, np.array(observations)
+
+
+@pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
+def test_two_seeds_give_different_tasks_in_every_scenario(env_id: str) -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for scenario in SCENARIOS:
+            (kwargs_a, a), (kwargs_b, b) = _trace(env_id, scenario, 0), _trace(env_id, scenario, 1)
+            assert a.shape != b.shape or not np.allclose(a, b), f"{scenario}: the same episode twice"
+            if scenario != "nominal":  # the scenario's magnitude is drawn too
+                assert kwargs_a != kwargs_b and kwargs_a.keys() == kwargs_b.keys(), scenario
+            again_kwargs, again = _trace(env_id, scenario, 0)
+            assert again_kwargs == kwargs_a
+            np.testing.assert_array_equal(again, a)  # a seed is one episode, every time
+
+
+def test_scenario_magnitudes_stay_in_their_ranges() -> None:
+    rng = np.random.default_rng(0)
+    errors = [scenario_keywords("uncertainty", 0.1, rng)["mass_error"] for _ in range(400)]
+    assert min(errors) < -0.05 and max(errors) > 0.05  # both signs
+    assert all(0.05 <= abs(e) <= 0.1 for e in errors)
+    scales = [scenario_keywords("disturbance", 0.1, rng)["disturbance_scale"] for _ in range(200)]
+    assert 0.5 <= min(scales) < 0.6 and 1.4 < max(scales) <= 1.5
+    assert scenario_keywords("nominal", 0.1, rng) == {}
+
+
+def test_training_and_test_draws_come_from_disjoint_streams_and_seeds() -> None:
+    assert STREAMS["test"] != STREAMS["training"]
+    test = {float(task_rng("test", s).uniform()) for s in range(500)}
+    training = {float(task_rng("training", s).uniform()) for s in range(500)}
+    assert not test & training
+    # the episodes of a benchmark table reset with seeds above every seed the trainer uses
+    assert TEST_SEED_BASE > EVAL_SEED + 1_000_000
+    episode, env = draw_episode("stewart_gym/StewartPosture-v0", {}, "nominal", 3)
+    env.close()
+    assert episode.seed == TEST_SEED_BASE + 3
+
+
+def test_the_training_wrapper_draws_from_the_training_split() -> None:
+    import gymnasium as gym
+
+    from agents.wrappers import LearningWrapper
+
+    env = LearningWrapper(gym.make("stewart_gym/StewartPosture-v0"), task_draws="training")
+    env.reset(seed=5)
+    drawn = env.unwrapped.task.reference
+    expected = env.unwrapped.task.draw_options(task_rng("training", 5), "training")["reference"]
+    assert type(drawn) is type(expected)
+    t = 2.3
+    np.testing.assert_array_equal(drawn.evaluate(t).position, expected.evaluate(t).position)
+    env.close()
+
+
+def test_the_paper_protocol_repeats_the_papers_task_and_a_bad_protocol_is_refused() -> None:
+    cell = evaluation_cell("fl_lqr", "StewartPosture-v0", {"max_episode_steps": 40}, "nominal", 2, 0)
+    first, second = cell().episodes
+    assert first["rmse_position_mm"] == second["rmse_position_mm"]  # one task, no noise
+    drawn = evaluation_cell(
+        "fl_lqr", "StewartPosture-v0", {"max_episode_steps": 40}, "nominal", 2, 0, "benchmark"
+    )().episodes
+    assert drawn[0]["rmse_position_mm"] != drawn[1]["rmse_position_mm"]
+    with pytest.raises(ConfigurationError, match="protocol"):
+        check_protocol("papers")
