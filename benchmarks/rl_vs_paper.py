@@ -1,6 +1,7 @@
 """The RL-versus-paper table: every env's paper baselines and shipped agents, side by side.
 
-    python -m benchmarks.rl_vs_paper [--episodes 3] [--seed 0] [--envs A,B] [--out docs] [--readme README.md]
+    python -m benchmarks.rl_vs_paper [--protocol benchmark|paper] [--episodes 20] [--seed 0] \
+        [--envs A,B] [--workers 2] [--out docs] [--readme README.md]
 
 For each env and scenario it runs every baseline and every shipped agent (``agents/pretrained``)
 of the env's default keywords, and for each table of :data:`MODE_TABLES` (an observation mode:
@@ -12,6 +13,13 @@ mean ± std over episodes, with the failure rate and each agent's training budge
 ``<out>/learning_curves.png`` (each agent's evaluation return against training steps), and
 replaces the table between the ``rl-vs-paper`` markers of the README. With ``--envs`` (env ids or
 table keys), only those tables are rerun; the others' rows come from the last ``rl_vs_paper.json``.
+
+``--protocol benchmark`` (the default) draws every episode's task and scenario magnitudes from the
+env's test distribution (:mod:`stewart_gym.protocols`), evaluates an agent's other training seeds
+too (``agents/pretrained/<env>/<agent>/seeds/seed_<k>``: the shipped agent is the median seed),
+writes ``rl_vs_paper_benchmark.json`` / ``.md`` and the README's ``rl-vs-paper-benchmark`` table;
+its cells carry intervals (:mod:`benchmarks.rl_table`). ``--protocol paper`` is the papers' fixed
+tasks, the tables above, and adds the per-maneuver cueing table.
 """
 
 from __future__ import annotations
@@ -26,10 +34,13 @@ from pathlib import Path
 from typing import Any
 
 from agents import make_policy, make_policy_env
-from agents.loading import pretrained_agents, read_metadata
-from agents.registry import policy_names
+from agents.loading import METADATA_FILE, pretrained_agents, read_metadata
+from agents.registry import evaluation_cell, policy_names
+from benchmarks import rl_table
+from stewart_gym.cells import report_failures, run_evaluations
 from stewart_gym.envs import ENV_IDS
 from stewart_gym.evaluation import Evaluation, evaluate, format_value
+from stewart_gym.parallel import Executor
 from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.tasks.maneuvers import MANEUVERS
 
@@ -47,6 +58,7 @@ MAIN_METRIC = {
     ),
 }
 MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")
+BENCHMARK_MARKERS = ("<!-- rl-vs-paper-benchmark:start -->", "<!-- rl-vs-paper-benchmark:end -->")
 #: the tables beside one per env: table key -> (env id, env keywords). A key names an env and the
 #: keywords of an observation mode whose agents are compared on that mode only
 MODE_TABLES: dict[str, tuple[str, dict[str, Any]]] = {
@@ -68,10 +80,50 @@ COLUMN_TABLES: dict[str, tuple[str, str, tuple[str, ...]]] = {
 }
 
 
-def table_keys() -> list[str]:
-    """Every table: one per env (its default keywords), the observation-mode tables, then the
-    tables of other columns."""
-    return [*ENV_IDS, *MODE_TABLES, *COLUMN_TABLES]
+def table_keys(protocol: str = "paper") -> list[str]:
+    """Every table: one per env (its default keywords), the observation-mode tables, then (the
+    paper protocol's) the tables of other columns."""
+    return [*ENV_IDS, *MODE_TABLES, *(COLUMN_TABLES if protocol == "paper" else {})]
+
+
+def agent_seeds(env_id: str, name: str) -> list[Path]:
+    """The folders of shipped agent ``name``'s other training seeds (``seeds/seed_<k>``)."""
+    folder = pretrained_agents(env_id).get(name)
+    if folder is None or not (folder / "seeds").is_dir():
+        return []
+    return sorted(p for p in (folder / "seeds").iterdir() if (p / METADATA_FILE).is_file())
+
+
+def evaluate_benchmark(key: str, episodes: int, seed: int, workers: int) -> list[dict[str, Any]]:
+    """Table ``key`` on the benchmark protocol: every baseline and fitting shipped agent (and
+    its other seeds, their rows marked ``seed_of``) in every scenario, ``episodes`` drawn test
+    episodes a cell, the cells on ``workers`` processes."""
+    env_id, kwargs = table_env(key)
+    names = [(name, name) for name in policy_names(env_id, "all", kwargs)]
+    for name in list(dict(names)):
+        names += [(f"sb3:{folder}", name) for folder in agent_seeds(env_id, name)]
+    cells = [
+        (
+            f"{key.split('/')[-1]} {name if policy == name else f'{name}@{Path(policy).name}'}/{scenario}",
+            evaluation_cell(policy, env_id, kwargs, scenario, episodes, seed, "benchmark"),
+        )
+        for policy, name in names
+        for scenario in SCENARIOS
+    ]
+    results, failures = run_evaluations(cells, Executor(workers=workers), "rl-vs-paper")
+    if report_failures(failures, "rl-vs-paper"):
+        raise SystemExit(1)
+    rows = []
+    for (policy, name), chunk in zip(names, _chunks(results, len(SCENARIOS)), strict=True):
+        for evaluation in chunk:
+            assert evaluation is not None
+            row = evaluation.row()
+            rows.append(row if policy == name else {**row, "policy": policy, "seed_of": name})
+    return rows
+
+
+def _chunks(items: list[Any], size: int) -> list[list[Any]]:
+    return [items[k : k + size] for k in range(0, len(items), size)]
 
 
 def table_env(key: str) -> tuple[str, dict[str, Any]]:
@@ -140,6 +192,20 @@ def evaluate_env(key: str, episodes: int, seed: int) -> list[dict[str, Any]]:
             flush=True,
         )
     return rows
+
+
+def benchmark_markdown(key: str, rows: list[dict[str, Any]], seed: int) -> str:
+    """Table ``key``'s benchmark-protocol markdown (:func:`benchmarks.rl_table.markdown`)."""
+    env_id, _ = table_env(key)
+    metric, label = MAIN_METRIC[env_id]
+    agents = set(pretrained_agents(env_id))
+
+    def budget(name: str) -> str:
+        seeds = 1 + len(agent_seeds(env_id, name))
+        return _budget(env_id, name) + (f", {seeds} seeds (shipped: the median)" if seeds > 1 else "")
+
+    where = f"{label} (failure-aware), benchmark protocol (test seeds from {seed}), "
+    return rl_table.markdown(key.split("/")[-1], rows, metric, list(SCENARIOS), agents, budget, where)
 
 
 def markdown(key: str, rows: list[dict[str, Any]]) -> str:
@@ -226,9 +292,9 @@ def plot_learning_curves(path: Path) -> None:
     plt.close(fig)
 
 
-def update_readme(readme: Path, table: str) -> None:
+def update_readme(readme: Path, table: str, markers: tuple[str, str] = MARKERS) -> None:
     text = readme.read_text(encoding="utf-8")
-    start, end = MARKERS
+    start, end = markers
     pattern = re.compile(re.escape(start) + ".*?" + re.escape(end), re.S)
     if not pattern.search(text):
         raise SystemExit(f"{readme} has no {start} ... {end} markers")
@@ -237,41 +303,52 @@ def update_readme(readme: Path, table: str) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--episodes", type=int, default=3)
+    parser.add_argument("--protocol", choices=("benchmark", "paper"), default="benchmark")
+    parser.add_argument("--episodes", type=int, help="per cell (default: 20 benchmark, 3 paper)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--envs", help="comma-separated env ids (default: all)")
+    parser.add_argument("--workers", type=int, default=1, help="benchmark: cells on N processes")
     parser.add_argument("--out", default="docs")
     parser.add_argument("--readme", default="README.md", help="README to update ('' to skip)")
     args = parser.parse_args(argv)
+    benchmark = args.protocol == "benchmark"
+    episodes = args.episodes or (20 if benchmark else 3)
+    keys = table_keys(args.protocol)
     env_ids = (
         [e if e.startswith("stewart_gym/") else f"stewart_gym/{e}" for e in args.envs.split(",")]
         if args.envs
-        else table_keys()
+        else keys
     )
     for key in env_ids:
-        if key not in table_keys():
-            raise SystemExit(f"unknown table {key!r}; known: {', '.join(table_keys())}")
+        if key not in keys:
+            raise SystemExit(f"unknown table {key!r}; known: {', '.join(keys)}")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    saved = out / "rl_vs_paper.json"
+    stem = "rl_vs_paper_benchmark" if benchmark else "rl_vs_paper"
+    saved = out / f"{stem}.json"
     # an env subset replaces those envs' rows and keeps the others' from the last full run
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
+    start = time.perf_counter()
     for env_id in env_ids:
-        results[env_id] = evaluate_env(env_id, args.episodes, args.seed)
-    tables = [markdown(key, results[key]) for key in table_keys() if key in results]
-    table = (
-        f"Regenerate: `python -m benchmarks.rl_vs_paper --episodes {args.episodes} --seed {args.seed}`\n\n"
-        + "\n\n".join(tables)
-    )
+        if benchmark:
+            results[env_id] = evaluate_benchmark(env_id, episodes, args.seed, args.workers)
+        else:
+            results[env_id] = evaluate_env(env_id, episodes, args.seed)
+    elapsed = time.perf_counter() - start
+    if benchmark:
+        tables = [benchmark_markdown(key, results[key], args.seed) for key in keys if key in results]
+    else:
+        tables = [markdown(key, results[key]) for key in keys if key in results]
+    command = f"python -m benchmarks.rl_vs_paper --protocol {args.protocol} --episodes {episodes}"
+    command += f" --seed {args.seed}"
+    table = f"Regenerate: `{command}`\n\n" + "\n\n".join(tables)
     saved.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
-    (out / "rl_vs_paper.md").write_text(table + "\n", encoding="utf-8")
-    plot_learning_curves(out / "learning_curves.png")
-    print(
-        f"[rl-vs-paper] wrote {saved}, {out / 'rl_vs_paper.md'}, {out / 'learning_curves.png'}",
-        file=sys.stderr,
-    )
+    (out / f"{stem}.md").write_text(table + "\n", encoding="utf-8")
+    if not benchmark:
+        plot_learning_curves(out / "learning_curves.png")
+    print(f"[rl-vs-paper] wrote {saved}, {out / (stem + '.md')} in {elapsed:.0f} s", file=sys.stderr)
     if args.readme:
-        update_readme(Path(args.readme), table)
+        update_readme(Path(args.readme), table, BENCHMARK_MARKERS if benchmark else MARKERS)
     print(table)
     return 0
 
