@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass
+from pathlib import Path
 
 from agents.hyperparameters import HYPERPARAMS_DIR
 from agents.loading import PRETRAINED_DIR
@@ -34,6 +35,12 @@ class Recipe:
     #: a pure agent's imitation start: the baseline cloned into the actor, and the labelled steps
     imitate: str | None = None
     imitation_steps: int = 30_000
+    #: ``"benchmark"``: tasks drawn from the env's training distribution (:mod:`stewart_gym.protocols`)
+    protocol: str = "paper"
+    #: several training seeds (two at a time) into ``out/<env>/<agent>``; then ship the median with
+    #: ``python -m agents.seed_selection out/<env>/<agent> <env> <agent>``
+    seeds: tuple[int, ...] = ()
+    residual_scale: float | None = None
 
 
 WARMUP = 10_000
@@ -57,8 +64,16 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartPneumatic-v0", "residual_ppo", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
         hyperparams="residual_ppo_linear.yml",
     ),
+    # trained on the benchmark protocol's training distribution, five seeds, the median shipped
     Recipe(
-        "StewartHydraulic-v0", "residual_ppo", "PPO", 300_000, "backstepping", SCENARIOS, eval_every=20_000,
+        "StewartHydraulic-v0", "residual_ppo", "PPO", 100_000, "backstepping", SCENARIOS, eval_every=10_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.05,
+    ),
+    Recipe(
+        "StewartHydraulic-v0", "residual_ppo_circle", "PPO", 300_000, "backstepping", SCENARIOS,
+        eval_every=20_000,
+        not_shipped="the residual shipped until the benchmark protocol: trained on the circle alone, it "
+        "scored 0.0238 mm there against backstepping's 0.177 but 0.411 on random references (issue 29)",
     ),
     Recipe(
         "StewartPosture-v0", "leg_residual_ppo", "PPO", 400_000, "smc_observer", SCENARIOS, eval_every=20_000,
@@ -368,11 +383,20 @@ SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 
 def command(recipe: Recipe) -> list[str]:
     """The ``stewart-gym train`` arguments of a recipe."""
+    out = (
+        Path("out") / recipe.env / recipe.agent
+        if recipe.seeds
+        else PRETRAINED_DIR / recipe.env / recipe.agent
+    )
+    seeds = ["--seeds", ",".join(map(str, recipe.seeds)), "--workers", "2"] if recipe.seeds else []
     args = [
         "train", recipe.env, "--algo", recipe.algorithm, "--timesteps", str(recipe.timesteps),
-        "--seed", str(recipe.seed), "--out", str(PRETRAINED_DIR / recipe.env / recipe.agent),
+        "--seed", str(recipe.seed), *seeds, "--out", str(out),
         "--scenarios", ",".join(recipe.scenarios), "--eval-every", str(recipe.eval_every),
+        "--protocol", recipe.protocol,
     ]  # fmt: skip
+    if recipe.residual_scale is not None:
+        args += ["--residual-scale", str(recipe.residual_scale)]
     if recipe.residual:
         args += ["--residual", recipe.residual]
     if recipe.actor_warmup:

@@ -128,6 +128,17 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     ``mass_error`` heavier: the inner controller's model stays nominal); ``noise`` (the platform's
     pose and twist in the observation noisy with ``pose_noise`` and ``twist_noise``).
 
+    ## Evaluation protocols
+
+    ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
+    (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
+    draws a maneuver of any kind, its acceleration, deceleration or offset 0.6-1.2 x its default
+    (the random drive on a fresh seed), and the scenario's magnitude (``uncertainty``:
+    ``mass_error`` of either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5,
+    1.5); ``noise``: ``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws
+    (``stewart-gym train --protocol benchmark``) sizes 0.4-1.4 x, from another random stream
+    (:mod:`stewart_gym.protocols`, ranges in :mod:`stewart_gym.tasks.distributions`).
+
     ## Arguments
     | parameter | type | default | description |
     |---|---|---|---|

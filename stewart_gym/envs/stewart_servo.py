@@ -106,6 +106,18 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
     ``gap_tolerance``), ``"divergence"`` (pose error above 50 mm or 30°, or non-finite values).
     Truncated at 1000 steps (10 s).
 
+    ## Evaluation protocols
+
+    ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
+    (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
+    draws a reference: a sine (x, y or z), circle, rotation or random multi-sine, sized 0.5-1 x and
+    paced 0.7-1.4 x the defaults, and the scenario's magnitude (``uncertainty``: ``mass_error`` of
+    either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5, 1.5); ``noise``:
+    ``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws (``stewart-gym train
+    --protocol benchmark``) the same families and the step, sizes 0.3-1.1 x, rates 0.6-1.6 x, from
+    another random stream (:mod:`stewart_gym.protocols`, ranges in
+    :mod:`stewart_gym.tasks.distributions`).
+
     ## Arguments
     | parameter | type | default | description |
     |---|---|---|---|
