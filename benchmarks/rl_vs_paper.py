@@ -53,8 +53,8 @@ MAIN_METRIC = {
     "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", "position RMSE, mm"),
     "stewart_gym/StewartHydraulic-v0": ("rmse_position_mm", "position RMSE, mm"),
     "stewart_gym/StewartMotionCueing-v0": (
-        "rms_specific_force_error_mps2",
-        "RMS perceived specific-force error, m/s²",
+        "rms_perceived_motion_error",
+        "RMS perceived-motion error over both senses, in perception thresholds",
     ),
 }
 MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")

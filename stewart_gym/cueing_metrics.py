@@ -16,8 +16,13 @@ angular velocity, reported in °/s):
   the channel's perception threshold (Table 2.1) with the sign opposite to the perceived
   vehicle's, or while the vehicle's is below threshold.
 
-Overall: ``rms_specific_force_error_mps2`` and ``rms_angular_velocity_error_degps`` (norms over
-the three channels), and ``max_stroke_use`` (the largest leg excursion from mid-stroke over half
+Overall: ``rms_perceived_motion_error``, what the occupant notices over both senses: the RMS over
+time of the norm of the six channels' sensation errors, each divided by its perception threshold
+(Table 2.1: 0.17 m/s² on surge and sway, 0.28 on heave, 3.0, 3.6 and 2.6 °/s on roll, pitch and
+yaw), so that a specific-force error bought with a tilt rate above the canals' threshold counts
+(the noticed-error idea of the env's reward; 1 is one threshold on one channel);
+``rms_specific_force_error_mps2`` and ``rms_angular_velocity_error_degps`` (norms over the three
+channels of each sense), and ``max_stroke_use`` (the largest leg excursion from mid-stroke over half
 the stroke; 1 is a stroke end).
 
 Failure-aware like every env's metrics (:mod:`stewart_gym.evaluation`): the steps an episode that
@@ -104,6 +109,7 @@ def cueing_metrics(rows: np.ndarray) -> dict[str, float]:
     vehicle, simulator = rows[lived, 1:7], rows[lived, 7:13]
     limits = _thresholds()
     metrics: dict[str, float] = {
+        "rms_perceived_motion_error": float(np.sqrt(np.mean(np.sum((error / limits) ** 2, axis=1)))),
         "rms_specific_force_error_mps2": float(np.sqrt(np.mean(np.sum(error[:, :3] ** 2, axis=1)))),
         "rms_angular_velocity_error_degps": math.degrees(
             float(np.sqrt(np.mean(np.sum(error[:, 3:] ** 2, axis=1))))

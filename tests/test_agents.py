@@ -280,6 +280,7 @@ def _shipped_residuals() -> list[tuple[str, str, str, str]]:
     ]
 
 
+@pytest.mark.slow  # full episodes of every shipped residual: a check of the shipped files
 @pytest.mark.parametrize(("env_id", "name", "baseline", "scenario"), _shipped_residuals())
 def test_every_shipped_residual_beats_its_baseline_where_it_was_trained(
     env_id: str, name: str, baseline: str, scenario: str
@@ -310,6 +311,7 @@ def _mixed_residuals() -> list[tuple[str, str, str, tuple[str, ...]]]:
     ]
 
 
+@pytest.mark.slow  # full episodes in every scenario: a check of the shipped files
 @pytest.mark.parametrize(("env_id", "name", "baseline", "scenarios"), _mixed_residuals())
 def test_every_residual_trained_on_mixed_scenarios_beats_its_baseline_over_them(
     env_id: str, name: str, baseline: str, scenarios: tuple[str, ...]

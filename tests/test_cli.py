@@ -116,12 +116,16 @@ def test_bad_input_exits_2_with_one_line(args, message) -> None:
     assert message in lines[0] and "Traceback" not in done.stderr
 
 
+@pytest.mark.parametrize("steps", [150, pytest.param(None, marks=pytest.mark.slow)])  # None: whole
 @pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
-def test_compare_of_every_policy_leaks_no_numpy_warning(env_id: str) -> None:
+def test_compare_of_every_policy_leaks_no_numpy_warning(env_id: str, steps: int | None) -> None:
     """Every baseline and shipped agent, in the scenarios where episodes fail (disturbance) and
     where sensors are noisy, with RuntimeWarnings (NumPy's overflow, invalid value, division by
-    zero, complex casts) turned into errors from the first import on."""
+    zero, complex casts) turned into errors from the first import on; the default run's episodes
+    are 150 steps, the slow run's whole."""
     args = ["compare", env_id, "--policies", "all", "--scenarios", "disturbance,noise", "--episodes", "1"]
+    if steps is not None:
+        args += ["--env-kwarg", f"max_episode_steps={steps}"]
     done = subprocess.run(
         [sys.executable, "-W", "error::RuntimeWarning", "-m", "stewart_gym.cli", *args],
         capture_output=True, text=True, timeout=600,

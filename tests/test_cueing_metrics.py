@@ -44,6 +44,23 @@ def test_rms_and_peak_errors_are_those_of_the_difference() -> None:
     assert metrics["max_stroke_use"] == pytest.approx(0.3)
 
 
+def test_the_perceived_motion_error_counts_each_channel_in_its_thresholds() -> None:
+    """An error of one threshold on every channel is sqrt(6) thresholds; one of two thresholds on
+    surge alone is 2; the two senses add in quadrature."""
+    limits = np.concatenate(thresholds())
+    still = np.zeros((400, 6))
+    assert cueing_metrics(_rows(np.tile(limits, (400, 1)), still))["rms_perceived_motion_error"] == (
+        pytest.approx(math.sqrt(6.0))
+    )
+    assert cueing_metrics(_rows(_surge(np.full(400, 2 * limits[0])), still))[
+        "rms_perceived_motion_error"
+    ] == pytest.approx(2.0)
+    pitch = np.zeros((400, 6))
+    pitch[:, 4] = 3.0 * limits[4]
+    pitch[:, 0] = 4.0 * limits[0]
+    assert cueing_metrics(_rows(pitch, still))["rms_perceived_motion_error"] == pytest.approx(5.0)
+
+
 def test_a_delayed_copy_has_its_delay_as_lag_and_a_still_channel_none() -> None:
     t = DT * np.arange(2000)
     delay = 0.25

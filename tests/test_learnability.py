@@ -50,7 +50,10 @@ def test_two_kernel_has_a_slope_far_out_and_a_peak_at_zero() -> None:
     assert two_kernel(0.0005, 0.05, 0.001) - two_kernel(0.001, 0.05, 0.001) > 0.1  # the narrow one
 
 
-@pytest.mark.parametrize("scenario", SCENARIOS)
+# nominal in the default run; the other scenarios (full episodes each) with -m slow
+@pytest.mark.parametrize(
+    "scenario", [s if s == "nominal" else pytest.param(s, marks=pytest.mark.slow) for s in SCENARIOS]
+)
 @pytest.mark.parametrize("env_id", ENV_IDS)
 def test_a_surviving_baseline_out_earns_zero_and_random_actions(env_id: str, scenario: str) -> None:
     name = SURVIVOR[env_id]

@@ -83,7 +83,7 @@ def test_every_env_takes_every_parameter_as_a_documented_keyword(env_id: str) ->
         "rmse_position_mm",
         "rmse_joint_mrad",
         "rms_payload_acceleration_mps2",
-        "rms_specific_force_error_mps2",
+        "rms_perceived_motion_error",
     }
 
 

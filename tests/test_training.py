@@ -60,6 +60,7 @@ def _parameters(folder: str) -> list[np.ndarray]:
     return [p.detach().numpy().copy() for p in model.policy.parameters()]
 
 
+@pytest.mark.slow  # two trainings in worker processes
 def test_two_runs_with_the_same_n_envs_repeat_exactly(tmp_path) -> None:
     runs = [
         train_agent(
@@ -121,6 +122,7 @@ def _wait_for(path: Path, process: subprocess.Popen, timeout: float = 120.0) -> 
         time.sleep(0.05)
 
 
+@pytest.mark.slow  # a 1500-step SAC training in a child process, interrupted and resumed
 def test_an_interrupted_training_resumes_with_its_history_whole(tmp_path) -> None:
     from stable_baselines3 import SAC
 

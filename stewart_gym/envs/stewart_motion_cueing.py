@@ -206,13 +206,14 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     #: driving another maneuver than its evaluation's is not off its training conditions
     task_keywords_trained_whole: ClassVar[tuple[str, ...]] = ("maneuver",)
     main_metric: ClassVar[tuple[str, str]] = (
-        "rms_specific_force_error_mps2",
-        "RMS perceived specific-force error, m/s²",
+        "rms_perceived_motion_error",
+        "RMS perceived-motion error over both senses, in perception thresholds",
     )
     #: the columns of ``stewart-gym compare``: overall sensation errors, the longitudinal mode's
     #: channels (surge and pitch: seed 001's chapter 5 comparison) with their correlation, lag and
     #: false cues, the sway channel, and the workspace used (every metric is in the JSON and CSV)
     table_metrics: ClassVar[tuple[str, ...]] = (
+        "rms_perceived_motion_error",
         "rms_specific_force_error_mps2",
         "rms_angular_velocity_error_degps",
         "rms_error_surge_mps2",
