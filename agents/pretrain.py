@@ -64,16 +64,20 @@ RECIPES: tuple[Recipe, ...] = (
         "StewartPneumatic-v0", "residual_ppo", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
         hyperparams="residual_ppo_linear.yml",
     ),
-    # trained on the benchmark protocol's training distribution, five seeds, the median shipped
+    # on the benchmark protocol's training distribution, five seeds (the median would ship)
     Recipe(
-        "StewartHydraulic-v0", "residual_ppo", "PPO", 100_000, "backstepping", SCENARIOS, eval_every=10_000,
-        protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.05,
+        "StewartHydraulic-v0", "residual_ppo_benchmark", "PPO", 100_000, "backstepping", SCENARIOS,
+        eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.05,
+        not_shipped="every seed's best evaluation on the training distribution was its start, "
+        "backstepping itself (2986.5; 2827-2966 after it, 100k steps, 10-11 min a seed); the final "
+        "networks cut the worst test episodes' RMSE (0.23 to 0.15 mm) but add a 0.1 mm floor to the "
+        "easy ones (0.031 to 0.12): per episode 1.35-1.57 times backstepping's error in nominal",
     ),
     Recipe(
         "StewartHydraulic-v0", "residual_ppo_circle", "PPO", 300_000, "backstepping", SCENARIOS,
         eval_every=20_000,
-        not_shipped="the residual shipped until the benchmark protocol: trained on the circle alone, it "
-        "scored 0.0238 mm there against backstepping's 0.177 but 0.411 on random references (issue 29)",
+        not_shipped="shipped as residual_ppo until the benchmark protocol, withdrawn: trained on the "
+        "circle alone, 0.0238 mm there against backstepping's 0.177, but 0.411 on random references",
     ),
     Recipe(
         "StewartPosture-v0", "leg_residual_ppo", "PPO", 400_000, "smc_observer", SCENARIOS, eval_every=20_000,

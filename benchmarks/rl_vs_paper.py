@@ -57,6 +57,14 @@ MAIN_METRIC = {
         "RMS perceived-motion error over both senses, in perception thresholds",
     ),
 }
+#: the paper protocol's tables keep the metric the seeds compare (seed 001: specific force)
+PAPER_METRIC = {
+    **MAIN_METRIC,
+    "stewart_gym/StewartMotionCueing-v0": (
+        "rms_specific_force_error_mps2",
+        "RMS perceived specific-force error, m/s²",
+    ),
+}
 MARKERS = ("<!-- rl-vs-paper:start -->", "<!-- rl-vs-paper:end -->")
 BENCHMARK_MARKERS = ("<!-- rl-vs-paper-benchmark:start -->", "<!-- rl-vs-paper-benchmark:end -->")
 #: the tables beside one per env: table key -> (env id, env keywords). A key names an env and the
@@ -211,7 +219,7 @@ def benchmark_markdown(key: str, rows: list[dict[str, Any]], seed: int) -> str:
 def markdown(key: str, rows: list[dict[str, Any]]) -> str:
     """Table ``key``'s markdown from its JSON rows (``Evaluation.row()``)."""
     env_id, _ = table_env(key)
-    metric, label = MAIN_METRIC[env_id]
+    metric, label = PAPER_METRIC[env_id]
     agents = set(pretrained_agents(env_id))
     cells: dict[tuple[str, str], tuple[float, str]] = {}
     for r in rows:

@@ -44,7 +44,9 @@ def _shipped() -> list[tuple[str, str]]:
 def test_the_golden_file_covers_every_shipped_agent() -> None:
     with np.load(GOLDEN) as data:
         recorded = {tuple(key.split("/")[:2]) for key in data.files}
-    assert len(_shipped()) >= 16
+    from agents.pretrain import SHIPPED
+
+    assert len(_shipped()) == len(SHIPPED) >= 10  # the enumeration found every shipped recipe
     assert set(_shipped()) <= recorded, (
         "record the new agents: python tests/golden/record_interface_features.py --missing"
     )

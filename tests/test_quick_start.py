@@ -81,7 +81,9 @@ def test_the_quick_start_extras_load_every_shipped_agent() -> None:
                 dists = {d.lower().replace("_", "-") for d in module_dists.get(module, [module])}
                 assert dists & installed, f"{env_id}/{name} needs {module}, not in the quick start's extras"
             checked += 1
-    assert checked >= 16
+    from agents.pretrain import SHIPPED
+
+    assert checked == len(SHIPPED) >= 10  # every shipped recipe was checked
 
 
 def test_without_sb3_contrib_the_default_compare_leaves_crossq_out_in_one_line(monkeypatch, capsys) -> None:

@@ -38,4 +38,6 @@ def test_shipped_metadata_holds_no_absolute_path(env_id: str, name: str) -> None
 def test_a_recorded_hyperparameter_file_is_relative_to_the_package_or_named(tmp_path: Path) -> None:
     assert recorded_path(HYPERPARAMS_DIR / "ppo.yml") == "agents/hyperparams/ppo.yml"
     assert recorded_path(tmp_path / "mine.yml") == "mine.yml"
-    assert len(SHIPPED) >= 16
+    from agents.pretrain import SHIPPED as RECIPES
+
+    assert len(SHIPPED) == len(RECIPES) >= 10
