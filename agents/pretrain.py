@@ -61,8 +61,18 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="residual_ppo_linear.yml",
     ),
     Recipe(
-        "StewartPneumatic-v0", "residual_ppo", "PPO", 150_000, "smc", ("uncertainty",), eval_every=10_000,
-        hyperparams="residual_ppo_linear.yml",
+        "StewartPneumatic-v0", "residual_ppo_circle", "PPO", 150_000, "smc", ("uncertainty",),
+        eval_every=10_000, hyperparams="residual_ppo_linear.yml",
+        not_shipped="shipped as residual_ppo until the benchmark protocol, withdrawn: trained on the "
+        "circle under uncertainty, 9.4 mm there against smc's 12.9, but on drawn tasks under "
+        "uncertainty it fell in 5 of 5 episodes (smc 5.5-13 mm)",
+    ),
+    Recipe(
+        "StewartPneumatic-v0", "residual_ppo_benchmark", "PPO", 100_000, "smc", SCENARIOS,
+        eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
+        seeds=(0, 1, 2, 3, 4), residual_scale=0.25,
+        not_shipped="every seed's best evaluation on the training distribution was its start, smc "
+        "itself (2856.1; 2843-2855 after it, 100k steps, 6-9 min a seed)",
     ),
     # on the benchmark protocol's training distribution, five seeds (the median would ship)
     Recipe(
@@ -139,8 +149,11 @@ RECIPES: tuple[Recipe, ...] = (
         "other maneuvers (slalom 1.72 against 1.42)",
     ),
     Recipe(
-        "StewartPneumatic-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartPneumatic-v0", "bc_ppo_paper", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/pneumatic_bc_ppo.yml", imitate="smc", imitation_steps=40_000,
+        not_shipped="shipped as bc_ppo until the benchmark protocol, withdrawn: on drawn tasks 22-36 "
+        "mm in three of five nominal episodes (smc 1-6 mm, the still platform 29-83) with a fall, "
+        "20-31 mm under uncertainty (smc 5-13): near the still platform off the paper's circle",
     ),
     Recipe(
         "Puma560Tracking-v0", "td3", "TD3", 200_000, actor_warmup=WARMUP,
