@@ -34,7 +34,7 @@ def seed_scores(run: Path, env_id: str) -> dict[str, float]:
     from stewart_gym.evaluation import run_episode
     from stewart_gym.protocols import draw_episode
 
-    metric = env_class(env_id).main_metric[0]
+    metric = env_class(env_id).main_metric[0]  # type: ignore[attr-defined]
     scores = {}
     for folder in sorted(p for p in run.iterdir() if (p / METADATA_FILE).is_file()):
         values = []

@@ -162,7 +162,8 @@ class LearningWrapper(gym.Wrapper):
             if seed is not None:
                 self._task_rng = task_rng(self.task_draws, seed)
             if options is None:
-                options = self.env.unwrapped.task.draw_options(self._task_rng, self.task_draws)
+                task = self.env.unwrapped.task  # type: ignore[attr-defined]
+                options = task.draw_options(self._task_rng, self.task_draws)
         elif seed is not None:
             self._task_rng = np.random.default_rng(seed)
         if options is None and self.randomize_task and self.task_draws is None:

@@ -106,7 +106,7 @@ def draw_episode(
             extra[name] *= float(env_kwargs[name])
     env = make_env(env_id, {**env_kwargs, **extra}, scenario=scenario)
     try:
-        options = env.unwrapped.task.draw_options(rng, split)
+        options = env.unwrapped.task.draw_options(rng, split)  # type: ignore[attr-defined]
     except BaseException:
         env.close()
         raise

@@ -42,7 +42,9 @@ class Interval:
         return [self.low, self.high]
 
 
-def _values(values: Sequence[float] | np.ndarray, name: str = "values") -> np.ndarray:
+def _values(
+    values: Sequence[float] | Sequence[Sequence[float]] | np.ndarray, name: str = "values"
+) -> np.ndarray:
     array = np.asarray(values, dtype=float)
     if array.size == 0:
         raise ConfigurationError(f"{name} must hold at least one value")

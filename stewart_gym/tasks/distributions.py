@@ -75,7 +75,7 @@ def pose_options(
     """A pose reference of the split's families (those of ``names``), sized about the env's
     defaults (``sizes``: its overrides of :func:`make_reference`'s defaults)."""
     size_range, rate_range = _POSE_RANGES[_split(split)]
-    families = [name for name in ("sine", "circle", "rotation", "random") if name in names]
+    families: list[str] = [name for name in ("sine", "circle", "rotation", "random") if name in names]
     if split == "training" and "step" in names:
         families.append("step")
     family = families[int(rng.integers(len(families)))]
