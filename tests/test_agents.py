@@ -122,7 +122,13 @@ def test_save_load_round_trip_keeps_predict_and_normalization(tmp_path) -> None:
     env.close()
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
+#: the default run checks a force-leg and a valve-leg platform; every env with -m slow
+QUICK_RESIDUAL_ENVS = ("stewart_gym/StewartPosture-v0", "stewart_gym/StewartHydraulic-v0")
+
+
+@pytest.mark.parametrize(
+    "env_id", [e if e in QUICK_RESIDUAL_ENVS else pytest.param(e, marks=pytest.mark.slow) for e in ENV_IDS]
+)
 def test_residual_with_zero_correction_reproduces_its_baseline(tmp_path, env_id: str) -> None:
     prior = RESIDUAL_PRIORS[env_id]
     # no gradient step happens before learning_starts, so the correction is its zero initialisation

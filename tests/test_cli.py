@@ -116,8 +116,20 @@ def test_bad_input_exits_2_with_one_line(args, message) -> None:
     assert message in lines[0] and "Traceback" not in done.stderr
 
 
-@pytest.mark.parametrize("steps", [150, pytest.param(None, marks=pytest.mark.slow)])  # None: whole
-@pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
+@pytest.mark.parametrize(
+    ("env_id", "steps"),
+    [
+        # the default run: 150-step episodes on the platform with the most agents and the cueing
+        # env; with -m slow, whole episodes on every env
+        *(
+            (e, 150)
+            if e.endswith(("StewartPosture-v0", "StewartMotionCueing-v0"))
+            else pytest.param(e, 150, marks=pytest.mark.slow)
+            for e in stewart_gym.ENV_IDS
+        ),
+        *(pytest.param(e, None, marks=pytest.mark.slow) for e in stewart_gym.ENV_IDS),
+    ],
+)
 def test_compare_of_every_policy_leaks_no_numpy_warning(env_id: str, steps: int | None) -> None:
     """Every baseline and shipped agent, in the scenarios where episodes fail (disturbance) and
     where sensors are noisy, with RuntimeWarnings (NumPy's overflow, invalid value, division by
