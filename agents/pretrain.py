@@ -67,21 +67,19 @@ RECIPES: tuple[Recipe, ...] = (
         "circle under uncertainty, 9.4 mm there against smc's 12.9, but on drawn tasks under "
         "uncertainty it fell in 5 of 5 episodes (smc 5.5-13 mm)",
     ),
+    # on the training distribution, five seeds; the median seed's final network ships (every seed's
+    # best evaluation was its start, smc itself: 2856.1, and 2843-2855 after it)
     Recipe(
-        "StewartPneumatic-v0", "residual_ppo_benchmark", "PPO", 100_000, "smc", SCENARIOS,
+        "StewartPneumatic-v0", "residual_ppo", "PPO", 100_000, "smc", SCENARIOS,
         eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
         seeds=(0, 1, 2, 3, 4), residual_scale=0.25,
-        not_shipped="every seed's best evaluation on the training distribution was its start, smc "
-        "itself (2856.1; 2843-2855 after it, 100k steps, 6-9 min a seed)",
     ),
-    # on the benchmark protocol's training distribution, five seeds (the median would ship)
+    # on the benchmark protocol's training distribution, five seeds; the median seed's final
+    # network ships (every seed's best evaluation was its start, backstepping itself: 2986.5, and
+    # 2827-2966 after it; the final networks cut the hardest episodes and add a 0.1 mm floor)
     Recipe(
-        "StewartHydraulic-v0", "residual_ppo_benchmark", "PPO", 100_000, "backstepping", SCENARIOS,
+        "StewartHydraulic-v0", "residual_ppo", "PPO", 100_000, "backstepping", SCENARIOS,
         eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.05,
-        not_shipped="every seed's best evaluation on the training distribution was its start, "
-        "backstepping itself (2986.5; 2827-2966 after it, 100k steps, 10-11 min a seed); the final "
-        "networks cut the worst test episodes' RMSE (0.23 to 0.15 mm) but add a 0.1 mm floor to the "
-        "easy ones (0.031 to 0.12): per episode 1.35-1.57 times backstepping's error in nominal",
     ),
     Recipe(
         "StewartHydraulic-v0", "residual_ppo_circle", "PPO", 300_000, "backstepping", SCENARIOS,

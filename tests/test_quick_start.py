@@ -45,8 +45,11 @@ def test_ci_runs_the_readme_quick_start_commands() -> None:
     assert re.search(
         r'quick_start="\$\(python \.ci/readme_command\.py 1\) --episodes 1 --scenarios nominal"', ci
     )
-    assert 'eval "$quick_start"' in ci and 'tests="$(python .ci/readme_command.py 2)"' in ci
-    assert 'eval "$tests"' in ci
+    assert 'eval "$quick_start"' in ci
+    # the test command is written out in .ci/run, checked there against the README, then run
+    assert f"tests='{tests}'" in ci and '"$(python .ci/readme_command.py 2)"' in ci
+    assert "pip install torch==2.13.0\n" in ci.replace("  #", "\n#").replace(" #", "\n#")
+    assert "\nPYTHONHASHSEED=0 python -m pytest -q -n 2\n" in ci
     assert (
         ci.index("python3 -m venv .venv-quickstart")
         < ci.index('eval "$quick_start"')
