@@ -18,7 +18,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from stewart_gym.envs.keywords import env_class, keyword_defaults
+from stewart_gym.envs.card import env_card
+from stewart_gym.envs.keywords import keyword_defaults
 from stewart_gym.validation import ConfigurationError
 
 #: keywords that choose the evaluation conditions, never the agent's inputs or outputs
@@ -87,7 +88,7 @@ def keyword_differences_of(
     now = {**defaults, **env_kwargs}
     conditions = set(CONDITION_KEYWORDS)
     if meta.get("training_tasks") == "randomized":
-        conditions |= set(getattr(env_class(env_id), "task_keywords_trained_whole", ()))
+        conditions |= set(env_card(env_id).task_keywords_trained_whole)
     return {
         key: (trained.get(key), now.get(key))
         for key in sorted(set(trained) | set(now))

@@ -47,7 +47,12 @@ WARMUP = 10_000
 _PLATFORM_RESIDUAL = "its evaluation return fell below its baseline's after the warm-up and never recovered"
 
 RECIPES: tuple[Recipe, ...] = (
-    Recipe("StewartPosture-v0", "ppo", "PPO", 1_000_000, eval_every=50_000),
+    Recipe(
+        "StewartPosture-v0", "ppo", "PPO", 1_000_000, eval_every=50_000,
+        not_shipped="shipped as ppo until the benchmark protocol, withdrawn: on 20 drawn tasks a "
+        "scenario 188.5 mm [144.9, 232.5] nominal, falling in 55 % of the nominal episodes and in "
+        "every one under disturbance (the still platform 297 mm, fl_lqr 0.0795)",
+    ),
     Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
     Recipe(
         "StewartPosture-v0", "residual_td3", "TD3", 100_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP,
@@ -134,6 +139,9 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "Puma560Tracking-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/puma_bc_ppo.yml", imitate="computed_torque", imitation_steps=40_000,
+        not_shipped="shipped as bc_ppo until the benchmark protocol, withdrawn: on 20 drawn tasks a "
+        "scenario 874 mrad [789, 943] nominal, falling in 85 % of the nominal episodes "
+        "(computed_torque 2.77 mrad, the still arm 956)",
     ),
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
@@ -236,7 +244,7 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="stopped at 80k steps: evaluation return 932-954 against iff's own 992.6 (uncertainty)",
     ),
     Recipe(
-        "StewartPosture-v0", "residual_ppo", "PPO", 300_000, "fl_lqr", ("uncertainty",),
+        "StewartPosture-v0", "residual_ppo_sde", "PPO", 300_000, "fl_lqr", ("uncertainty",),
         eval_every=20_000, hyperparams="attempts/posture_residual_ppo_sde.yml",
         not_shipped="stopped at 40k steps: the deterministic return drifted from 2530 to 2337",
     ),
@@ -375,11 +383,15 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     # sb3-contrib's CrossQ (the contrib extra), pure RL: a 200k-step run stopped by its 25-minute budget
     # at 33k steps (22 steps/s on a loaded machine), best evaluation 1803.7 at 30k against ppo's
-    # 1738.4 at 1M; shipped for its position error (25 mm against ppo's 74, no fall under
-    # uncertainty) with a worse tilt (2.5 deg against 0.78) and higher force peaks (855 N against 544)
+    # 1738.4 at 1M; shipped for its position error on the paper protocol (25 mm against ppo's 74, no
+    # fall under uncertainty) with a worse tilt (2.5 deg against 0.78) and higher force peaks (855 N
+    # against 544)
     Recipe(
         "StewartPosture-v0", "crossq", "CrossQ", 33_000, eval_every=10_000,
         hyperparams="pure/posture_crossq.yml",
+        not_shipped="shipped as crossq until the benchmark protocol, withdrawn: on 20 drawn tasks a "
+        "scenario 43.9 mm [32.9, 58.3] nominal, falling in 5 % of the nominal episodes and 90 % "
+        "under disturbance (the still platform 297 mm, fl_lqr 0.0795)",
     ),
     # CrossQ, pure RL, where no pure agent ships (the crossq.yml entries), 17 minutes of one core each
     Recipe(

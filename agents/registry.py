@@ -29,7 +29,8 @@ from agents.algorithms import ALGORITHMS, extra_of
 from agents.compatibility import AgentKeywordWarning, warn_sweep_differences
 from agents.loading import METADATA_FILE, agent_env_kwargs, load_agent, pretrained_agents, read_metadata
 from stewart_gym.cells import EvaluationCell
-from stewart_gym.envs import canonical_env_id, env_class
+from stewart_gym.envs import canonical_env_id
+from stewart_gym.envs.card import env_card
 from stewart_gym.envs.keywords import make_env
 from stewart_gym.evaluation import Policy
 from stewart_gym.protocols import check_protocol, draw_episode
@@ -57,7 +58,7 @@ SAVED_PREFIX = "sb3:"
 
 
 def _env_id(env_id: str) -> str:
-    return canonical_env_id(env_id, known=gym.registry)
+    return canonical_env_id(env_id)
 
 
 def shipped_agents(env_id: str) -> list[str]:
@@ -163,7 +164,7 @@ def fitting_agents(env_id: str, env_kwargs: dict[str, Any] | None = None) -> lis
     (the env's default when unset), so a ``leg_lengths`` agent joins a ``leg_lengths`` table
     only."""
     env_id = _env_id(env_id)
-    default_mode = getattr(env_class(env_id), "common_defaults", {}).get("observation")
+    default_mode = env_card(env_id).common_defaults.get("observation")
     chosen = {"observation": default_mode, **(env_kwargs or {})}
 
     def fits(needed: dict[str, Any]) -> bool:

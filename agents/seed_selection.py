@@ -3,7 +3,7 @@
 ``RUN`` is the folder ``stewart-gym train ... --seeds 0,1,2,3,4 --out RUN`` wrote (``RUN/seed_<k>``).
 Each seed's agent is evaluated on the benchmark protocol (:mod:`stewart_gym.protocols`) in every
 scenario, on the *training* split's draws (the test split is the tables'), by the env's main
-metric (failure-aware, the ``main_metric`` of its class) averaged over scenarios; the median seed
+metric (failure-aware, the ``main_metric`` of its card) averaged over scenarios; the median seed
 becomes ``agents/pretrained/<ENV>/<AGENT>`` and the others ``.../seeds/seed_<k>`` (which
 ``benchmarks.rl_vs_paper`` evaluates beside it). The scores are written to ``selection.json``.
 """
@@ -18,8 +18,10 @@ from pathlib import Path
 import numpy as np
 
 from agents.loading import METADATA_FILE, PRETRAINED_DIR
-from stewart_gym.envs import canonical_env_id, env_class
+from stewart_gym.envs import canonical_env_id
+from stewart_gym.envs.card import env_card
 from stewart_gym.scenarios import SCENARIOS
+from stewart_gym.validation import ConfigurationError
 
 #: agent files copied (the checkpoint and final folders stay in the run)
 FILES = (METADATA_FILE, "model.zip", "vecnormalize.pkl", "evaluations.csv")
@@ -34,7 +36,10 @@ def seed_scores(run: Path, env_id: str) -> dict[str, float]:
     from stewart_gym.evaluation import run_episode
     from stewart_gym.protocols import draw_episode
 
-    metric = env_class(env_id).main_metric[0]  # type: ignore[attr-defined]
+    main_metric = env_card(env_id).main_metric
+    if main_metric is None:
+        raise ConfigurationError(f"{env_id} declares no main_metric to select seeds on")
+    metric = main_metric[0]
     scores = {}
     for folder in sorted(p for p in run.iterdir() if (p / METADATA_FILE).is_file()):
         values = []

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import functools
 import importlib
+from collections.abc import Sequence
+from importlib import metadata
 from typing import Any
 
 import gymnasium as gym
@@ -96,6 +98,63 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
 }
 
 
+#: the entry-point group an outside package names its baselines in: each entry point loads a
+#: function that calls :func:`register` (or a module that does so when imported)
+ENTRY_POINT_GROUP = "stewart_gym.baselines"
+_entry_points_read = False
+
+
+def register(
+    name: str,
+    classes: str | type[BaselinePolicy] | Sequence[str | type[BaselinePolicy]],
+    description: str,
+) -> None:
+    """Add a baseline to the registry, so that ``compare``, ``--residual`` and the rest find it.
+
+    Parameters
+    ----------
+    name
+        The policy name (what ``--policies`` takes).
+    classes
+        The :class:`~baselines.policy.BaselinePolicy` subclass(es) that implement it, classes or
+        ``"module:Class"`` strings, tried in order on an env (each one's ``supports`` decides).
+    description
+        One line, shown by ``stewart-gym list``.
+
+    Raises
+    ------
+    ConfigurationError
+        If ``name`` is taken by another baseline, or a class is not a ``BaselinePolicy``.
+    """
+    entries = [classes] if isinstance(classes, str | type) else list(classes)
+    paths = []
+    for entry in entries:
+        path = entry if isinstance(entry, str) else f"{entry.__module__}:{entry.__qualname__}"
+        if ":" not in path:
+            raise ConfigurationError(f"classes: {path!r} is not 'module:Class'")
+        if not isinstance(entry, str) and not issubclass(entry, BaselinePolicy):
+            raise ConfigurationError(f"classes: {path} is not a BaselinePolicy")
+        paths.append(path)
+    if not paths:
+        raise ConfigurationError(f"classes: baseline {name!r} needs at least one class")
+    if name in _BASELINES and _BASELINES[name][0] != tuple(paths):
+        raise ConfigurationError(f"name: baseline {name!r} is already registered ({_BASELINES[name][0][0]})")
+    _BASELINES[name] = (tuple(paths), description)
+    _drivers.cache_clear()
+
+
+def _read_entry_points() -> None:
+    """Register the baselines that installed packages declare (once)."""
+    global _entry_points_read
+    if _entry_points_read:
+        return
+    _entry_points_read = True
+    for entry_point in metadata.entry_points(group=ENTRY_POINT_GROUP):
+        loaded = entry_point.load()
+        if callable(loaded):
+            loaded()
+
+
 def _class(path: str) -> type[BaselinePolicy]:
     module, name = path.split(":")
     return getattr(importlib.import_module(module), name)
@@ -105,6 +164,7 @@ def _class(path: str) -> type[BaselinePolicy]:
 def _drivers(env_id: str) -> dict[str, tuple[str, tuple[tuple[str, Any], ...]]]:
     """Baseline name -> (the class that drives ``env_id``, the env keywords it needs), for every
     baseline one of whose classes supports the env built with that class's ``env_kwargs``."""
+    _read_entry_points()
     envs: dict[tuple[tuple[str, Any], ...], gym.Env | None] = {}
     found: dict[str, tuple[str, tuple[tuple[str, Any], ...]]] = {}
     try:
@@ -135,22 +195,24 @@ def _env_name(env_id: str) -> str:
 def baselines_for(env_id: str) -> list[str]:
     """Names of the baselines that drive ``env_id`` (with or without the namespace), in registry
     order, as their classes' ``supports`` decide."""
-    return list(_drivers(canonical_env_id(env_id, known=gym.registry)))
+    return list(_drivers(canonical_env_id(env_id)))
 
 
 def env_kwargs_for(name: str, env_id: str) -> dict[str, Any]:
     """Env constructor keywords baseline ``name`` needs on ``env_id`` (empty for most)."""
-    driver = _drivers(canonical_env_id(env_id, known=gym.registry)).get(name)
+    driver = _drivers(canonical_env_id(env_id)).get(name)
     return {} if driver is None else dict(driver[1])
 
 
 def all_baselines() -> tuple[str, ...]:
     """Every baseline's name, in registry order, whichever envs it drives."""
+    _read_entry_points()
     return tuple(_BASELINES)
 
 
 def describe(name: str) -> str:
     """One-line description of a baseline."""
+    _read_entry_points()
     return _BASELINES[name][1]
 
 
@@ -158,6 +220,7 @@ def make(name: str, env: gym.Env, **kwargs: Any) -> BaselinePolicy:
     """Build baseline ``name`` for ``env``; ``ConfigurationError`` if unknown or unable to drive it."""
     base = env.unwrapped
     env_id = base.spec.id if base.spec is not None else getattr(base, "env_name", type(base).__name__)
+    _read_entry_points()
     if name not in _BASELINES:
         own = baselines_for(env_id) if base.spec is not None else list(_BASELINES)
         raise ConfigurationError(

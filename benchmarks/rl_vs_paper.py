@@ -39,23 +39,15 @@ from agents.registry import evaluation_cell, policy_names
 from benchmarks import rl_table
 from stewart_gym.cells import report_failures, run_evaluations
 from stewart_gym.envs import ENV_IDS
+from stewart_gym.envs.card import env_card
 from stewart_gym.evaluation import Evaluation, evaluate, format_value
 from stewart_gym.parallel import Executor
 from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.tasks.maneuvers import MANEUVERS
 
-#: env -> (main metric, its label); lower is better for all of them
-MAIN_METRIC = {
-    "stewart_gym/StewartPosture-v0": ("rmse_position_mm", "position RMSE, mm"),
-    "stewart_gym/StewartServo-v0": ("rmse_position_mm", "position RMSE, mm"),
-    "stewart_gym/Puma560Tracking-v0": ("rmse_joint_mrad", "joint RMSE, mrad"),
-    "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", "RMS payload acceleration, m/s²"),
-    "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", "position RMSE, mm"),
-    "stewart_gym/StewartHydraulic-v0": ("rmse_position_mm", "position RMSE, mm"),
-    "stewart_gym/StewartMotionCueing-v0": (
-        "rms_perceived_motion_error",
-        "RMS perceived-motion error over both senses, in perception thresholds",
-    ),
+#: env -> (main metric, its label), from each env's card; lower is better for all of them
+MAIN_METRIC: dict[str, tuple[str, str]] = {
+    env_id: main for env_id in ENV_IDS if (main := env_card(env_id).main_metric) is not None
 }
 #: the paper protocol's tables keep the metric the seeds compare (seed 001: specific force)
 PAPER_METRIC = {

@@ -2,8 +2,8 @@
 ``reduction_vs_<reference>_db`` metric of envs that name a reference policy.
 
 :func:`comparison_table` is what ``stewart-gym compare`` prints; it reads from the env class
-which columns the table shows (``table_metrics``) and which policy the others are measured
-against (``reference_policy``, e.g. ``("passive", "rms_payload_acceleration_mps2")``).
+which columns the table shows (the env card's ``table_metrics``) and which policy the others are
+measured against (its ``reference_policy``, e.g. ``("passive", "rms_payload_acceleration_mps2")``).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from stewart_gym.envs import env_class
+from stewart_gym.envs.card import DEFAULT_TABLE_METRICS, env_card
 from stewart_gym.evaluation import Evaluation, format_value
 from stewart_gym.statistics import Interval
 
@@ -27,19 +27,8 @@ __all__ = [
     "write_csv",
 ]
 
-#: the columns of a comparison table unless the env class names its own ``table_metrics``
-TABLE_METRICS = (
-    "rmse_position_mm",
-    "max_position_error_mm",
-    "rmse_orientation_deg",
-    "max_orientation_error_deg",
-    "rms_force_n",
-    "peak_force_n",
-    "rms_torque_nm",
-    "peak_torque_nm",
-    "failure_rate",
-    "return",
-)
+#: the columns of a comparison table unless the env's card names its own
+TABLE_METRICS = DEFAULT_TABLE_METRICS
 #: the statistics of a metric a CSV row carries (the JSON row has its per-episode values too)
 CSV_STATS = ("mean", "std", "worst", "ci95_low", "ci95_high")
 
@@ -91,11 +80,10 @@ def comparison_table(env_id: str, rows: Sequence[Evaluation]) -> str:
     """The table of ``rows`` (evaluations on ``env_id``) in the env's columns. Where the env
     names a ``reference_policy``, its reduction metric is first added to the rows' episodes, so
     that the JSON rows written afterwards carry it too."""
-    cls = env_class(env_id)
-    reference: tuple[str, str] | None = getattr(cls, "reference_policy", None)
-    if reference is not None:
-        add_reduction_vs_reference(rows, *reference)
-    return format_table(rows, getattr(cls, "table_metrics", TABLE_METRICS))
+    card = env_card(env_id)
+    if card.reference_policy is not None:
+        add_reduction_vs_reference(rows, *card.reference_policy)
+    return format_table(rows, card.table_metrics)
 
 
 def write_csv(rows: Sequence[dict[str, Any]], path: str) -> None:

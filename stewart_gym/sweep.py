@@ -3,7 +3,7 @@ env's main tracking metric (failure-aware) against it (``stewart-gym robustness`
 
 The parameters are the robustness keywords every env takes
 (:mod:`stewart_gym.envs.perturbations`: ``mass_scale``, ``noise_scale``, ``disturbance_scale``,
-``actuator_lag``, ``control_delay``); the metric is the env class's ``main_metric``. Every
+``actuator_lag``, ``control_delay``); the metric is the env card's ``main_metric``. Every
 (policy, value) pair is one evaluation cell of ``episodes`` episodes seeded ``seed, seed + 1, ...``
 (the same seeds at every value, so the values differ only by the parameter).
 """
@@ -18,6 +18,7 @@ from typing import Any
 
 from stewart_gym.envs import env_class
 from stewart_gym.envs.action_channel import check_control_delay
+from stewart_gym.envs.card import env_card
 from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS, robustness_keyword
 from stewart_gym.evaluation import Evaluation, format_value
 from stewart_gym.scenarios import check_scenario
@@ -93,7 +94,7 @@ def sweep_spec(
     if keyword in env_kwargs:
         raise ConfigurationError(f"--param {parameter} sets {keyword}; drop --env-kwarg {keyword}=...")
     parsed = parse_values(values, parameter)
-    main_metric: tuple[str, str] | None = getattr(cls, "main_metric", None)
+    main_metric = env_card(cls).main_metric
     if main_metric is None:
         raise ConfigurationError(f"{env_id} publishes no main_metric to sweep")
     metric, label = main_metric

@@ -4,16 +4,15 @@ from __future__ import annotations
 
 import gymnasium as gym
 import pytest
-from lag_leg_env import ENV_ID as LAG_LEG_ENV_ID
-from lag_leg_env import register
+from mytoy import ENV_ID as LAG_LEG_ENV_ID
 
 import stewart_gym
 
 #: Every registered env id; tests parametrized over it cover future envs automatically.
 ENV_IDS: tuple[str, ...] = tuple(stewart_gym.ENV_IDS)
 
-register()
-#: The envs the contract suite checks: the package's and the toy env built from its parts.
+#: The envs the contract suite checks: the package's and the outside package's env (``mytoy``,
+#: registered on import), built from the public parts.
 CONTRACT_ENV_IDS: tuple[str, ...] = (*ENV_IDS, LAG_LEG_ENV_ID)
 
 

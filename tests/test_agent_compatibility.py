@@ -187,7 +187,7 @@ def test_the_cli_prints_the_keyword_warning_on_one_line(tmp_path: Path) -> None:
 
 
 def test_the_cli_refuses_a_shipped_agent_on_another_env_in_one_line() -> None:
-    folder = pretrained_agents(POSTURE)["ppo"]
+    folder = pretrained_agents(POSTURE)["bc_ppo"]
     done = subprocess.run(
         [sys.executable, "-m", "stewart_gym.cli", "run", "StewartServo-v0", "--policy", f"sb3:{folder}"],
         capture_output=True, text=True, timeout=300,

@@ -13,7 +13,7 @@ from agents.loading import pretrained_agents
 from stewart_gym import cli
 from stewart_gym.cli import main
 
-POSTURE_AGENT = str(pretrained_agents("stewart_gym/StewartPosture-v0").get("ppo", "missing"))
+POSTURE_AGENT = str(pretrained_agents("stewart_gym/StewartPosture-v0").get("bc_ppo", "missing"))
 
 
 def _bad(argv: list[str], capsys: pytest.CaptureFixture[str]) -> str:

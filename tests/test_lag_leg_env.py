@@ -1,11 +1,12 @@
-"""The toy sixth env (``tests/lag_leg_env.py``): built from the parts, driven by fl_lqr through
-``supports``. The contract suite runs on it through ``conftest.CONTRACT_ENV_IDS``."""
+"""The outside package's env (``tests/outside/mytoy/lag_leg.py``): built from the parts, driven
+by fl_lqr through ``supports``. The contract suite runs on it through ``conftest.CONTRACT_ENV_IDS``."""
 
 from __future__ import annotations
 
 import gymnasium as gym
 import numpy as np
-from lag_leg_env import ENV_ID, LagLeg
+from mytoy import ENV_ID
+from mytoy.lag_leg import LagLeg
 
 import baselines
 
@@ -19,7 +20,7 @@ def test_lag_leg_follows_its_first_order_law() -> None:
 
 
 def test_fl_lqr_drives_the_toy_env_through_supports() -> None:
-    assert baselines.baselines_for(ENV_ID) == ["zero", "joint_pid", "fl_lqr", "smc_observer"]
+    assert baselines.baselines_for(ENV_ID) == ["zero", "joint_pid", "fl_lqr", "smc_observer", "leg_pd"]
     env = gym.make(ENV_ID, reference="circle")
     policy = baselines.make("fl_lqr", env)
     obs, info = env.reset(seed=0)

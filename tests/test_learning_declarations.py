@@ -20,7 +20,7 @@ import pytest
 
 import stewart_gym
 from agents.interface import Interface, learning_declaration
-from stewart_gym.envs import env_class
+from stewart_gym.envs.card import env_card
 from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so3_exp, so3_log
 from stewart_gym.tasks.learning import FiniteDifference, HighPass, QuaternionError, ReferenceLegError
 from stewart_gym.validation import ConfigurationError
@@ -79,7 +79,7 @@ def test_shipped_agents_features_and_actions_are_bit_identical(env_name: str, ag
 MODES = [
     (env_id.split("/")[-1], mode)
     for env_id in stewart_gym.ENV_IDS
-    for mode in env_class(env_id).mode_keywords["observation"]
+    for mode in env_card(env_id).mode_keywords["observation"]
 ]
 
 

@@ -9,14 +9,14 @@ import gymnasium as gym
 import pytest
 
 import stewart_gym
-from stewart_gym.envs import env_class
+from stewart_gym.envs.card import env_card
 from stewart_gym.envs.keywords import keyword_defaults, mode_combinations
 from stewart_gym.validation import ConfigurationError
 
 
 @pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
 def test_every_declared_mode_builds_and_the_default_comes_first(env_id: str) -> None:
-    modes = env_class(env_id).mode_keywords
+    modes = env_card(env_id).mode_keywords
     assert "observation" in modes
     defaults = keyword_defaults(env_id)
     assert {name: values[0] for name, values in modes.items()} == {name: defaults[name] for name in modes}

@@ -74,12 +74,12 @@ def test_compare_by_default_sets_the_baselines_against_the_fitting_shipped_agent
     pytest.importorskip("stable_baselines3")
     default = policy_names(POSTURE, None, agents_by_default=True)
     assert default[: len(baselines.baselines_for(POSTURE))] == baselines.baselines_for(POSTURE)
-    assert {"ppo", "residual_td3", "bc_ppo"} <= set(default)
+    assert {"residual_td3", "bc_ppo"} <= set(default)
     servo = "stewart_gym/StewartServo-v0"
     assert set(shipped_agents(servo)) <= set(policy_names(servo, None, agents_by_default=True))
     assert fitting_agents(servo, {"action_mode": "torque"}) == []  # both drive angle targets
     legs = fitting_agents(POSTURE, {"observation": "leg_lengths"})
-    assert not {"ppo", "residual_td3", "bc_ppo"} & set(legs)
+    assert not {"residual_td3", "bc_ppo"} & set(legs) and {"leg_bc_ppo", "leg_residual_ppo"} <= set(legs)
     for name in legs:
         assert agent_env_kwargs(pretrained_agents(POSTURE)[name])["observation"] == "leg_lengths"
 
@@ -100,8 +100,8 @@ def test_a_shipped_agent_by_name_and_by_path() -> None:
     try:
         with pytest.raises(ConfigurationError, match="trained on StewartPosture-v0"):
             agents.make_policy(path, env)
-        with pytest.raises(ConfigurationError, match="unknown policy 'ppo'"):
-            agents.make_policy("ppo", env)  # a shipped agent of another env
+        with pytest.raises(ConfigurationError, match="unknown policy 'leg_bc_ppo'"):
+            agents.make_policy("leg_bc_ppo", env)  # a shipped agent of another env
     finally:
         env.close()
     with pytest.raises(ConfigurationError, match="no saved agent"):

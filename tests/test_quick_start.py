@@ -4,17 +4,22 @@
 from __future__ import annotations
 
 import importlib.metadata
+import importlib.util
 import re
+import shutil
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
 
 import agents
+import agents.loading
+import baselines
 from agents.algorithms import ALGORITHMS
 from agents.loading import pretrained_agents, read_metadata
-from agents.registry import policy_names
+from agents.registry import AgentsLeftOutWarning, policy_names, shipped_agents
 from stewart_gym.cli import main
 from stewart_gym.envs import ENV_IDS
 
@@ -89,12 +94,40 @@ def test_the_quick_start_extras_load_every_shipped_agent() -> None:
     assert checked == len(SHIPPED) >= 10  # every shipped recipe was checked
 
 
-def test_without_sb3_contrib_the_default_compare_leaves_crossq_out_in_one_line(monkeypatch, capsys) -> None:
+#: the metadata of a CrossQ agent (sb3-contrib), the posture crossq withdrawn on the benchmark protocol
+CONTRIB_METADATA = ROOT / "docs" / "attempts" / "StewartPosture-v0" / "crossq" / "metadata.json"
+
+
+@pytest.fixture
+def contrib_agent_shipped(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A pretrained directory read in place of ``agents/pretrained``: the posture platform ships
+    the real ``bc_ppo`` (PPO, stable-baselines3 alone) and ``crossq``, a CrossQ agent that needs
+    sb3_contrib (its metadata only: with the package absent, nothing reaches its network)."""
+    posture = tmp_path / "pretrained" / "StewartPosture-v0"
+    shutil.copytree(pretrained_agents("StewartPosture-v0")["bc_ppo"], posture / "bc_ppo")
+    (posture / "crossq").mkdir()
+    shutil.copy(CONTRIB_METADATA, posture / "crossq" / "metadata.json")
+    assert read_metadata(posture / "crossq")["algorithm"] == "CrossQ"
+    # the one place the shipped agents are looked up (agents.registry asks agents.loading)
+    monkeypatch.setattr(agents.loading, "PRETRAINED_DIR", tmp_path / "pretrained")
+    assert shipped_agents("StewartPosture-v0") == ["bc_ppo", "crossq"]  # the patch took
+    return posture
+
+
+def test_without_sb3_contrib_the_default_compare_leaves_a_contrib_agent_out_in_one_line(
+    contrib_agent_shipped: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
     pytest.importorskip("stable_baselines3")
+    posture_baselines = baselines.baselines_for("stewart_gym/StewartPosture-v0")
+    if importlib.util.find_spec("sb3_contrib") is not None:  # with the package it is not left out
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", AgentsLeftOutWarning)
+            names = policy_names("StewartPosture-v0", None, agents_by_default=True)
+        assert names == [*posture_baselines, "bc_ppo", "crossq"]
     monkeypatch.setitem(sys.modules, "sb3_contrib", None)  # as if the package were absent
     with pytest.warns(UserWarning, match=r"left out the shipped agent\(s\) crossq .*needs? sb3_contrib"):
         names = policy_names("StewartPosture-v0", None, agents_by_default=True)
-    assert "crossq" not in names and {"ppo", "residual_td3", "bc_ppo"} <= set(names)
+    assert names == [*posture_baselines, "bc_ppo"]
     code = main(
         [
             "compare",
@@ -111,11 +144,13 @@ def test_without_sb3_contrib_the_default_compare_leaves_crossq_out_in_one_line(m
     assert code == 0
     notes = [line for line in captured.err.splitlines() if "left out" in line]
     assert len(notes) == 1 and notes[0].startswith("stewart-gym: warning: ")
-    assert "pip install 'stewart-gym[rl]'" in notes[0]
+    assert "crossq" in notes[0] and "pip install 'stewart-gym[rl]'" in notes[0]
     table = {line.split()[0] for line in captured.out.splitlines() if line.split()[1:2] == ["nominal"]}
-    assert {"fl_lqr", "ppo", "residual_td3"} <= table and "crossq" not in table
+    assert {"fl_lqr", "bc_ppo"} <= table and "crossq" not in table
     # named explicitly it stays an error naming the extra
     assert main(["compare", "StewartPosture-v0", "--policies", "crossq", "--scenarios", "nominal"]) == 2
     assert "stewart-gym[rl]" in capsys.readouterr().err
-    # the listing says so too
-    assert "not loadable here: needs sb3_contrib" in agents.list_policies("StewartPosture-v0")["crossq"]
+    # the listing says so too, of that agent alone
+    listed = agents.list_policies("StewartPosture-v0")
+    assert "not loadable here: needs sb3_contrib" in listed["crossq"]
+    assert "not loadable here" not in listed["bc_ppo"]

@@ -11,7 +11,8 @@ import pytest
 from agent_checks import assert_reproduces_its_evaluation
 
 from stewart_gym.cli import main
-from stewart_gym.envs import ENV_IDS, env_class
+from stewart_gym.envs import ENV_IDS
+from stewart_gym.envs.card import env_card
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -41,7 +42,7 @@ MODES = [
         marks=[KNOWN_DISCREPANCY] if env_id.endswith("StewartVibration-v0") else [],
     )
     for env_id in ENV_IDS
-    for mode in env_class(env_id).mode_keywords["observation"][1:]
+    for mode in env_card(env_id).mode_keywords["observation"][1:]
 ]
 
 

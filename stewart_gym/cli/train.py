@@ -111,7 +111,7 @@ def _resume(args: argparse.Namespace) -> int:
         raise ConfigurationError(f"--resume: {args.resume!r} is a training on {saved}, not {env_id}")
     at_least("--timesteps", args.timesteps, 1)
     result = resume_training(args.resume, args.timesteps, "--resume")
-    return _report(env_id, result)
+    return _report(args.env, result)
 
 
 def _report(env_id: str, result: Any) -> int:
@@ -213,4 +213,4 @@ def cmd_train(args: argparse.Namespace) -> int:
         f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
         f"scenarios {','.join(scenarios)}, {n_envs} env(s) per scenario, hyperparameters {config.source.name}"
     )
-    return _report(env_id, run(seed=args.seed, path=args.out))
+    return _report(args.env, run(seed=args.seed, path=args.out))

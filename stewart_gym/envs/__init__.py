@@ -12,8 +12,11 @@ from stewart_gym.validation import ConfigurationError
 
 NAMESPACE = "stewart_gym"
 
-#: env name (without namespace) -> (entry point, max_episode_steps)
-_ENVS: dict[str, tuple[str, int]] = {
+#: env name with its version (without namespace) -> (entry point, max_episode_steps[, keywords]).
+#: Versions stand side by side: a revision that changes an env's results registers a new
+#: version (``StewartPosture-v1``, with the keywords that set its new defaults, or a new class)
+#: and leaves the old one as it was; an env's name is its registration's (``SimEnv.env_name``).
+_ENVS: dict[str, tuple[str, int] | tuple[str, int, dict[str, object]]] = {
     "StewartPosture-v0": ("stewart_gym.envs.stewart_posture:StewartPostureEnv", 1000),
     "Puma560Tracking-v0": ("stewart_gym.envs.puma560:Puma560TrackingEnv", 500),
     "StewartVibration-v0": ("stewart_gym.envs.stewart_vibration:StewartVibrationEnv", 500),
@@ -28,32 +31,44 @@ ENV_IDS: tuple[str, ...] = tuple(f"{NAMESPACE}/{name}" for name in _ENVS)
 
 def register_envs() -> None:
     """Register every env with Gymnasium (idempotent)."""
-    for name, (entry_point, max_steps) in _ENVS.items():
+    for name, (entry_point, max_steps, *keywords) in _ENVS.items():
         env_id = f"{NAMESPACE}/{name}"
         if env_id not in gym.registry:
-            gym.register(id=env_id, entry_point=entry_point, max_episode_steps=max_steps)
+            kwargs = dict(keywords[0]) if keywords else {}
+            gym.register(id=env_id, entry_point=entry_point, max_episode_steps=max_steps, kwargs=kwargs)
 
 
-def canonical_env_id(name: str, known: Collection[str] = ENV_IDS) -> str:
-    """``name`` as registered with Gymnasium: a bare stewart_gym name gets its namespace.
+def canonical_env_id(name: str, known: Collection[str] | None = None) -> str:
+    """``name`` as registered with Gymnasium: a bare stewart_gym name gets its namespace, and
+    ``"module:id"`` (the form ``gymnasium.make`` takes) imports ``module`` first, so that an env
+    another package registers on import is found.
 
     Parameters
     ----------
     name : str
-        An env id, with or without the ``stewart_gym/`` prefix.
-    known : collection of str
-        The ids accepted: the package's envs (default), or ``gymnasium.registry`` for any
-        registered env (the baselines' registry, which drives test envs too).
+        An env id, with or without the ``stewart_gym/`` prefix, or ``"module:id"``.
+    known : collection of str, optional
+        The ids accepted (default: every id registered with Gymnasium).
 
     Raises
     ------
     ConfigurationError
-        If neither ``name`` nor its namespaced form is in ``known``.
+        If the module does not import, or neither ``name`` nor its namespaced form is known.
     """
+    if ":" in name:
+        module, _, name = name.partition(":")
+        try:
+            importlib.import_module(module)
+        except ImportError as error:
+            raise ConfigurationError(f"env: cannot import module {module!r} ({error})") from None
+    ids = gym.registry if known is None else known
     for env_id in (name, f"{NAMESPACE}/{name}"):
-        if env_id in known:
+        if env_id in ids:
             return env_id
-    raise ConfigurationError(f"unknown env {name!r}; known envs: {', '.join(ENV_IDS)}")
+    raise ConfigurationError(
+        f"unknown env {name!r}; known envs: {', '.join(ENV_IDS)}, any id registered with Gymnasium, "
+        "or module:id"
+    )
 
 
 def env_class(env_id: str) -> type[gym.Env]:

@@ -40,6 +40,7 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.action_channel import ActionChannel
+from stewart_gym.envs.card import DEFAULT_CARD, EnvCard
 from stewart_gym.envs.checks import check_open, normalized_action, reset_options
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
@@ -88,12 +89,9 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
     """
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array", "human"], "render_fps": 100}
-    #: this env's defaults of the keywords of :meth:`SimEnv.__init__` (``observation`` at least)
-    common_defaults: ClassVar[dict[str, Any]] = {}
-    #: the keywords that choose an observation or action mode, each with every value it takes
-    #: (the default first); the constructor checks against these, and tests and tools enumerate
-    #: an env's modes from them
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {}
+    #: what the tools read of this env (:mod:`stewart_gym.envs.card`): its metrics, modes, the
+    #: defaults of the keywords of :meth:`SimEnv.__init__` (``observation`` at least)
+    card: ClassVar[EnvCard] = DEFAULT_CARD
 
     model: ModelT
     sim: SimT
@@ -132,7 +130,7 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
         ``mass_error`` (the ``uncertainty`` scenario's error, a fraction of the nominal mass,
         > -1), ``render_mode`` and the robustness keywords
         (:mod:`stewart_gym.envs.perturbations`). An env whose defaults differ from these names
-        them in :attr:`common_defaults`; its constructor passes its ``**common`` here first
+        them in its card's ``common_defaults``; its constructor passes its ``**common`` here first
         (:meth:`_take_keywords`), so they are checked before anything is built."""
         check_scenario(scenario)
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
@@ -154,11 +152,19 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
     def _take_keywords(self, arguments: dict[str, Any]) -> CommonKeywords:
         """The first line of an env's constructor, ``shared = self._take_keywords(locals())``:
         record the keywords given for pickling (``EzPickle``), check the ``**common`` ones with
-        the env's :attr:`common_defaults` filled in (:meth:`SimEnv.__init__`), and return them."""
+        the card's ``common_defaults`` filled in (:meth:`SimEnv.__init__`), and return them."""
         if isinstance(self, EzPickle):
             EzPickle.__init__(self, **constructor_keywords(arguments))
-        SimEnv.__init__(self, **{**type(self).common_defaults, **arguments.get("common", {})})
+        SimEnv.__init__(self, **{**type(self).card.common_defaults, **arguments.get("common", {})})
         return self.common
+
+    @property
+    def env_name(self) -> str:
+        """The registered name (``StewartPosture-v0``, without namespace): the registration names
+        an env and its version, not the class, so several versions of one class stand side by
+        side; an env built without ``gymnasium.make`` is named after its class."""
+        spec = self.spec
+        return spec.id.split("/", 1)[-1] if spec is not None else type(self).__name__
 
     # ------------------------------------------------------------------ the task's names
     @property

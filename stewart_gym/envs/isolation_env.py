@@ -7,6 +7,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.envs.base import ModelT, SimEnv, SimT
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.tasks.excitation import BaseExcitation
 from stewart_gym.tasks.isolation import ISOLATION_FAILURE_BOUNDS, IsolationTask
 
@@ -23,20 +24,18 @@ class IsolationEnv(SimEnv[ModelT, SimT]):
     #: (failure-aware metrics): a payload acceleration of norm 50 m/s², 100x the excitation
     failure_bounds: ClassVar[dict[str, float]] = ISOLATION_FAILURE_BOUNDS
     #: ``stewart-gym compare`` reports ``reduction_vs_passive_db`` = 20 log10(passive / policy) of
-    #: this metric, episode by episode (same seeds, same excitation).
-    reference_policy: ClassVar[tuple[str, str]] = ("passive", "rms_payload_acceleration_mps2")
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = (
-        "rms_payload_acceleration_mps2",
-        "RMS payload acceleration, m/s²",
-    )
-    table_metrics = (
-        "rms_payload_acceleration_mps2",
-        "reduction_vs_passive_db",
-        "isolation_db",
-        "peak_force_n",
-        "rms_force_n",
-        "failure_rate",
+    #: the reference metric, episode by episode (same seeds, same excitation)
+    card: ClassVar[EnvCard] = EnvCard(
+        main_metric=("rms_payload_acceleration_mps2", "RMS payload acceleration, m/s²"),
+        reference_policy=("passive", "rms_payload_acceleration_mps2"),
+        table_metrics=(
+            "rms_payload_acceleration_mps2",
+            "reduction_vs_passive_db",
+            "isolation_db",
+            "peak_force_n",
+            "rms_force_n",
+            "failure_rate",
+        ),
     )
     task: IsolationTask
 

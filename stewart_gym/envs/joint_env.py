@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any, ClassVar
 
 from stewart_gym.envs.base import ModelT, SimEnv, SimT
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.tasks.joint_references import JointReference
 from stewart_gym.tasks.joint_tracking import JOINT_INFO_KEYS, JOINT_REWARD_TERMS, JointTrackingTask
 
@@ -19,18 +20,19 @@ class JointTrackingEnv(SimEnv[ModelT, SimT]):
     info_keys: ClassVar[tuple[str, ...]] = ("time", *JOINT_REWARD_TERMS, "termination", *JOINT_INFO_KEYS)
     #: constructor keywords that make every episode a seeded random task (used for training)
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = ("rmse_joint_mrad", "joint RMSE, mrad")
-    table_metrics: tuple[str, ...] = (
-        "rmse_joint_mrad",
-        "max_joint_error_mrad",
-        "rmse_q1_mrad",
-        "rmse_q2_mrad",
-        "rmse_q3_mrad",
-        "rms_torque_nm",
-        "peak_torque_nm",
-        "failure_rate",
-        "return",
+    card: ClassVar[EnvCard] = EnvCard(
+        main_metric=("rmse_joint_mrad", "joint RMSE, mrad"),
+        table_metrics=(
+            "rmse_joint_mrad",
+            "max_joint_error_mrad",
+            "rmse_q1_mrad",
+            "rmse_q2_mrad",
+            "rmse_q3_mrad",
+            "rms_torque_nm",
+            "peak_torque_nm",
+            "failure_rate",
+            "return",
+        ),
     )
     #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
     #: steps a failed episode did not live at this bound)

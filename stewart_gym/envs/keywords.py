@@ -19,6 +19,7 @@ from typing import Any, TypeVar
 import gymnasium as gym
 
 from stewart_gym.envs import env_class
+from stewart_gym.envs.card import env_card
 from stewart_gym.validation import ConfigurationError, of_type
 
 F = TypeVar("F", bound=Callable[..., None])
@@ -80,7 +81,7 @@ def keyword_defaults(env_id: str) -> dict[str, Any]:
         if init is not None and issubclass(klass, gym.Env):
             parameters = inspect.signature(init).parameters
             defaults.update({n: p.default for n, p in parameters.items() if p.default is not p.empty})
-    return {**defaults, **getattr(cls, "common_defaults", {})}
+    return {**defaults, **env_card(cls).common_defaults}
 
 
 def check_env_keywords(env_id: str, kwargs: dict[str, Any]) -> None:
@@ -105,10 +106,10 @@ def make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
 
 
 def mode_combinations(env_id: str) -> list[dict[str, str]]:
-    """Every combination of ``env_id``'s mode keywords (``mode_keywords``: observation and
+    """Every combination of ``env_id``'s mode keywords (its card's ``mode_keywords``: observation and
     action modes), the default one first: ``[{"observation": "pose"}, {"observation":
     "leg_lengths"}]``."""
     import itertools
 
-    modes: dict[str, tuple[str, ...]] = getattr(env_class(env_id), "mode_keywords", {})
+    modes = env_card(env_id).mode_keywords
     return [dict(zip(modes, values, strict=True)) for values in itertools.product(*modes.values())]

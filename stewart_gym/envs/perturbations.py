@@ -49,8 +49,9 @@ def robustness_keyword(env_class: type, parameter: str) -> str:
         raise ConfigurationError(
             f"--param must be one of {', '.join(ROBUSTNESS_PARAMETERS)}; got {parameter!r}"
         )
-    keywords = getattr(env_class, "robustness_keywords", DEFAULT_ROBUSTNESS_KEYWORDS)
-    return keywords[parameter]
+    from stewart_gym.envs.card import env_card
+
+    return env_card(env_class).robustness_keywords[parameter]
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.envs.base import ModelT, SimEnv, SimT
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import check_solver_iterations
 from stewart_gym.scenarios import (
     MassScale,
@@ -56,8 +57,7 @@ class PoseTrackingEnv(SimEnv[ModelT, SimT]):
     #: steps a failed episode did not live at this bound)
     failure_bounds: ClassVar[dict[str, float]]
     info_keys: ClassVar[tuple[str, ...]] = POSE_INFO_KEYS
-    #: the failure-aware metric a robustness sweep reports (and its label)
-    main_metric: ClassVar[tuple[str, str]] = ("rmse_position_mm", "position RMSE, mm")
+    card: ClassVar[EnvCard] = EnvCard(main_metric=("rmse_position_mm", "position RMSE, mm"))
     task: PoseTrackingTask
     #: the largest loop-closure gap of a live episode, m
     gap_tolerance: float

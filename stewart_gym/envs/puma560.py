@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.utils import EzPickle
 
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import one_of, positive
 from stewart_gym.envs.joint_env import JointTrackingEnv
 from stewart_gym.envs.keywords import typed_keywords
@@ -153,7 +155,6 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
       move in their last printed digit at most.
     """
 
-    env_name = "Puma560Tracking-v0"
     info_keys: ClassVar[tuple[str, ...]] = (
         *JointTrackingEnv.info_keys,
         "joint_torques",
@@ -161,8 +162,11 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
         "joint_velocities",
     )
 
-    common_defaults: ClassVar[dict[str, Any]] = {"observation": "state"}
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": tuple(JOINT_LAYOUTS)}
+    card: ClassVar[EnvCard] = replace(
+        JointTrackingEnv.card,
+        common_defaults={"observation": "state"},
+        mode_keywords={"observation": tuple(JOINT_LAYOUTS)},
+    )
 
     @typed_keywords
     def __init__(
@@ -176,7 +180,7 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        one_of("observation", shared.observation, self.mode_keywords["observation"])
+        one_of("observation", shared.observation, self.card.mode_keywords["observation"])
         check_reference(reference)
         velocity_noise = scenario_keywords(
             shared.mass_error, payload_mass, position_noise, velocity_noise, shared.control_dt

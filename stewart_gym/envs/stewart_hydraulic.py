@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
@@ -10,12 +11,12 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.hydraulic import PRESSURE_BLOCKS, HydraulicActuator
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import FluidLegPlatformEnv
 from stewart_gym.envs.leg_sensing import LegSensorPose
-from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
-from stewart_gym.envs.pose_env import POSE_INFO_KEYS
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.envs.stewart_pneumatic import PNEUMATIC_POSE_LAYOUT
 from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
@@ -174,12 +175,13 @@ class StewartHydraulicEnv(FluidLegPlatformEnv, EzPickle):
     - v0: first release.
     """
 
-    env_name = "StewartHydraulic-v0"
     info_keys = (*POSE_INFO_KEYS, "leg_forces", *PRESSURE_BLOCKS)
-    robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
-    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": ("pose", "leg_lengths")}
+    card: ClassVar[EnvCard] = replace(
+        PoseTrackingEnv.card,
+        common_defaults={"observation": "pose"},
+        mode_keywords={"observation": ("pose", "leg_lengths")},
+    )
     #: valves at null trap the oil, which holds the platform (the contract suite runs it a whole
     #: episode)
     zero_action_is_stable = True
@@ -212,7 +214,9 @@ class StewartHydraulicEnv(FluidLegPlatformEnv, EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(self.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations)
+        self._check_choices(
+            self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
+        )
         arguments = locals()
         for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "pressure_noise"):
             non_negative(name, arguments[name])

@@ -9,10 +9,10 @@ import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative, positive
 from stewart_gym.envs.cueing_platform import CueingPlatformSim, RateCommand, cross3
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
@@ -181,7 +181,6 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     - v0: first release.
     """
 
-    env_name = "StewartMotionCueing-v0"
     info_keys = (
         "time",
         *CUEING_REWARD_TERMS,
@@ -190,44 +189,42 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         "leg_forces",
         "loop_closure_gap",
     )
-    robustness_keywords: ClassVar[dict[str, str]] = dict(DEFAULT_ROBUSTNESS_KEYWORDS)
     #: failure-aware metrics (:mod:`stewart_gym.cueing_metrics`): a step a failed episode did not
     #: live counts at a 2 m/s² specific-force error, above the 1.64 m/s² RMS that the still platform
     #: leaves on the slalom, the most of any maneuver
     failure_bounds: ClassVar[dict[str, float]] = {"cueing_signals": 2.0}
-    common_defaults: ClassVar[dict[str, Any]] = {"observation": "cueing"}
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {
-        "observation": ("cueing",),
-        "action": ("pose", "rates"),
-    }
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"maneuver": "random_drive"}
-    #: keywords whose every value an agent trained on randomized tasks has seen (its training
-    #: drives every maneuver of the registry, :mod:`stewart_gym.tasks.cueing_learning`): an agent
-    #: driving another maneuver than its evaluation's is not off its training conditions
-    task_keywords_trained_whole: ClassVar[tuple[str, ...]] = ("maneuver",)
-    main_metric: ClassVar[tuple[str, str]] = (
-        "rms_perceived_motion_error",
-        "RMS perceived-motion error over both senses, in perception thresholds",
-    )
-    #: the columns of ``stewart-gym compare``: overall sensation errors, the longitudinal mode's
-    #: channels (surge and pitch: seed 001's chapter 5 comparison) with their correlation, lag and
-    #: false cues, the sway channel, and the workspace used (every metric is in the JSON and CSV)
-    table_metrics: ClassVar[tuple[str, ...]] = (
-        "rms_perceived_motion_error",
-        "rms_specific_force_error_mps2",
-        "rms_angular_velocity_error_degps",
-        "rms_error_surge_mps2",
-        "peak_error_surge_mps2",
-        "correlation_surge",
-        "lag_surge_s",
-        "false_cues_surge",
-        "rms_error_pitch_degps",
-        "false_cues_pitch",
-        "rms_error_sway_mps2",
-        "correlation_sway",
-        "max_stroke_use",
-        "failure_rate",
-        "return",
+    card: ClassVar[EnvCard] = EnvCard(
+        main_metric=(
+            "rms_perceived_motion_error",
+            "RMS perceived-motion error over both senses, in perception thresholds",
+        ),
+        # the columns of `stewart-gym compare`: overall sensation errors, the longitudinal mode's
+        # channels (surge and pitch: seed 001's chapter 5 comparison) with their correlation, lag
+        # and false cues, the sway channel, and the workspace used (every metric is in the JSON)
+        table_metrics=(
+            "rms_perceived_motion_error",
+            "rms_specific_force_error_mps2",
+            "rms_angular_velocity_error_degps",
+            "rms_error_surge_mps2",
+            "peak_error_surge_mps2",
+            "correlation_surge",
+            "lag_surge_s",
+            "false_cues_surge",
+            "rms_error_pitch_degps",
+            "false_cues_pitch",
+            "rms_error_sway_mps2",
+            "correlation_sway",
+            "max_stroke_use",
+            "failure_rate",
+            "return",
+        ),
+        common_defaults={"observation": "cueing"},
+        mode_keywords={"observation": ("cueing",), "action": ("pose", "rates")},
+        # every value an agent trained on randomized tasks has seen (its training drives every
+        # maneuver of the registry, stewart_gym.tasks.cueing_learning): an agent driving another
+        # maneuver than its evaluation's is not off its training conditions
+        task_keywords_trained_whole=("maneuver",),
     )
     #: the neutral pose command holds the platform still
     zero_action_is_stable = True
@@ -257,8 +254,8 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(self.mode_keywords["observation"], "step", ("step",), solver_iterations)
-        one_of("action", action, self.mode_keywords["action"])
+        self._check_choices(self.card.mode_keywords["observation"], "step", ("step",), solver_iterations)
+        one_of("action", action, self.card.mode_keywords["action"])
         #: what the action is: the normalised pose ("pose") or its rates of change ("rates")
         self.action_mode = action
         if isinstance(maneuver, str) and maneuver not in MANEUVERS:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
@@ -11,12 +12,13 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.base import LegActuator
 from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.force import IdealForceActuator
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
-from stewart_gym.envs.pose_env import POSE_INFO_KEYS
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.scenarios import platform_disturbance
@@ -147,16 +149,15 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
     - v0 (standard gravity): g = 9.80665 m/s² (was 9.81); figures move in their last digit at most.
     """
 
-    env_name = "StewartPosture-v0"
     info_keys = (*POSE_INFO_KEYS, "leg_forces")
-    #: robustness parameter -> keyword (the legs' own lag is the actuator lag here)
-    robustness_keywords: ClassVar[dict[str, str]] = {
-        **DEFAULT_ROBUSTNESS_KEYWORDS,
-        "actuator_lag": "actuator_time_constant",
-    }
     failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
-    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose"}
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": ("pose", "leg_lengths")}
+    card: ClassVar[EnvCard] = replace(
+        PoseTrackingEnv.card,
+        # the legs' own lag is the actuator lag here
+        robustness_keywords={**DEFAULT_ROBUSTNESS_KEYWORDS, "actuator_lag": "actuator_time_constant"},
+        common_defaults={"observation": "pose"},
+        mode_keywords={"observation": ("pose", "leg_lengths")},
+    )
     #: the actuator state blocks (``LegActuator.state_blocks``) the observation carries, at its
     #: end: none for the ideal force legs; an env with stateful legs names its blocks here
     actuator_blocks: ClassVar[tuple[str, ...]] = ()
@@ -178,7 +179,9 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(self.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations)
+        self._check_choices(
+            self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
+        )
         arguments = locals()
         for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "actuator_time_constant"):
             non_negative(name, arguments[name])

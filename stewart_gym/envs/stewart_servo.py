@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative, positive, vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
@@ -168,14 +170,13 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
     - v0 (info vocabulary): ``info["servo_torques"]`` is gone; ``joint_torques`` holds the same values.
     """
 
-    env_name = "StewartServo-v0"
     info_keys = (*POSE_INFO_KEYS, "quaternion", "servo_angles", "joint_torques")
     failure_bounds = {"position_error": 0.05, "orientation_error": math.radians(30)}
-    common_defaults: ClassVar[dict[str, Any]] = {"observation": "pose", "mass_error": 0.2}
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {
-        "observation": ("pose", "servo_angles"),
-        "action_mode": ACTION_MODES,
-    }
+    card: ClassVar[EnvCard] = replace(
+        PoseTrackingEnv.card,
+        common_defaults={"observation": "pose", "mass_error": 0.2},
+        mode_keywords={"observation": ("pose", "servo_angles"), "action_mode": ACTION_MODES},
+    )
 
     @typed_keywords
     def __init__(
@@ -199,9 +200,9 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
     ) -> None:
         shared = self._take_keywords(locals())
         self._check_choices(
-            self.mode_keywords["observation"], reference, SERVO_REFERENCE_NAMES, solver_iterations
+            self.card.mode_keywords["observation"], reference, SERVO_REFERENCE_NAMES, solver_iterations
         )
-        one_of("action_mode", action_mode, self.mode_keywords["action_mode"])
+        one_of("action_mode", action_mode, self.card.mode_keywords["action_mode"])
         positive("gap_tolerance", gap_tolerance)
         arguments = locals()
         for name in ("servo_armature", *(f"{block}_noise" for block in SERVO_NOISE_KEYWORDS)):

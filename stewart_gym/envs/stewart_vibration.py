@@ -8,6 +8,7 @@ from typing import Any, ClassVar
 import numpy as np
 from gymnasium.utils import EzPickle
 
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import check_solver_iterations, positive, vector_option
 from stewart_gym.envs.isolation_env import IsolationEnv
 from stewart_gym.envs.keywords import typed_keywords
@@ -156,14 +157,16 @@ class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
 
     #: The springs carry the payload: a zero-action episode runs to truncation.
     zero_action_is_stable: ClassVar[bool] = True
-    common_defaults: ClassVar[dict[str, Any]] = {
-        "observation": "forces",
-        "control_dt": 0.001,
-        "physics_dt": 0.00025,
-        "mass_error": 0.2,
-    }
-    mode_keywords: ClassVar[dict[str, tuple[str, ...]]] = {"observation": tuple(SENSOR_LAYOUTS)}
-    env_name = "StewartVibration-v0"
+    card: ClassVar[EnvCard] = replace(
+        IsolationEnv.card,
+        common_defaults={
+            "observation": "forces",
+            "control_dt": 0.001,
+            "physics_dt": 0.00025,
+            "mass_error": 0.2,
+        },
+        mode_keywords={"observation": tuple(SENSOR_LAYOUTS)},
+    )
     #: the keys of every ``info`` this env returns (:mod:`stewart_gym.info_keys`)
     info_keys: ClassVar[tuple[str, ...]] = (
         "time", "reward_alive", "reward_linear", "reward_angular", "reward_effort", "termination",

@@ -1,4 +1,4 @@
-"""A sixth env built from the package's parts, the proof of the README's "Adding an env".
+"""An env built outside stewart_gym from its public parts, the proof of the README's "Adding an env".
 
 ``StewartLagLeg-v0`` is StewartPosture-v0's platform, simulator, pose-tracking task and scenarios
 with another force leg: a first-order lag declared here, Euler-integrated at the physics rate
@@ -9,9 +9,9 @@ with no code in ``agents/``. The env is the leg, one hook and a registration lin
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
 from gymnasium.utils import EzPickle
 
@@ -20,8 +20,6 @@ from stewart_gym.actuators.blocks import StateBlock
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.stewart_posture import StewartPostureEnv
 from stewart_gym.validation import positive
-
-ENV_ID = "stewart_gym_tests/StewartLagLeg-v0"
 
 
 class LagLeg(LegActuator):
@@ -71,10 +69,18 @@ class LagLeg(LegActuator):
 class StewartLagLegEnv(StewartPostureEnv):
     """StewartPosture-v0 with :class:`LagLeg` legs of lag ``leg_lag`` (s, default 5 ms). Episodes
     start with the legs settled at the static forces of the initial pose; the rest is
-    StewartPosture-v0's documentation."""
+    StewartPosture-v0's documentation.
 
-    env_name = "StewartLagLeg-v0"
+    ## Version History
+    - v0: first release (5 ms legs).
+    """
+
     actuator_blocks = ("lagged_leg_forces",)
+    info_keys = (*StewartPostureEnv.info_keys, "lagged_leg_forces")
+    #: its own info key, beside the shared vocabulary (the contract suite lets an outside env add it)
+    card = replace(
+        StewartPostureEnv.card, info_keys={"lagged_leg_forces": ("N", "each leg's force behind the lag")}
+    )
 
     @typed_keywords
     def __init__(self, leg_lag: float = 0.005, **kwargs: Any) -> None:
@@ -85,12 +91,10 @@ class StewartLagLegEnv(StewartPostureEnv):
     def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
         return LagLeg(force_limit, self.leg_lag)
 
+    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
+        super()._mechanism_info(info, state)
+        info["lagged_leg_forces"] = state.actuator_state["lagged_leg_forces"].copy()
+
     def _start_actuators(self) -> None:
         state = self.sim.state
         self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
-
-
-def register() -> None:
-    """Register the env with Gymnasium (idempotent)."""
-    if ENV_ID not in gym.registry:
-        gym.register(id=ENV_ID, entry_point="lag_leg_env:StewartLagLegEnv", max_episode_steps=1000)
