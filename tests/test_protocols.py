@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import warnings
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
@@ -66,6 +67,38 @@ def test_scenario_magnitudes_stay_in_their_ranges() -> None:
     scales = [scenario_keywords("disturbance", 0.1, rng)["disturbance_scale"] for _ in range(200)]
     assert 0.5 <= min(scales) < 0.6 and 1.4 < max(scales) <= 1.5
     assert scenario_keywords("nominal", 0.1, rng) == {}
+    delays = [scenario_keywords("disturbance", 0.1, rng, 10.0)["disturbance_delay"] for _ in range(200)]
+    assert 0.0 <= min(delays) < 0.1 and 0.9 < max(delays) <= 1.0  # up to a tenth of the episode
+    assert scenario_keywords("disturbance", 0.1, rng)["disturbance_delay"] == 0.0  # no duration
+
+
+@pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
+def test_a_drawn_disturbance_delay_moves_the_loads_later_and_keeps_them_in_the_episode(env_id: str) -> None:
+    """The disturbance's loads as the env applies them, on its own schedule: with the delay,
+    the first load starts that much later, and the last one ends inside the episode."""
+    from stewart_gym.scenarios.disturbances import JointTorqueDisturbance
+
+    env = gym.make(env_id, scenario="disturbance", disturbance_delay=0.0)
+    late = gym.make(env_id, scenario="disturbance", disturbance_delay=0.05 * _duration(env))
+    try:
+        first, later = env.unwrapped.scenario.disturbance, late.unwrapped.scenario.disturbance
+        dt, horizon = env.unwrapped.dt / 10.0, _duration(env)
+        times = np.arange(0.0, horizon, dt)
+        if isinstance(first, JointTorqueDisturbance):
+            load = lambda d, t: d.factor * d.torques(t - d.delay) if t >= d.delay else np.zeros(6)  # noqa: E731
+        else:
+            load = lambda d, t: d.schedule.wrench(t)  # noqa: E731
+        on = [t for t in times if np.any(load(first, t) != 0.0)]
+        on_late = [t for t in times if np.any(load(later, t) != 0.0)]
+        assert on and on_late[0] == pytest.approx(on[0] + 0.05 * horizon, abs=2 * dt)
+        assert on[-1] + 0.1 * horizon < horizon  # the largest drawn delay keeps every load inside
+    finally:
+        env.close()
+        late.close()
+
+
+def _duration(env: gym.Env) -> float:
+    return env.spec.max_episode_steps * env.unwrapped.dt
 
 
 def test_training_and_test_draws_come_from_disjoint_streams_and_seeds() -> None:

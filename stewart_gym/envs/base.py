@@ -123,12 +123,14 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
         disturbance_scale: float | None = None,
         actuator_lag: float = 0.0,
         control_delay: int = 0,
+        disturbance_delay: float = 0.0,
     ) -> None:
         """Take the keywords every env has, declared once here: ``observation`` (the env's
         observation mode, which the env checks), ``scenario`` (:mod:`stewart_gym.scenarios`),
         ``control_dt`` and ``physics_dt`` (s; the model checks that the one divides the other),
         ``mass_error`` (the ``uncertainty`` scenario's error, a fraction of the nominal mass,
-        > -1), ``render_mode`` and the robustness keywords
+        > -1), ``render_mode``, ``disturbance_delay`` (s the ``disturbance`` scenario's loads come
+        after the paper's times; the benchmark protocol draws it) and the robustness keywords
         (:mod:`stewart_gym.envs.perturbations`). An env whose defaults differ from these names
         them in its card's ``common_defaults``; its constructor passes its ``**common`` here first
         (:meth:`_take_keywords`), so they are checked before anything is built."""
@@ -138,7 +140,9 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
             raise ConfigurationError(
                 f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}"
             )
-        perturbations = Perturbations(mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay)
+        perturbations = Perturbations(
+            mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay, disturbance_delay
+        )
         self.common = CommonKeywords(
             scenario,
             observation,

@@ -63,6 +63,8 @@ class Perturbations:
     disturbance_scale: float | None = None
     actuator_lag: float = 0.0
     control_delay: int = 0
+    #: s the ``disturbance`` scenario's loads come later than the paper's times
+    disturbance_delay: float = 0.0
 
     def __post_init__(self) -> None:
         positive("mass_scale", self.mass_scale)
@@ -72,6 +74,7 @@ class Perturbations:
                 non_negative(name, value)
         non_negative("actuator_lag", self.actuator_lag)
         check_control_delay(self.control_delay)
+        non_negative("disturbance_delay", self.disturbance_delay)
 
     def action_channel(self, control_dt: float, lag: bool = True) -> ActionChannel:
         """The env's :class:`ActionChannel` (``lag=False``: the env lags its actuators itself)."""
@@ -79,4 +82,8 @@ class Perturbations:
 
     def scenario_levels(self) -> dict[str, Any]:
         """Keywords of :func:`~stewart_gym.scenarios.select_scenario`."""
-        return {"noise_scale": self.noise_scale, "disturbance_scale": self.disturbance_scale}
+        return {
+            "noise_scale": self.noise_scale,
+            "disturbance_scale": self.disturbance_scale,
+            "disturbance_delay": self.disturbance_delay,
+        }

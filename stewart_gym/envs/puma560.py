@@ -118,6 +118,7 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
     | ``disturbance_scale`` | float or None | None | robustness (below) |
     | ``actuator_lag`` | float | 0.0 | robustness (below), s |
     | ``control_delay`` | int | 0 | robustness (below), control steps |
+    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     Scenarios: "disturbance" is a joint torque step 1.5-2.5 s of (4, 8, 4, 0.3, 0.3, 0.3) N m and a
     20 ms knock of (30, 50, 25, 3, 3, 3) N m at 3 s; "uncertainty" makes the true link 2-6 masses and

@@ -172,6 +172,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: action-channel command lag, s |
     | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ## Robustness keywords
     Those of every env (:mod:`stewart_gym.envs.perturbations`): ``mass_scale``, ``noise_scale``,

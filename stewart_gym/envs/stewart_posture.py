@@ -128,6 +128,7 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
     | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: command lag, s (sets ``actuator_time_constant``) |
     | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ``reference_kwargs`` (None: the reference's own defaults) are keywords of the named reference,
     e.g. ``{"radius": 0.05}`` for the circle; see :mod:`stewart_gym.tasks.references`.

@@ -149,6 +149,7 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
     | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: first-order lag on the command, s |
     | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
+    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ``observation="servo_angles"``: joint-space sensors only, 31 values = servo angles 0-5, servo
     rates 6-11, then the reference block, named like StewartPosture-v0's output-feedback mode.

@@ -118,6 +118,7 @@ class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
     | ``disturbance_scale`` | float or None | None | robustness (below) |
     | ``actuator_lag`` | float | 0.0 | robustness (below), s |
     | ``control_delay`` | int | 0 | robustness (below), control steps |
+    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     Excitations: "random" is band-limited random, ``excitation_level`` m/s² RMS, 5-200 Hz; "sweep" a
     25 milli-g log sweep 5-200 Hz in 0.5 s; "sine" ``excitation_level`` amplitude at

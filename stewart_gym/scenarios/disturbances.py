@@ -42,6 +42,10 @@ class WrenchSchedule:
             )
         )
 
+    def delayed(self, seconds: float) -> WrenchSchedule:
+        """The schedule with every event ``seconds`` later (same loads)."""
+        return WrenchSchedule(tuple(replace(e, start=e.start + seconds) for e in self.events))
+
     def wrench(self, t: float) -> FloatArray:
         total = np.zeros(6)
         for event in self.events:
@@ -65,6 +69,9 @@ class Disturbance(Protocol):
     def scaled(self, factor: float) -> Disturbance:
         """The same disturbance with every load ``factor`` times as large."""
 
+    def delayed(self, seconds: float) -> Disturbance:
+        """The same disturbance ``seconds`` later."""
+
 
 @dataclass(frozen=True)
 class WrenchDisturbance:
@@ -79,6 +86,9 @@ class WrenchDisturbance:
     def scaled(self, factor: float) -> WrenchDisturbance:
         return WrenchDisturbance(self.schedule.scaled(factor))
 
+    def delayed(self, seconds: float) -> WrenchDisturbance:
+        return WrenchDisturbance(self.schedule.delayed(seconds))
+
 
 @dataclass(frozen=True)
 class JointTorqueDisturbance:
@@ -87,13 +97,18 @@ class JointTorqueDisturbance:
     torques: Callable[[float], FloatArray]
     #: multiplies ``torques(t)``
     factor: float = 1.0
+    #: the torques act ``delay`` seconds late: ``torques(t - delay)``, none before
+    delay: float = 0.0
 
     def apply(self, sim: Any, t: float) -> None:
-        torques = self.torques(t)
+        torques = self.torques(t - self.delay) if t >= self.delay else 0.0 * self.torques(0.0)
         sim.set_disturbance(torques if self.factor == 1.0 else self.factor * torques)
 
     def scaled(self, factor: float) -> JointTorqueDisturbance:
         return replace(self, factor=self.factor * factor)
+
+    def delayed(self, seconds: float) -> JointTorqueDisturbance:
+        return replace(self, delay=self.delay + seconds)
 
 
 def platform_disturbance(platform_weight: float) -> WrenchSchedule:

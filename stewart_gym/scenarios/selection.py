@@ -37,6 +37,7 @@ def select_scenario(
     noise: SensorNoise | None = None,
     disturbance_scale: float | None = None,
     noise_scale: float | None = None,
+    disturbance_delay: float = 0.0,
 ) -> Scenario:
     """The scenario ``name`` of an env whose parts are ``disturbance`` (used by ``disturbance``),
     ``truth`` (by ``uncertainty``) and ``noise`` (by ``noise``); ``ConfigurationError`` on an
@@ -45,13 +46,16 @@ def select_scenario(
     ``disturbance_scale`` and ``noise_scale`` (the robustness keywords), when not None, set the
     level of the disturbance and of the sensor noise in any scenario, as a multiple of the parts
     given here (0: none); None leaves the choice to the scenario name (1 in its own scenario, 0
-    elsewhere).
+    elsewhere). ``disturbance_delay`` (s, >= 0) moves the disturbance's loads that much later
+    (the benchmark protocol draws it; 0, the paper's times, by default).
     """
     check_scenario(name)
     chosen_disturbance = disturbance if name == "disturbance" else None
     if disturbance_scale is not None and disturbance is not None:
         scale = non_negative("disturbance_scale", disturbance_scale)
         chosen_disturbance = None if scale == 0.0 else disturbance.scaled(scale)
+    if non_negative("disturbance_delay", disturbance_delay) > 0.0 and chosen_disturbance is not None:
+        chosen_disturbance = chosen_disturbance.delayed(disturbance_delay)
     chosen_noise = noise if name == "noise" else None
     if noise_scale is not None and noise is not None:
         scale = non_negative("noise_scale", noise_scale)
