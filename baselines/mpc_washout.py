@@ -64,6 +64,33 @@ class MPCWeights:
     rate: float = 1.0
 
 
+DEFAULT_WEIGHTS = MPCWeights()
+
+
+@dataclass(frozen=True)
+class MPCSettings:
+    """The tunable part of :class:`MPCWashout`: the cost weights and the tilt-rate limit (rad/s)."""
+
+    weights: MPCWeights = DEFAULT_WEIGHTS
+    tilt_rate: float = math.radians(3.0)
+
+    def keywords(self) -> dict[str, object]:
+        """The :class:`MPCWashout` keywords of these settings."""
+        return {"weights": self.weights, "tilt_rate": self.tilt_rate}
+
+
+#: the settings found by ``python -m benchmarks.tune_mpc_washout`` (the best feasible grid point
+#: on the combined perceived-motion error over the default maneuvers: 3.853 thresholds against
+#: the defaults' 4.812). Both grids' best lay on their edge, at the largest tilt rate tried
+#: (6 then 8 °/s, more than twice the canals' pitch threshold): the combined error prices the
+#: false rotation cue of a fast tilt below the specific force it buys, so a wider search would
+#: likely tilt faster still
+
+TUNED_SETTINGS = MPCSettings(
+    weights=MPCWeights(angular_velocity=5.0, displacement=0.5), tilt_rate=math.radians(8.0)
+)
+
+
 class _ChannelMPC:
     """One channel group's condensed MPC (see the module docstring)."""
 

@@ -91,6 +91,10 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         ("baselines.washout_policies:MPCWashoutPolicy",),
         "model-predictive cueing: vestibular and platform models, workspace constraints, OSQP each step",
     ),
+    "mpc_washout_tuned": (
+        ("baselines.washout_policies:TunedMPCWashoutPolicy",),
+        "the MPC washout tuned like classical_washout_tuned, on the combined perceived-motion error",
+    ),
     "servo_ik": (
         ("baselines.servo_control:ServoInverseKinematics",),
         "reference inverse kinematics sent as servo angle targets (servo's own position loop)",

@@ -107,3 +107,17 @@ class MPCWashoutPolicy(WashoutPolicy):
 
     name = "mpc_washout"
     algorithm = "baselines.mpc_washout:MPCWashout"
+
+
+class TunedMPCWashoutPolicy(WashoutPolicy):
+    """The MPC washout with its tuned settings (:data:`~baselines.mpc_washout.TUNED_SETTINGS`:
+    the tilt-rate limit and two cost weights, tuned like ``classical_washout_tuned`` on the
+    maneuvers, on the env's combined perceived-motion error; ``benchmarks/tune_mpc_washout.py``)."""
+
+    name = "mpc_washout_tuned"
+    algorithm = "baselines.mpc_washout:MPCWashout"
+
+    def make_filter(self) -> WashoutFilter:
+        from baselines.mpc_washout import TUNED_SETTINGS
+
+        return _algorithm(self.algorithm)(self.dt, **{**TUNED_SETTINGS.keywords(), **self.parameters})  # type: ignore[no-any-return]

@@ -60,3 +60,26 @@ def test_a_held_braking_is_cued_by_tilt_and_washed_out_to_neutral() -> None:
 def test_bad_horizon_is_refused() -> None:
     with pytest.raises(ConfigurationError, match="horizon"):
         MPCWashout(DT, horizon=0)
+
+
+def test_the_tuned_mpc_feels_closer_than_the_default_on_a_tuning_maneuver() -> None:
+    """``mpc_washout_tuned`` (benchmarks/tune_mpc_washout.py's best grid point) against the default
+    MPC on the braking step, through the env: a lower combined perceived-motion error, inside
+    the workspace, its tilt rate at its own limit."""
+    import gymnasium as gym
+
+    import baselines
+    from baselines.mpc_washout import TUNED_SETTINGS, MPCSettings
+    from stewart_gym.evaluation import run_episode
+
+    assert TUNED_SETTINGS != MPCSettings()
+    env = gym.make("stewart_gym/StewartMotionCueing-v0", maneuver="braking_step")
+    try:
+        default, tuned = (
+            run_episode(env, baselines.make(name, env), seed=0).metrics
+            for name in ("mpc_washout", "mpc_washout_tuned")
+        )
+    finally:
+        env.close()
+    assert tuned["failure_rate"] == 0.0 and tuned["max_stroke_use"] < 0.95
+    assert tuned["rms_perceived_motion_error"] < 0.95 * default["rms_perceived_motion_error"]
