@@ -2,7 +2,7 @@
 policy by name (:mod:`agents.registry`).
 
 ``agents.make_policy(name, env)`` builds a baseline (``"fl_lqr"``), a shipped agent
-(``"residual_td3"``) or a saved one (``"sb3:PATH"``) for ``env``; ``agents.list_policies(env_id)``
+(``"residual_ppo"``) or a saved one (``"sb3:PATH"``) for ``env``; ``agents.list_policies(env_id)``
 names what an env offers. Importing the package needs neither torch nor stable-baselines3.
 """
 

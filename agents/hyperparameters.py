@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from agents.training_config import InterfaceSettings
 from stewart_gym.validation import ConfigurationError
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
@@ -64,6 +65,12 @@ class Hyperparameters:
     #: env constructor keywords of the entry (rl-zoo3's ``env_kwargs``), e.g. ``action_mode``
     env_kwargs: dict[str, Any] = field(default_factory=dict)
     extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def interface(self) -> InterfaceSettings:
+        """The entry's learning interface: its wrapper's ``prior``, ``action_scale``,
+        ``leak_time`` and ``task_space``."""
+        return InterfaceSettings(self.prior, self.action_scale, self.leak_time, self.task_space)
 
 
 def _policy_kwargs(text: str) -> dict[str, Any]:

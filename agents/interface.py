@@ -32,6 +32,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from agents.training_config import InterfaceSettings
 from stewart_gym.tasks.learning import DerivedValue, LearnedFeature, LearningDeclaration
 from stewart_gym.validation import ConfigurationError
 
@@ -69,6 +70,9 @@ class Interface:
         Time constant of the leaky error integrals, s.
     task_space : bool
         Read the correction as a platform wrench (envs that declare a task-space action).
+
+    These four are an :class:`~agents.training_config.InterfaceSettings`; callers that hold one
+    build the interface with :func:`make_interface`.
     """
 
     def __init__(
@@ -199,13 +203,9 @@ def env_name(env: gym.Env) -> str:
     return spec_id.split("/", 1)[-1]
 
 
-def make_interface(
-    env: gym.Env,
-    prior: str = "hold",
-    action_scale: float = 0.1,
-    leak_time: float = 2.0,
-    task_space: bool = False,
-) -> Interface:
-    """The learning interface of ``env`` (its declaration); ``ConfigurationError`` for an env
-    that declares none."""
-    return Interface(env, prior, action_scale, leak_time, task_space)
+def make_interface(env: gym.Env, settings: InterfaceSettings | None = None) -> Interface:
+    """The learning interface of ``env`` (its declaration) with ``settings`` (prior, scale, leak
+    time, task space; None: the defaults, a pure agent's); ``ConfigurationError`` for an env that
+    declares none."""
+    s = settings if settings is not None else InterfaceSettings()
+    return Interface(env, s.prior, s.action_scale, s.leak_time, s.task_space)

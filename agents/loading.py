@@ -98,16 +98,7 @@ def load_agent(path: str | Path, env: gym.Env, name: str | None = None) -> Any:
         with open(path / NORMALIZER_FILE, "rb") as f:
             normalizer = pickle.load(f)
     interface = InterfaceSettings.from_dict(meta["interface"])
-    return AgentPolicy(
-        model,
-        env,
-        prior=interface.prior,
-        action_scale=interface.action_scale,
-        leak_time=interface.leak_time,
-        normalizer=normalizer,
-        name=name or path.name,
-        task_space=interface.task_space,
-    )
+    return AgentPolicy(model, env, interface, normalizer=normalizer, name=name or path.name)
 
 
 def agent_env_kwargs(path: str | Path) -> dict[str, Any]:

@@ -3,7 +3,8 @@ processes or Ray (``stewart-gym train ... --seeds 0,1,2 --workers N``)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import numbers
+from collections.abc import Callable, Sequence
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -19,16 +20,25 @@ def parse_seeds(text: str) -> list[int]:
         seeds = [int(item) for item in text.split(",") if item.strip()]
     except ValueError:
         raise ConfigurationError(f"--seeds must be comma-separated integers, got {text!r}") from None
-    if not seeds or min(seeds) < 0 or len(set(seeds)) != len(seeds):
-        raise ConfigurationError(f"--seeds must list distinct integers >= 0, got {text!r}")
-    return seeds
+    return list(check_seeds(seeds, text))
 
 
-def train_seeds(run: Callable[..., Any], seeds_text: str, out: str, executor: Executor) -> int:
-    """Train ``run(seed=k, path=OUT/seed_k)`` for every seed; print one line per agent; the exit
-    code (1 when a seed failed, the others' agents kept)."""
-    seeds = parse_seeds(seeds_text)
-    cells = [(f"seed_{k}", partial(run, seed=k, path=str(Path(out) / f"seed_{k}"))) for k in seeds]
+def check_seeds(seeds: Sequence[int], given: str | None = None) -> tuple[int, ...]:
+    """``seeds`` as a tuple of distinct integers >= 0; ``ConfigurationError`` naming ``--seeds``
+    (and ``given``, the text they were read from) otherwise."""
+    values = tuple(seeds)
+    integers = all(isinstance(k, numbers.Integral) and not isinstance(k, bool) for k in values)
+    if not values or not integers or min(values) < 0 or len(set(values)) != len(values):
+        shown = given if given is not None else list(values)
+        raise ConfigurationError(f"--seeds must list distinct integers >= 0, got {shown!r}")
+    return tuple(int(k) for k in values)
+
+
+def train_seeds(run: Callable[..., Any], seeds: str | Sequence[int], out: str, executor: Executor) -> int:
+    """Train ``run(seed=k, path=OUT/seed_k)`` for every seed (``"0,1,2"`` or the integers);
+    print one line per agent; the exit code (1 when a seed failed, the others' agents kept)."""
+    values = parse_seeds(seeds) if isinstance(seeds, str) else list(check_seeds(seeds))
+    cells = [(f"seed_{k}", partial(run, seed=k, path=str(Path(out) / f"seed_{k}"))) for k in values]
     bar = ProgressBar(len(cells), "train")
     outcomes = run_cells(cells, executor, progress=bar.update)
     for outcome in outcomes:

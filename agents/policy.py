@@ -14,6 +14,7 @@ import numpy as np
 
 from agents.compatibility import check_spaces
 from agents.interface import Interface, correction_space, feature_space, make_interface
+from agents.training_config import InterfaceSettings
 from stewart_gym.validation import ConfigurationError
 
 
@@ -26,8 +27,8 @@ class AgentPolicy:
         The trained network.
     env : gymnasium.Env
         The env it will drive.
-    prior, action_scale, leak_time, task_space
-        The interface it was trained with (from its metadata).
+    interface : InterfaceSettings
+        The interface it was trained with (its metadata's ``"interface"``).
     normalizer : VecNormalize or None
         Observation statistics saved with the agent (``normalize_obs`` is applied), or None.
     name : str
@@ -38,15 +39,12 @@ class AgentPolicy:
         self,
         model: Any,
         env: gym.Env,
-        prior: str,
-        action_scale: float,
-        leak_time: float,
+        interface: InterfaceSettings,
         normalizer: Any = None,
         name: str = "agent",
-        task_space: bool = False,
     ) -> None:
         self.model = model
-        self.interface: Interface = make_interface(env, prior, action_scale, leak_time, task_space)
+        self.interface: Interface = make_interface(env, interface)
         self.normalizer = normalizer
         self.name = name
         self._state: Any = None

@@ -1,9 +1,15 @@
 """Recipes of the agents: ``python -m agents.pretrain [NAME ...]`` (re)trains them into
 ``agents/pretrained/<env>/<agent>/`` (one after the other, one core each; run two processes with
-different names to use both cores). ``NAME`` is ``<env>/<agent>``, e.g.
-``Puma560Tracking-v0/residual_sac``; no name trains the shipped ones. Recipes that were tried and
-did not learn enough to ship stay here, with ``not_shipped`` saying what they reached, so that
-anyone with a larger budget can pick them up.
+different names to use both cores), or, for a recipe of several seeds, into ``out/<env>/<agent>``
+(two seeds at a time). ``NAME`` is ``<env>/<agent>``, e.g. ``Puma560Tracking-v0/residual_sac``; no
+name trains the shipped ones. Recipes that were tried and did not learn enough to ship stay here,
+with ``not_shipped`` saying what they reached, so that anyone with a larger budget can pick them up.
+
+A recipe is a ``stewart-gym train`` command, and trains as that command would: :func:`options`
+gives its :func:`agents.training_request.training_request` keywords, which :func:`request` checks
+into the trainer's config and :func:`agents.training_request.run_training` trains, the two calls
+the command makes; :func:`command` writes the same keywords as the command's arguments, which the
+log shows before each run (``[pretrain] stewart-gym train ...``).
 """
 
 from __future__ import annotations
@@ -11,10 +17,13 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from agents.hyperparameters import HYPERPARAMS_DIR
 from agents.loading import PRETRAINED_DIR
+from agents.training_request import TrainingRequest, run_training, training_request
 from stewart_gym.scenarios import SCENARIOS
+from stewart_gym.validation import ConfigurationError
 
 
 @dataclass(frozen=True)
@@ -53,17 +62,31 @@ RECIPES: tuple[Recipe, ...] = (
         "scenario 188.5 mm [144.9, 232.5] nominal, falling in 55 % of the nominal episodes and in "
         "every one under disturbance (the still platform 297 mm, fl_lqr 0.0795)",
     ),
-    Recipe("Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",)),
+    Recipe(
+        "Puma560Tracking-v0", "residual_sac", "SAC", 60_000, "computed_torque", ("uncertainty",),
+        not_shipped="shipped as residual_sac until the benchmark protocol, withdrawn: trained on the "
+        "paper's 0.87 rad start under uncertainty, 133.7 mrad [126.7, 141.1] on 20 drawn nominal "
+        "tasks against computed_torque's 2.77 [2.1, 3.44], and it fell in one disturbance episode",
+    ),
     Recipe(
         "StewartPosture-v0", "residual_td3", "TD3", 100_000, "fl_lqr", ("uncertainty",), actor_warmup=WARMUP,
+        not_shipped="shipped as residual_td3 until the benchmark protocol, withdrawn: trained on the "
+        "circle under uncertainty (0.249 mm there against joint_pid's 0.458), 2.64 mm [2.58, 2.70] on "
+        "20 drawn nominal tasks against fl_lqr's 0.0795 [0.045, 0.119], worse in every scenario",
     ),
     Recipe(
         "StewartServo-v0", "residual_td3", "TD3", 100_000, "servo_ik", actor_warmup=WARMUP, eval_every=5_000,
+        not_shipped="shipped as residual_td3 until the benchmark protocol, withdrawn: trained on the "
+        "paper's task in nominal, 0.292 mm [0.215, 0.371] on 20 drawn nominal tasks against "
+        "servo_ik's 0.118 [0.087, 0.154], worse in every scenario",
     ),
     Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
     Recipe(
-        "StewartVibration-v0", "residual_ppo", "PPO", 150_000, "iff", ("uncertainty",), eval_every=10_000,
-        hyperparams="residual_ppo_linear.yml",
+        "StewartVibration-v0", "residual_ppo_uncertainty", "PPO", 150_000, "iff", ("uncertainty",),
+        eval_every=10_000, hyperparams="residual_ppo_linear.yml",
+        not_shipped="shipped as residual_ppo until the benchmark protocol, replaced by the five seeds "
+        "below: trained on the paper's excitation under uncertainty only, it stayed within iff's "
+        "intervals on the benchmark protocol (0.154 m/s² [0.126, 0.184] nominal against 0.159)",
     ),
     Recipe(
         "StewartPneumatic-v0", "residual_ppo_circle", "PPO", 150_000, "smc", ("uncertainty",),
@@ -85,6 +108,35 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartHydraulic-v0", "residual_ppo", "PPO", 100_000, "backstepping", SCENARIOS,
         eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.05,
+    ),
+    # the benchmark protocol's headline residuals: five seeds each on the training distribution,
+    # the four scenarios mixed; the median seed ships
+    Recipe(
+        "StewartPosture-v0", "residual_ppo", "PPO", 100_000, "fl_lqr", SCENARIOS,
+        eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.01,
+        not_shipped="four seeds of 100k steps and one stopped at 40k: every evaluation on the "
+        "training distribution fell from the start, fl_lqr itself (2773.6), to 2611-2730 at the first "
+        "10k steps and never came back; the trainer's selection keeps the start, which is fl_lqr",
+    ),
+    Recipe(
+        "StewartServo-v0", "residual_ppo", "PPO", 60_000, "servo_ik", SCENARIOS,
+        eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.01,
+        hyperparams="attempts/servo_residual_ppo_benchmark.yml",
+        not_shipped="stopped after two seeds' 30k steps (the session's cores ran out): their "
+        "evaluations fell from the start, servo_ik itself (2901.7), to 2760-2871, as the posture "
+        "residual's did",
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "residual_ppo", "PPO", 40_000, "computed_torque", SCENARIOS,
+        eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2), residual_scale=0.02,
+        not_shipped="two seeds of 40k steps and one stopped at 10k (the session's cores ran out): "
+        "every evaluation fell from the start, computed_torque itself (831.1), to 816-828; the "
+        "trainer's selection keeps the start, which is computed_torque",
+    ),
+    Recipe(
+        "StewartVibration-v0", "residual_ppo", "PPO", 150_000, "iff", SCENARIOS,
+        eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
+        seeds=(0, 1, 2, 3, 4),
     ),
     Recipe(
         "StewartHydraulic-v0", "residual_ppo_circle", "PPO", 300_000, "backstepping", SCENARIOS,
@@ -407,37 +459,77 @@ RECIPES: tuple[Recipe, ...] = (
 )  # fmt: skip
 SHIPPED: tuple[Recipe, ...] = tuple(r for r in RECIPES if r.not_shipped is None)
 
+#: the ``stewart-gym train`` option of each :func:`~agents.training_request.training_request`
+#: keyword a recipe sets
+OPTIONS: dict[str, str] = {
+    "algorithm": "--algo", "timesteps": "--timesteps", "seed": "--seed", "seeds": "--seeds",
+    "workers": "--workers", "out": "--out", "scenarios": "--scenarios", "eval_every": "--eval-every",
+    "protocol": "--protocol", "residual_scale": "--residual-scale", "residual": "--residual",
+    "actor_warmup": "--actor-warmup", "hyperparams": "--hyperparams", "imitate": "--imitate",
+    "imitation_steps": "--imitation-steps",
+}  # fmt: skip
 
-def command(recipe: Recipe) -> list[str]:
-    """The ``stewart-gym train`` arguments of a recipe."""
-    out = (
+
+def out_folder(recipe: Recipe) -> Path:
+    """Where a recipe's agent goes: ``out/<env>/<agent>`` (its ``seed_<k>`` folders) for several
+    seeds, else ``agents/pretrained/<env>/<agent>``."""
+    return (
         Path("out") / recipe.env / recipe.agent
         if recipe.seeds
         else PRETRAINED_DIR / recipe.env / recipe.agent
     )
-    seeds = ["--seeds", ",".join(map(str, recipe.seeds)), "--workers", "2"] if recipe.seeds else []
-    args = [
-        "train", recipe.env, "--algo", recipe.algorithm, "--timesteps", str(recipe.timesteps),
-        "--seed", str(recipe.seed), *seeds, "--out", str(out),
-        "--scenarios", ",".join(recipe.scenarios), "--eval-every", str(recipe.eval_every),
-        "--protocol", recipe.protocol,
-    ]  # fmt: skip
+
+
+def options(recipe: Recipe, out: str | Path | None = None) -> dict[str, Any]:
+    """The :func:`~agents.training_request.training_request` keywords of a recipe, in the order
+    its command gives them; the ones it leaves out keep the command's defaults. ``out`` replaces
+    :func:`out_folder` (a test's temporary folder)."""
+    found: dict[str, Any] = {
+        "algorithm": recipe.algorithm,
+        "timesteps": recipe.timesteps,
+        "seed": recipe.seed,
+    }
+    if recipe.seeds:
+        found |= {"seeds": recipe.seeds, "workers": 2}
+    found |= {
+        "out": str(out_folder(recipe) if out is None else out),
+        "scenarios": recipe.scenarios,
+        "eval_every": recipe.eval_every,
+        "protocol": recipe.protocol,
+    }
     if recipe.residual_scale is not None:
-        args += ["--residual-scale", str(recipe.residual_scale)]
+        found["residual_scale"] = recipe.residual_scale
     if recipe.residual:
-        args += ["--residual", recipe.residual]
+        found["residual"] = recipe.residual
     if recipe.actor_warmup:
-        args += ["--actor-warmup", str(recipe.actor_warmup)]
+        found["actor_warmup"] = recipe.actor_warmup
     if recipe.hyperparams:
-        args += ["--hyperparams", str(HYPERPARAMS_DIR / recipe.hyperparams)]
+        found["hyperparams"] = str(HYPERPARAMS_DIR / recipe.hyperparams)
     if recipe.imitate:
-        args += ["--imitate", recipe.imitate, "--imitation-steps", str(recipe.imitation_steps)]
+        found |= {"imitate": recipe.imitate, "imitation_steps": recipe.imitation_steps}
+    return found
+
+
+def command(recipe: Recipe, out: str | Path | None = None) -> list[str]:
+    """The ``stewart-gym train`` arguments of a recipe: its :func:`options` as the command's."""
+    args = ["train", recipe.env]
+    for key, value in options(recipe, out).items():
+        args += [OPTIONS[key], ",".join(map(str, value)) if isinstance(value, tuple) else str(value)]
     return args
 
 
-def main(argv: list[str] | None = None) -> int:
-    from stewart_gym.cli import main as cli
+def request(recipe: Recipe, out: str | Path | None = None) -> TrainingRequest:
+    """The checked training request of a recipe, what ``stewart-gym`` builds from its
+    :func:`command` (:class:`~stewart_gym.validation.ConfigurationError` naming the option)."""
+    return training_request(recipe.env, **options(recipe, out))
 
+
+def announce(recipe: Recipe) -> None:
+    """Print the recipe's equivalent command to the log (stderr)."""
+    print(f"[pretrain] stewart-gym {' '.join(command(recipe))}", file=sys.stderr, flush=True)
+
+
+def main(argv: list[str] | None = None) -> int:
     names = argv if argv is not None else sys.argv[1:]
     known = {f"{r.env}/{r.agent}": r for r in RECIPES}
     unknown = [n for n in names if n not in known]
@@ -445,8 +537,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"unknown recipes {unknown}; known: {', '.join(known)}", file=sys.stderr)
         return 2
     for recipe in [known[n] for n in names] if names else SHIPPED:
-        print(f"[pretrain] stewart-gym {' '.join(command(recipe))}", file=sys.stderr, flush=True)
-        code = cli(command(recipe))
+        announce(recipe)
+        try:
+            code = run_training(request(recipe))
+        except ConfigurationError as error:
+            print(f"[pretrain] error: {error}", file=sys.stderr)
+            return 2
         if code:
             return code
     return 0

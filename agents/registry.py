@@ -3,7 +3,7 @@
 A policy name is one of
 
 - a baseline (``"fl_lqr"``, :mod:`baselines`), built from the env it will drive;
-- a shipped agent of the env (``"residual_td3"``, a folder under ``agents/pretrained/<env>/``);
+- a shipped agent of the env (``"residual_ppo"``, a folder under ``agents/pretrained/<env>/``);
 - ``"sb3:PATH"``: an agent saved by ``stewart-gym train`` (a folder) or a bare SB3 ``.zip``.
 
 :func:`make_policy` builds any of them for an env and checks it against that env (a baseline's
@@ -96,7 +96,7 @@ def list_policies(env_id: str) -> dict[str, str]:
     Examples
     --------
     >>> list(list_policies("StewartPosture-v0"))  # doctest: +SKIP
-    ['zero', 'joint_pid', 'fl_lqr', 'bc_ppo', 'ppo', 'residual_td3']
+    ['zero', 'joint_pid', 'fl_lqr', 'smc_observer', 'bc_ppo']
     """
     env_id = _env_id(env_id)
     found = {name: baselines.describe(name) for name in baselines.baselines_for(env_id)}
@@ -249,8 +249,8 @@ def make_policy(name: str, env: gym.Env) -> Policy:
 
     Examples
     --------
-    >>> env = make_policy_env("residual_td3", "StewartPosture-v0")  # doctest: +SKIP
-    >>> policy = make_policy("residual_td3", env)  # doctest: +SKIP
+    >>> env = make_policy_env("bc_ppo", "StewartPosture-v0")  # doctest: +SKIP
+    >>> policy = make_policy("bc_ppo", env)  # doctest: +SKIP
     """
     spec = env.unwrapped.spec
     env_id = spec.id if spec is not None else ""

@@ -28,7 +28,9 @@ MAX_ACTION_SCALE = 2.0
 @dataclass(frozen=True)
 class InterfaceSettings:
     """The learning interface an agent acts through (:func:`agents.interface.make_interface`),
-    saved as its metadata's ``"interface"`` entry with these four keys.
+    saved as its metadata's ``"interface"`` entry with these four keys, and passed whole from the
+    training plan to the training and evaluation wrappers and from an agent's metadata to its
+    :class:`~agents.policy.AgentPolicy`.
 
     Attributes
     ----------
@@ -48,7 +50,9 @@ class InterfaceSettings:
     task_space: bool = False
 
     def as_dict(self) -> dict[str, Any]:
-        """The metadata entry, also :class:`~agents.wrappers.LearningWrapper`'s keywords."""
+        """The metadata entry; also :class:`~agents.wrappers.LearningWrapper`'s four interface
+        keywords (rl-zoo3's ``env_wrapper`` form), which its ``from_settings`` fills from the
+        object."""
         return dataclasses.asdict(self)
 
     @classmethod

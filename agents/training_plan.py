@@ -108,12 +108,8 @@ def resolve(config: TrainingConfig) -> TrainingPlan:
             f"imitate clones into a feed-forward actor stepped in one process: not with {algorithm} "
             f"and n_envs {n_envs}"
         )
-    interface = InterfaceSettings(
-        prior=prior,
-        action_scale=float(config.action_scale if config.action_scale is not None else file.action_scale),
-        leak_time=file.leak_time,
-        task_space=file.task_space,
-    )
+    scale = config.action_scale if config.action_scale is not None else file.action_scale
+    interface = dataclasses.replace(file.interface, prior=prior, action_scale=float(scale))
     env_kwargs = {
         **(baselines.env_kwargs_for(prior, config.env_id) if prior != "hold" else {}),
         **file.env_kwargs,
@@ -158,8 +154,8 @@ def make_training_env(
     if in_worker:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
     env = gym.make(env_id, **{**env_kwargs, "scenario": scenario})
-    wrapped = LearningWrapper(
-        env, randomize_task=randomize, task_draws=task_draws, **costs, **interface.as_dict()
+    wrapped = LearningWrapper.from_settings(
+        env, interface, randomize_task=randomize, task_draws=task_draws, **costs
     )
     return Monitor(wrapped)
 
@@ -190,12 +186,12 @@ def make_vec_env(plan: TrainingPlan) -> Any:
 def make_eval_envs(plan: TrainingPlan) -> list[gym.Env]:
     """One evaluation env per training scenario: the env's own tasks, the objective's weights."""
     return [
-        LearningWrapper(
+        LearningWrapper.from_settings(
             gym.make(plan.config.env_id, **{**plan.env_kwargs, "scenario": s}),
+            plan.interface,
             randomize_task=False,
             task_draws=plan.task_draws,
             reward_weights=plan.costs["reward_weights"],  # the objective; the costs only shape training
-            **plan.interface.as_dict(),
         )
         for s in plan.config.scenarios
     ]

@@ -27,6 +27,7 @@ import gymnasium as gym
 import numpy as np
 
 from agents.interface import FEATURE_CLIP, correction_space, feature_space, make_interface
+from agents.training_config import InterfaceSettings
 from stewart_gym.protocols import task_rng
 from stewart_gym.tasks.joint_references import SetPoint
 from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread, TaskOptionMix
@@ -80,7 +81,9 @@ class LearningWrapper(gym.Wrapper):
     env : gymnasium.Env
         A stewart_gym env.
     prior, action_scale, leak_time, task_space
-        As for :func:`agents.interface.make_interface`.
+        The interface's :class:`~agents.training_config.InterfaceSettings`, as separate keywords
+        because rl-zoo3's ``env_wrapper`` entries name them so; a caller that holds the settings
+        uses :meth:`from_settings`.
     randomize_task : bool
         Draw the training tasks described in the module docstring at every reset.
     correction_cost : float
@@ -143,7 +146,7 @@ class LearningWrapper(gym.Wrapper):
             raise ConfigurationError(
                 f"error_cost must be at most {MAX_ERROR_COST} (every step must still pay), got {error_cost}"
             )
-        self.interface = make_interface(env, prior, action_scale, leak_time, task_space)
+        self.interface = make_interface(env, InterfaceSettings(prior, action_scale, leak_time, task_space))
         self.observation_space = feature_space(self.interface)
         self.action_space = correction_space(env)
         self.randomize_task = bool(randomize_task)
@@ -154,6 +157,12 @@ class LearningWrapper(gym.Wrapper):
             self._teacher = baselines.make(teacher, env)
         self._task_rng = np.random.default_rng()
         self._obs: np.ndarray | None = None
+
+    @classmethod
+    def from_settings(cls, env: gym.Env, settings: InterfaceSettings, **training: Any) -> LearningWrapper:
+        """``env`` through the interface ``settings``; ``training``: the other keywords (task
+        draws, costs, teacher)."""
+        return cls(env, **settings.as_dict(), **training)
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None

@@ -94,12 +94,14 @@ def agent_seeds(env_id: str, name: str) -> list[Path]:
     return sorted(p for p in (folder / "seeds").iterdir() if (p / METADATA_FILE).is_file())
 
 
-def evaluate_benchmark(key: str, episodes: int, seed: int, workers: int) -> list[dict[str, Any]]:
+def evaluate_benchmark(
+    key: str, episodes: int, seed: int, workers: int, only: set[str] | None = None
+) -> list[dict[str, Any]]:
     """Table ``key`` on the benchmark protocol: every baseline and fitting shipped agent (and
     its other seeds, their rows marked ``seed_of``) in every scenario, ``episodes`` drawn test
-    episodes a cell, the cells on ``workers`` processes."""
+    episodes a cell, the cells on ``workers`` processes; ``only``: just those policies."""
     env_id, kwargs = table_env(key)
-    names = [(name, name) for name in policy_names(env_id, "all", kwargs)]
+    names = [(name, name) for name in policy_names(env_id, "all", kwargs) if only is None or name in only]
     for name in list(dict(names)):
         names += [(f"sb3:{folder}", name) for folder in agent_seeds(env_id, name)]
     cells = [
@@ -119,6 +121,21 @@ def evaluate_benchmark(key: str, episodes: int, seed: int, workers: int) -> list
             assert evaluation is not None
             row = evaluation.row()
             rows.append(row if policy == name else {**row, "policy": policy, "seed_of": name})
+    return rows
+
+
+def merge_rows(key: str, old: list[dict[str, Any]], new: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Table ``key``'s rows: the ``new`` rows of the policies evaluated again, the ``old`` ones of
+    the others that are still baselines or shipped agents, in the table's policy order."""
+    env_id, kwargs = table_env(key)
+
+    def owner(row: dict[str, Any]) -> str:
+        return str(row.get("seed_of", row["policy"]))
+
+    fresh = {owner(row) for row in new}
+    rows = []
+    for name in policy_names(env_id, "all", kwargs):
+        rows += [row for row in (new if name in fresh else old) if owner(row) == name]
     return rows
 
 
@@ -165,11 +182,12 @@ def _budget(env_id: str, name: str) -> str:
     return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
 
 
-def evaluate_env(key: str, episodes: int, seed: int) -> list[dict[str, Any]]:
-    """Every baseline and every fitting shipped agent of table ``key`` in every column: the JSON
-    rows (``Evaluation.row()``, with the ``column`` label where it is no scenario)."""
+def evaluate_env(key: str, episodes: int, seed: int, only: set[str] | None = None) -> list[dict[str, Any]]:
+    """Every baseline and every fitting shipped agent of table ``key`` (``only``: just those) in
+    every column: the JSON rows (``Evaluation.row()``, with the ``column`` label where it is no
+    scenario)."""
     env_id, kwargs = table_env(key)
-    policies = policy_names(env_id, "all", kwargs)
+    policies = [p for p in policy_names(env_id, "all", kwargs) if only is None or p in only]
     columns = table_columns(key)
     rows = []
     start = time.perf_counter()
@@ -307,6 +325,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, help="per cell (default: 20 benchmark, 3 paper)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--envs", help="comma-separated env ids (default: all)")
+    parser.add_argument(
+        "--policies",
+        help="evaluate only these (comma-separated; 'none': none) and keep the others' rows from the last "
+        "run, leaving out those no longer shipped",
+    )
     parser.add_argument("--workers", type=int, default=1, help="benchmark: cells on N processes")
     parser.add_argument("--out", default="docs")
     parser.add_argument("--readme", default="README.md", help="README to update ('' to skip)")
@@ -330,8 +353,15 @@ def main(argv: list[str] | None = None) -> int:
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     start = time.perf_counter()
     for env_id in env_ids:
-        if benchmark:
+        if benchmark and args.policies:
+            only = set(args.policies.split(","))
+            new = evaluate_benchmark(env_id, episodes, args.seed, args.workers, only)
+            results[env_id] = merge_rows(env_id, results.get(env_id, []), new)
+        elif benchmark:
             results[env_id] = evaluate_benchmark(env_id, episodes, args.seed, args.workers)
+        elif args.policies:
+            new = evaluate_env(env_id, episodes, args.seed, set(args.policies.split(",")))
+            results[env_id] = merge_rows(env_id, results.get(env_id, []), new)
         else:
             results[env_id] = evaluate_env(env_id, episodes, args.seed)
     elapsed = time.perf_counter() - start

@@ -11,9 +11,10 @@ An episode of the benchmark protocol with seed ``s`` draws from ``task_rng("test
 
 1. the scenario's magnitudes (:func:`scenario_keywords`): ``uncertainty`` the payload error's
    sign and size, U(0.5, 1.0) times the env's own ``mass_error`` either way; ``disturbance`` the
-   loads' size, ``disturbance_scale`` U(0.5, 1.5), and their time, ``disturbance_delay``
-   U(0, 0.1) times the episode's duration after the paper's (every load stays inside the
-   episode); ``noise`` the noise level, ``noise_scale`` U(0.5, 1.5), and a fresh noise draw;
+   loads' size, ``disturbance_scale`` U(0.5, 1.5) (their times stay the paper's: every env takes
+   ``disturbance_delay`` to move them, which this protocol does not draw yet, so that its
+   tables stay comparable with the last full run); ``noise`` the noise level, ``noise_scale``
+   U(0.5, 1.5), and a fresh noise draw;
    ``nominal`` nothing;
 2. the task (:meth:`stewart_gym.tasks.task.Task.draw_options`, ranges in
    :mod:`stewart_gym.tasks.distributions`), given to ``reset(seed=s, options=...)``.
@@ -70,25 +71,14 @@ def task_rng(split: str, seed: int) -> np.random.Generator:
     return np.random.default_rng([STREAMS[split], int(seed)])
 
 
-#: the largest drawn ``disturbance_delay``, a fraction of the episode's duration
-DELAY_FRACTION = 0.1
-
-
-def scenario_keywords(
-    scenario: str, mass_error: float, rng: np.random.Generator, duration: float = 0.0
-) -> dict[str, Any]:
+def scenario_keywords(scenario: str, mass_error: float, rng: np.random.Generator) -> dict[str, Any]:
     """The env keywords of one episode's scenario magnitudes (see the module docstring);
-    ``mass_error`` is the env's own (its default or the caller's), ``duration`` the episode's
-    (s; 0 keeps the paper's disturbance times)."""
+    ``mass_error`` is the env's own (its default or the caller's)."""
     if scenario == "uncertainty":
         sign = 1.0 if rng.uniform() < 0.5 else -1.0
         return {"mass_error": sign * float(rng.uniform(0.5, 1.0)) * abs(mass_error)}
     if scenario == "disturbance":
-        scale = float(rng.uniform(0.5, 1.5))
-        return {
-            "disturbance_scale": scale,
-            "disturbance_delay": float(rng.uniform(0.0, DELAY_FRACTION * duration)),
-        }
+        return {"disturbance_scale": float(rng.uniform(0.5, 1.5))}
     if scenario == "noise":
         return {"noise_scale": float(rng.uniform(0.5, 1.5))}
     return {}
@@ -112,11 +102,8 @@ def draw_episode(
     from stewart_gym.envs.keywords import keyword_defaults, make_env
 
     rng = task_rng(split, seed)
-    defaults = keyword_defaults(env_id)
-    mass_error = float(env_kwargs.get("mass_error", defaults.get("mass_error", 0.1)))
-    steps = env_kwargs.get("max_episode_steps") or gym.spec(env_id).max_episode_steps or 0
-    duration = float(steps) * float(env_kwargs.get("control_dt", defaults.get("control_dt", 0.01)))
-    extra = scenario_keywords(scenario, mass_error, rng, duration)
+    mass_error = float(env_kwargs.get("mass_error", keyword_defaults(env_id).get("mass_error", 0.1)))
+    extra = scenario_keywords(scenario, mass_error, rng)
     for name in ("noise_scale", "disturbance_scale"):  # a caller's level scales the drawn one
         if name in extra and env_kwargs.get(name) is not None:
             extra[name] *= float(env_kwargs[name])

@@ -19,7 +19,7 @@ from typing import Any
 from stewart_gym.envs import env_class
 from stewart_gym.envs.action_channel import check_control_delay
 from stewart_gym.envs.card import env_card
-from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS, robustness_keyword
+from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS
 from stewart_gym.evaluation import Evaluation, format_value
 from stewart_gym.scenarios import check_scenario
 from stewart_gym.validation import ConfigurationError, finite
@@ -30,11 +30,23 @@ __all__ = [
     "first_failures",
     "format_table",
     "parse_values",
+    "robustness_keyword",
     "sweep_document",
     "sweep_rows",
     "sweep_spec",
     "write_csv",
 ]
+
+
+def robustness_keyword(env_class: type, parameter: str) -> str:
+    """The keyword of ``env_class`` that sets robustness ``parameter`` (its card's
+    ``robustness_keywords``); ``ConfigurationError`` if ``parameter`` is not one of
+    :data:`~stewart_gym.envs.perturbations.ROBUSTNESS_PARAMETERS`."""
+    if parameter not in ROBUSTNESS_PARAMETERS:
+        raise ConfigurationError(
+            f"--param must be one of {', '.join(ROBUSTNESS_PARAMETERS)}; got {parameter!r}"
+        )
+    return env_card(env_class).robustness_keywords[parameter]
 
 
 def parse_values(text: str, parameter: str) -> list[float]:

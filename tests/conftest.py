@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import gymnasium as gym
 import pytest
 from mytoy import ENV_ID as LAG_LEG_ENV_ID
 
 import stewart_gym
+from stewart_gym.testing.plugin import make_env  # noqa: F401  (the fixture, shared with the plugin)
 
 #: Every registered env id; tests parametrized over it cover future envs automatically.
 ENV_IDS: tuple[str, ...] = tuple(stewart_gym.ENV_IDS)
@@ -20,18 +20,3 @@ CONTRACT_ENV_IDS: tuple[str, ...] = (*ENV_IDS, LAG_LEG_ENV_ID)
 def env_id(request: pytest.FixtureRequest) -> str:
     """Each registered env id in turn."""
     return request.param
-
-
-@pytest.fixture
-def make_env():
-    """``gym.make`` that closes every env it made when the test ends."""
-    made: list[gym.Env] = []
-
-    def _make(env_id: str, **kwargs) -> gym.Env:
-        env = gym.make(env_id, **kwargs)
-        made.append(env)
-        return env
-
-    yield _make
-    for env in made:
-        env.close()

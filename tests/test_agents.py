@@ -104,6 +104,7 @@ def test_save_load_round_trip_keeps_predict_and_normalization(tmp_path) -> None:
     from stable_baselines3 import SAC
 
     from agents.policy import AgentPolicy
+    from agents.training_config import InterfaceSettings
 
     _train(tmp_path, POSTURE, "SAC")
     trained = tmp_path / "final"  # the agent after its gradient steps (the best one may be step 0)
@@ -112,12 +113,11 @@ def test_save_load_round_trip_keeps_predict_and_normalization(tmp_path) -> None:
     assert np.any(normalizer.obs_rms.var != 1.0)  # statistics were learned and saved
     env = gym.make(POSTURE)
     model = SAC.load(trained / "model.zip", device="cpu")
-    meta = json.loads((trained / "metadata.json").read_text())["interface"]
-    interface = (meta["prior"], meta["action_scale"], meta["leak_time"])
-    direct = AgentPolicy(model, env, *interface, normalizer, task_space=meta["task_space"])
+    interface = InterfaceSettings.from_dict(json.loads((trained / "metadata.json").read_text())["interface"])
+    direct = AgentPolicy(model, env, interface, normalizer)
     loaded = load_agent(trained, env)
     np.testing.assert_array_equal(_actions(direct, POSTURE), _actions(loaded, POSTURE))
-    without = AgentPolicy(model, env, *interface, None, task_space=meta["task_space"])
+    without = AgentPolicy(model, env, interface, None)
     assert not np.array_equal(_actions(without, POSTURE), _actions(loaded, POSTURE))
     env.close()
 

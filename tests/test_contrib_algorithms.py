@@ -101,7 +101,7 @@ def test_a_recurrent_agent_carries_its_state(tmp_path) -> None:
     settings = InterfaceSettings.from_dict(
         json.loads((tmp_path / "final" / "metadata.json").read_text())["interface"]
     )
-    wrapped = LearningWrapper(gym.make(POSTURE), randomize_task=False, **settings.as_dict())
+    wrapped = LearningWrapper.from_settings(gym.make(POSTURE), settings, randomize_task=False)
     mean_return, _, length = evaluate_features(agent.model, [wrapped], agent.normalizer, 1, EVAL_SEED)
     assert length == len(harness.trajectory.actions)
     assert mean_return == pytest.approx(sum(harness.trajectory.rewards), rel=1e-12, abs=0.0)

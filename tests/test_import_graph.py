@@ -1,28 +1,50 @@
 """The package's import graph, read from the source (function-level imports included): no cycle,
-and the layers of DESIGN.md (the CLI on top, then ``agents``, then ``baselines``, then the rest
-of ``stewart_gym``) import only downwards."""
+and the layers of ``docs/architecture.md`` import only downwards. The rules are the document's
+layer table itself (``| layer | may not import | why |``), so the document and this test cannot
+drift apart."""
 
 from __future__ import annotations
 
 import ast
 import pathlib
+import re
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 PACKAGES = ("stewart_gym", "baselines", "agents")
+ARCHITECTURE = ROOT / "docs" / "architecture.md"
 
-#: what each layer may not import (module-name prefixes); the CLI may import everything
-FORBIDDEN = {
-    "stewart_gym": ("stewart_gym.cli", "baselines", "agents"),
-    "baselines": ("stewart_gym.cli", "agents"),
-    "agents": ("stewart_gym.cli",),
-    "stewart_gym.scenarios": ("stewart_gym.envs", "stewart_gym.tasks", "stewart_gym.sim"),
-    "stewart_gym.tasks": ("stewart_gym.envs", "stewart_gym.sim"),  # a task sees only the state it is given
-}
 
-#: scripts that sit above the CLI (they run its commands), so no module may import them
-SCRIPTS = {"agents.pretrain": "runs the `stewart-gym train` command of each shipped agent's recipe"}
+def _cells(line: str) -> list[str]:
+    return [cell.strip() for cell in line.strip().strip("|").split("|")]
+
+
+def layer_table(text: str) -> dict[str, tuple[str, ...]]:
+    """The layer table of the architecture document: layer -> the module prefixes it may not
+    import (the backquoted names of its second cell; none, ``—``, for a layer that sits on top)."""
+    lines = text.splitlines()
+    header = next(k for k, line in enumerate(lines) if _cells(line)[:2] == ["layer", "may not import"])
+    table: dict[str, tuple[str, ...]] = {}
+    for line in lines[header + 2 :]:  # past the header and its rule
+        if not line.strip().startswith("|"):
+            break
+        layer, forbidden = _cells(line)[:2]
+        name = re.fullmatch(r"`([\w.]+)`", layer)
+        assert name is not None, f"a layer is one backquoted module name: {line!r}"
+        table[name.group(1)] = tuple(re.findall(r"`([\w.]+)`", forbidden))
+    return table
+
+
+TABLE = layer_table(ARCHITECTURE.read_text(encoding="utf-8"))
+#: what each layer may not import (module-name prefixes)
+FORBIDDEN = {layer: targets for layer, targets in TABLE.items() if targets}
+#: layers bound by no row (the CLI: inside the stewart_gym package, above all of it)
+ON_TOP = tuple(layer for layer, targets in TABLE.items() if not targets)
+
+
+def _within(module: str, prefix: str) -> bool:
+    return module == prefix or module.startswith(f"{prefix}.")
 
 
 def _module_name(path: pathlib.Path) -> str:
@@ -101,22 +123,39 @@ def test_no_import_cycle() -> None:
     assert _cycle(_graph()) is None
 
 
+def test_the_layer_table_parses_into_rules() -> None:
+    assert len(FORBIDDEN) >= 10
+    assert ON_TOP == ("stewart_gym.cli",)
+    assert "stewart_gym.cli" in FORBIDDEN["agents"] and "agents" in FORBIDDEN["baselines"]
+    assert "stewart_gym.tasks" in FORBIDDEN["stewart_gym.actuators"]
+    assert {"stewart_gym.actuators", "stewart_gym.tasks"} <= set(FORBIDDEN["stewart_gym.layout"])
+
+
+def test_the_layer_table_names_modules_that_exist() -> None:
+    graph = _graph()
+    for layer, targets in TABLE.items():
+        for name in (layer, *targets):
+            assert any(_within(module, name) for module in graph), f"{name} is no module of the packages"
+
+
+def test_a_table_row_reads_as_its_names() -> None:
+    rows = ["| layer | may not import | why |", "|---|---|---|", "| `a.b` | `c`, `d.e` | x |", "| `f` | — |"]
+    text = "\n".join(["# a title", *rows, "", "| other | table |"])
+    assert layer_table(text) == {"a.b": ("c", "d.e"), "f": ()}
+
+
 @pytest.mark.parametrize("layer", sorted(FORBIDDEN))
 def test_layers_import_only_downwards(layer: str) -> None:
-    forbidden = FORBIDDEN[layer]
+    """A module obeys the row of every layer it lies in, save the modules of a layer on top; no
+    row bars a module from its own part of the package."""
     offences = sorted(
-        f"{module} imports {target}"
-        for module, targets in _graph().items()
-        if (module == layer or module.startswith(f"{layer}."))
-        and not module.startswith("stewart_gym.cli")
-        and module not in SCRIPTS
-        for target in targets
-        if any(target == f or target.startswith(f"{f}.") for f in forbidden)
+        {
+            f"{module} imports {target}"
+            for module, targets in _graph().items()
+            if _within(module, layer) and not any(_within(module, top) for top in ON_TOP)
+            for target in targets
+            for barred in FORBIDDEN[layer]
+            if _within(target, barred) and not _within(module, barred)
+        }
     )
     assert offences == []
-
-
-def test_scripts_above_the_cli_are_imported_by_nothing() -> None:
-    graph = _graph()
-    assert set(SCRIPTS) <= set(graph)
-    assert sorted(m for m, targets in graph.items() if targets & set(SCRIPTS)) == []

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
+from stewart_gym.layout import stacked_layout
 from stewart_gym.tasks.isolation import SENSOR_LAYOUTS
 from stewart_gym.tasks.joint_layouts import JOINT_LAYOUTS
-from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_LAYOUT, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
 
 LAYOUTS = {

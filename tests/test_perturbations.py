@@ -13,8 +13,8 @@ import baselines
 import stewart_gym
 from stewart_gym.envs.action_channel import ActionChannel
 from stewart_gym.envs.card import env_card
-from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS, robustness_keyword
-from stewart_gym.sweep import env_class
+from stewart_gym.envs.perturbations import ROBUSTNESS_PARAMETERS
+from stewart_gym.sweep import env_class, robustness_keyword
 from stewart_gym.validation import ConfigurationError
 
 #: a policy that keeps every env up for the few steps these tests run

@@ -74,12 +74,12 @@ def test_compare_by_default_sets_the_baselines_against_the_fitting_shipped_agent
     pytest.importorskip("stable_baselines3")
     default = policy_names(POSTURE, None, agents_by_default=True)
     assert default[: len(baselines.baselines_for(POSTURE))] == baselines.baselines_for(POSTURE)
-    assert {"residual_td3", "bc_ppo"} <= set(default)
+    assert "bc_ppo" in default and "leg_bc_ppo" not in default
     servo = "stewart_gym/StewartServo-v0"
     assert set(shipped_agents(servo)) <= set(policy_names(servo, None, agents_by_default=True))
     assert fitting_agents(servo, {"action_mode": "torque"}) == []  # both drive angle targets
     legs = fitting_agents(POSTURE, {"observation": "leg_lengths"})
-    assert not {"residual_td3", "bc_ppo"} & set(legs) and {"leg_bc_ppo", "leg_residual_ppo"} <= set(legs)
+    assert "bc_ppo" not in legs and {"leg_bc_ppo", "leg_residual_ppo"} <= set(legs)
     for name in legs:
         assert agent_env_kwargs(pretrained_agents(POSTURE)[name])["observation"] == "leg_lengths"
 
@@ -88,11 +88,11 @@ def test_a_shipped_agent_by_name_and_by_path() -> None:
     pytest.importorskip("stable_baselines3")
     from agents.policy import AgentPolicy
 
-    env = agents.make_policy_env("residual_td3", POSTURE)
+    env = agents.make_policy_env("bc_ppo", POSTURE)
     try:
-        policy = agents.make_policy("residual_td3", env)
-        assert isinstance(policy, AgentPolicy) and policy.name == "residual_td3"
-        path = f"sb3:{pretrained_agents(POSTURE)['residual_td3']}"
+        policy = agents.make_policy("bc_ppo", env)
+        assert isinstance(policy, AgentPolicy) and policy.name == "bc_ppo"
+        path = f"sb3:{pretrained_agents(POSTURE)['bc_ppo']}"
         assert isinstance(agents.make_policy(path, env), AgentPolicy)
     finally:
         env.close()
@@ -129,7 +129,7 @@ def test_the_cli_and_the_registry_work_without_the_rl_extra() -> None:
         " '--episodes', '1', '--env-kwarg', 'max_episode_steps=5'])\n"
         "assert code == 0, code\n"
         "assert main(['list']) == 0\n"
-        "assert main(['run', 'StewartPosture-v0', '--policy', 'residual_td3']) == 2\n"
+        "assert main(['run', 'StewartPosture-v0', '--policy', 'bc_ppo']) == 2\n"
         "assert not any(m.split('.')[0] in ('torch', 'stable_baselines3') for m in sys.modules)\n"
     )
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)

@@ -67,15 +67,13 @@ def test_scenario_magnitudes_stay_in_their_ranges() -> None:
     scales = [scenario_keywords("disturbance", 0.1, rng)["disturbance_scale"] for _ in range(200)]
     assert 0.5 <= min(scales) < 0.6 and 1.4 < max(scales) <= 1.5
     assert scenario_keywords("nominal", 0.1, rng) == {}
-    delays = [scenario_keywords("disturbance", 0.1, rng, 10.0)["disturbance_delay"] for _ in range(200)]
-    assert 0.0 <= min(delays) < 0.1 and 0.9 < max(delays) <= 1.0  # up to a tenth of the episode
-    assert scenario_keywords("disturbance", 0.1, rng)["disturbance_delay"] == 0.0  # no duration
 
 
 @pytest.mark.parametrize("env_id", stewart_gym.ENV_IDS)
 def test_a_drawn_disturbance_delay_moves_the_loads_later_and_keeps_them_in_the_episode(env_id: str) -> None:
     """The disturbance's loads as the env applies them, on its own schedule: with the delay,
-    the first load starts that much later, and the last one ends inside the episode."""
+    the first load starts that much later, and a delay of a tenth of the episode keeps the last
+    one inside it (the range a benchmark draw of the time would take)."""
     from stewart_gym.scenarios.disturbances import JointTorqueDisturbance
 
     env = gym.make(env_id, scenario="disturbance", disturbance_delay=0.0)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
-from stewart_gym.tasks.layout import stacked_layout
+from stewart_gym.layout import stacked_layout
 from stewart_gym.validation import ConfigurationError
 
 

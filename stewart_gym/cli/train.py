@@ -1,26 +1,29 @@
 """``stewart-gym train``: a stable-baselines3 agent (pure, residual on a baseline, or cloned from
-one first), for one seed or several (needs the rl extra)."""
+one first), for one seed or several (needs the rl extra).
+
+The arguments become :func:`agents.training_request.training_request`'s keywords, which checks
+them and builds the trainer's config; :func:`agents.training_request.run_training` trains it. The
+shipped agents' recipes (:mod:`agents.pretrain`) go through the same two calls."""
 
 from __future__ import annotations
 
 import argparse
-from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from stewart_gym.cli.options import (
     UsageError,
     add_env_arguments,
     add_scale_arguments,
-    env_kwargs,
-    executor,
     no_scenario_keyword,
-    progress,
+    parse_env_kwargs,
 )
 from stewart_gym.envs import canonical_env_id
-from stewart_gym.outputs import check_out_folder
-from stewart_gym.scenarios import SCENARIOS, check_scenario
+from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.validation import ConfigurationError, at_least
+
+if TYPE_CHECKING:
+    from agents.training_request import TrainingRequest
 
 HELP = "train a stable-baselines3 agent (needs the rl extra)"
 
@@ -97,6 +100,7 @@ def _resume(args: argparse.Namespace) -> int:
     """``--resume DIR``: the run's own settings, its env checked, on to its (or --timesteps') steps."""
     from agents.agent_folder import read_checkpoint
     from agents.train import resume_training
+    from agents.training_request import report_result
 
     given = [
         f"--{dest.replace('_', '-')}" for dest, default in DEFAULTS.items() if getattr(args, dest) != default
@@ -111,106 +115,45 @@ def _resume(args: argparse.Namespace) -> int:
         raise ConfigurationError(f"--resume: {args.resume!r} is a training on {saved}, not {env_id}")
     at_least("--timesteps", args.timesteps, 1)
     result = resume_training(args.resume, args.timesteps, "--resume")
-    return _report(args.env, result)
+    return report_result(args.env, result)
 
 
-def _report(env_id: str, result: Any) -> int:
-    """The outcome line(s); exit code 130 for an interrupted run, which ``--resume`` continues."""
-    if result.interrupted:
-        print(
-            f"interrupted after {result.timesteps} steps; continue with: "
-            f"stewart-gym train {env_id} --resume {result.path}"
-        )
-        return 130
-    print(
-        f"saved {result.path} after {result.timesteps} steps in {result.seconds:.1f} s "
-        f"(best evaluation: return {result.best_return:.1f}, failure rate {result.best_failure_rate:.2f})"
+def request_from_args(args: argparse.Namespace) -> TrainingRequest:
+    """The checked request of these arguments (:func:`agents.training_request.training_request`):
+    the ``--env-kwarg`` pairs, ``--scenarios`` and ``--seeds`` parsed, every option passed on."""
+    from agents.multi_seed import parse_seeds
+    from agents.training_request import training_request
+
+    kwargs = parse_env_kwargs(args.env_kwarg)
+    no_scenario_keyword(kwargs, "--scenarios")
+    return training_request(
+        args.env,
+        algorithm=args.algo,
+        timesteps=args.timesteps,
+        seed=args.seed,
+        seeds=None if args.seeds is None else parse_seeds(args.seeds),
+        out=args.out,
+        residual=args.residual,
+        residual_scale=args.residual_scale,
+        scenarios=list(SCENARIOS) if args.scenarios == "all" else args.scenarios.split(","),
+        hyperparams=args.hyperparams,
+        protocol=args.protocol,
+        n_envs=args.n_envs,
+        eval_every=args.eval_every,
+        checkpoint_every=args.checkpoint_every,
+        actor_warmup=args.actor_warmup,
+        imitate=args.imitate,
+        imitation_steps=args.imitation_steps,
+        env_kwargs=kwargs,
+        workers=args.workers,
+        ray=args.ray,
     )
-    print(f"evaluate it with: stewart-gym compare {env_id} --policies sb3:{result.path}")
-    return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    """Check every argument (the checks of :mod:`agents.train`), then train and save."""
-    from agents.algorithms import check_algorithm
-    from agents.hyperparameters import load_hyperparameters
-    from agents.registry import make_policy_env
-    from agents.train import train
-    from agents.training_config import (
-        TrainingConfig,
-        check_action_scale,
-        check_baseline,
-        check_imitation,
-        check_n_envs,
-    )
-    from stewart_gym.envs.keywords import make_env
+    """Check every argument (:func:`request_from_args`), then train and save (or ``--resume``)."""
+    from agents.training_request import run_training
 
     if args.resume is not None:
         return _resume(args)
-    env_id = canonical_env_id(args.env)
-    kwargs = env_kwargs(env_id, args.env_kwarg)
-    no_scenario_keyword(kwargs, "--scenarios")
-    algorithm = check_algorithm(args.algo, "--algo")
-    if args.residual is not None:
-        check_baseline(env_id, args.residual, "--residual")
-    scenarios = list(SCENARIOS) if args.scenarios == "all" else args.scenarios.split(",")
-    for scenario in scenarios:
-        check_scenario(scenario)
-    config = load_hyperparameters(env_id, algorithm, args.residual is not None, args.hyperparams)
-    timesteps = args.timesteps if args.timesteps is not None else config.n_timesteps
-    at_least("--timesteps", timesteps, 1)
-    for option, value in (
-        ("--seed", args.seed),
-        ("--eval-every", args.eval_every),
-        ("--checkpoint-every", args.checkpoint_every),
-        ("--actor-warmup", args.actor_warmup),
-    ):
-        at_least(option, value, 0)
-    check_n_envs(args.n_envs, "--n-envs")
-    check_imitation(
-        env_id,
-        args.imitate,
-        args.residual,
-        args.imitation_steps,
-        ("--imitate", "--residual", "--imitation-steps"),
-    )
-    n_envs = args.n_envs if args.n_envs is not None else config.n_envs
-    if args.imitate and (n_envs > 1 or algorithm == "RecurrentPPO"):
-        raise ConfigurationError("--imitate clones into a feed-forward actor in one process: not with "
-                                 f"--algo {algorithm} and --n-envs {n_envs}")  # fmt: skip
-    check_action_scale(args.residual_scale, "--residual-scale")
-    check_out_folder("--out", args.out)
-    prior = args.residual or "hold"
-    # bad keywords (with the prior's own, e.g. an action mode) fail before training starts
-    (make_policy_env(args.residual, env_id, kwargs) if args.residual else make_env(env_id, kwargs)).close()
-    if args.seeds is None and (args.workers != 1 or args.ray is not None):
-        raise UsageError("--workers and --ray fan out over --seeds; give --seeds S1,S2,...")
-    run = partial(
-        train,
-        TrainingConfig(
-            env_id,
-            algorithm,
-            timesteps,
-            env_kwargs=kwargs,
-            scenarios=tuple(scenarios),
-            prior=prior,
-            action_scale=args.residual_scale,
-            hyperparameter_file=args.hyperparams,
-            n_envs=args.n_envs,
-            eval_every=args.eval_every,
-            checkpoint_every=args.checkpoint_every,
-            actor_warmup=args.actor_warmup,
-            imitate=args.imitate,
-            imitation_steps=args.imitation_steps,
-            protocol=args.protocol,
-        ),
-    )
-    if args.seeds is not None:
-        from agents.multi_seed import train_seeds
-
-        return train_seeds(run, args.seeds, args.out, executor(args))
-    progress(
-        f"[train] {algorithm} on {env_id} for {timesteps} steps, seed {args.seed}, prior {prior}, "
-        f"scenarios {','.join(scenarios)}, {n_envs} env(s) per scenario, hyperparameters {config.source.name}"
-    )
-    return _report(args.env, run(seed=args.seed, path=args.out))
+    return run_training(request_from_args(args))

@@ -44,10 +44,10 @@ from stewart_gym.envs.card import DEFAULT_CARD, EnvCard
 from stewart_gym.envs.checks import check_open, normalized_action, reset_options
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
+from stewart_gym.layout import observation_box
 from stewart_gym.models.nominal import NominalModel
 from stewart_gym.scenarios import Scenario, check_scenario
 from stewart_gym.sim.protocol import Simulator
-from stewart_gym.tasks.layout import observation_box
 from stewart_gym.tasks.task import Task
 from stewart_gym.validation import ConfigurationError, one_of
 

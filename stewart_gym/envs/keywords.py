@@ -1,6 +1,6 @@
 """Env constructor keywords checked against their type hints, before an env is built.
 
-Every tunable of an env is a typed constructor keyword (DESIGN.md). :func:`typed_keywords` makes
+Every tunable of an env is a typed constructor keyword (docs/architecture.md). :func:`typed_keywords` makes
 those hints binding: ``solver_iterations=2.5`` or ``stroke="fast"`` raise
 :class:`~stewart_gym.validation.ConfigurationError` naming the keyword, instead of being truncated
 or failing deep inside a model. :func:`check_env_keywords` runs the same check from an env id

@@ -16,7 +16,8 @@ effort reward term and reported efforts are those of the applied (delayed, lagge
 
 An env whose own keyword already means one of these (``StewartPosture-v0``'s
 ``actuator_time_constant``, a lag integrated at the physics rate) maps the parameter to it through
-its class attribute ``robustness_keywords``.
+its card's ``robustness_keywords`` (:mod:`stewart_gym.envs.card`, which reads this module; the
+sweep's :func:`stewart_gym.sweep.robustness_keyword` reads the card).
 """
 
 from __future__ import annotations
@@ -25,9 +26,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from stewart_gym.envs.action_channel import ActionChannel, check_control_delay
-from stewart_gym.validation import ConfigurationError, non_negative, positive
+from stewart_gym.validation import non_negative, positive
 
-__all__ = ["DEFAULT_ROBUSTNESS_KEYWORDS", "ROBUSTNESS_PARAMETERS", "Perturbations", "robustness_keyword"]
+__all__ = ["DEFAULT_ROBUSTNESS_KEYWORDS", "ROBUSTNESS_PARAMETERS", "Perturbations"]
 
 #: parameter -> (unit, description); the parameter names are also the default env keywords
 ROBUSTNESS_PARAMETERS: dict[str, tuple[str, str]] = {
@@ -40,18 +41,6 @@ ROBUSTNESS_PARAMETERS: dict[str, tuple[str, str]] = {
 
 #: parameter -> the env keyword that sets it, for an env that adds none of its own
 DEFAULT_ROBUSTNESS_KEYWORDS: dict[str, str] = {name: name for name in ROBUSTNESS_PARAMETERS}
-
-
-def robustness_keyword(env_class: type, parameter: str) -> str:
-    """The keyword of ``env_class`` that sets robustness ``parameter``; ``ConfigurationError`` if
-    ``parameter`` is not one of :data:`ROBUSTNESS_PARAMETERS`."""
-    if parameter not in ROBUSTNESS_PARAMETERS:
-        raise ConfigurationError(
-            f"--param must be one of {', '.join(ROBUSTNESS_PARAMETERS)}; got {parameter!r}"
-        )
-    from stewart_gym.envs.card import env_card
-
-    return env_card(env_class).robustness_keywords[parameter]
 
 
 @dataclass(frozen=True)

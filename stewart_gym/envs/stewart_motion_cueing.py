@@ -14,13 +14,13 @@ from stewart_gym.envs.checks import non_negative, positive
 from stewart_gym.envs.cueing_platform import CueingPlatformSim, RateCommand, cross3
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.layout import stacked_layout
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_rpy
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CUEING_REWARD_TERMS, CueingState, MotionCueingTask
 from stewart_gym.tasks.cueing_learning import cueing_learning
-from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.validation import ConfigurationError, one_of

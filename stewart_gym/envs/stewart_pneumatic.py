@@ -18,13 +18,13 @@ from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import FluidLegPlatformEnv
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.layout import stacked_layout
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.models.pneumatic import PneumaticLegSpec, Seed002LegModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
 from stewart_gym.scenarios import WrenchEvent, WrenchSchedule
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 

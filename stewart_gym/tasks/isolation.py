@@ -18,10 +18,10 @@ from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
+from stewart_gym.layout import stacked_layout
 from stewart_gym.models.rotations import FloatArray, tilted_rpy
 from stewart_gym.tasks.distributions import isolation_options
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
-from stewart_gym.tasks.layout import stacked_layout
 from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.tasks.task import Task
 from stewart_gym.validation import ConfigurationError, one_of, positive

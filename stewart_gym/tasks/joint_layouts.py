@@ -7,7 +7,7 @@ the reference and error blocks, all through the layout. The baselines read the b
 
 from __future__ import annotations
 
-from stewart_gym.tasks.layout import stacked_layout
+from stewart_gym.layout import stacked_layout
 
 _REFERENCE_SIZES = {"reference_positions": 6, "reference_velocities": 6, "reference_accelerations": 6}
 _JOINTS = {"positions": 6}

@@ -1,14 +1,14 @@
 """Observation layouts of the pose-tracking envs: block name -> slice, and each block's bound.
 
 ``env.unwrapped.observation_layout`` is one of these; the envs write their observations through
-it and build their observation space from it with :func:`stewart_gym.tasks.layout.observation_box`.
+it and build their observation space from it with :func:`stewart_gym.layout.observation_box`.
 """
 
 from __future__ import annotations
 
 import math
 
-from stewart_gym.tasks.layout import stacked_layout
+from stewart_gym.layout import stacked_layout
 
 #: the reference blocks of both StewartPosture-v0 layouts
 _REFERENCE_SIZES = {

@@ -1,4 +1,4 @@
-"""Contract tests that every env inherits (docs/architecture.md, "Contracts: Environments").
+"""Contract tests that every env inherits (docs/architecture.md, "Contracts").
 
 Each test takes the ``env_id`` and ``make_env`` fixtures: the project's ``tests/conftest.py``
 gives every shipped env and the outside fixture env; ``python -m stewart_gym.testing ENV_ID``
@@ -42,7 +42,7 @@ MakeEnv = Callable[..., gym.Env]
 ALLOWED_CHECKER_WARNINGS: tuple[tuple[type[Warning], str], ...] = ()
 
 #: Variants that exercise each env's randomness: the noisy-sensor scenario (noise drawn from
-#: ``np_random``; scenario names are shared by all envs, DESIGN.md) and the seeded random task
+#: ``np_random``; scenario names are shared by all envs, docs/architecture.md) and the seeded random task
 #: that the env class names in ``randomized_task_kwargs`` (``{"reference": "random"}`` for the
 #: pose-tracking envs). ``_variant`` turns a variant name into constructor keywords.
 VARIANT_IDS = ["default", "noise", "random_task", "noise_random_task"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Iterator
+from typing import Any
 
 import gymnasium as gym
 import pytest
@@ -36,7 +37,7 @@ def make_env() -> Iterator[Callable[..., gym.Env]]:
     """``gym.make`` that closes every env it made when the test ends."""
     made: list[gym.Env] = []
 
-    def _make(env_id: str, **kwargs: object) -> gym.Env:
+    def _make(env_id: str, **kwargs: Any) -> gym.Env:
         env = gym.make(env_id, **kwargs)
         made.append(env)
         return env

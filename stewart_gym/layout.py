@@ -1,5 +1,9 @@
 """Observation layouts: block name -> slice. :func:`stacked_layout` builds one from block sizes,
-:func:`observation_box` its space, each block bounded by ``±bound``."""
+:func:`observation_box` its space, each block bounded by ``±bound``.
+
+This module sits below both the actuators (whose state blocks it stacks) and the tasks (whose
+observation blocks it stacks): it imports neither, nor anything else of the package
+(``docs/architecture.md``)."""
 
 from __future__ import annotations
 
