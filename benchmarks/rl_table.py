@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from stewart_gym.comparison import format_interval
-from stewart_gym.statistics import Interval, iqm_interval, mean_interval, probability_of_improvement
+from stewart_gym.statistics import Interval, iqm_interval, probability_of_improvement
 
 
 def _column(row: dict[str, Any]) -> str:
@@ -36,7 +36,7 @@ def _cell_statistics(
     for key, group in runs.items():
         values = np.array([r[metric]["values"] for r in group], dtype=float)
         failures = float(np.mean([r["failure_rate"]["mean"] for r in group]))
-        interval = iqm_interval(values) if len(group) > 1 else mean_interval(values[0])
+        interval = iqm_interval(values)  # baselines too: every cell the same statistic
         cells[key] = (interval, values, failures)
     return cells
 
@@ -62,10 +62,10 @@ def markdown(
     }
     episodes = max(cells[key][1].shape[1] for key in cells)
     lines = [
-        f"**{title}**: {where}{episodes} test episodes per cell; baselines: mean [95 % bootstrap "
-        "interval]; agents trained on several seeds: interquartile mean over seeds x episodes "
-        "[stratified bootstrap interval] and P, the probability of doing better than the best "
-        "paper baseline on an episode",
+        f"**{title}**: {where}{episodes} test episodes per cell; every cell the interquartile mean "
+        "over its episodes (an agent trained on several seeds: over seeds x episodes) [95 % "
+        "bootstrap interval, the episodes resampled and the seeds within them]; P, the probability "
+        "that an agent does better than the best paper baseline on an episode",
         "",
         "| policy | kind | " + " | ".join(columns) + " |",
         "|---|---|" + "---|" * len(columns),
@@ -80,8 +80,7 @@ def markdown(
                 text += f" (fails {failures:.0%})"
             if policy in agents and column in best:
                 reference_interval, reference_values, _ = cells[(best[column], column)]
-                if values.shape[0] > 1:
-                    text += f", P {probability_of_improvement(values, reference_values):.2f}"
+                text += f", P {probability_of_improvement(values, reference_values):.2f}"
                 if interval.separates_below(reference_interval):
                     text = f"**{text}**"
             texts.append(text)

@@ -80,11 +80,14 @@ def iqm(values: Sequence[float] | np.ndarray) -> float:
 
 
 def iqm_interval(scores: Sequence[Sequence[float]] | np.ndarray, confidence: float = 0.95) -> Interval:
-    """The IQM of ``scores[seed][episode]`` with a stratified bootstrap interval.
+    """The IQM of ``scores[seed][episode]`` with a two-level bootstrap interval.
 
-    Each test episode is a task shared by every training seed; the bootstrap resamples the seeds
-    within each episode (rliable's stratified bootstrap, tasks as strata), so the interval
-    covers the spread between training runs on the same tasks."""
+    The test episodes are a sample of the env's test distribution and the training seeds a
+    sample of the training runs, so the bootstrap resamples both: the episodes (shared by every
+    seed: a resampled episode keeps all its seeds' values), then the seeds within each resampled
+    episode (rliable's stratified bootstrap, episodes as strata). One run (a deterministic
+    baseline) reduces it to the bootstrap of the IQM over episodes, so that a baseline's cell and
+    an agent's compare like with like."""
     matrix = _values(scores, "scores")
     if matrix.ndim != 2:
         raise ConfigurationError(f"scores must be seeds x episodes, got shape {matrix.shape}")
@@ -93,8 +96,9 @@ def iqm_interval(scores: Sequence[Sequence[float]] | np.ndarray, confidence: flo
     if seeds * episodes < 2 or np.ptp(matrix) <= 1e-12 * max(abs(point), 1e-300):
         return Interval(point, point, point)
     rng = np.random.default_rng(BOOTSTRAP_SEED)
-    picks = rng.integers(0, seeds, size=(RESAMPLES, seeds, episodes))
-    resampled = matrix[picks, np.arange(episodes)[None, None, :]]
+    tasks = rng.integers(0, episodes, size=(RESAMPLES, 1, episodes))
+    runs = rng.integers(0, seeds, size=(RESAMPLES, seeds, episodes))
+    resampled = matrix[runs, tasks]
     estimates = stats.trim_mean(resampled.reshape(RESAMPLES, -1), 0.25, axis=1)
     alpha = (1.0 - confidence) / 2.0
     low, high = np.quantile(estimates, [alpha, 1.0 - alpha])

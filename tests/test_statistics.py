@@ -48,14 +48,31 @@ def test_iqm_is_the_mean_of_the_middle_half() -> None:
     assert iqm([0.0, 1.0, 2.0, 3.0, 1000.0, -1000.0, 1.5, 2.5]) == pytest.approx(1.75)
 
 
-def test_the_stratified_iqm_interval_resamples_the_seeds_within_each_episode() -> None:
-    # every seed alike: no spread between runs, a point interval however the episodes differ
+def test_the_iqm_interval_resamples_the_episodes_and_the_seeds_within_them() -> None:
+    # every seed alike on every episode: a point interval
+    flat = np.ones((5, 10))
+    assert iqm_interval(flat).low == iqm_interval(flat).high == 1.0
+    # seeds alike, episodes differing: the episodes' spread remains (one run is a baseline)
     same = np.tile(np.linspace(1.0, 2.0, 10), (5, 1))
-    assert iqm_interval(same).low == iqm_interval(same).high == pytest.approx(iqm(same))
+    alike, single = iqm_interval(same), iqm_interval(same[:1])
+    assert alike.low < alike.estimate < alike.high and (alike.low, alike.high) == pytest.approx(
+        (single.low, single.high), abs=0.05
+    )
+    # episodes alike, seeds differing: the seeds' spread
     runs = np.array([[1.0] * 10, [1.0] * 10, [1.0] * 10, [2.0] * 10, [2.0] * 10])
     interval = iqm_interval(runs)
     assert interval.estimate == pytest.approx(iqm(runs))
     assert 1.0 <= interval.low < interval.estimate < interval.high <= 2.0
+    # a baseline's cell: the bootstrap of the IQM over episodes covers the IQM of a new sample
+    rng = np.random.default_rng(7)
+    cover = 0
+    for _ in range(100):
+        sample = rng.lognormal(0.0, 0.5, size=(1, 40))
+        interval = iqm_interval(sample)
+        cover += (
+            interval.low <= float(stats.trim_mean(rng.lognormal(0.0, 0.5, 200_000), 0.25)) <= interval.high
+        )
+    assert cover >= 85
     with pytest.raises(ConfigurationError, match="seeds x episodes"):
         iqm_interval([1.0, 2.0])
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import LAG_LEG_ENV_ID
-from test_env_contract import SEED, MakeEnv, _actions, _rollout, _stewart_model
+
+from stewart_gym.testing.contract import SEED, MakeEnv, _actions, _rollout, _stewart_model
 
 POSTURE_ENVS = ["stewart_gym/StewartPosture-v0", LAG_LEG_ENV_ID]
 
