@@ -147,6 +147,9 @@ RECIPES: tuple[Recipe, ...] = (
     Recipe(
         "StewartPosture-v0", "leg_residual_ppo", "PPO", 400_000, "smc_observer", SCENARIOS, eval_every=20_000,
         hyperparams="output_feedback/posture_leg_residual_ppo.yml",
+        not_shipped="shipped as leg_residual_ppo until the benchmark protocol, withdrawn: on 20 drawn "
+        "tasks a scenario 1.27 mm [0.52, 2.04] nominal against smc_observer's 0.045 [0.027, 0.207], "
+        "worse beyond the interval in every scenario but disturbance (2.49 against 14.0)",
     ),
     Recipe(
         "StewartMotionCueing-v0", "residual_ppo", "PPO", 400_000, "optimal_washout", eval_every=20_000,

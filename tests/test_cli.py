@@ -26,7 +26,7 @@ def test_list_names_the_shipped_agents_and_a_clones_teacher(capsys) -> None:
     pytest.importorskip("stable_baselines3")
     assert main(["list"]) == 0
     out = capsys.readouterr().out
-    assert "residual on smc_observer" in out and "cloned from servo_ik" in out  # the posture leg residual
+    assert "residual on backstepping" in out and "cloned from servo_ik" in out
 
 
 def test_compare_writes_stable_json_and_csv(tmp_path, capsys) -> None:

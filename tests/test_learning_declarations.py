@@ -46,7 +46,7 @@ def test_the_golden_file_covers_every_shipped_agent() -> None:
         recorded = {tuple(key.split("/")[:2]) for key in data.files}
     from agents.pretrain import SHIPPED
 
-    assert len(_shipped()) == len(SHIPPED) >= 9  # the enumeration found every shipped recipe
+    assert len(_shipped()) == len(SHIPPED) >= 8  # the enumeration found every shipped recipe
     assert set(_shipped()) <= recorded, (
         "record the new agents: python tests/golden/record_interface_features.py --missing"
     )

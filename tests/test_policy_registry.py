@@ -79,7 +79,7 @@ def test_compare_by_default_sets_the_baselines_against_the_fitting_shipped_agent
     assert set(shipped_agents(servo)) <= set(policy_names(servo, None, agents_by_default=True))
     assert fitting_agents(servo, {"action_mode": "torque"}) == []  # both drive angle targets
     legs = fitting_agents(POSTURE, {"observation": "leg_lengths"})
-    assert "bc_ppo" not in legs and {"leg_bc_ppo", "leg_residual_ppo"} <= set(legs)
+    assert "bc_ppo" not in legs and legs == ["leg_bc_ppo"]
     for name in legs:
         assert agent_env_kwargs(pretrained_agents(POSTURE)[name])["observation"] == "leg_lengths"
 

@@ -91,7 +91,7 @@ def test_the_quick_start_extras_load_every_shipped_agent() -> None:
             checked += 1
     from agents.pretrain import SHIPPED
 
-    assert checked == len(SHIPPED) >= 9  # every shipped recipe was checked
+    assert checked == len(SHIPPED) >= 8  # every shipped recipe was checked
 
 
 #: the metadata of a CrossQ agent (sb3-contrib), the posture crossq withdrawn on the benchmark protocol

@@ -40,4 +40,4 @@ def test_a_recorded_hyperparameter_file_is_relative_to_the_package_or_named(tmp_
     assert recorded_path(tmp_path / "mine.yml") == "mine.yml"
     from agents.pretrain import SHIPPED as RECIPES
 
-    assert len(SHIPPED) == len(RECIPES) >= 9
+    assert len(SHIPPED) == len(RECIPES) >= 8
