@@ -23,6 +23,7 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
             "baselines.joint_pid:JointPID",
             "baselines.pneumatic_control:ValveJointPID",
             "baselines.hydraulic_control:HydraulicJointPID",
+            "baselines.electric_control:ElectricJointPID",
         ),
         "seed 001 §2.3: inverse kinematics + one PID per leg (gravity feed-forward on force legs)",
     ),
@@ -30,6 +31,7 @@ _BASELINES: dict[str, tuple[tuple[str, ...], str]] = {
         (
             "baselines.fl_lqr:FeedbackLinearizationLQR",
             "baselines.servo_control:ServoFeedbackLinearizationLQR",
+            "baselines.electric_control:ElectricFeedbackLinearizationLQR",
         ),
         "seed 000: feedback linearization + alpha-stabilized LQR, Jacobian-transpose forces",
     ),

@@ -20,7 +20,8 @@ one; vectors are world-axis for Cartesian quantities and per joint (or leg) othe
 | ``reference_position`` | m | reference position | pose envs |
 | ``reference_rpy`` | rad | reference roll, pitch, yaw | pose envs |
 | ``loop_closure_gap`` | m | largest gap of the closed-chain constraints | platforms |
-| ``leg_forces`` | N | axial force each leg actuator applies | posture, pneumatic, hydraulic, vibration |
+| ``leg_forces`` | N | axial force each leg actuator applies | leg platforms, vibration |
+| ``motor_currents`` | A | armature current of each electric leg's motor | electric |
 | ``chamber_pressures_p`` | Pa | absolute pressure of each leg's extend chamber | pneumatic |
 | ``chamber_pressures_n`` | Pa | absolute pressure of each leg's retract chamber | pneumatic |
 | ``chamber_pressures_a`` | Pa | gauge pressure of each hydraulic leg's cap chamber | hydraulic |

@@ -24,6 +24,7 @@ SURVIVOR = {
     "stewart_gym/StewartVibration-v0": "iff",
     "stewart_gym/StewartPneumatic-v0": "smc",
     "stewart_gym/StewartHydraulic-v0": "backstepping",
+    "stewart_gym/StewartElectric-v0": "fl_lqr",
     "stewart_gym/StewartMotionCueing-v0": "optimal_washout",
 }
 

@@ -24,6 +24,7 @@ VELOCITIES = {
     ("Puma560Tracking-v0", "positions"): "two-frame history of the encoders (finite differences)",
     ("StewartPneumatic-v0", "leg_lengths"): "measured leg rates",
     ("StewartHydraulic-v0", "leg_lengths"): "measured leg rates",
+    ("StewartElectric-v0", "leg_lengths"): "measured leg rates",
     ("StewartVibration-v0", "forces_deformations"): "measured payload rates",
 }
 #: a known discrepancy, left open: an isolator agent trained by ``stewart-gym train`` scores

@@ -160,3 +160,26 @@ stewart_gym/StewartMotionCueing-v0:
         action_scale: 0.5
         leak_time: 2.0
         randomize_task: true
+
+# Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
+# the drive cascade (fl_lqr).
+stewart_gym/StewartElectric-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=dict(pi=[64, 64], qf=[256, 256]), log_std_init=-2)"
+  learning_rate: !!float 1e-3
+  policy_delay: 3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 256
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.98
+  ent_coef: 'auto_0.05'
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'hold'
+        action_scale: 0.3
+        leak_time: 2.0
+        randomize_task: true

@@ -141,3 +141,24 @@ stewart_gym/StewartMotionCueing-v0:
         action_scale: 0.05
         leak_time: 2.0
         randomize_task: false
+
+# Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
+# the drive cascade (fl_lqr).
+stewart_gym/StewartElectric-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.0)"
+  learning_rate: !!float 3e-4
+  n_steps: 1024
+  batch_size: 64
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  clip_range: 0.2
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: false

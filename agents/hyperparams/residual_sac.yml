@@ -156,3 +156,26 @@ stewart_gym/StewartMotionCueing-v0:
         action_scale: 0.05
         leak_time: 2.0
         randomize_task: false
+
+# Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
+# the drive cascade (fl_lqr).
+stewart_gym/StewartElectric-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 6e4
+  policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-2)"
+  learning_rate: !!float 3e-4
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 1000
+  train_freq: 2
+  gradient_steps: 1
+  gamma: 0.99
+  tau: 0.005
+  ent_coef: 'auto_0.05'
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: false

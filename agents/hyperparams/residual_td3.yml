@@ -125,3 +125,27 @@ stewart_gym/StewartMotionCueing-v0:
         leak_time: 2.0
         randomize_task: false
         correction_cost: 1.0
+
+# Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
+# the drive cascade (fl_lqr).
+stewart_gym/StewartElectric-v0:
+  policy: 'MlpPolicy'
+  n_timesteps: !!float 1e5
+  policy_kwargs: "dict(net_arch=[64, 64])"
+  learning_rate: !!float 1e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 2000
+  train_freq: 1
+  gradient_steps: 1
+  gamma: 0.98
+  noise_type: 'normal'
+  noise_std: 0.05
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+  env_wrapper:
+    - agents.wrappers.LearningWrapper:
+        prior: 'fl_lqr'
+        action_scale: 0.05
+        leak_time: 2.0
+        randomize_task: false
+        correction_cost: 1.0

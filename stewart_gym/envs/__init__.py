@@ -23,6 +23,7 @@ _ENVS: dict[str, tuple[str, int] | tuple[str, int, dict[str, object]]] = {
     "StewartServo-v0": ("stewart_gym.envs.stewart_servo:StewartServoEnv", 1000),
     "StewartPneumatic-v0": ("stewart_gym.envs.stewart_pneumatic:StewartPneumaticEnv", 1000),
     "StewartHydraulic-v0": ("stewart_gym.envs.stewart_hydraulic:StewartHydraulicEnv", 1000),
+    "StewartElectric-v0": ("stewart_gym.envs.stewart_electric:StewartElectricEnv", 1000),
     "StewartMotionCueing-v0": ("stewart_gym.envs.stewart_motion_cueing:StewartMotionCueingEnv", 2000),
 }
 

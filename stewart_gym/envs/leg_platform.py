@@ -1,40 +1,92 @@
 """``LegPlatformEnv``: a pose-tracking U-P-S platform whose legs are driven axially.
 
-What the U-P-S platforms share above their leg actuators (force legs, pneumatic cylinders): the
-episode's start on a pose inside the stroke, the sensors (leg lengths and rates; the pose and twist
-from them by forward kinematics when the sensors are noisy) that the pose task writes into the
-observation block by block (the actuator's published state blocks included, by name), and the
-stroke limit. A leg env supplies its actuator and its own ``info`` entries
-(:meth:`_mechanism_info`); its effort term is the pose task's default, ``-0.05 mean(u²)``.
+What the U-P-S platforms share above their leg actuators (force legs, electric, pneumatic and
+hydraulic cylinders): the composition from a platform and a leg part
+(:mod:`stewart_gym.envs.platform_parts`), the episode's start on a pose inside the stroke, the
+sensors (leg lengths and rates; the pose and twist from them by forward kinematics when the
+sensors are noisy) that the pose task writes into the observation block by block (the leg's
+observed state blocks included, by name), and the stroke limit. Its effort term is the pose
+task's default, ``-0.05 mean(u²)``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any, ClassVar
 
 import numpy as np
 
+from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.envs.checks import vector_option
 from stewart_gym.envs.leg_sensing import LegSensorPose
+from stewart_gym.envs.platform_parts import Leg, Platform
 from stewart_gym.envs.pose_env import PoseTrackingEnv
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
+from stewart_gym.scenarios import WrenchSchedule
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.learning import LearningDeclaration, PoseStartSpread, state_block_features
-from stewart_gym.tasks.pose_layouts import POSE_BOUNDS
+from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS
 from stewart_gym.tasks.pose_learning import UPS_TRAINING_STARTS, constant_hold, ups_learning
 from stewart_gym.tasks.pose_tracking import PoseState
+from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 from stewart_gym.validation import ConfigurationError
 
 
 class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
-    """Base of the U-P-S leg envs (see the module docstring); the subclass sets ``self._leg_pose``
-    (a :class:`~stewart_gym.envs.leg_sensing.LegSensorPose`) after composing."""
+    """Base of the U-P-S leg envs (see the module docstring): a constructor checks its keywords,
+    builds a :class:`~stewart_gym.envs.platform_parts.Platform` and a
+    :class:`~stewart_gym.envs.platform_parts.Leg` and calls :meth:`_assemble`."""
 
     _leg_pose: LegSensorPose
+    #: the legs this env was assembled from
+    leg: Leg
+    #: the actuator state blocks the observation ends with (the leg's ``observed_blocks``)
+    actuator_blocks: ClassVar[tuple[str, ...]] = ()
     #: the training tasks a learner draws (:class:`~stewart_gym.tasks.learning.PoseStartSpread`;
     #: None: the env's own task only)
     training_starts: ClassVar[PoseStartSpread | None] = UPS_TRAINING_STARTS
+
+    def _assemble(
+        self,
+        platform: Platform,
+        leg: Leg,
+        reference: str | PoseReference,
+        reference_kwargs: dict[str, Any] | None,
+        loads: WrenchSchedule,
+        kernels: tuple[tuple[float, float], ...] = ((0.1, 0.001),),
+    ) -> None:
+        """Compose the env from its parts (after ``_take_keywords`` and ``_check_choices``): the
+        observation (the leg's pose layout, or the leg-sensor layout, ended by the leg's observed
+        state blocks), the pose task on the named references with the reward ``kernels`` (position,
+        then orientation where given: m and rad, wide and narrow), the scenario (``loads`` for
+        ``disturbance``, the payload error, the leg sensors' and the observed blocks' noise), the
+        simulator and the leg sensing."""
+        shared, model = self.common, leg.model
+        layout = leg.pose_layout if shared.observation == "pose" else LEG_LAYOUT
+        blocks = leg.actuator.state_blocks
+        self._spaces(*with_state_blocks(layout, POSE_BOUNDS, ("leg_lengths",), blocks, leg.observed_blocks))
+        #: the actuator state blocks in the observation, with their units and learning scales
+        self.observation_state_blocks = pick_blocks(blocks, leg.observed_blocks)
+        self.leg, self.gap_tolerance = leg, platform.gap_tolerance
+        self.leg_length_noise, self.leg_rate_noise = platform.leg_length_noise, platform.leg_rate_noise
+        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
+        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, *kernels)
+        noise = (
+            ("leg_lengths", platform.leg_length_noise, 6),
+            ("leg_rates", platform.leg_rate_noise, 6),
+            *((name, leg.block_noise, 6) for name in leg.observed_blocks),
+        )
+        chosen, truth = self._platform_scenario(loads, noise)
+        simulated = model
+        if leg.rod_mass_follows_payload:
+            rod_truth = 1.0 if chosen.truth is None else float(chosen.truth.scale)
+            legs = dataclasses.replace(model.legs, rod_mass=model.legs.rod_mass * rod_truth)
+            simulated = dataclasses.replace(model, legs=legs)
+        keywords = self._sim_keywords(model, truth, platform.solver_iterations)
+        sim = UPSPlatformSim(simulated, leg.actuator, **keywords)
+        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
+        self._leg_pose = LegSensorPose(model.geometry)
 
     def _begin_episode(self, options: dict[str, Any]) -> None:
         reference = self.task.reference
@@ -59,11 +111,18 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
 
     def _start_actuators(self) -> None:
         """Put the actuators in their state at the start of an episode (after the mechanism is
-        placed; the sim's reset has cleared them)."""
+        placed; the sim's reset has cleared them): holding the static leg forces of the initial
+        pose where the leg ``starts_loaded``."""
+        if self.leg.starts_loaded:
+            state = self.sim.state
+            self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
 
     def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
-        """Add the leg env's own ``info`` entries (its efforts) from the simulator ``state``."""
+        """Add the leg env's own ``info`` entries from the simulator ``state``: the leg forces and
+        the observed actuator state blocks."""
         info["leg_forces"] = state.efforts.copy()
+        for name in self.leg.observed_blocks:
+            info[name] = state.actuator_state[name].copy()
 
     def _sense(self) -> PoseState:
         state = self.sim.state
@@ -116,20 +175,3 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         low, high = self.model.stroke
         lengths = self.sim.state.drive_positions
         return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None
-
-
-class FluidLegPlatformEnv(LegPlatformEnv):
-    """A U-P-S platform on fluid legs (pneumatic, hydraulic): each episode starts with the chambers
-    holding the static leg forces of the initial pose, and ``info`` carries the leg forces and the
-    actuator's observed state blocks (:attr:`actuator_blocks`, e.g. the chamber pressures)."""
-
-    actuator_blocks: ClassVar[tuple[str, ...]] = ()
-
-    def _start_actuators(self) -> None:
-        state = self.sim.state
-        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
-
-    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
-        info["leg_forces"] = state.efforts.copy()
-        for name in self.actuator_blocks:
-            info[name] = state.actuator_state[name].copy()

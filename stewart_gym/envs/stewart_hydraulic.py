@@ -6,29 +6,23 @@ import math
 from dataclasses import replace
 from typing import Any, ClassVar
 
-import numpy as np
 from gymnasium.utils import EzPickle
 
-from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.hydraulic import PRESSURE_BLOCKS, HydraulicActuator
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.leg_platform import FluidLegPlatformEnv
-from stewart_gym.envs.leg_sensing import LegSensorPose
+from stewart_gym.envs.leg_platform import LegPlatformEnv
+from stewart_gym.envs.platform_parts import Leg, Platform
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
-from stewart_gym.envs.stewart_pneumatic import PNEUMATIC_POSE_LAYOUT
 from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
-from stewart_gym.models.kinematics import StewartGeometry
-from stewart_gym.models.platform_model import LegMassProperties
 from stewart_gym.scenarios import platform_disturbance
-from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS
+from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 
 
-class StewartHydraulicEnv(FluidLegPlatformEnv, EzPickle):
+class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are valve-controlled cylinders.
 
     ## Description
@@ -233,37 +227,15 @@ class StewartHydraulicEnv(FluidLegPlatformEnv, EzPickle):
             viscous_friction=viscous_friction,
             coulomb_friction=coulomb_friction,
         )
-        stroke_pair = (float(stroke[0]), float(stroke[1]))
-        actuator = HydraulicActuator(spec, stroke_pair)
-        model = HydraulicPlatformModel(
-            geometry=StewartGeometry.motion_simulator(),
-            platform_mass=platform_mass,
-            platform_inertia=np.asarray(platform_inertia, dtype=float),
-            legs=LegMassProperties(),
-            stroke=stroke_pair,
-            force_limit=spec.force_limit,
-            control_dt=shared.control_dt,
-            physics_dt=shared.physics_dt,
-            hydraulic=spec,
-        )
-        layout = PNEUMATIC_POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT
-        self._spaces(
-            *with_state_blocks(
-                layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
-            )
-        )
-        #: the actuator state blocks in the observation, with their units and learning scales
-        self.observation_state_blocks = pick_blocks(actuator.state_blocks, self.actuator_blocks)
-        self.gap_tolerance = float(gap_tolerance)
-        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
-        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
-        noise = (
-            ("leg_lengths", leg_length_noise, 6),
-            ("leg_rates", leg_rate_noise, 6),
-            *((name, pressure_noise, 6) for name in self.actuator_blocks),
+        platform = Platform(
+            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
+            leg_length_noise, leg_rate_noise,
+        )  # fmt: skip
+        actuator = HydraulicActuator(spec, platform.stroke)
+        keywords = platform.model_keywords(spec.force_limit, shared)
+        model = HydraulicPlatformModel(**keywords, hydraulic=spec)
+        leg = Leg(
+            actuator, model, self.actuator_blocks, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True
         )
         loads = platform_disturbance(platform_mass * model.gravity)
-        chosen, truth = self._platform_scenario(loads, noise)
-        sim = UPSPlatformSim(model, actuator, **self._sim_keywords(model, truth, solver_iterations))
-        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
-        self._leg_pose = LegSensorPose(model.geometry)
+        self._assemble(platform, leg, reference, reference_kwargs, loads)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import replace
 from typing import Any, ClassVar
@@ -10,22 +9,18 @@ from typing import Any, ClassVar
 import numpy as np
 from gymnasium.utils import EzPickle
 
-from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.pneumatic import PRESSURE_BLOCKS, PneumaticActuator
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.leg_platform import FluidLegPlatformEnv
-from stewart_gym.envs.leg_sensing import LegSensorPose
+from stewart_gym.envs.leg_platform import LegPlatformEnv
+from stewart_gym.envs.platform_parts import Leg, Platform
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
-from stewart_gym.layout import stacked_layout
-from stewart_gym.models.kinematics import StewartGeometry
-from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.pneumatic import PneumaticLegSpec, Seed002LegModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
 from stewart_gym.scenarios import WrenchEvent, WrenchSchedule
-from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
+from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 
 #: position (m) and orientation (rad) kernels of the reward, wide and narrow: the posture
@@ -35,12 +30,10 @@ from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 REWARD_KERNELS = ((0.1, 0.005), (math.radians(10.0), math.radians(1.0)))
 
 #: ``observation="pose"`` before the pressure blocks: the posture layout with the leg rates
-PNEUMATIC_POSE_LAYOUT: dict[str, slice] = stacked_layout(
-    {name: part.stop - part.start for name, part in POSE_LAYOUT.items()}, {"leg_rates": 6}
-)
+PNEUMATIC_POSE_LAYOUT = POSE_RATES_LAYOUT
 
 
-class StewartPneumaticEnv(FluidLegPlatformEnv, EzPickle):
+class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are pneumatic cylinders.
 
     ## Description
@@ -252,64 +245,34 @@ class StewartPneumaticEnv(FluidLegPlatformEnv, EzPickle):
             viscous_friction=viscous_friction,
             coulomb_friction=coulomb_friction,
         )
-        stroke_pair = (float(stroke[0]), float(stroke[1]))
-        actuator = PneumaticActuator(spec, stroke_pair, rest_pressure)
-        model = self._nominal_model(
-            spec, actuator.rest_pressure, platform_mass, platform_inertia, stroke_pair, shared
-        )
-        layout = PNEUMATIC_POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT
-        self._spaces(
-            *with_state_blocks(
-                layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
-            )
-        )
-        #: the actuator state blocks in the observation, with their units and learning scales
-        self.observation_state_blocks = pick_blocks(actuator.state_blocks, self.actuator_blocks)
-        self.gap_tolerance = float(gap_tolerance)
-        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
-        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, *REWARD_KERNELS)
-        noise = (
-            ("leg_lengths", leg_length_noise, 6),
-            ("leg_rates", leg_rate_noise, 6),
-            *((name, pressure_noise, 6) for name in self.actuator_blocks),
-        )
-        chosen, truth = self._platform_scenario(
-            self._impulses(impulse, impulse_times, shared.control_dt), noise
-        )
-        rod_truth = 1.0 if chosen.truth is None else float(chosen.truth.scale)
-        legs = dataclasses.replace(model.legs, rod_mass=model.legs.rod_mass * rod_truth)
-        simulated = dataclasses.replace(model, legs=legs)
-        sim = UPSPlatformSim(simulated, actuator, **self._sim_keywords(model, truth, solver_iterations))
-        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
-        self._leg_pose = LegSensorPose(model.geometry)
+        platform = Platform(
+            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
+            leg_length_noise, leg_rate_noise,
+        )  # fmt: skip
+        actuator = PneumaticActuator(spec, platform.stroke, rest_pressure)
+        model = self._nominal_model(spec, actuator.rest_pressure, platform, shared)
+        leg = Leg(
+            actuator, model, self.actuator_blocks, pressure_noise, POSE_RATES_LAYOUT,
+            starts_loaded=True, rod_mass_follows_payload=True,
+        )  # fmt: skip
+        loads = self._impulses(impulse, impulse_times, shared.control_dt)
+        self._assemble(platform, leg, reference, reference_kwargs, loads, REWARD_KERNELS)
 
     @staticmethod
     def _nominal_model(
-        spec: PneumaticLegSpec,
-        rest_pressure: float,
-        platform_mass: float,
-        platform_inertia: tuple[float, float, float],
-        stroke: tuple[float, float],
-        shared: Any,
+        spec: PneumaticLegSpec, rest_pressure: float, platform: Platform, shared: Any
     ) -> PneumaticPlatformModel:
         """The platform's nominal model with seed 002's leg constants at home, where each leg
         holds its share of the static load."""
-        platform = dict(
-            geometry=StewartGeometry.motion_simulator(),
-            platform_mass=platform_mass,
-            platform_inertia=np.asarray(platform_inertia, dtype=float),
-            legs=LegMassProperties(),
-            stroke=stroke,
-            force_limit=spec.peak_force,
-            control_dt=shared.control_dt,
-            physics_dt=shared.physics_dt,
-        )
-        rigid = StewartPlatformModel(**platform)
+        keywords = platform.model_keywords(spec.peak_force, shared)
+        rigid = StewartPlatformModel(**keywords)
         home = rigid.home_position
         forces = rigid.gravity_leg_forces(home, np.eye(3))
         length = float(rigid.geometry.leg_lengths(home, np.eye(3)).mean())
-        leg = Seed002LegModel.at_operating_point(spec, length, stroke, float(forces.mean()), rest_pressure)
-        return PneumaticPlatformModel(**platform, pneumatic=leg)
+        leg = Seed002LegModel.at_operating_point(
+            spec, length, platform.stroke, float(forces.mean()), rest_pressure
+        )
+        return PneumaticPlatformModel(**keywords, pneumatic=leg)
 
     @staticmethod
     def _impulses(impulse: float, times: tuple[float, float], control_dt: float) -> WrenchSchedule:

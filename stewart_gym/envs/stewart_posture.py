@@ -9,21 +9,16 @@ from typing import Any, ClassVar
 import numpy as np
 from gymnasium.utils import EzPickle
 
-from stewart_gym.actuators.base import LegActuator
-from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
+from stewart_gym.envs.platform_parts import Leg, Platform
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
-from stewart_gym.models.kinematics import StewartGeometry
-from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.scenarios import platform_disturbance
-from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS, POSE_LAYOUT
 from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
 
 
@@ -159,9 +154,6 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
         common_defaults={"observation": "pose"},
         mode_keywords={"observation": ("pose", "leg_lengths")},
     )
-    #: the actuator state blocks (``LegActuator.state_blocks``) the observation carries, at its
-    #: end: none for the ideal force legs; an env with stateful legs names its blocks here
-    actuator_blocks: ClassVar[tuple[str, ...]] = ()
 
     @typed_keywords
     def __init__(
@@ -183,44 +175,20 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
         self._check_choices(
             self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
         )
-        arguments = locals()
-        for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "actuator_time_constant"):
-            non_negative(name, arguments[name])
-        model = StewartPlatformModel(
-            geometry=StewartGeometry.motion_simulator(),
-            platform_mass=platform_mass,
-            platform_inertia=np.asarray(platform_inertia, dtype=float),
-            legs=LegMassProperties(),
-            stroke=(float(stroke[0]), float(stroke[1])),
-            force_limit=force_limit,
-            control_dt=shared.control_dt,
-            physics_dt=shared.physics_dt,
-        )
-        actuator = self._actuator(force_limit, actuator_time_constant)
-        layout = POSE_LAYOUT if shared.observation == "pose" else LEG_LAYOUT
-        self._spaces(
-            *with_state_blocks(
-                layout, POSE_BOUNDS, ("leg_lengths",), actuator.state_blocks, self.actuator_blocks
-            )
-        )
-        #: the actuator state blocks in the observation (none for ideal force legs)
-        self.observation_state_blocks = pick_blocks(actuator.state_blocks, self.actuator_blocks)
-        self.gap_tolerance = float(gap_tolerance)
-        self.leg_length_noise, self.leg_rate_noise = float(leg_length_noise), float(leg_rate_noise)
-        sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
-        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, (0.1, 0.001))
-        noise = (("leg_lengths", leg_length_noise, 6), ("leg_rates", leg_rate_noise, 6))
-        loads = platform_disturbance(platform_mass * model.gravity)
-        chosen, truth = self._platform_scenario(loads, noise)
-        truth_keywords = self._sim_keywords(model, truth, solver_iterations)
-        sim = UPSPlatformSim(model, actuator, **truth_keywords)
-        self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
-        self._leg_pose = LegSensorPose(model.geometry)
+        platform = Platform(
+            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
+            leg_length_noise, leg_rate_noise,
+        )  # fmt: skip
+        non_negative("actuator_time_constant", actuator_time_constant)
+        leg = self._leg(platform.rigid_model(force_limit, shared), actuator_time_constant)
+        loads = platform_disturbance(platform_mass * leg.model.gravity)
+        self._assemble(platform, leg, reference, reference_kwargs, loads)
 
     # ------------------------------------------------------------------ parts
-    def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
-        """The six leg actuators (an env with other force legs overrides this)."""
-        return IdealForceActuator(force_limit, time_constant)
+    def _leg(self, model: StewartPlatformModel, time_constant: float) -> Leg:
+        """The six force legs on the platform's nominal ``model``: ideal force units behind a
+        first-order lag of ``time_constant`` s (an env with other force legs returns its own)."""
+        return Leg(IdealForceActuator(model.force_limit, time_constant), model)
 
     def hold_action(self) -> np.ndarray:
         """The normalised action that holds the nominal platform still at home (for benchmarks)."""

@@ -22,6 +22,11 @@ _REFERENCE_SIZES = {
 _ERROR_SIZES = {"position_error": 3, "orientation_error": 3, "velocity": 3, "angular_velocity": 3}
 #: StewartPosture-v0, ``observation="pose"``
 POSE_LAYOUT: dict[str, slice] = stacked_layout(_ERROR_SIZES, _REFERENCE_SIZES, {"leg_lengths": 6})
+#: ``observation="pose"`` with the leg rates after the leg lengths (the fluid legs' envs, before
+#: their pressure blocks; the electric legs' env, before its currents)
+POSE_RATES_LAYOUT: dict[str, slice] = stacked_layout(
+    _ERROR_SIZES, _REFERENCE_SIZES, {"leg_lengths": 6}, {"leg_rates": 6}
+)
 #: StewartPosture-v0, ``observation="leg_lengths"``
 LEG_LAYOUT: dict[str, slice] = stacked_layout({"leg_lengths": 6, "leg_rates": 6}, _REFERENCE_SIZES)
 POSE_BOUNDS: dict[str, float] = {

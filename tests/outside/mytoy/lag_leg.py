@@ -3,8 +3,9 @@
 ``StewartLagLeg-v0`` is StewartPosture-v0's platform, simulator, pose-tracking task and scenarios
 with another force leg: a first-order lag declared here, Euler-integrated at the physics rate
 (``f += dt/τ (F_max u - f)``). The leg publishes its lagged forces as a state block, which the
-env puts at the end of its observation by naming it; a learner reads it by the block's own scale
-with no code in ``agents/``. The env is the leg, one hook and a registration line.
+env's :class:`~stewart_gym.envs.platform_parts.Leg` names, so that it ends the observation and
+``info``; a learner reads it by the block's own scale with no code in ``agents/``. The env is the
+actuator, the one hook that returns its leg, and a registration line.
 """
 
 from __future__ import annotations
@@ -18,7 +19,9 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.base import FloatArray, LegActuator
 from stewart_gym.actuators.blocks import StateBlock
 from stewart_gym.envs.keywords import typed_keywords
+from stewart_gym.envs.platform_parts import Leg
 from stewart_gym.envs.stewart_posture import StewartPostureEnv
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.validation import positive
 
 
@@ -75,7 +78,6 @@ class StewartLagLegEnv(StewartPostureEnv):
     - v0: first release (5 ms legs).
     """
 
-    actuator_blocks = ("lagged_leg_forces",)
     info_keys = (*StewartPostureEnv.info_keys, "lagged_leg_forces")
     #: its own info key, beside the shared vocabulary (the contract suite lets an outside env add it)
     card = replace(
@@ -88,13 +90,6 @@ class StewartLagLegEnv(StewartPostureEnv):
         super().__init__(**kwargs)
         EzPickle.__init__(self, leg_lag=leg_lag, **kwargs)
 
-    def _actuator(self, force_limit: float, time_constant: float) -> LegActuator:
-        return LagLeg(force_limit, self.leg_lag)
-
-    def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
-        super()._mechanism_info(info, state)
-        info["lagged_leg_forces"] = state.actuator_state["lagged_leg_forces"].copy()
-
-    def _start_actuators(self) -> None:
-        state = self.sim.state
-        self.sim.reset_actuator(self.model.gravity_leg_forces(state.position, state.rotation))
+    def _leg(self, model: StewartPlatformModel, time_constant: float) -> Leg:
+        actuator = LagLeg(model.force_limit, self.leg_lag)
+        return Leg(actuator, model, ("lagged_leg_forces",), starts_loaded=True)
