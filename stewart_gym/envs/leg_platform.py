@@ -15,9 +15,12 @@ import dataclasses
 from typing import Any, ClassVar
 
 import numpy as np
+from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
+from stewart_gym.envs.base import CommonKeywords, SimEnv, constructor_keywords
 from stewart_gym.envs.checks import vector_option
+from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.platform_parts import Leg, Platform
 from stewart_gym.envs.pose_env import PoseTrackingEnv
@@ -34,11 +37,14 @@ from stewart_gym.validation import ConfigurationError
 
 
 class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
-    """Base of the U-P-S leg envs (see the module docstring): a constructor checks its keywords,
-    builds a :class:`~stewart_gym.envs.platform_parts.Platform` and a
-    :class:`~stewart_gym.envs.platform_parts.Leg` and calls :meth:`_assemble`."""
+    """Base of the U-P-S leg envs (see the module docstring): a leg env's constructor declares its
+    leg's keywords only (the platform's are declared here, the common ones by ``SimEnv``), takes
+    them all with ``shared = self._take_keywords(locals())``, builds its
+    :class:`~stewart_gym.envs.platform_parts.Leg` on ``self.platform`` and calls :meth:`_assemble`."""
 
     _leg_pose: LegSensorPose
+    #: the platform this env was built on (its keywords)
+    platform: Platform
     #: the legs this env was assembled from
     leg: Leg
     #: the actuator state blocks the observation ends with (the leg's ``observed_blocks``)
@@ -46,6 +52,42 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
     #: the training tasks a learner draws (:class:`~stewart_gym.tasks.learning.PoseStartSpread`;
     #: None: the env's own task only)
     training_starts: ClassVar[PoseStartSpread | None] = UPS_TRAINING_STARTS
+
+    @typed_keywords
+    def __init__(
+        self,
+        *,
+        platform_mass: float = 150.0,
+        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
+        stroke: tuple[float, float] = (0.8, 1.3),
+        solver_iterations: int = 50,
+        gap_tolerance: float = 0.002,
+        leg_length_noise: float = 1e-4,
+        leg_rate_noise: float = 2e-3,
+        **common: Any,
+    ) -> None:
+        """Take the keywords every leg platform has, declared once here (its
+        :class:`~stewart_gym.envs.platform_parts.Platform`, checked, in ``self.platform``), then
+        those every env has (:meth:`SimEnv.__init__ <stewart_gym.envs.base.SimEnv.__init__>`). A
+        leg env's constructor passes its ``**common`` here first (:meth:`_take_keywords`)."""
+        self.platform = Platform(
+            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
+            leg_length_noise, leg_rate_noise,
+        )  # fmt: skip
+        SimEnv.__init__(self, **common)
+
+    def _take_keywords(self, arguments: dict[str, Any]) -> CommonKeywords:
+        """As :meth:`SimEnv._take_keywords <stewart_gym.envs.base.SimEnv._take_keywords>`, the
+        platform keywords taken too (into ``self.platform``), and the observation mode and the
+        ``reference`` keyword (a name of :data:`~stewart_gym.tasks.references.REFERENCE_NAMES`, or
+        a ``PoseReference``) checked before anything is built."""
+        if isinstance(self, EzPickle):
+            EzPickle.__init__(self, **constructor_keywords(arguments))
+        keywords = {**type(self).card.common_defaults, **arguments.get("common", {})}
+        LegPlatformEnv.__init__(self, **keywords)
+        modes = self.card.mode_keywords["observation"]
+        self._check_choices(modes, arguments["reference"], REFERENCE_NAMES, self.platform.solver_iterations)
+        return self.common
 
     def _assemble(
         self,

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from stewart_gym.actuators.base import LegActuator
-from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.checks import check_solver_iterations, non_negative
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
 from stewart_gym.tasks.pose_layouts import POSE_LAYOUT
@@ -44,6 +44,7 @@ class Platform:
     legs: LegMassProperties = field(default_factory=LegMassProperties)
 
     def __post_init__(self) -> None:
+        check_solver_iterations(self.solver_iterations)
         for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise"):
             non_negative(name, getattr(self, name))
         object.__setattr__(self, "stroke", (float(self.stroke[0]), float(self.stroke[1])))

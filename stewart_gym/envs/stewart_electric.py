@@ -14,14 +14,14 @@ from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg, Platform
+from stewart_gym.envs.platform_parts import Leg
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.models.electric import ElectricLegSpec
 from stewart_gym.models.electric_platform import ElectricPlatformModel
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.tasks.references import PoseReference
 from stewart_gym.validation import ConfigurationError
 
 
@@ -157,9 +157,6 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     def __init__(
         self,
         reference: str | PoseReference = "circle",
-        platform_mass: float = 150.0,
-        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
-        stroke: tuple[float, float] = (0.8, 1.3),
         supply_voltage: float = 48.0,
         resistance: float = 0.75,
         inductance: float = 1.5e-3,
@@ -167,34 +164,24 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
         rotor_inertia: float = 3.0e-5,
         screw_lead: float = 0.01,
         screw_efficiency: float = 0.9,
-        solver_iterations: int = 50,
-        gap_tolerance: float = 0.002,
-        leg_length_noise: float = 1e-4,
-        leg_rate_noise: float = 2e-3,
         current_noise: float = 0.1,
         reference_kwargs: dict[str, Any] | None = None,
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(
-            self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
-        )
         non_negative("current_noise", current_noise)
         spec = ElectricLegSpec(
             supply_voltage, resistance, inductance, torque_constant, rotor_inertia, screw_lead,
             screw_efficiency,
         )  # fmt: skip
-        platform = Platform(
-            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
-            leg_length_noise, leg_rate_noise,
-        )  # fmt: skip
+        platform = self.platform
         model = ElectricPlatformModel(**platform.model_keywords(spec.stall_force, shared), electric=spec)
         self._check_reflected_mass(model)
         leg = Leg(
             ElectricActuator(spec), model, self.actuator_blocks, current_noise, POSE_RATES_LAYOUT,
             starts_loaded=True,
         )  # fmt: skip
-        loads = platform_disturbance(platform_mass * model.gravity)
+        loads = platform_disturbance(platform.mass * model.gravity)
         self._assemble(platform, leg, reference, reference_kwargs, loads)
 
     @staticmethod

@@ -13,13 +13,13 @@ from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg, Platform
+from stewart_gym.envs.platform_parts import Leg
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.tasks.references import PoseReference
 
 
 class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
@@ -187,9 +187,6 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
     def __init__(
         self,
         reference: str | PoseReference = "circle",
-        platform_mass: float = 150.0,
-        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
-        stroke: tuple[float, float] = (0.8, 1.3),
         bore: float = 0.063,
         rod_diameter: float = 0.035,
         supply_pressure: float = 14.0e6,
@@ -200,21 +197,12 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
         internal_leakage: float = 1.0e-13,
         viscous_friction: float = 1000.0,
         coulomb_friction: float = 150.0,
-        solver_iterations: int = 50,
-        gap_tolerance: float = 0.002,
-        leg_length_noise: float = 1e-4,
-        leg_rate_noise: float = 2e-3,
         pressure_noise: float = 5.0e4,
         reference_kwargs: dict[str, Any] | None = None,
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(
-            self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
-        )
-        arguments = locals()
-        for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "pressure_noise"):
-            non_negative(name, arguments[name])
+        non_negative("pressure_noise", pressure_noise)
         spec = HydraulicLegSpec(
             bore=bore,
             rod_diameter=rod_diameter,
@@ -227,15 +215,12 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
             viscous_friction=viscous_friction,
             coulomb_friction=coulomb_friction,
         )
-        platform = Platform(
-            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
-            leg_length_noise, leg_rate_noise,
-        )  # fmt: skip
+        platform = self.platform
         actuator = HydraulicActuator(spec, platform.stroke)
         keywords = platform.model_keywords(spec.force_limit, shared)
         model = HydraulicPlatformModel(**keywords, hydraulic=spec)
         leg = Leg(
             actuator, model, self.actuator_blocks, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True
         )
-        loads = platform_disturbance(platform_mass * model.gravity)
+        loads = platform_disturbance(platform.mass * model.gravity)
         self._assemble(platform, leg, reference, reference_kwargs, loads)

@@ -21,7 +21,7 @@ from stewart_gym.models.pneumatic import PneumaticLegSpec, Seed002LegModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
 from stewart_gym.scenarios import WrenchEvent, WrenchSchedule
 from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.tasks.references import PoseReference
 
 #: position (m) and orientation (rad) kernels of the reward, wide and narrow: the posture
 #: platform's narrow ones (1 mm, 0.1°) are below what pneumatic legs reach, and under them the
@@ -204,9 +204,6 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     def __init__(
         self,
         reference: str | PoseReference = "circle",
-        platform_mass: float = 150.0,
-        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
-        stroke: tuple[float, float] = (0.8, 1.3),
         bore: float = 0.063,
         rod_diameter: float = 0.020,
         supply_pressure: float = 6.0e5,
@@ -216,22 +213,15 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         dead_volume: float = 50e-6,
         viscous_friction: float = 50.0,
         coulomb_friction: float = 20.0,
-        solver_iterations: int = 50,
-        gap_tolerance: float = 0.002,
         impulse: float = 60.0,
         impulse_times: tuple[float, float] = (0.2, 0.5),
-        leg_length_noise: float = 1e-4,
-        leg_rate_noise: float = 2e-3,
         pressure_noise: float = 500.0,
         reference_kwargs: dict[str, Any] | None = None,
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(
-            self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
-        )
         arguments = locals()
-        for name in ("gap_tolerance", "leg_length_noise", "leg_rate_noise", "pressure_noise", "impulse"):
+        for name in ("pressure_noise", "impulse"):
             non_negative(name, arguments[name])
         for t in impulse_times:
             non_negative("impulse_times", t)
@@ -245,10 +235,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
             viscous_friction=viscous_friction,
             coulomb_friction=coulomb_friction,
         )
-        platform = Platform(
-            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
-            leg_length_noise, leg_rate_noise,
-        )  # fmt: skip
+        platform = self.platform
         actuator = PneumaticActuator(spec, platform.stroke, rest_pressure)
         model = self._nominal_model(spec, actuator.rest_pressure, platform, shared)
         leg = Leg(

@@ -15,11 +15,11 @@ from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
-from stewart_gym.envs.platform_parts import Leg, Platform
+from stewart_gym.envs.platform_parts import Leg
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.scenarios import platform_disturbance
-from stewart_gym.tasks.references import REFERENCE_NAMES, PoseReference
+from stewart_gym.tasks.references import PoseReference
 
 
 class StewartPostureEnv(LegPlatformEnv, EzPickle):
@@ -159,29 +159,16 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
     def __init__(
         self,
         reference: str | PoseReference = "circle",
-        platform_mass: float = 150.0,
-        platform_inertia: tuple[float, float, float] = (13.0, 13.0, 11.0),
         force_limit: float = 4000.0,
         actuator_time_constant: float = 0.0,
-        stroke: tuple[float, float] = (0.8, 1.3),
-        solver_iterations: int = 50,
-        gap_tolerance: float = 0.002,
-        leg_length_noise: float = 1e-4,
-        leg_rate_noise: float = 2e-3,
         reference_kwargs: dict[str, Any] | None = None,
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(
-            self.card.mode_keywords["observation"], reference, REFERENCE_NAMES, solver_iterations
-        )
-        platform = Platform(
-            platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance,
-            leg_length_noise, leg_rate_noise,
-        )  # fmt: skip
+        platform = self.platform
         non_negative("actuator_time_constant", actuator_time_constant)
         leg = self._leg(platform.rigid_model(force_limit, shared), actuator_time_constant)
-        loads = platform_disturbance(platform_mass * leg.model.gravity)
+        loads = platform_disturbance(platform.mass * leg.model.gravity)
         self._assemble(platform, leg, reference, reference_kwargs, loads)
 
     # ------------------------------------------------------------------ parts
