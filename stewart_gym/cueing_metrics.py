@@ -42,6 +42,27 @@ import numpy as np
 from stewart_gym.models.vestibular import thresholds
 
 CHANNELS: tuple[str, ...] = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+#: the columns of ``stewart-gym compare`` on the cueing env: overall sensation errors, the
+#: longitudinal mode's channels (surge and pitch: seed 001's chapter 5 comparison) with their
+#: correlation, lag and false cues, the sway channel, and the workspace used (every metric is in
+#: the JSON)
+CUEING_TABLE_METRICS: tuple[str, ...] = (
+    "rms_perceived_motion_error",
+    "rms_specific_force_error_mps2",
+    "rms_angular_velocity_error_degps",
+    "rms_error_surge_mps2",
+    "peak_error_surge_mps2",
+    "correlation_surge",
+    "lag_surge_s",
+    "false_cues_surge",
+    "rms_error_pitch_degps",
+    "false_cues_pitch",
+    "rms_error_sway_mps2",
+    "correlation_sway",
+    "max_stroke_use",
+    "failure_rate",
+    "return",
+)
 #: the lag search window, s
 MAX_LAG = 1.0
 #: a perceived signal whose standard deviation is below this fraction of its channel's threshold

@@ -8,9 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from stewart_gym.envs.cueing_platform import CommandPrefilter, PoseCommandTracker, RateCommand
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.sim.cueing_platform import CommandPrefilter, PoseCommandTracker, RateCommand
+from stewart_gym.tasks.cueing_frames import WORKSPACE
 from stewart_gym.validation import ConfigurationError
 
 
@@ -66,7 +67,7 @@ def test_rate_command_return_leaks_to_neutral_on_the_closed_forms() -> None:
     ``(s+ω)²``'s ``θ₀ e^{-ωt}(1 + ωt)`` (within 1 % of the start: the step integration at
     ``ωh = 0.01``); a held action settles at ``u J/ω³`` and ``u A/ω²``."""
     w, dt = 1.0, 0.01
-    command = RateCommand(dt, 10.0, 1.0, return_bandwidth=w)
+    command = RateCommand(dt, 10.0, 1.0, WORKSPACE, return_bandwidth=w)
     command.pose = np.array([0.1, 0.0, 0.0, 0.0, 0.1, 0.0])
     for k in range(1, 501):
         pose = command.step(np.zeros(6))
@@ -80,4 +81,4 @@ def test_rate_command_return_leaks_to_neutral_on_the_closed_forms() -> None:
     assert pose[0] == pytest.approx(0.002 * 10.0 / w**3, rel=1e-3)
     assert pose[4] == pytest.approx(0.05 * 1.0 / w**2, rel=1e-3)
     with pytest.raises(ConfigurationError, match="rates_return_bandwidth"):
-        RateCommand(dt, 10.0, 1.0, return_bandwidth=-1.0)
+        RateCommand(dt, 10.0, 1.0, WORKSPACE, return_bandwidth=-1.0)

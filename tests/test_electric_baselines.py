@@ -65,7 +65,9 @@ def test_the_cascade_is_fl_lqr_through_its_current_loops() -> None:
     # force follows the current, and the tracking is that of fl_lqr on ideal force legs
     rmse, info = _episode("fl_lqr")
     leg = ElectricLegSpec()
-    np.testing.assert_allclose(info["leg_forces"], leg.force_per_amp * info["motor_currents"], rtol=0.1, atol=20)
+    np.testing.assert_allclose(
+        info["leg_forces"], leg.force_per_amp * info["motor_currents"], rtol=0.1, atol=20
+    )
     posture = gym.make("stewart_gym/StewartPosture-v0", max_episode_steps=300)
     policy = baselines.make("fl_lqr", posture)
     obs, _ = posture.reset(seed=0)

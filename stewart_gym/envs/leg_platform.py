@@ -214,6 +214,4 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         )
 
     def _platform_limit(self) -> str | None:
-        low, high = self.model.stroke
-        lengths = self.sim.state.drive_positions
-        return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None
+        return self._stroke_limit()

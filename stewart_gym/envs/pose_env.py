@@ -3,7 +3,8 @@
 It holds what every pose-tracking platform shares above its mechanism: its
 :class:`~stewart_gym.tasks.pose_tracking.PoseTrackingTask` (reference, observation blocks, reward
 terms, divergence test and ``info``, keys of :mod:`stewart_gym.info_keys`), the platform scenario,
-the loop-closure limit and the observation's finish. A platform env adds its mechanism: the
+the loop-closure limit (the platform scenario and the observation's finish are
+:class:`~stewart_gym.envs.platform_env.PlatformEnv`'s). A platform env adds its mechanism: the
 sensors it reads (:meth:`~stewart_gym.envs.base.SimEnv._sense`), its own limits (stroke, joint
 cones: :meth:`PoseTrackingEnv._platform_limit`) and, where it is not ``-0.05 mean(u²)``, its
 effort term.
@@ -17,17 +18,10 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from stewart_gym.envs.base import ModelT, SimEnv, SimT
+from stewart_gym.envs.base import ModelT, SimT
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import check_solver_iterations
-from stewart_gym.scenarios import (
-    MassScale,
-    Scenario,
-    SensorNoise,
-    WrenchDisturbance,
-    WrenchSchedule,
-    select_scenario,
-)
+from stewart_gym.envs.platform_env import PlatformEnv
 from stewart_gym.tasks.pose_tracking import (
     POSE_REWARD_TERMS,
     POSE_TASK_INFO_KEYS,
@@ -45,22 +39,17 @@ ORIENTATION_KERNEL = (math.radians(10.0), math.radians(0.1))
 POSE_INFO_KEYS: tuple[str, ...] = ("time", *POSE_REWARD_TERMS, "termination", *POSE_TASK_INFO_KEYS)
 
 
-class PoseTrackingEnv(SimEnv[ModelT, SimT]):
-    """A :class:`~stewart_gym.envs.base.SimEnv` whose task is a
+class PoseTrackingEnv(PlatformEnv[ModelT, SimT]):
+    """A :class:`~stewart_gym.envs.platform_env.PlatformEnv` whose task is a
     :class:`~stewart_gym.tasks.pose_tracking.PoseTrackingTask` (``self.task``): its reset options,
     reward terms and seeded random task, and the episode's reference (``self.reference``, the
     current ``PoseReference`` after a reset)."""
 
     #: constructor keywords that make every episode a seeded random task (used for training)
     randomized_task_kwargs: ClassVar[dict[str, Any]] = {"reference": "random"}
-    #: info key -> the error norm at which an episode terminates (failure-aware metrics count the
-    #: steps a failed episode did not live at this bound)
-    failure_bounds: ClassVar[dict[str, float]]
     info_keys: ClassVar[tuple[str, ...]] = POSE_INFO_KEYS
     card: ClassVar[EnvCard] = EnvCard(main_metric=("rmse_position_mm", "position RMSE, mm"))
     task: PoseTrackingTask
-    #: the largest loop-closure gap of a live episode, m
-    gap_tolerance: float
 
     @property
     def reference(self) -> PoseReference | None:
@@ -113,33 +102,6 @@ class PoseTrackingEnv(SimEnv[ModelT, SimT]):
                     f"reference_kwargs do not fit the {reference!r} reference: {error}"
                 ) from None
 
-    def _platform_scenario(
-        self, loads: WrenchSchedule, noise: tuple[tuple[str, float, int], ...]
-    ) -> tuple[Scenario, float]:
-        """The scenario of a platform (wrench loads, a payload heavier by ``mass_error``, sensor
-        noise) and the factor on the simulated payload's mass and inertia."""
-        common = self.common
-        perturbations = common.perturbations
-        chosen = select_scenario(
-            common.scenario,
-            disturbance=WrenchDisturbance(loads),
-            truth=MassScale(1.0 + common.mass_error),
-            noise=SensorNoise(noise),
-            **perturbations.scenario_levels(),
-        )
-        truth = 1.0 if chosen.truth is None else chosen.truth.scale
-        return chosen, truth * perturbations.mass_scale
-
-    def _sim_keywords(self, model: Any, truth: float, solver_iterations: int) -> dict[str, Any]:
-        """The closed-chain simulator's keywords: the simulated platform ``truth`` times the
-        nominal one (mass and inertia), the solver iterations and the GUI for ``"human"``."""
-        return {
-            "platform_mass": model.platform_mass * truth,
-            "platform_inertia": model.platform_inertia * truth,
-            "solver_iterations": int(solver_iterations),
-            "gui": self.common.render_mode == "human",
-        }
-
     # ------------------------------------------------------------------ per step
     def _mechanism_limit(self, state: PoseState) -> str | None:
         """The platform's own limit (:meth:`_platform_limit`); else ``"loop_closure"`` for a
@@ -152,11 +114,3 @@ class PoseTrackingEnv(SimEnv[ModelT, SimT]):
     def _platform_limit(self) -> str | None:
         """The name of the limit the simulator's state is past (stroke, joint cones), or None."""
         return None
-
-    def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
-        """The float32 observation, clipped to the space (NaN/inf zeroed on divergence); ``obs``,
-        the env's own float64 buffer, is clipped in place."""
-        if termination == "divergence":
-            np.nan_to_num(obs, copy=False, nan=0.0, posinf=0.0, neginf=0.0)
-        # minimum(maximum(.)) is np.clip's arithmetic without its per-call dispatch
-        return np.minimum(np.maximum(obs, self._obs_low, out=obs), self._obs_high, out=obs).astype(np.float32)

@@ -2,47 +2,32 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.force import IdealForceActuator
+from stewart_gym.cueing_metrics import CUEING_TABLE_METRICS
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative, positive
-from stewart_gym.envs.cueing_platform import CueingPlatformSim, RateCommand, cross3
 from stewart_gym.envs.keywords import typed_keywords
-from stewart_gym.envs.pose_env import PoseTrackingEnv
-from stewart_gym.layout import stacked_layout
-from stewart_gym.models.kinematics import StewartGeometry
-from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.envs.platform_env import PLATFORM_INFO_KEYS, PlatformEnv
+from stewart_gym.envs.platform_parts import Platform
+from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_rpy
 from stewart_gym.scenarios import platform_disturbance
+from stewart_gym.sim.cueing_platform import CueingPlatformSim, OccupantHead, RateCommand
 from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CUEING_REWARD_TERMS, CueingState, MotionCueingTask
+from stewart_gym.tasks.cueing_frames import WORKSPACE
+from stewart_gym.tasks.cueing_layout import CUEING_BOUNDS, cueing_layout
 from stewart_gym.tasks.cueing_learning import cueing_learning
 from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.validation import ConfigurationError, one_of
 
-#: observation bounds per block (the float32 box; values beyond are clipped)
-CUEING_BOUNDS: dict[str, float] = {
-    "vehicle_specific_force": 30.0,
-    "vehicle_angular_velocity": 5.0,
-    "preview": 30.0,
-    "perceived_vehicle": 30.0,
-    "perceived_simulator": 30.0,
-    "platform_offset": 1.0,
-    "platform_rpy": math.pi,
-    "platform_velocity": 5.0,
-    "platform_angular_velocity": 10.0,
-    "stroke_use": 2.0,
-    "command": 1.0,
-    "command_rates": 10.0,
-}
 
-
-class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatformSim], EzPickle):
+class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim], EzPickle):
     """Motion cueing for a driving simulator: the policy is the motion-cueing algorithm.
 
     ## Description
@@ -51,7 +36,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     of decimetres and degrees. Each episode drives one vehicle maneuver
     (:mod:`stewart_gym.tasks.maneuvers`). The platform is ``StewartPosture-v0``'s (150 kg, the
     6-6 motion-simulator layout, ideal force legs, PyBullet closed chain); the policy commands its
-    pose, which the platform's own controller tracks (:mod:`stewart_gym.envs.cueing_platform`: a
+    pose, which the platform's own controller tracks (:mod:`stewart_gym.sim.cueing_platform`: a
     ``prefilter_bandwidth`` second-order command prefilter, then computed torque with a
     ``tracker_bandwidth`` PD on the nominal model, at the control rate). The simulator's specific
     force and angular velocity are taken at the occupant's head, ``head_height`` above the
@@ -73,7 +58,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     action is instead the rate of change of the command: ``u[:3] · jerk_limit`` is the jerk of the
     commanded translation (m/s³), ``u[3:] · angular_acceleration_limit`` the angular acceleration
     of the commanded rotation (rad/s²), integrated per control step into the pose command
-    (:class:`~stewart_gym.envs.cueing_platform.RateCommand`; a coordinate that reaches the box
+    (:class:`~stewart_gym.sim.cueing_platform.RateCommand`; a coordinate that reaches the box
     stops there; a step that would take a leg past 0.9 of its half stroke is not taken, the
     command's stroke guard; with ``rates_return_bandwidth`` > 0 the integrators leak back to
     neutral, a washout's return stage). The washout baselines command poses and drive the ``pose`` mode only.
@@ -182,14 +167,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     - v0: first release.
     """
 
-    info_keys = (
-        "time",
-        *CUEING_REWARD_TERMS,
-        "termination",
-        *CUEING_INFO_KEYS,
-        "leg_forces",
-        "loop_closure_gap",
-    )
+    info_keys = ("time", *CUEING_REWARD_TERMS, "termination", *CUEING_INFO_KEYS, *PLATFORM_INFO_KEYS)
     #: failure-aware metrics (:mod:`stewart_gym.cueing_metrics`): a step a failed episode did not
     #: live counts at a 2 m/s² specific-force error, above the 1.64 m/s² RMS that the still platform
     #: leaves on the slalom, the most of any maneuver
@@ -200,26 +178,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
             "rms_perceived_motion_error",
             "RMS perceived-motion error over both senses, in perception thresholds",
         ),
-        # the columns of `stewart-gym compare`: overall sensation errors, the longitudinal mode's
-        # channels (surge and pitch: seed 001's chapter 5 comparison) with their correlation, lag
-        # and false cues, the sway channel, and the workspace used (every metric is in the JSON)
-        table_metrics=(
-            "rms_perceived_motion_error",
-            "rms_specific_force_error_mps2",
-            "rms_angular_velocity_error_degps",
-            "rms_error_surge_mps2",
-            "peak_error_surge_mps2",
-            "correlation_surge",
-            "lag_surge_s",
-            "false_cues_surge",
-            "rms_error_pitch_degps",
-            "false_cues_pitch",
-            "rms_error_sway_mps2",
-            "correlation_sway",
-            "max_stroke_use",
-            "failure_rate",
-            "return",
-        ),
+        table_metrics=CUEING_TABLE_METRICS,
         common_defaults={"observation": "cueing"},
         mode_keywords={"observation": ("cueing",), "action": ("pose", "rates")},
         # every value an agent trained on randomized tasks has seen (its training drives every
@@ -229,6 +188,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
     )
     #: the neutral pose command holds the platform still
     zero_action_is_stable = True
+    task: MotionCueingTask
 
     @typed_keywords
     def __init__(
@@ -255,7 +215,7 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        self._check_choices(self.card.mode_keywords["observation"], "step", ("step",), solver_iterations)
+        one_of("observation", shared.observation, self.card.mode_keywords["observation"])
         one_of("action", action, self.card.mode_keywords["action"])
         #: what the action is: the normalised pose ("pose") or its rates of change ("rates")
         self.action_mode = action
@@ -265,75 +225,39 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
             raise ConfigurationError(f"preview_steps must be an integer >= 0, got {preview_steps!r}")
         preview_steps = int(preview_steps)
         arguments = locals()
-        for name in ("gap_tolerance", "pose_noise", "twist_noise", "head_height", "rates_return_bandwidth"):
+        for name in ("pose_noise", "twist_noise", "head_height", "rates_return_bandwidth"):
             non_negative(name, arguments[name])
         for name in ("preview_dt", "jerk_limit", "angular_acceleration_limit"):
             positive(name, arguments[name])
-        model = StewartPlatformModel(
-            geometry=StewartGeometry.motion_simulator(),
-            platform_mass=platform_mass,
-            platform_inertia=np.asarray(platform_inertia, dtype=float),
-            legs=LegMassProperties(),
-            stroke=(float(stroke[0]), float(stroke[1])),
-            force_limit=force_limit,
-            control_dt=shared.control_dt,
-            physics_dt=shared.physics_dt,
+        platform = Platform(platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance)
+        model = platform.rigid_model(force_limit, shared)
+        self._spaces(cueing_layout(preview_steps, action == "rates"), CUEING_BOUNDS, ("stroke_use",))
+        self.gap_tolerance, self.head_height = platform.gap_tolerance, float(head_height)
+        self._head = OccupantHead(head_height, shared.control_dt, model.gravity)
+        self.task = MotionCueingTask(
+            shared.control_dt, maneuver, maneuver_kwargs, preview_steps, preview_dt, self.failure_bounds
         )
-        sizes: dict[str, int] = {"vehicle_specific_force": 3, "vehicle_angular_velocity": 3}
-        if preview_steps:
-            sizes["preview"] = 6 * preview_steps
-        sizes.update(
-            {
-                "perceived_vehicle": 6,
-                "perceived_simulator": 6,
-                "platform_offset": 3,
-                "platform_rpy": 3,
-                "platform_velocity": 3,
-                "platform_angular_velocity": 3,
-                "stroke_use": 6,
-                "command": 6,
-            }
-        )
-        if action == "rates":
-            sizes["command_rates"] = 9
-        layout = stacked_layout(sizes)
-        self._spaces(layout, CUEING_BOUNDS, ("stroke_use",))
-        self.gap_tolerance = float(gap_tolerance)
-        self.head_height = float(head_height)
-        #: the env's task (also ``self.task``, which :class:`PoseTrackingEnv` types as the pose
-        #: task: this env takes that class's platform scenario and clipping, not its task)
-        self.cueing_task = MotionCueingTask(
-            shared.control_dt,
-            maneuver,
-            maneuver_kwargs,
-            preview_steps,
-            preview_dt,
-            self.failure_bounds,
-        )
-        self.task = self.cueing_task  # type: ignore[assignment]
         noise = (
             ("platform_offset", pose_noise, 3),
             ("platform_rpy", pose_noise, 3),
             ("platform_velocity", twist_noise, 3),
             ("platform_angular_velocity", twist_noise, 3),
         )
-        loads = platform_disturbance(platform_mass * model.gravity)
-        chosen, truth = self._platform_scenario(loads, noise)
-        rates = (
-            RateCommand(shared.control_dt, jerk_limit, angular_acceleration_limit, rates_return_bandwidth)
-            if action == "rates"
-            else None
-        )
+        chosen, truth = self._platform_scenario(platform_disturbance(platform.mass * model.gravity), noise)
+        rates = None
+        if action == "rates":
+            limits = (jerk_limit, angular_acceleration_limit)
+            rates = RateCommand(shared.control_dt, *limits, WORKSPACE, rates_return_bandwidth)
         sim = CueingPlatformSim(
             model,
             IdealForceActuator(force_limit, 0.0),
+            workspace=WORKSPACE,
             prefilter_bandwidth=prefilter_bandwidth,
             tracker_bandwidth=tracker_bandwidth,
             rates=rates,
-            **self._sim_keywords(model, truth, solver_iterations),
+            **self._sim_keywords(model, truth, platform.solver_iterations),
         )
         self._compose(model, sim, chosen, shared.perturbations.action_channel(model.control_dt))
-        self._head_velocity = np.zeros(3)
         self._previous_command = np.zeros(6)
 
     # ------------------------------------------------------------------ hooks
@@ -342,21 +266,14 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         self.sim.reset(model.home_position, np.eye(3), None, None)
         self.sim.reset_actuator(model.gravity_leg_forces(model.home_position, np.eye(3)))
         self.sim.reset_tracking(np.zeros(6))
-        self._head_velocity = np.zeros(3)
+        self._head.reset()
         self._previous_command = np.zeros(6)
 
     def _sense(self) -> CueingState:
-        state = self.sim.state
-        R, omega = state.rotation, state.angular_velocity
-        arm = R @ np.array([0.0, 0.0, self.head_height])
-        head_velocity = state.velocity + cross3(omega, arm)
-        advance = self._steps > 0
-        acceleration = (head_velocity - self._head_velocity) / self.dt if advance else np.zeros(3)
-        self._head_velocity = head_velocity
-        force = R.T @ (acceleration + np.array([0.0, 0.0, self.model.gravity]))
-        rate = R.T @ omega
-        offset, rpy = state.position - self.model.home_position, matrix_to_rpy(R)
-        velocity, angular_velocity = state.velocity, omega
+        state, advance = self.sim.state, self._steps > 0
+        force, rate = self._head.motion(state, advance)
+        offset, rpy = state.position - self.model.home_position, matrix_to_rpy(state.rotation)
+        velocity, angular_velocity = state.velocity, state.angular_velocity
         if self.scenario.noise is not None:
             draws = self.scenario.noise.draw(self.np_random)
             offset, rpy = offset + draws["platform_offset"], rpy + draws["platform_rpy"]
@@ -366,24 +283,13 @@ class StewartMotionCueingEnv(PoseTrackingEnv[StewartPlatformModel, CueingPlatfor
         self._gap = float(self.sim.loop_closure_gaps().max())
         command, previous = self.sim.last_normalized.copy(), self._previous_command
         self._previous_command = command
-        return self.cueing_task.state_at(
-            self.time,
-            force,
-            rate,
-            (offset, rpy, velocity, angular_velocity),
-            stroke_use,
-            command,
-            previous,
-            advance,
-            None if self.sim.rates is None else self.sim.rates.state(),
-        )
+        rates = None if self.sim.rates is None else self.sim.rates.state()
+        pose = (offset, rpy, velocity, angular_velocity)
+        return self.task.state_at(self.time, force, rate, pose, stroke_use, command, previous, advance, rates)
 
     def _mechanism_limit(self, state: Any) -> str | None:
-        low, high = self.model.stroke
-        lengths = self.sim.state.drive_positions
-        if float(lengths.min()) <= low or float(lengths.max()) >= high:
-            return "stroke_limit"
-        return "loop_closure" if self._gap > self.gap_tolerance else None
+        gap = "loop_closure" if self._gap > self.gap_tolerance else None
+        return self._stroke_limit() or gap
 
     def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
         info["leg_forces"] = state.efforts.copy()

@@ -32,6 +32,8 @@ from stewart_gym.models.nominal import STANDARD_GRAVITY
 WORKSPACE_POSITION = np.array([0.20, 0.20, 0.10])
 #: largest roll, pitch, yaw from neutral, rad
 WORKSPACE_RPY = np.radians([15.0, 15.0, 20.0])
+#: the workspace box's half-widths as one vector: displacement (m), then roll, pitch, yaw (rad)
+WORKSPACE = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
 #: specific force at rest and level, body frame, m/s²
 REST_SPECIFIC_FORCE = np.array([0.0, 0.0, STANDARD_GRAVITY])
 

@@ -24,13 +24,39 @@ import numpy as np
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, rpy_to_matrix, so3_log
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.tasks.cueing_frames import WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.validation import non_negative, positive
 
 
 def cross3(a: FloatArray, b: FloatArray) -> FloatArray:
     """``a × b`` of two 3-vectors (numpy's ``cross`` costs ten times more on arrays this small)."""
     return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]))
+
+
+class OccupantHead:
+    """The motion an occupant feels at the head, ``height`` (m) above the platform's centre of
+    mass: the specific force and the angular velocity in the head (platform) frame, from the
+    simulated motion, the head's acceleration the backward difference of its velocity over the
+    control step ``dt`` (s), so that tilt is felt as acceleration."""
+
+    def __init__(self, height: float, dt: float, gravity: float) -> None:
+        self.height, self.dt = float(height), float(dt)
+        self._gravity = np.array([0.0, 0.0, float(gravity)])
+        self._velocity = np.zeros(3)
+
+    def reset(self) -> None:
+        """At rest: the next :meth:`motion` has no acceleration to difference."""
+        self._velocity = np.zeros(3)
+
+    def motion(self, state: Any, advance: bool) -> tuple[FloatArray, FloatArray]:
+        """The specific force (m/s²) and angular velocity (rad/s) at the head, head axes, from the
+        platform ``state`` (position, rotation, velocity, angular velocity); ``advance`` False
+        (the state of a reset) takes the acceleration as zero."""
+        R, omega = state.rotation, state.angular_velocity
+        arm = R @ np.array([0.0, 0.0, self.height])
+        velocity = state.velocity + cross3(omega, arm)
+        acceleration = (velocity - self._velocity) / self.dt if advance else np.zeros(3)
+        self._velocity = velocity
+        return R.T @ (acceleration + self._gravity), R.T @ omega
 
 
 class CommandPrefilter:
@@ -136,12 +162,19 @@ class RateCommand:
         Control step, s.
     jerk_limit, angular_acceleration_limit
         The command's jerk (m/s³) and angular acceleration (rad/s²) of ``|u| = 1``.
+    workspace
+        The box's half-widths: displacement (3, m), then roll, pitch, yaw (3, rad).
     return_bandwidth
         ``ω``, rad/s; 0 (the default): pure integrators.
     """
 
     def __init__(
-        self, dt: float, jerk_limit: float, angular_acceleration_limit: float, return_bandwidth: float = 0.0
+        self,
+        dt: float,
+        jerk_limit: float,
+        angular_acceleration_limit: float,
+        workspace: FloatArray,
+        return_bandwidth: float = 0.0,
     ) -> None:
         self.dt = positive("control_dt", dt)
         self.scale = np.array(
@@ -149,7 +182,7 @@ class RateCommand:
             + [positive("angular_acceleration_limit", angular_acceleration_limit)] * 3
         )
         self.return_bandwidth = non_negative("rates_return_bandwidth", return_bandwidth)
-        self._box = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
+        self._box = np.array(workspace, dtype=float)
         self.reset()
 
     def reset(self) -> None:
@@ -192,9 +225,10 @@ RATE_STROKE_GUARD = 0.9
 
 
 class CueingPlatformSim(UPSPlatformSim):
-    """The U-P-S platform whose command is a normalised pose (``u ∈ [-1, 1]⁶`` times the workspace
-    box of :mod:`stewart_gym.tasks.cueing_frames`), followed by the prefilter and the tracker at
-    every control step (the legs are the ideal force legs of ``StewartPosture-v0``).
+    """The U-P-S platform whose command is a normalised pose (``u ∈ [-1, 1]⁶`` times the
+    ``workspace`` box: displacement half-widths, m, then roll, pitch, yaw, rad; the env passes the
+    task's), followed by the prefilter and the tracker at every control step (the legs are the
+    ideal force legs of ``StewartPosture-v0``).
 
     With a :class:`RateCommand` the integrated command has a stroke guard, as a motion system's
     command limiter: a step that would take a leg past :data:`RATE_STROKE_GUARD` of its half
@@ -207,6 +241,7 @@ class CueingPlatformSim(UPSPlatformSim):
         self,
         nominal: StewartPlatformModel,
         *args: Any,
+        workspace: FloatArray,
         prefilter_bandwidth: float = 30.0,
         tracker_bandwidth: float = 20.0,
         rates: RateCommand | None = None,
@@ -218,7 +253,7 @@ class CueingPlatformSim(UPSPlatformSim):
         self.rates = rates
         self.prefilter = CommandPrefilter(prefilter_bandwidth, nominal.control_dt)
         self.tracker = PoseCommandTracker(nominal, tracker_bandwidth)
-        self._scale = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY))
+        self._scale = np.array(workspace, dtype=float)
         #: the last command (normalised, as applied), its pose coordinates (displacement m,
         #: roll-pitch-yaw rad) and the leg forces it gave (N)
         self.last_normalized = np.zeros(6)
