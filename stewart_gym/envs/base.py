@@ -29,9 +29,7 @@ reaches 5.9999999999999 after 600 steps of 10 ms, and an event due at 6 s fires 
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any, ClassVar, Generic, TypeVar
 
 import gymnasium as gym
@@ -41,7 +39,8 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.action_channel import ActionChannel
 from stewart_gym.envs.card import DEFAULT_CARD, EnvCard
-from stewart_gym.envs.checks import check_open, normalized_action, reset_options
+from stewart_gym.envs.checks import check_mass_error, check_open, normalized_action, reset_options
+from stewart_gym.envs.common_keywords import CommonKeywords, constructor_keywords
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.perturbations import Perturbations
 from stewart_gym.layout import observation_box
@@ -49,34 +48,12 @@ from stewart_gym.models.nominal import NominalModel
 from stewart_gym.scenarios import Scenario, check_scenario
 from stewart_gym.sim.protocol import Simulator
 from stewart_gym.tasks.task import Task
-from stewart_gym.validation import ConfigurationError, one_of
+from stewart_gym.validation import one_of
 
 Observation = tuple[np.ndarray, dict[str, Any]]
 #: the type of an env's nominal model and of its simulator
 ModelT = TypeVar("ModelT", bound=NominalModel)
 SimT = TypeVar("SimT", bound=Simulator)
-
-
-def constructor_keywords(arguments: dict[str, Any]) -> dict[str, Any]:
-    """The constructor's arguments from its ``locals()`` taken on its first line, for
-    ``EzPickle.__init__(self, **constructor_keywords(locals()))`` (pickling by keyword); the
-    ``**common`` keywords an env passes on to :class:`SimEnv` are flattened in."""
-    keywords = {n: v for n, v in arguments.items() if n not in ("self", "__class__", "common")}
-    return {**keywords, **arguments.get("common", {})}
-
-
-@dataclass(frozen=True)
-class CommonKeywords:
-    """The keywords every env takes (:meth:`SimEnv.__init__`), checked, the env's defaults filled
-    in: what ``self._take_keywords(locals())`` returns to an env's constructor."""
-
-    scenario: str
-    observation: str
-    control_dt: float
-    physics_dt: float
-    mass_error: float
-    render_mode: str | None
-    perturbations: Perturbations
 
 
 class SimEnv(gym.Env, Generic[ModelT, SimT]):
@@ -136,10 +113,7 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
         (:meth:`_take_keywords`), so they are checked before anything is built."""
         check_scenario(scenario)
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
-        if not (math.isfinite(mass_error) and mass_error > -1.0):
-            raise ConfigurationError(
-                f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}"
-            )
+        check_mass_error(mass_error)
         perturbations = Perturbations(
             mass_scale, noise_scale, disturbance_scale, actuator_lag, control_delay, disturbance_delay
         )

@@ -16,6 +16,7 @@ import numpy as np
 from stewart_gym.validation import ConfigurationError, non_negative, one_of, positive
 
 __all__ = [
+    "check_mass_error",
     "check_open",
     "check_solver_iterations",
     "non_negative",
@@ -59,6 +60,14 @@ def check_open(closed: bool, name: str) -> None:
     """``RuntimeError`` once the env ``name`` is closed (its simulator is gone)."""
     if closed:
         raise RuntimeError(f"the simulator is closed ({name}.close() was called); make a new env")
+
+
+def check_mass_error(mass_error: float) -> None:
+    """``ConfigurationError`` unless ``mass_error`` (a fraction of the nominal mass) is finite and > -1."""
+    if not (math.isfinite(mass_error) and mass_error > -1.0):
+        raise ConfigurationError(
+            f"mass_error must be > -1 (a fraction of the nominal mass), got {mass_error}"
+        )
 
 
 def check_solver_iterations(solver_iterations: int) -> None:

@@ -19,7 +19,7 @@ from stewart_gym.models.rotations import matrix_to_quaternion, rpy_to_matrix, so
 from stewart_gym.models.rss_kinematics import ReachError, RSSGeometry
 from stewart_gym.models.servo_platform_model import ServoPlatformModel
 from stewart_gym.models.servo_spec import ServoSpec
-from stewart_gym.scenarios.servo import SERVO_NOISE_BLOCKS, servo_disturbance
+from stewart_gym.scenarios.servo import SERVO_NOISE_BLOCKS, SERVO_NOISE_KEYWORDS, servo_disturbance
 from stewart_gym.sim.rss_platform import RSSPlatformSim
 from stewart_gym.tasks.learning import LearningDeclaration
 from stewart_gym.tasks.pose_layouts import SERVO_BOUNDS, SERVO_JOINT_LAYOUT, SERVO_LAYOUT
@@ -35,16 +35,6 @@ from stewart_gym.tasks.servo_workspace import (
     SERVO_REFERENCE_NAMES,
 )
 from stewart_gym.validation import ConfigurationError, one_of
-
-#: the noise keywords' stems (``position_noise``, ...), in the order of ``SERVO_NOISE_BLOCKS``
-SERVO_NOISE_KEYWORDS = (
-    "position",
-    "orientation",
-    "velocity",
-    "angular_velocity",
-    "servo_angle",
-    "servo_rate",
-)
 
 
 class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPickle):
@@ -224,15 +214,9 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
         if not pose:  # the joint-sensor layout is a pick of the pose one
             self._pick = np.concatenate([np.arange(44)[SERVO_LAYOUT[name]] for name in SERVO_JOINT_LAYOUT])
         self.gap_tolerance = float(gap_tolerance)
+        references = (reference, SERVO_REFERENCE_NAMES, SERVO_REFERENCE_KWARGS)
         effort = DeliveredEffort(0.05, servo.stall_torque)  # on the delivered torques
-        self._pose_task(
-            model.home_position,
-            reference,
-            SERVO_REFERENCE_NAMES,
-            SERVO_REFERENCE_KWARGS,
-            (0.02, 2e-4),
-            effort=effort,
-        )
+        self._pose_task(model.home_position, *references, (0.02, 2e-4), effort=effort)
         sigmas: tuple[float, ...] = (position_noise, orientation_noise, velocity_noise)
         sigmas += (angular_velocity_noise, servo_angle_noise, servo_rate_noise)
         noise = tuple((name, s, size) for (name, size), s in zip(SERVO_NOISE_BLOCKS, sigmas, strict=True))
@@ -251,9 +235,8 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
         start = reference.evaluate(0.0)
         regulation = options.get("reference", self.task.default_reference) == REGULATION
         position = vector_option(options, "initial_position", start.position)
-        rpy = vector_option(
-            options, "initial_rpy", np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy
-        )
+        rpy = np.array(REGULATION_INITIAL_RPY) if regulation else start.rpy
+        rpy = vector_option(options, "initial_rpy", rpy)
         velocity = vector_option(options, "initial_velocity", np.zeros(3), max_norm=MAX_INITIAL_SPEED)
         angular_velocity = vector_option(
             options, "initial_angular_velocity", np.zeros(3), max_norm=MAX_INITIAL_RATE
@@ -306,11 +289,8 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
         return obs
 
     def _mechanism_info(self, info: dict[str, Any], state: Any) -> None:
-        info.update(
-            quaternion=matrix_to_quaternion(state.rotation),
-            servo_angles=state.drive_positions.copy(),
-            joint_torques=state.efforts.copy(),
-        )
+        info["quaternion"] = matrix_to_quaternion(state.rotation)
+        info["servo_angles"], info["joint_torques"] = state.drive_positions.copy(), state.efforts.copy()
 
     def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
         return super()._finish(obs if self._pick is None else obs[self._pick], termination)

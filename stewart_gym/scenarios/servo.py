@@ -15,6 +15,15 @@ SERVO_NOISE_BLOCKS: tuple[tuple[str, int], ...] = (
     ("servo_angles", 6),
     ("servo_rates", 6),
 )
+#: the noise keywords' stems (``position_noise``, ...), in the order of ``SERVO_NOISE_BLOCKS``
+SERVO_NOISE_KEYWORDS = (
+    "position",
+    "orientation",
+    "velocity",
+    "angular_velocity",
+    "servo_angle",
+    "servo_rate",
+)
 
 
 def servo_disturbance(weight: float, radius: float) -> WrenchSchedule:
