@@ -12,6 +12,8 @@ task's default, ``-0.05 mean(u²)``.
 from __future__ import annotations
 
 import dataclasses
+import math
+from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
@@ -19,6 +21,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
 from stewart_gym.envs.base import CommonKeywords, SimEnv, constructor_keywords
+from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_sensing import LegSensorPose
@@ -42,6 +45,16 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
     them all with ``shared = self._take_keywords(locals())``, builds its
     :class:`~stewart_gym.envs.platform_parts.Leg` on ``self.platform`` and calls :meth:`_assemble`."""
 
+    #: an episode ends beyond 0.3 m or 30° of pose error (``"divergence"``)
+    failure_bounds: ClassVar[dict[str, float]] = {
+        "position_error": 0.3,
+        "orientation_error": math.radians(30),
+    }
+    card: ClassVar[EnvCard] = replace(
+        PoseTrackingEnv.card,
+        common_defaults={"observation": "pose"},
+        mode_keywords={"observation": ("pose", "leg_lengths")},
+    )
     _leg_pose: LegSensorPose
     #: the platform this env was built on (its keywords)
     platform: Platform

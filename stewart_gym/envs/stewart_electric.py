@@ -2,20 +2,18 @@
 
 from __future__ import annotations
 
-import math
-from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.electric import CURRENT_BLOCK, ElectricActuator
-from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
 from stewart_gym.envs.platform_parts import Leg
-from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.electric import ElectricLegSpec
 from stewart_gym.models.electric_platform import ElectricPlatformModel
 from stewart_gym.models.platform_model import StewartPlatformModel
@@ -25,6 +23,7 @@ from stewart_gym.tasks.references import PoseReference
 from stewart_gym.validation import ConfigurationError
 
 
+@with_doc_blocks
 class StewartElectricEnv(LegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform on electric linear actuators.
 
@@ -49,17 +48,7 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
 
     | index | quantity | unit |
     |---|---|---|
-    | 0-2 | position error p - p_ref | m |
-    | 3-5 | orientation error, rotation vector of R R_refᵀ | rad |
-    | 6-8 | platform velocity | m/s |
-    | 9-11 | platform angular velocity | rad/s |
-    | 12-14 | reference position | m |
-    | 15-17 | reference roll, pitch, yaw (fixed axes) | rad |
-    | 18-20 | reference velocity | m/s |
-    | 21-23 | reference angular velocity | rad/s |
-    | 24-26 | reference acceleration | m/s² |
-    | 27-29 | reference angular acceleration | rad/s² |
-    | 30-35 | measured leg lengths | m |
+    {{POSE_OBSERVATION_ROWS}}
     | 36-41 | measured leg rates | m/s |
     | 42-47 | measured motor armature currents | A |
 
@@ -96,17 +85,12 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     deviation, 0.1 A: about 0.2 % of a 50 A Hall sensor's range).
 
     ## Evaluation protocols
-    As ``StewartPosture-v0``: ``paper`` keeps the task above every episode; ``benchmark`` draws
-    each episode's reference and scenario magnitude from the pose platforms' test distribution,
-    and training from their training distribution (:mod:`stewart_gym.protocols`, ranges in
-    :mod:`stewart_gym.tasks.distributions`).
+    {{POSE_PROTOCOLS}}
 
     ## Arguments
     | parameter | type | default | description |
     |---|---|---|---|
-    | ``reference`` | str or PoseReference | "circle" | step, sine, circle, rotation or random; or an object |
-    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
-    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    {{LEG_PLATFORM_ARGUMENTS}}
     | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg, m |
     | ``supply_voltage`` | float | 48.0 | bus voltage, the armature voltage at action ±1, V |
     | ``resistance`` | float | 0.75 | armature resistance, Ω |
@@ -115,24 +99,12 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     | ``rotor_inertia`` | float | 3e-05 | rotor inertia, kg m² |
     | ``screw_lead`` | float | 0.01 | leg travel per rotor turn, m |
     | ``screw_efficiency`` | float | 0.9 | share of the motor's power the screw passes on |
-    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
-    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
-    | ``leg_length_noise`` | float | 0.0001 | ``noise`` scenario: leg length sigma, m |
-    | ``leg_rate_noise`` | float | 0.002 | ``noise`` scenario: leg rate sigma, m/s |
     | ``current_noise`` | float | 0.1 | ``noise`` scenario: current sensor sigma, A |
-    | ``reference_kwargs`` | dict[str, Any] or None | None | keywords of the named reference |
-    | ``observation`` | str | "pose" | "pose" or "leg_lengths" (output feedback) |
-    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    {{SHARED_ARGUMENTS}}
     | ``control_dt`` | float | 0.01 | control step, s |
     | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.1 | ``uncertainty``: payload this fraction heavier, inertia alike |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
-    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
-    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: first-order lag of the voltage command, s |
-    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ## Robustness keywords
     Those of every env (:mod:`stewart_gym.envs.perturbations`): ``mass_scale``, ``noise_scale``,
@@ -144,12 +116,6 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     """
 
     info_keys = (*POSE_INFO_KEYS, "leg_forces", CURRENT_BLOCK)
-    failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
-    card: ClassVar[EnvCard] = replace(
-        PoseTrackingEnv.card,
-        common_defaults={"observation": "pose"},
-        mode_keywords={"observation": ("pose", "leg_lengths")},
-    )
     actuator_blocks: ClassVar[tuple[str, ...]] = (CURRENT_BLOCK,)
     model: ElectricPlatformModel
 

@@ -3,19 +3,18 @@
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.pneumatic import PRESSURE_BLOCKS, PneumaticActuator
-from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
 from stewart_gym.envs.platform_parts import Leg, Platform
-from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.pneumatic import PneumaticLegSpec, Seed002LegModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
@@ -33,6 +32,7 @@ REWARD_KERNELS = ((0.1, 0.005), (math.radians(10.0), math.radians(1.0)))
 PNEUMATIC_POSE_LAYOUT = POSE_RATES_LAYOUT
 
 
+@with_doc_blocks
 class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform whose legs are pneumatic cylinders.
 
@@ -65,17 +65,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
 
     | index | quantity | unit |
     |---|---|---|
-    | 0-2 | position error p - p_ref | m |
-    | 3-5 | orientation error, rotation vector of R R_refᵀ | rad |
-    | 6-8 | platform velocity | m/s |
-    | 9-11 | platform angular velocity | rad/s |
-    | 12-14 | reference position | m |
-    | 15-17 | reference roll, pitch, yaw (fixed axes) | rad |
-    | 18-20 | reference velocity | m/s |
-    | 21-23 | reference angular velocity | rad/s |
-    | 24-26 | reference acceleration | m/s² |
-    | 27-29 | reference angular acceleration | rad/s² |
-    | 30-35 | measured leg lengths | m |
+    {{POSE_OBSERVATION_ROWS}}
     | 36-41 | measured leg rates | m/s |
     | 42-47 | extend-chamber pressures p_p (absolute) | Pa |
     | 48-53 | retract-chamber pressures p_n (absolute) | Pa |
@@ -123,22 +113,12 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
 
     ## Evaluation protocols
 
-    ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
-    (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
-    draws a reference: a sine (x, y or z), circle, rotation or random multi-sine, sized 0.5-1 x and
-    paced 0.7-1.4 x the defaults, and the scenario's magnitude (``uncertainty``: ``mass_error`` of
-    either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5, 1.5); ``noise``:
-    ``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws (``stewart-gym train
-    --protocol benchmark``) the same families and the step, sizes 0.3-1.1 x, rates 0.6-1.6 x, from
-    another random stream (:mod:`stewart_gym.protocols`, ranges in
-    :mod:`stewart_gym.tasks.distributions`).
+    {{POSE_PROTOCOLS}}
 
     ## Arguments
     | parameter | type | default | description |
     |---|---|---|---|
-    | ``reference`` | str or PoseReference | "circle" | step, sine, circle, rotation or random; or an object |
-    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
-    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    {{LEG_PLATFORM_ARGUMENTS}}
     | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg (the piston's ends), m |
     | ``bore`` | float | 0.063 | cylinder bore, m |
     | ``rod_diameter`` | float | 0.02 | through-rod diameter, m |
@@ -149,26 +129,14 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     | ``dead_volume`` | float | 5e-05 | dead volume of each chamber, m³ |
     | ``viscous_friction`` | float | 50.0 | piston viscous friction, N s/m |
     | ``coulomb_friction`` | float | 20.0 | piston Coulomb friction, N |
-    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
-    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
     | ``impulse`` | float | 60.0 | ``disturbance``: downward impulse at each time, N s |
     | ``impulse_times`` | tuple[float, float] | (0.2, 0.5) | ``disturbance``: the impulses' times, s |
-    | ``leg_length_noise`` | float | 0.0001 | ``noise`` scenario: leg length sigma, m |
-    | ``leg_rate_noise`` | float | 0.002 | ``noise`` scenario: leg rate sigma, m/s |
     | ``pressure_noise`` | float | 500.0 | ``noise`` scenario: pressure transducer sigma, Pa |
-    | ``reference_kwargs`` | dict[str, Any] or None | None | keywords of the named reference |
-    | ``observation`` | str | "pose" | "pose" or "leg_lengths" (output feedback) |
-    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    {{SHARED_ARGUMENTS}}
     | ``control_dt`` | float | 0.01 | control step, s |
     | ``physics_dt`` | float | 0.001 | physics and pressure-integration step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.1 | ``uncertainty``: payload and piston rods this fraction heavier |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
-    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
-    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: action-channel command lag, s (beside the spool lag) |
-    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ``reference_kwargs`` (None: the reference's own defaults) are keywords of the named reference,
     e.g. ``{"radius": 0.05}`` for the circle; see :mod:`stewart_gym.tasks.references`. The leg's
@@ -186,12 +154,6 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     """
 
     info_keys = (*POSE_INFO_KEYS, "leg_forces", *PRESSURE_BLOCKS)
-    failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
-    card: ClassVar[EnvCard] = replace(
-        PoseTrackingEnv.card,
-        common_defaults={"observation": "pose"},
-        mode_keywords={"observation": ("pose", "leg_lengths")},
-    )
     #: valves at null trap the air, which holds the platform (the contract suite runs it a whole
     #: episode)
     zero_action_is_stable = True

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from typing import Any, ClassVar
 
@@ -12,16 +11,18 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
 from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.platform_parts import Leg
-from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
+from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.references import PoseReference
 
 
+@with_doc_blocks
 class StewartPostureEnv(LegPlatformEnv, EzPickle):
     """Pose tracking with a 6-6 U-P-S Stewart platform driven by six force legs.
 
@@ -48,17 +49,7 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
 
     | index | quantity | unit |
     |---|---|---|
-    | 0-2 | position error p - p_ref | m |
-    | 3-5 | orientation error, rotation vector of R R_refᵀ | rad |
-    | 6-8 | platform velocity | m/s |
-    | 9-11 | platform angular velocity | rad/s |
-    | 12-14 | reference position | m |
-    | 15-17 | reference roll, pitch, yaw (fixed axes) | rad |
-    | 18-20 | reference velocity | m/s |
-    | 21-23 | reference angular velocity | rad/s |
-    | 24-26 | reference acceleration | m/s² |
-    | 27-29 | reference angular acceleration | rad/s² |
-    | 30-35 | measured leg lengths | m |
+    {{POSE_OBSERVATION_ROWS}}
 
     ``observation="leg_lengths"`` (output feedback), 30 values: leg lengths (m), leg rates (m/s),
     then the reference block (indices 12-29 as above). The index layout is published as
@@ -88,42 +79,20 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
 
     ## Evaluation protocols
 
-    ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
-    (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
-    draws a reference: a sine (x, y or z), circle, rotation or random multi-sine, sized 0.5-1 x and
-    paced 0.7-1.4 x the defaults, and the scenario's magnitude (``uncertainty``: ``mass_error`` of
-    either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5, 1.5); ``noise``:
-    ``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws (``stewart-gym train
-    --protocol benchmark``) the same families and the step, sizes 0.3-1.1 x, rates 0.6-1.6 x, from
-    another random stream (:mod:`stewart_gym.protocols`, ranges in
-    :mod:`stewart_gym.tasks.distributions`).
+    {{POSE_PROTOCOLS}}
 
     ## Arguments
     | parameter | type | default | description |
     |---|---|---|---|
-    | ``reference`` | str or PoseReference | "circle" | step, sine, circle, rotation or random; or an object |
-    | ``platform_mass`` | float | 150.0 | moving platform and payload, kg |
-    | ``platform_inertia`` | tuple[float, float, float] | (13.0, 13.0, 11.0) | principal inertia, kg m² |
+    {{LEG_PLATFORM_ARGUMENTS}}
     | ``force_limit`` | float | 4000.0 | leg force at action ±1, N |
     | ``actuator_time_constant`` | float | 0.0 | the legs' first-order force lag, s (0: none) |
     | ``stroke`` | tuple[float, float] | (0.8, 1.3) | shortest and longest leg, m |
-    | ``solver_iterations`` | int | 50 | PyBullet constraint solver iterations |
-    | ``gap_tolerance`` | float | 0.002 | loop-closure gap that ends the episode, m |
-    | ``leg_length_noise`` | float | 0.0001 | ``noise`` scenario: leg length sigma, m |
-    | ``leg_rate_noise`` | float | 0.002 | ``noise`` scenario: leg rate sigma, m/s |
-    | ``reference_kwargs`` | dict[str, Any] or None | None | keywords of the named reference |
-    | ``observation`` | str | "pose" | "pose" or "leg_lengths" (output feedback) |
-    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    {{SHARED_ARGUMENTS}}
     | ``control_dt`` | float | 0.01 | control step, s |
     | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.1 | ``uncertainty``: payload this fraction heavier, inertia alike |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
-    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
-    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: command lag, s (sets ``actuator_time_constant``) |
-    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ``reference_kwargs`` (None: the reference's own defaults) are keywords of the named reference,
     e.g. ``{"radius": 0.05}`` for the circle; see :mod:`stewart_gym.tasks.references`.
@@ -146,13 +115,10 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
     """
 
     info_keys = (*POSE_INFO_KEYS, "leg_forces")
-    failure_bounds = {"position_error": 0.3, "orientation_error": math.radians(30)}
     card: ClassVar[EnvCard] = replace(
-        PoseTrackingEnv.card,
+        LegPlatformEnv.card,
         # the legs' own lag is the actuator lag here
         robustness_keywords={**DEFAULT_ROBUSTNESS_KEYWORDS, "actuator_lag": "actuator_time_constant"},
-        common_defaults={"observation": "pose"},
-        mode_keywords={"observation": ("pose", "leg_lengths")},
     )
 
     @typed_keywords

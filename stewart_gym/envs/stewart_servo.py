@@ -12,6 +12,7 @@ from gymnasium.utils import EzPickle
 from stewart_gym.actuators.servo import ACTION_MODES, ServoActuator
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative, positive, vector_option
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS, PoseTrackingEnv
 from stewart_gym.envs.servo_limits import LinkageLimits
@@ -37,6 +38,7 @@ from stewart_gym.tasks.servo_workspace import (
 from stewart_gym.validation import ConfigurationError, one_of
 
 
+@with_doc_blocks
 class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPickle):
     """Pose regulation and tracking with a 6-RSS Stewart platform driven by six rotary servos.
 
@@ -100,15 +102,7 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
 
     ## Evaluation protocols
 
-    ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
-    (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
-    draws a reference: a sine (x, y or z), circle, rotation or random multi-sine, sized 0.5-1 x and
-    paced 0.7-1.4 x the defaults, and the scenario's magnitude (``uncertainty``: ``mass_error`` of
-    either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5, 1.5); ``noise``:
-    ``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws (``stewart-gym train
-    --protocol benchmark``) the same families and the step, sizes 0.3-1.1 x, rates 0.6-1.6 x, from
-    another random stream (:mod:`stewart_gym.protocols`, ranges in
-    :mod:`stewart_gym.tasks.distributions`).
+    {{POSE_PROTOCOLS}}
 
     ## Arguments
     | parameter | type | default | description |
@@ -129,17 +123,11 @@ class StewartServoEnv(PoseTrackingEnv[ServoPlatformModel, RSSPlatformSim], EzPic
     | ``servo_angle_noise`` | float | 0.003491 | ``noise``: servo angle sigma (0.2°), rad |
     | ``servo_rate_noise`` | float | 0.05 | ``noise``: servo rate sigma, rad/s |
     | ``observation`` | str | "pose" | "pose" or "servo_angles" (below) |
-    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    {{SHARED_ARGUMENTS}}
     | ``control_dt`` | float | 0.01 | control step (seed 000's T), s |
     | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.2 | ``uncertainty``: payload this fraction heavier, inertia alike |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
-    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
-    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: first-order lag on the command, s |
-    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ``observation="servo_angles"``: joint-space sensors only, 31 values = servo angles 0-5, servo
     rates 6-11, then the reference block, named like StewartPosture-v0's output-feedback mode.
