@@ -198,6 +198,13 @@ RECIPES: tuple[Recipe, ...] = (
         "scenario 874 mrad [789, 943] nominal, falling in 85 % of the nominal episodes "
         "(computed_torque 2.77 mrad, the still arm 956)",
     ),
+    # the electric platform's agent: the drive cascade cloned and fine-tuned on the benchmark
+    # protocol's training distribution, five seeds; the median seed ships
+    Recipe(
+        "StewartElectric-v0", "bc_ppo", "PPO", 120_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/electric_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+    ),
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,

@@ -146,10 +146,10 @@ class ElectricFeedbackLinearizationLQR(FeedbackLinearizedPlatform):
     env
         A ``StewartElectric-v0`` env (its model an
         :class:`~stewart_gym.models.electric_platform.ElectricPlatformModel`).
-    alpha, q_weight, r_weight
-        As for :class:`~baselines.fl_lqr.FeedbackLinearizedPlatform`.
     current_bandwidth
         The current loops' crossover, rad/s (default 50: half the 100 Hz control rate's limit).
+    **design
+        ``alpha``, ``q_weight``, ``r_weight``, as for :class:`~baselines.fl_lqr.FeedbackLinearizedPlatform`.
     """
 
     name = "fl_lqr"
@@ -164,15 +164,8 @@ class ElectricFeedbackLinearizationLQR(FeedbackLinearizedPlatform):
         "reference_angular_acceleration",
     )
 
-    def __init__(
-        self,
-        env: gym.Env,
-        alpha: float = 10.0,
-        q_weight: float = 1.0,
-        r_weight: float = 1.0,
-        current_bandwidth: float = 50.0,
-    ) -> None:
-        super().__init__(env, alpha, q_weight, r_weight)
+    def __init__(self, env: gym.Env, current_bandwidth: float = 50.0, **design: Any) -> None:
+        super().__init__(env, **design)
         leg = self.model.leg
         self.kp, self.ki, self.current_poles = current_pi_gains(
             leg.resistance, leg.inductance, self.dt, current_bandwidth
