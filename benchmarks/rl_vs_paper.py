@@ -327,8 +327,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--envs", help="comma-separated env ids (default: all)")
     parser.add_argument(
         "--policies",
-        help="evaluate only these (comma-separated; 'none': none) and keep the others' rows from the last "
-        "run, leaving out those no longer shipped",
+        help="evaluate only these (comma-separated) and keep the others' rows from the last run, leaving "
+        "out those no longer shipped",
+    )
+    parser.add_argument(
+        "--render-only",
+        action="store_true",
+        help="evaluate nothing: rewrite the tables and the README from the last run's JSON (the rows of "
+        "agents no longer shipped left out)",
     )
     parser.add_argument("--workers", type=int, default=1, help="benchmark: cells on N processes")
     parser.add_argument("--out", default="docs")
@@ -353,7 +359,9 @@ def main(argv: list[str] | None = None) -> int:
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     start = time.perf_counter()
     for env_id in env_ids:
-        if benchmark and args.policies:
+        if args.render_only:  # the rows kept, those of agents no longer shipped left out
+            results[env_id] = merge_rows(env_id, results.get(env_id, []), [])
+        elif benchmark and args.policies:
             only = set(args.policies.split(","))
             new = evaluate_benchmark(env_id, episodes, args.seed, args.workers, only)
             results[env_id] = merge_rows(env_id, results.get(env_id, []), new)

@@ -101,7 +101,7 @@ class JointTorqueDisturbance:
     delay: float = 0.0
 
     def apply(self, sim: Any, t: float) -> None:
-        torques = self.torques(t - self.delay) if t >= self.delay else 0.0 * self.torques(0.0)
+        torques = self.torques(t - self.delay) if t >= self.delay else np.zeros_like(self.torques(0.0))
         sim.set_disturbance(torques if self.factor == 1.0 else self.factor * torques)
 
     def scaled(self, factor: float) -> JointTorqueDisturbance:
