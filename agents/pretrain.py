@@ -134,6 +134,15 @@ RECIPES: tuple[Recipe, ...] = (
         "trainer's selection keeps the start, which is computed_torque",
     ),
     Recipe(
+        "Puma560Tracking-v0", "residual_td3_benchmark", "TD3", 60_000, "computed_torque", SCENARIOS,
+        actor_warmup=WARMUP, protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+        hyperparams="attempts/puma_residual_td3_benchmark.yml",
+        not_shipped="the servo residual's TD3 settings (correction_cost 1, 5 % of the torque span) on the "
+        "training distribution; stopped after seed 0's 44k steps: the evaluation fell from the start, "
+        "computed_torque itself (831.1), to 702-711 at the first actor updates, as residual PPO's did "
+        "(docs/attempts/Puma560Tracking-v0/residual_td3_benchmark_seed0)",
+    ),
+    Recipe(
         "StewartVibration-v0", "residual_ppo", "PPO", 150_000, "iff", SCENARIOS,
         eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
         seeds=(0, 1, 2, 3, 4),
@@ -198,12 +207,21 @@ RECIPES: tuple[Recipe, ...] = (
         "scenario 874 mrad [789, 943] nominal, falling in 85 % of the nominal episodes "
         "(computed_torque 2.77 mrad, the still arm 956)",
     ),
-    # the electric platform's agent: the drive cascade cloned and fine-tuned on the benchmark
-    # protocol's training distribution, five seeds; the median seed ships
+    # the electric platform's agents, five seeds each on the benchmark protocol's training
+    # distribution, the four scenarios mixed; the median seed ships
     Recipe(
         "StewartElectric-v0", "bc_ppo", "PPO", 120_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/electric_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
         protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+        not_shipped="the drive cascade cloned (40k DAgger steps) then PPO: on 20 drawn test tasks a "
+        "scenario, 20.8 mm [15.4, 29.7] nominal over seeds x episodes against fl_lqr's 0.0375 and "
+        "joint_pid's 0.0145 (the still platform 264), and the median seed fell in 1 of 20 nominal "
+        "episodes (docs/attempts/StewartElectric-v0/bc_ppo_seed*); a voltage error of 1 % of the bus "
+        "moves a leg at 7.6 mm/s, which the clone's error makes millimetres",
+    ),
+    Recipe(
+        "StewartElectric-v0", "residual_ppo", "PPO", 60_000, "joint_pid", SCENARIOS, eval_every=10_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.01,
     ),
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,

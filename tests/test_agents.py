@@ -37,7 +37,7 @@ RESIDUAL_PRIORS = {
     "stewart_gym/StewartVibration-v0": "iff",
     "stewart_gym/StewartPneumatic-v0": "smc",
     "stewart_gym/StewartHydraulic-v0": "backstepping",
-    "stewart_gym/StewartElectric-v0": "fl_lqr",
+    "stewart_gym/StewartElectric-v0": "joint_pid",
     "stewart_gym/StewartMotionCueing-v0": "optimal_washout",
 }
 
@@ -233,6 +233,7 @@ MAIN_METRIC = {
     "stewart_gym/StewartVibration-v0": ("rms_payload_acceleration_mps2", 0.7),
     "stewart_gym/StewartPneumatic-v0": ("rmse_position_mm", 0.3),
     "stewart_gym/StewartHydraulic-v0": ("rmse_position_mm", 0.3),
+    "stewart_gym/StewartElectric-v0": ("rmse_position_mm", 0.3),
     "stewart_gym/StewartMotionCueing-v0": ("rms_specific_force_error_mps2", 0.8),
 }
 

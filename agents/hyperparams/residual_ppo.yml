@@ -142,8 +142,8 @@ stewart_gym/StewartMotionCueing-v0:
         leak_time: 2.0
         randomize_task: false
 
-# Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
-# the drive cascade (fl_lqr).
+# Electric legs: the hydraulic entry's settings, residuals on joint_pid (the env's best baseline) by up
+# to 1 % of the bus voltage (0.48 V, 36 N at standstill).
 stewart_gym/StewartElectric-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 2e5
@@ -158,7 +158,7 @@ stewart_gym/StewartElectric-v0:
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
-        prior: 'fl_lqr'
-        action_scale: 0.05
+        prior: 'joint_pid'
+        action_scale: 0.01
         leak_time: 2.0
         randomize_task: false
