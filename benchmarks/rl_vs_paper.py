@@ -261,12 +261,16 @@ def markdown(key: str, rows: list[dict[str, Any]]) -> str:
         row = []
         for sc in columns:
             value, text = cells[(p, sc)]
-            if p in agents and value < cells[(best[sc], sc)][0]:
+            bound = cells[(best[sc], sc)][0]
+            # better, and at the precision shown (a tie in every digit printed is not a win)
+            if p in agents and value < bound and format_value(value) != format_value(bound):
                 text = f"**{text}**"
             row.append(text)
         lines.append(f"| `{p}` | {kind} | " + " | ".join(row) + " |")
     lines.append("")
-    lines.append(f"Bold: an agent better than the best paper baseline of that {column_kind}.")
+    lines.append(
+        f"Bold: an agent better than the best paper baseline of that {column_kind}, at the precision shown."
+    )
     return "\n".join(lines)
 
 

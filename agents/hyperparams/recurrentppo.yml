@@ -147,8 +147,7 @@ stewart_gym/StewartMotionCueing-v0:
         leak_time: 2.0
         randomize_task: true
 
-# Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
-# the drive cascade (fl_lqr).
+# Electric legs: the hydraulic entry's settings (a normalised command about the holding one).
 stewart_gym/StewartElectric-v0:
   policy: 'MlpLstmPolicy'
   n_timesteps: !!float 1e6

@@ -127,7 +127,7 @@ stewart_gym/StewartMotionCueing-v0:
         correction_cost: 1.0
 
 # Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
-# the drive cascade (fl_lqr).
+# joint_pid, its best baseline.
 stewart_gym/StewartElectric-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 1e5
@@ -144,7 +144,7 @@ stewart_gym/StewartElectric-v0:
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
-        prior: 'fl_lqr'
+        prior: 'joint_pid'
         action_scale: 0.05
         leak_time: 2.0
         randomize_task: false

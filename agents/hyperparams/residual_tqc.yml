@@ -168,7 +168,7 @@ stewart_gym/StewartMotionCueing-v0:
         randomize_task: false
 
 # Electric legs: the hydraulic entry's settings (a normalised command about the holding one), residuals on
-# the drive cascade (fl_lqr).
+# joint_pid, its best baseline.
 stewart_gym/StewartElectric-v0:
   policy: 'MlpPolicy'
   n_timesteps: !!float 6e4
@@ -186,7 +186,7 @@ stewart_gym/StewartElectric-v0:
   normalize: "{'norm_obs': True, 'norm_reward': False}"
   env_wrapper:
     - agents.wrappers.LearningWrapper:
-        prior: 'fl_lqr'
+        prior: 'joint_pid'
         action_scale: 0.05
         leak_time: 2.0
         randomize_task: false
