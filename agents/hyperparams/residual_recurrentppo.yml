@@ -162,6 +162,6 @@ stewart_gym/StewartElectric-v0:
   env_wrapper:
     - agents.wrappers.LearningWrapper:
         prior: 'joint_pid'
-        action_scale: 0.05
+        action_scale: 0.01
         leak_time: 2.0
         randomize_task: false
