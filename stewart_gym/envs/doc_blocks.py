@@ -65,11 +65,24 @@ SHARED_ARGUMENTS = """\
 | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 """
 
+#: the Arguments rows of the shared keywords of the envs whose robustness section is a table
+#: (the arm, the isolator)
+ROBUSTNESS_TABLE_ARGUMENTS = """\
+| ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
+| ``mass_scale`` | float | 1.0 | robustness (below) |
+| ``noise_scale`` | float or None | None | robustness (below) |
+| ``disturbance_scale`` | float or None | None | robustness (below) |
+| ``actuator_lag`` | float | 0.0 | robustness (below), s |
+| ``control_delay`` | int | 0 | robustness (below), control steps |
+| ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
+"""
+
 BLOCKS: dict[str, str] = {
     "POSE_OBSERVATION_ROWS": POSE_OBSERVATION_ROWS,
     "POSE_PROTOCOLS": POSE_PROTOCOLS,
     "LEG_PLATFORM_ARGUMENTS": LEG_PLATFORM_ARGUMENTS,
     "SHARED_ARGUMENTS": SHARED_ARGUMENTS,
+    "ROBUSTNESS_TABLE_ARGUMENTS": ROBUSTNESS_TABLE_ARGUMENTS,
 }
 _MARKER = re.compile(r"^( *)\{\{(\w+)\}\}$", re.M)
 

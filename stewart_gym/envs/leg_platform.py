@@ -26,7 +26,7 @@ from stewart_gym.envs.checks import vector_option
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_sensing import LegSensorPose
 from stewart_gym.envs.platform_parts import Leg, Platform
-from stewart_gym.envs.pose_env import PoseTrackingEnv
+from stewart_gym.envs.pose_env import ORIENTATION_KERNEL, PoseTrackingEnv
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.scenarios import WrenchSchedule
@@ -109,12 +109,13 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         reference: str | PoseReference,
         reference_kwargs: dict[str, Any] | None,
         loads: WrenchSchedule,
-        kernels: tuple[tuple[float, float], ...] = ((0.1, 0.001),),
+        position_kernel: tuple[float, float] = (0.1, 0.001),
+        orientation_kernel: tuple[float, float] = ORIENTATION_KERNEL,
     ) -> None:
         """Compose the env from its parts (after ``_take_keywords`` and ``_check_choices``): the
         observation (the leg's pose layout, or the leg-sensor layout, ended by the leg's observed
-        state blocks), the pose task on the named references with the reward ``kernels`` (position,
-        then orientation where given: m and rad, wide and narrow), the scenario (``loads`` for
+        state blocks), the pose task on the named references with the reward kernels (m and rad,
+        wide and narrow), the scenario (``loads`` for
         ``disturbance``, the payload error, the leg sensors' and the observed blocks' noise), the
         simulator and the leg sensing."""
         shared, model = self.common, leg.model
@@ -126,7 +127,9 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         self.leg, self.gap_tolerance = leg, platform.gap_tolerance
         self.leg_length_noise, self.leg_rate_noise = platform.leg_length_noise, platform.leg_rate_noise
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
-        self._pose_task(model.home_position, reference, REFERENCE_NAMES, sizes, *kernels)
+        self._pose_task(
+            model.home_position, reference, REFERENCE_NAMES, sizes, position_kernel, orientation_kernel
+        )
         noise = (
             ("leg_lengths", platform.leg_length_noise, 6),
             ("leg_rates", platform.leg_rate_noise, 6),

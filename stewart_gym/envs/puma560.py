@@ -10,6 +10,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import one_of, positive
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.joint_env import JointTrackingEnv
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.models.puma560 import TORQUE_LIMITS, Puma560Model
@@ -30,6 +31,7 @@ from stewart_gym.validation import ConfigurationError
 _LIMIT_MARGIN = 0.01  # rad: closer than this to a joint stop ends the episode
 
 
+@with_doc_blocks
 class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
     """Joint regulation and tracking with a PUMA 560 driven by its six joint torques (seed 004).
 
@@ -112,13 +114,7 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
     | ``control_dt`` | float | 0.01 | control step, s |
     | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.1 | ``uncertainty``: fraction the link 2-6 masses and inertias are off |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness (below) |
-    | ``noise_scale`` | float or None | None | robustness (below) |
-    | ``disturbance_scale`` | float or None | None | robustness (below) |
-    | ``actuator_lag`` | float | 0.0 | robustness (below), s |
-    | ``control_delay`` | int | 0 | robustness (below), control steps |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
+    {{ROBUSTNESS_TABLE_ARGUMENTS}}
 
     Scenarios: "disturbance" is a joint torque step 1.5-2.5 s of (4, 8, 4, 0.3, 0.3, 0.3) N m and a
     20 ms knock of (30, 50, 25, 3, 3, 3) N m at 3 s; "uncertainty" makes the true link 2-6 masses and

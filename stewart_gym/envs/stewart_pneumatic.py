@@ -205,7 +205,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
             starts_loaded=True, rod_mass_follows_payload=True,
         )  # fmt: skip
         loads = self._impulses(impulse, impulse_times, shared.control_dt)
-        self._assemble(platform, leg, reference, reference_kwargs, loads, REWARD_KERNELS)
+        self._assemble(platform, leg, reference, reference_kwargs, loads, *REWARD_KERNELS)
 
     @staticmethod
     def _nominal_model(

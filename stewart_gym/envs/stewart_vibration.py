@@ -10,6 +10,7 @@ from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import check_solver_iterations, positive, vector_option
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.isolation_env import IsolationEnv
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.models.isolator import IsolatorModel
@@ -31,6 +32,7 @@ from stewart_gym.tasks.learning import LearningDeclaration
 LOOP_CLOSURE_LIMIT = 1e-3
 
 
+@with_doc_blocks
 class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
     """Active vibration isolation of a payload on a hexapod whose base shakes (seed 003).
 
@@ -112,13 +114,7 @@ class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
     | ``control_dt`` | float | 0.001 | control step, s |
     | ``physics_dt`` | float | 0.00025 | physics step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.2 | ``uncertainty``: payload this fraction heavier, inertia alike |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness (below) |
-    | ``noise_scale`` | float or None | None | robustness (below) |
-    | ``disturbance_scale`` | float or None | None | robustness (below) |
-    | ``actuator_lag`` | float | 0.0 | robustness (below), s |
-    | ``control_delay`` | int | 0 | robustness (below), control steps |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
+    {{ROBUSTNESS_TABLE_ARGUMENTS}}
 
     Excitations: "random" is band-limited random, ``excitation_level`` m/s² RMS, 5-200 Hz; "sweep" a
     25 milli-g log sweep 5-200 Hz in 0.5 s; "sine" ``excitation_level`` amplitude at

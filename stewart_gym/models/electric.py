@@ -22,6 +22,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+import numpy.typing as npt
+
+from stewart_gym.models.rotations import FloatArray
 from stewart_gym.validation import ConfigurationError, positive
 
 
@@ -98,6 +102,6 @@ class ElectricLegSpec:
         ``η (2π/p)² k_t k_e / R``, N s/m."""
         return self.force_per_amp * self.back_emf_per_rate / self.resistance
 
-    def holding_voltage(self, force: float) -> float:
-        """The steady armature voltage that holds ``force`` (N) at standstill, V."""
-        return self.resistance * force / self.force_per_amp
+    def holding_voltage(self, force: npt.ArrayLike) -> FloatArray:
+        """The steady armature voltage that holds ``force`` (N, per leg) at standstill, V."""
+        return np.asarray(self.resistance * np.asarray(force, dtype=float) / self.force_per_amp)
