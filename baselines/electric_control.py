@@ -24,13 +24,7 @@ from baselines.platform_state import REFERENCE_BLOCKS, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.electric_platform import ElectricPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
-from stewart_gym.validation import ConfigurationError
-
-
-def _positive(**values: float) -> None:
-    for name, value in values.items():
-        if not (np.isfinite(value) and value > 0.0):
-            raise ConfigurationError(f"{name} must be positive and finite, got {value}")
+from stewart_gym.validation import ConfigurationError, positive
 
 
 def current_pi_gains(
@@ -72,7 +66,13 @@ def current_pi_gains(
     nearly a static gain ``1/R`` and the loop a first-order one with pole ``1 - ω dt``, so ``ω``
     must stay below ``2 / dt``.
     """
-    _positive(resistance=resistance, inductance=inductance, dt=dt, bandwidth=bandwidth)
+    for name, value in (
+        ("resistance", resistance),
+        ("inductance", inductance),
+        ("dt", dt),
+        ("bandwidth", bandwidth),
+    ):
+        positive(name, value)
     kp, ki = inductance * bandwidth, resistance * bandwidth
     armature = control.c2d(control.tf([1.0], [inductance, resistance]), dt, "zoh")
     pi = control.tf([kp + ki * dt, -kp], [1.0, -1.0], dt)
@@ -118,10 +118,8 @@ def voltage_pid_gains(
     Matching ``m s³ + (c + b kd) s² + b kp s + b ki = m (s + ω)³``: ``kd = (3mω - c)/b``,
     ``kp = 3mω²/b``, ``ki = mω³/b``.
     """
-    _positive(
-        effective_mass=effective_mass, damping=damping, force_per_volt=force_per_volt, bandwidth=bandwidth
-    )
-    m, c, b, w = float(effective_mass), float(damping), float(force_per_volt), float(bandwidth)
+    m, c = positive("effective_mass", effective_mass), positive("damping", damping)
+    b, w = positive("force_per_volt", force_per_volt), positive("bandwidth", bandwidth)
     if 3.0 * m * w < c:
         raise ConfigurationError(
             f"bandwidth must be at least c / 3m = {c / (3.0 * m):.1f} rad/s for this leg, got {w}"

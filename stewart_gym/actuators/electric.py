@@ -31,6 +31,15 @@ class ElectricActuator(LegActuator):
     def __init__(self, spec: ElectricLegSpec) -> None:
         self.spec = spec
         self.force_limit = spec.stall_force
+        # the spec's derived constants, read every physics step
+        self._per_amp, self._emf, self._resistance = (
+            spec.force_per_amp,
+            spec.back_emf_per_rate,
+            spec.resistance,
+        )
+        self._reflected_mass, self._tau = spec.reflected_mass, spec.electrical_time_constant
+        self._step_dt = math.nan  # the physics step the two factors below are for
+        self._decay = self._mean_factor = math.nan
         self._voltage = np.zeros(6)
         self._current = np.zeros(6)
         self._last_rates: FloatArray | None = None
@@ -72,18 +81,17 @@ class ElectricActuator(LegActuator):
         self._voltage = self.spec.supply_voltage * np.asarray(command, dtype=float)
 
     def step(self, dt: float, leg_lengths: FloatArray, leg_rates: FloatArray) -> FloatArray:
-        spec = self.spec
         rates = np.asarray(leg_rates, dtype=float)
         if self._last_rates is not None:
             self._acceleration = (rates - self._last_rates) / dt
         self._last_rates = rates.copy()
-        tau = spec.electrical_time_constant
-        steady = (self._voltage - spec.back_emf_per_rate * rates) / spec.resistance
-        decay = math.exp(-dt / tau)
+        if dt != self._step_dt:
+            self._step_dt, self._decay, self._tau_over_dt = dt, math.exp(-dt / self._tau), self._tau / dt
+        steady = (self._voltage - self._emf * rates) / self._resistance
         start = self._current
-        self._current = steady + (start - steady) * decay
-        mean_current = steady + (start - steady) * (tau / dt) * (1.0 - decay)
-        return spec.force_per_amp * mean_current - spec.reflected_mass * self._acceleration
+        self._current = steady + (start - steady) * self._decay
+        mean_current = steady + (start - steady) * self._tau_over_dt * (1.0 - self._decay)
+        return self._per_amp * mean_current - self._reflected_mass * self._acceleration
 
     def get_state(self) -> FloatArray:
         last = np.full(6, np.nan) if self._last_rates is None else self._last_rates

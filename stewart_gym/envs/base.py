@@ -133,8 +133,13 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
         the card's ``common_defaults`` filled in (:meth:`SimEnv.__init__`), and return them."""
         if isinstance(self, EzPickle):
             EzPickle.__init__(self, **constructor_keywords(arguments))
-        SimEnv.__init__(self, **{**type(self).card.common_defaults, **arguments.get("common", {})})
+        self._take_common({**type(self).card.common_defaults, **arguments.get("common", {})})
         return self.common
+
+    def _take_common(self, keywords: dict[str, Any]) -> None:
+        """Check and take the ``**common`` keywords: :meth:`SimEnv.__init__`'s (a family base that
+        declares keywords of its own takes those first)."""
+        SimEnv.__init__(self, **keywords)
 
     @property
     def env_name(self) -> str:

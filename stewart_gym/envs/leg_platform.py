@@ -17,10 +17,9 @@ from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
-from gymnasium.utils import EzPickle
 
 from stewart_gym.actuators.blocks import pick_blocks, with_state_blocks
-from stewart_gym.envs.base import CommonKeywords, SimEnv, constructor_keywords
+from stewart_gym.envs.base import CommonKeywords, SimEnv
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import vector_option
 from stewart_gym.envs.keywords import typed_keywords
@@ -60,8 +59,6 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
     platform: Platform
     #: the legs this env was assembled from
     leg: Leg
-    #: the actuator state blocks the observation ends with (the leg's ``observed_blocks``)
-    actuator_blocks: ClassVar[tuple[str, ...]] = ()
     #: the training tasks a learner draws (:class:`~stewart_gym.tasks.learning.PoseStartSpread`;
     #: None: the env's own task only)
     training_starts: ClassVar[PoseStartSpread | None] = UPS_TRAINING_STARTS
@@ -94,13 +91,13 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         platform keywords taken too (into ``self.platform``), and the observation mode and the
         ``reference`` keyword (a name of :data:`~stewart_gym.tasks.references.REFERENCE_NAMES`, or
         a ``PoseReference``) checked before anything is built."""
-        if isinstance(self, EzPickle):
-            EzPickle.__init__(self, **constructor_keywords(arguments))
-        keywords = {**type(self).card.common_defaults, **arguments.get("common", {})}
-        LegPlatformEnv.__init__(self, **keywords)
+        shared = super()._take_keywords(arguments)
         modes = self.card.mode_keywords["observation"]
         self._check_choices(modes, arguments["reference"], REFERENCE_NAMES, self.platform.solver_iterations)
-        return self.common
+        return shared
+
+    def _take_common(self, keywords: dict[str, Any]) -> None:
+        LegPlatformEnv.__init__(self, **keywords)
 
     def _assemble(
         self,
@@ -112,7 +109,7 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         position_kernel: tuple[float, float] = (0.1, 0.001),
         orientation_kernel: tuple[float, float] = ORIENTATION_KERNEL,
     ) -> None:
-        """Compose the env from its parts (after ``_take_keywords`` and ``_check_choices``): the
+        """Compose the env from its parts (after ``_take_keywords``): the
         observation (the leg's pose layout, or the leg-sensor layout, ended by the leg's observed
         state blocks), the pose task on the named references with the reward kernels (m and rad,
         wide and narrow), the scenario (``loads`` for
@@ -125,7 +122,6 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         #: the actuator state blocks in the observation, with their units and learning scales
         self.observation_state_blocks = pick_blocks(blocks, leg.observed_blocks)
         self.leg, self.gap_tolerance = leg, platform.gap_tolerance
-        self.leg_length_noise, self.leg_rate_noise = platform.leg_length_noise, platform.leg_rate_noise
         sizes = {reference: dict(reference_kwargs or {})} if isinstance(reference, str) else {}
         self._pose_task(
             model.home_position, reference, REFERENCE_NAMES, sizes, position_kernel, orientation_kernel

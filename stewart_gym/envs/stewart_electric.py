@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 from gymnasium.utils import EzPickle
@@ -116,7 +116,6 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     """
 
     info_keys = (*POSE_INFO_KEYS, "leg_forces", CURRENT_BLOCK)
-    actuator_blocks: ClassVar[tuple[str, ...]] = (CURRENT_BLOCK,)
     model: ElectricPlatformModel
 
     @typed_keywords
@@ -144,7 +143,7 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
         model = ElectricPlatformModel(**platform.model_keywords(spec.stall_force, shared), electric=spec)
         self._check_reflected_mass(model)
         leg = Leg(
-            ElectricActuator(spec), model, self.actuator_blocks, current_noise, POSE_RATES_LAYOUT,
+            ElectricActuator(spec), model, (CURRENT_BLOCK,), current_noise, POSE_RATES_LAYOUT,
             starts_loaded=True,
         )  # fmt: skip
         loads = platform_disturbance(platform.mass * model.gravity)

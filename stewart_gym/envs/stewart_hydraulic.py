@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any
 
 from gymnasium.utils import EzPickle
 
@@ -141,8 +141,6 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
     #: valves at null trap the oil, which holds the platform (the contract suite runs it a whole
     #: episode)
     zero_action_is_stable = True
-    #: the actuator state blocks this env observes
-    actuator_blocks: ClassVar[tuple[str, ...]] = PRESSURE_BLOCKS
 
     @typed_keywords
     def __init__(
@@ -180,8 +178,6 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
         actuator = HydraulicActuator(spec, platform.stroke)
         keywords = platform.model_keywords(spec.force_limit, shared)
         model = HydraulicPlatformModel(**keywords, hydraulic=spec)
-        leg = Leg(
-            actuator, model, self.actuator_blocks, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True
-        )
+        leg = Leg(actuator, model, PRESSURE_BLOCKS, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True)
         loads = platform_disturbance(platform.mass * model.gravity)
         self._assemble(platform, leg, reference, reference_kwargs, loads)

@@ -232,7 +232,7 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
         platform = Platform(platform_mass, platform_inertia, stroke, solver_iterations, gap_tolerance)
         model = platform.rigid_model(force_limit, shared)
         self._spaces(cueing_layout(preview_steps, action == "rates"), CUEING_BOUNDS, ("stroke_use",))
-        self.gap_tolerance, self.head_height = platform.gap_tolerance, float(head_height)
+        self.gap_tolerance = platform.gap_tolerance
         self._head = OccupantHead(head_height, shared.control_dt, model.gravity)
         self.task = MotionCueingTask(
             shared.control_dt, maneuver, maneuver_kwargs, preview_steps, preview_dt, self.failure_bounds

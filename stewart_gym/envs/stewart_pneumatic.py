@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 from gymnasium.utils import EzPickle
@@ -157,8 +157,6 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     #: valves at null trap the air, which holds the platform (the contract suite runs it a whole
     #: episode)
     zero_action_is_stable = True
-    #: the actuator state blocks this env observes
-    actuator_blocks: ClassVar[tuple[str, ...]] = PRESSURE_BLOCKS
     #: its shipped agents learned on the evaluated task only
     training_starts = None
 
@@ -201,7 +199,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
         actuator = PneumaticActuator(spec, platform.stroke, rest_pressure)
         model = self._nominal_model(spec, actuator.rest_pressure, platform, shared)
         leg = Leg(
-            actuator, model, self.actuator_blocks, pressure_noise, POSE_RATES_LAYOUT,
+            actuator, model, PRESSURE_BLOCKS, pressure_noise, POSE_RATES_LAYOUT,
             starts_loaded=True, rod_mass_follows_payload=True,
         )  # fmt: skip
         loads = self._impulses(impulse, impulse_times, shared.control_dt)
