@@ -198,6 +198,7 @@ def test_the_cli_refuses_a_shipped_agent_on_another_env_in_one_line() -> None:
     ]
 
 
+@pytest.mark.slow  # a CLI sweep on worker processes (19 s); the one-line warning of compare runs by default
 def test_a_sweep_warns_once_per_agent_in_the_cli_form_also_from_workers(tmp_path: Path) -> None:
     """The issue-18 report: a robustness sweep over an agent printed one raw warning per worker
     cell; now the main process names every swept value once, and the workers stay quiet."""

@@ -72,6 +72,7 @@ def test_two_workers_give_the_single_process_result_exactly(serial: dict, tmp_pa
     assert _sweep(tmp_path, "pool", "--workers", "2") == _without_folder(serial)
 
 
+@pytest.mark.slow  # starts a local Ray instance (12 s); the pool test above covers the fan-out
 def test_a_local_ray_instance_gives_the_single_process_result_exactly(
     serial: dict, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -85,6 +85,7 @@ def test_two_runs_with_the_same_n_envs_repeat_exactly(tmp_path) -> None:
     np.testing.assert_array_equal(curves[0][:, [0, 2, 3, 4]], curves[1][:, [0, 2, 3, 4]])  # not the times
 
 
+@pytest.mark.slow  # trains on several subprocess envs (16 s)
 def test_n_envs_counts_envs_per_scenario(tmp_path) -> None:
     plan = resolve(TrainingConfig(POSTURE, "PPO", 10, scenarios=("nominal", "noise"), n_envs=3))
     assert plan.n_envs == 3 and plan.total_envs == 6
