@@ -128,7 +128,7 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     Recipe(
         "Puma560Tracking-v0", "residual_ppo", "PPO", 40_000, "computed_torque", SCENARIOS,
-        eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2), residual_scale=0.02,
+        eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.02,
         not_shipped="two seeds of 40k steps and one stopped at 10k (the session's cores ran out): "
         "every evaluation fell from the start, computed_torque itself (831.1), to 816-828; the "
         "trainer's selection keeps the start, which is computed_torque",
@@ -189,16 +189,34 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     # pure networks cloned from a paper controller (DAgger, agents/imitation.py), then PPO
     Recipe(
-        "StewartPosture-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartPosture-v0", "bc_ppo_one_seed", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/posture_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
+        not_shipped="shipped as bc_ppo until the five seeds below: one seed on the paper's tasks "
+        "drawn at random, 0.0998 mm [0.084, 0.142] nominal on the benchmark protocol (RL kept none "
+        "better than the clone in 204k steps)",
+    ),
+    # the headline pure agents on the benchmark protocol's training distribution, five seeds each
+    # (two at a time), the four scenarios mixed; the median seed ships
+    Recipe(
+        "StewartPosture-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/posture_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4),
     ),
     Recipe(
         "StewartPosture-v0", "leg_bc_ppo", "PPO", 120_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
     ),
     Recipe(
-        "StewartServo-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
+        "StewartServo-v0", "bc_ppo_one_seed", "PPO", 300_000, eval_every=10_000,
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
+        not_shipped="shipped as bc_ppo until the five seeds below: one seed, nominal only, 1.12 mm "
+        "[0.709, 1.6] nominal on the benchmark protocol against servo_ik's 0.108 (RL kept none "
+        "better than the clone in 301k steps)",
+    ),
+    Recipe(
+        "StewartServo-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik", imitation_steps=40_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4),
     ),
     Recipe(
         "Puma560Tracking-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
@@ -224,8 +242,16 @@ RECIPES: tuple[Recipe, ...] = (
         protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.01,
     ),
     Recipe(
-        "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartMotionCueing-v0", "bc_ppo_one_seed", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
+        not_shipped="shipped as bc_ppo until the five seeds below: one seed on the paper's "
+        "maneuvers, 2.27 [1.79, 4.13] thresholds nominal on the benchmark protocol against "
+        "fuzzy_washout's 2.16 (RL kept none better than the clone in 200k steps)",
+    ),
+    Recipe(
+        "StewartMotionCueing-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4),
     ),
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo_free", "PPO", 300_000, scenarios=SCENARIOS, eval_every=20_000,
