@@ -11,10 +11,10 @@ An episode of the benchmark protocol with seed ``s`` draws from ``task_rng("test
 
 1. the scenario's magnitudes (:func:`scenario_keywords`): ``uncertainty`` the payload error's
    sign and size, U(0.5, 1.0) times the env's own ``mass_error`` either way; ``disturbance`` the
-   loads' size, ``disturbance_scale`` U(0.5, 1.5) (their times stay the paper's: every env takes
-   ``disturbance_delay`` to move them, which this protocol does not draw yet, so that its
-   tables stay comparable with the last full run); ``noise`` the noise level, ``noise_scale``
-   U(0.5, 1.5), and a fresh noise draw;
+   loads' size, ``disturbance_scale`` U(0.5, 1.5), and their time, ``disturbance_delay``: the
+   paper's times moved later by a whole number of control steps, up to a tenth of the episode
+   (whole steps, so that a one-step impulse stays one step); ``noise`` the noise level,
+   ``noise_scale`` U(0.5, 1.5), and a fresh noise draw;
    ``nominal`` nothing;
 2. the task (:meth:`stewart_gym.tasks.task.Task.draw_options`, ranges in
    :mod:`stewart_gym.tasks.distributions`), given to ``reset(seed=s, options=...)``.
@@ -39,6 +39,7 @@ __all__ = [
     "STREAMS",
     "TASK_KEYWORDS",
     "TEST_SEED_BASE",
+    "MAX_DELAY_FRACTION",
     "EpisodeDraw",
     "check_protocol",
     "draw_episode",
@@ -71,14 +72,27 @@ def task_rng(split: str, seed: int) -> np.random.Generator:
     return np.random.default_rng([STREAMS[split], int(seed)])
 
 
-def scenario_keywords(scenario: str, mass_error: float, rng: np.random.Generator) -> dict[str, Any]:
+#: the latest a drawn disturbance comes, as a fraction of the episode
+MAX_DELAY_FRACTION = 0.1
+
+
+def scenario_keywords(
+    scenario: str,
+    mass_error: float,
+    rng: np.random.Generator,
+    control_dt: float = 0.01,
+    episode_steps: int = 0,
+) -> dict[str, Any]:
     """The env keywords of one episode's scenario magnitudes (see the module docstring);
-    ``mass_error`` is the env's own (its default or the caller's)."""
+    ``mass_error`` is the env's own (its default or the caller's); ``control_dt`` (s) and
+    ``episode_steps`` size the disturbance's delay (0 steps: the paper's times)."""
     if scenario == "uncertainty":
         sign = 1.0 if rng.uniform() < 0.5 else -1.0
         return {"mass_error": sign * float(rng.uniform(0.5, 1.0)) * abs(mass_error)}
     if scenario == "disturbance":
-        return {"disturbance_scale": float(rng.uniform(0.5, 1.5))}
+        scale = float(rng.uniform(0.5, 1.5))
+        delay_steps = int(rng.integers(int(MAX_DELAY_FRACTION * episode_steps) + 1))
+        return {"disturbance_scale": scale, "disturbance_delay": delay_steps * float(control_dt)}
     if scenario == "noise":
         return {"noise_scale": float(rng.uniform(0.5, 1.5))}
     return {}
@@ -102,8 +116,13 @@ def draw_episode(
     from stewart_gym.envs.keywords import keyword_defaults, make_env
 
     rng = task_rng(split, seed)
-    mass_error = float(env_kwargs.get("mass_error", keyword_defaults(env_id).get("mass_error", 0.1)))
-    extra = scenario_keywords(scenario, mass_error, rng)
+    defaults = keyword_defaults(env_id)
+    mass_error = float(env_kwargs.get("mass_error", defaults.get("mass_error", 0.1)))
+    control_dt = float(env_kwargs.get("control_dt", defaults.get("control_dt", 0.01)))
+    steps = env_kwargs.get("max_episode_steps") or gym.spec(env_id).max_episode_steps or 0
+    extra = scenario_keywords(scenario, mass_error, rng, control_dt, int(steps))
+    if "disturbance_delay" in extra and env_kwargs.get("disturbance_delay"):  # a caller's delay adds
+        extra["disturbance_delay"] += float(env_kwargs["disturbance_delay"])
     for name in ("noise_scale", "disturbance_scale"):  # a caller's level scales the drawn one
         if name in extra and env_kwargs.get(name) is not None:
             extra[name] *= float(env_kwargs[name])

@@ -66,6 +66,11 @@ def test_scenario_magnitudes_stay_in_their_ranges() -> None:
     assert all(0.05 <= abs(e) <= 0.1 for e in errors)
     scales = [scenario_keywords("disturbance", 0.1, rng)["disturbance_scale"] for _ in range(200)]
     assert 0.5 <= min(scales) < 0.6 and 1.4 < max(scales) <= 1.5
+    delays = [scenario_keywords("disturbance", 0.1, rng, 0.01, 1000)["disturbance_delay"] for _ in range(400)]
+    steps = np.round(np.array(delays) / 0.01)
+    np.testing.assert_allclose(steps * 0.01, delays, rtol=0, atol=1e-12)  # whole control steps
+    assert min(steps) == 0 and max(steps) == 100  # up to a tenth of the episode, ends included
+    assert scenario_keywords("disturbance", 0.1, rng)["disturbance_delay"] == 0.0  # no episode given
     assert scenario_keywords("nominal", 0.1, rng) == {}
 
 

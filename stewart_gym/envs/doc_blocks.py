@@ -31,14 +31,22 @@ POSE_OBSERVATION_ROWS = """\
 POSE_PROTOCOLS = """\
 ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
 (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
-draws a reference: a sine (x, y or z), circle, rotation or random multi-sine, sized 0.5-1 x and
-paced 0.7-1.4 x the defaults, and the scenario's magnitude (``uncertainty``: ``mass_error`` of
-either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5, 1.5); ``noise``:
-``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws (``stewart-gym train
+draws a reference from the test distribution: a sine (x, y or z), circle, rotation or random
+multi-sine, sized 0.5-1 x and paced 0.7-1.4 x the defaults; training draws (``stewart-gym train
 --protocol benchmark``) the same families and the step, sizes 0.3-1.1 x, rates 0.6-1.6 x, from
 another random stream (:mod:`stewart_gym.protocols`, ranges in
 :mod:`stewart_gym.tasks.distributions`).
 """
+
+#: the benchmark protocol's scenario magnitudes, the same in every env
+SCENARIO_MAGNITUDES = """\
+Each benchmark episode also draws its scenario's magnitude: ``uncertainty`` a ``mass_error`` of
+either sign, 0.5-1 x its value; ``disturbance`` ``disturbance_scale`` U(0.5, 1.5) and
+``disturbance_delay``, the paper's load times moved later by 0 to a tenth of the episode, in
+whole control steps; ``noise`` ``noise_scale`` U(0.5, 1.5) and a fresh noise draw. Training
+episodes draw their tasks the same way and keep the scenarios' own magnitudes.
+"""
+POSE_PROTOCOLS += "\n" + SCENARIO_MAGNITUDES
 
 #: the Arguments rows of the keywords every U-P-S leg platform takes (``LegPlatformEnv``'s, the
 #: pose task's ``reference`` and ``reference_kwargs`` and the observation mode)
@@ -80,6 +88,7 @@ ROBUSTNESS_TABLE_ARGUMENTS = """\
 BLOCKS: dict[str, str] = {
     "POSE_OBSERVATION_ROWS": POSE_OBSERVATION_ROWS,
     "POSE_PROTOCOLS": POSE_PROTOCOLS,
+    "SCENARIO_MAGNITUDES": SCENARIO_MAGNITUDES,
     "LEG_PLATFORM_ARGUMENTS": LEG_PLATFORM_ARGUMENTS,
     "SHARED_ARGUMENTS": SHARED_ARGUMENTS,
     "ROBUSTNESS_TABLE_ARGUMENTS": ROBUSTNESS_TABLE_ARGUMENTS,

@@ -93,12 +93,11 @@ class Puma560TrackingEnv(JointTrackingEnv[Puma560Model, Puma560Sim], EzPickle):
     ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
     (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
     draws a joint trajectory: a random quintic move (span 0.3-0.8 rad) or multi-joint sines (0.5-1 x
-    the default amplitudes, 0.7-1.4 x its frequencies), and the scenario's magnitude
-    (``uncertainty``: ``mass_error`` of either sign, 0.5-1 x its value; ``disturbance``:
-    ``disturbance_scale`` U(0.5, 1.5); ``noise``: ``noise_scale`` U(0.5, 1.5)) from the test
-    distribution; training draws (``stewart-gym train --protocol benchmark``) wider spans and sizes
-    from another random stream (:mod:`stewart_gym.protocols`, ranges in
-    :mod:`stewart_gym.tasks.distributions`).
+    the default amplitudes, 0.7-1.4 x its frequencies) from the test distribution; training draws
+    (``stewart-gym train --protocol benchmark``) wider spans and sizes from another random stream
+    (:mod:`stewart_gym.protocols`, ranges in :mod:`stewart_gym.tasks.distributions`).
+
+    {{SCENARIO_MAGNITUDES}}
 
     ## Arguments
     | parameter | type | default | description |

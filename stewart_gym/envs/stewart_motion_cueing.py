@@ -11,6 +11,7 @@ from stewart_gym.actuators.force import IdealForceActuator
 from stewart_gym.cueing_metrics import CUEING_TABLE_METRICS
 from stewart_gym.envs.card import EnvCard
 from stewart_gym.envs.checks import non_negative, positive
+from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.platform_env import PLATFORM_INFO_KEYS, PlatformEnv
 from stewart_gym.envs.platform_parts import Platform
@@ -27,6 +28,7 @@ from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.validation import ConfigurationError, one_of
 
 
+@with_doc_blocks
 class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim], EzPickle):
     """Motion cueing for a driving simulator: the policy is the motion-cueing algorithm.
 
@@ -118,11 +120,11 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
     ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
     (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
     draws a maneuver of any kind, its acceleration, deceleration or offset 0.6-1.2 x its default
-    (the random drive on a fresh seed), and the scenario's magnitude (``uncertainty``:
-    ``mass_error`` of either sign, 0.5-1 x its value; ``disturbance``: ``disturbance_scale`` U(0.5,
-    1.5); ``noise``: ``noise_scale`` U(0.5, 1.5)) from the test distribution; training draws
+    (the random drive on a fresh seed) from the test distribution; training draws
     (``stewart-gym train --protocol benchmark``) sizes 0.4-1.4 x, from another random stream
     (:mod:`stewart_gym.protocols`, ranges in :mod:`stewart_gym.tasks.distributions`).
+
+    {{SCENARIO_MAGNITUDES}}
 
     ## Arguments
     | parameter | type | default | description |

@@ -89,11 +89,11 @@ class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
     ``paper`` (``stewart-gym compare --protocol paper``): the task above, the same every episode
     (the seed draws only the sensor noise). ``benchmark`` (the default of ``compare``): each episode
     draws a broadband base excitation, rms 0.5-1.5 x the level, on x, y, z or xyz, with fresh
-    phases, and the scenario's magnitude (``uncertainty``: ``mass_error`` of either sign, 0.5-1 x
-    its value; ``disturbance``: ``disturbance_scale`` U(0.5, 1.5); ``noise``: ``noise_scale`` U(0.5,
-    1.5)) from the test distribution; training draws (``stewart-gym train --protocol benchmark``)
+    phases, from the test distribution; training draws (``stewart-gym train --protocol benchmark``)
     rms 0.3-1.8 x, a quarter of them single 5-100 Hz sines, from another random stream
     (:mod:`stewart_gym.protocols`, ranges in :mod:`stewart_gym.tasks.distributions`).
+
+    {{SCENARIO_MAGNITUDES}}
 
     ## Arguments
     | parameter | type | default | description |
