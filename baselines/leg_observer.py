@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from baselines.observer_design import observer_gain
+from stewart_gym.models.kinematics import cross_rows
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import skew, so3_exp, so3_log
 from stewart_gym.validation import ConfigurationError
@@ -51,13 +52,6 @@ class PlatformEstimate:
     def twist(self) -> np.ndarray:
         """``[v; ω]``, shape (6,)."""
         return np.concatenate((self.velocity, self.angular_velocity))
-
-
-def _cross_rows(u: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of two (n, 3) arrays (cheaper than ``np.cross`` at this size)."""
-    uu = np.concatenate((u, u), axis=1)
-    ww = np.concatenate((w, w), axis=1)
-    return np.asarray(uu[:, 1:4] * ww[:, 2:5] - uu[:, 2:5] * ww[:, 1:4])
 
 
 def _cross_each(w: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -112,7 +106,7 @@ class LegLengthObserver:
         legs = arms + (position - self._base)
         lengths = np.sqrt(np.einsum("ij,ij->i", legs, legs))
         n = legs / lengths[:, None]
-        J = np.concatenate((n, _cross_rows(arms, n)), axis=1)
+        J = np.concatenate((n, cross_rows(arms, n)), axis=1)
         return arms, n, lengths, J
 
     def outputs(self, estimate: PlatformEstimate) -> tuple[np.ndarray, np.ndarray]:
@@ -140,7 +134,7 @@ class LegLengthObserver:
         across = (g * n[:, 2])[:, None] * n
         across[:, 2] -= g
         loads = (moment / lengths)[:, None] * across
-        leg_wrench = np.concatenate((loads.sum(axis=0), _cross_rows(arms, loads).sum(axis=0)))
+        leg_wrench = np.concatenate((loads.sum(axis=0), cross_rows(arms, loads).sum(axis=0)))
         return np.asarray(J.T @ axial + leg_wrench)
 
     def derivative(self, estimate: PlatformEstimate, forces: np.ndarray, lengths: np.ndarray) -> np.ndarray:

@@ -42,7 +42,7 @@ class ForwardKinematicsError(RuntimeError):
     """The forward-kinematics Newton iteration failed (no convergence or singular Jacobian)."""
 
 
-def _cross_rows(u: FloatArray, w: FloatArray) -> FloatArray:
+def cross_rows(u: FloatArray, w: FloatArray) -> FloatArray:
     """Row-wise cross product of two (n, 3) arrays, about 5x cheaper than ``np.cross`` here."""
     # Duplicating the columns turns the cyclic index shifts into plain slices.
     uu = np.concatenate((u, u), axis=1)
@@ -279,13 +279,22 @@ class StewartGeometry:
     def _jacobian(self, rotated: FloatArray, legs: FloatArray, lengths: FloatArray) -> FloatArray:
         """Unvalidated Jacobian from the pieces returned by :meth:`_legs`."""
         directions = legs / lengths[:, None]
-        return np.concatenate((directions, _cross_rows(rotated, directions)), axis=1)
+        return np.concatenate((directions, cross_rows(rotated, directions)), axis=1)
 
     def _pose(self, position: ArrayLike, rotation: ArrayLike) -> tuple[FloatArray, FloatArray]:
         return (
             _as_array(position, (3,), "position", ValueError),
             _as_array(rotation, (3, 3), "rotation", ValueError),
         )
+
+    def leg_parts(self, position: ArrayLike, rotation: ArrayLike) -> tuple[FloatArray, ...]:
+        """``(R b_i, L_i, |L_i|)``, the pieces :meth:`jacobian_of_parts` and a caller's own
+        leg arithmetic share, computed once."""
+        return self._legs(*self._pose(position, rotation))
+
+    def jacobian_of_parts(self, parts: tuple[FloatArray, ...]) -> FloatArray:
+        """:meth:`jacobian` from :meth:`leg_parts`."""
+        return self._jacobian(*parts)
 
     def leg_vectors(self, position: ArrayLike, rotation: ArrayLike) -> FloatArray:
         """Leg vectors ``L_i = p + R b_i - a_i`` (world frame), shape (6, 3)."""

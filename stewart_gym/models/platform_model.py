@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from stewart_gym.models.kinematics import StewartGeometry
+from stewart_gym.models.kinematics import StewartGeometry, cross_rows
 from stewart_gym.models.nominal import STANDARD_GRAVITY, PlatformTiming
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.validation import ConfigurationError, positive, principal_inertia, step_ratio
@@ -123,8 +123,11 @@ class StewartPlatformModel(PlatformTiming):
         ``c = m_cyl l_cyl / 2 + m_rod (l - l_rod / 2)`` the leg's first mass moment about the
         universal joint and ``g⊥`` gravity's component across the leg.
         """
-        vectors = self.geometry.leg_vectors(position, rotation)
-        lengths = np.linalg.norm(vectors, axis=1)
+        return self._leg_gravity_wrench(*self.geometry.leg_parts(position, rotation)[:2])
+
+    def _leg_gravity_wrench(self, arms: FloatArray, vectors: FloatArray) -> FloatArray:
+        """:meth:`leg_gravity_wrench` from the joint arms ``R b_i`` and the leg vectors."""
+        lengths = np.sqrt(np.add.reduce(vectors * vectors, axis=1))  # np.linalg.norm's own sum
         n = vectors / lengths[:, None]
         legs = self.legs
         moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
@@ -133,8 +136,7 @@ class StewartPlatformModel(PlatformTiming):
         g = np.array([0.0, 0.0, -self.gravity])
         across = g[None, :] - (n @ g)[:, None] * n
         loads = (moment / lengths)[:, None] * across
-        arms = self.geometry.platform_points @ rotation.T
-        return np.concatenate((loads.sum(axis=0), np.cross(arms, loads).sum(axis=0)))
+        return np.concatenate((loads.sum(axis=0), cross_rows(arms, loads).sum(axis=0)))
 
     def wrench_to_leg_forces_with_legs(
         self, position: FloatArray, rotation: FloatArray, wrench: FloatArray
@@ -142,8 +144,9 @@ class StewartPlatformModel(PlatformTiming):
         """Actuator forces that put ``wrench`` on the platform once the legs' own weight is
         accounted for: the weight each leg hangs on the platform and the rod's weight that the
         actuator carries along the axis. Leg inertia is neglected."""
-        J = self.geometry.jacobian(position, rotation)
-        platform_part = wrench - self.leg_gravity_wrench(position, rotation)
+        parts = self.geometry.leg_parts(position, rotation)
+        J = self.geometry.jacobian_of_parts(parts)
+        platform_part = wrench - self._leg_gravity_wrench(*parts[:2])
         return np.linalg.solve(J.T, platform_part) + self.legs.rod_mass * self.gravity * J[:, 2]
 
     def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:

@@ -28,7 +28,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry
+from stewart_gym.models.kinematics import ForwardKinematicsError, StewartGeometry, cross_rows
 from stewart_gym.models.rotations import FloatArray, so3_exp
 from stewart_gym.validation import ConfigurationError
 
@@ -40,16 +40,6 @@ _FK_MAX_CONDITION = 1e8
 
 class ReachError(ValueError):
     """A platform pose that the arms and rods cannot reach (no inverse-kinematics solution)."""
-
-
-def _cross_rows(u: FloatArray, w: FloatArray) -> FloatArray:
-    return np.column_stack(
-        (
-            u[:, 1] * w[:, 2] - u[:, 2] * w[:, 1],
-            u[:, 2] * w[:, 0] - u[:, 0] * w[:, 2],
-            u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0],
-        )
-    )
 
 
 class RSSGeometry:
@@ -95,7 +85,7 @@ class RSSGeometry:
             if not (math.isfinite(value) and value > 0.0):
                 raise ConfigurationError(f"{name} must be positive and finite, got {value}")
         self.arm_directions = d
-        self.servo_axes = _cross_rows(d, np.tile(_E_Z, (6, 1)))
+        self.servo_axes = cross_rows(d, np.tile(_E_Z, (6, 1)))
         self.arm_length = float(arm_length)
         self.rod_length = float(rod_length)
         self.home_angles = self.servo_angles(home, np.eye(3))
@@ -212,7 +202,7 @@ class RSSGeometry:
         rods = self.rod_vectors(position, rotation, angles)
         n = rods / np.linalg.norm(rods, axis=1)[:, None]
         rotated = self.platform_points @ rotation.T
-        rod_jacobian = np.concatenate((n, _cross_rows(rotated, n)), axis=1)
+        rod_jacobian = np.concatenate((n, cross_rows(rotated, n)), axis=1)
         tangent = -np.sin(angles)[:, None] * self.arm_directions + np.cos(angles)[:, None] * _E_Z
         lever = self.arm_length * np.einsum("ij,ij->i", n, tangent)
         return rod_jacobian, lever

@@ -114,6 +114,7 @@ class PoseCommandTracker:
         self.model = model
         self.kp = positive("tracker_bandwidth", bandwidth) ** 2
         self.kd = 2.0 * positive("tracker_damping", damping) * bandwidth
+        self._gravity = np.array([0.0, 0.0, model.gravity])
 
     def leg_forces(
         self,
@@ -135,7 +136,7 @@ class PoseCommandTracker:
         linear = accelerations[:3] + self.kd * (rates[:3] - velocity) + self.kp * e_p
         angular = accelerations[3:] + self.kd * (rates[3:] - angular_velocity) + self.kp * e_r
         inertia = model.inertia_world(rotation)
-        force = model.platform_mass * (linear + np.array([0.0, 0.0, model.gravity]))
+        force = model.platform_mass * (linear + self._gravity)
         torque = inertia @ angular + cross3(angular_velocity, inertia @ angular_velocity)
         wrench = np.concatenate((force, torque))
         return np.asarray(model.wrench_to_leg_forces_with_legs(position, rotation, wrench), dtype=float)

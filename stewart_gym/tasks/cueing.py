@@ -22,7 +22,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
-from stewart_gym.models.vestibular import VestibularFilterBank, apply_thresholds
+from stewart_gym.models.vestibular import VestibularFilterBank, thresholds
 from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.tasks.distributions import cueing_options
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
@@ -54,6 +54,8 @@ CUEING_INFO_KEYS: tuple[str, ...] = (
 #: are the otolith's surge threshold and about the canals' (Table 2.1, 0.17 m/s², 3 °/s)
 SPECIFIC_FORCE_KERNEL = (1.0, 0.17)
 ANGULAR_VELOCITY_KERNEL = (0.2, math.radians(3.0))
+#: the perception thresholds of the perceived vector (vehicle force, rate, simulator force, rate)
+_PERCEIVED_THRESHOLDS = np.concatenate(2 * thresholds())
 
 
 @dataclass(frozen=True)
@@ -105,9 +107,10 @@ class CueingState:
         perception thresholds (:func:`~stewart_gym.models.vestibular.apply_thresholds`, the
         continuous dead zone) before the difference, so that a tilt whose perceived rotation stays
         below the canal threshold costs nothing, as tilt coordination intends."""
-        f_v, w_v = apply_thresholds(self.perceived[:3], self.perceived[3:6], shift=True)
-        f_s, w_s = apply_thresholds(self.perceived[6:9], self.perceived[9:], shift=True)
-        return np.concatenate((f_v - f_s, w_v - w_s))
+        # apply_thresholds(..., shift=True) on both signals at once
+        p = self.perceived
+        noticed = np.sign(p) * np.maximum(np.abs(p) - _PERCEIVED_THRESHOLDS, 0.0)
+        return np.concatenate((noticed[0:3] - noticed[6:9], noticed[3:6] - noticed[9:12]))
 
     @property
     def sensation_error(self) -> FloatArray:
@@ -272,12 +275,14 @@ class MotionCueingTask(Task[CueingState]):
         error = state.noticed_error
         pose = np.concatenate((state.offset / WORKSPACE_POSITION, state.rpy / WORKSPACE_RPY))
         change = (state.command - state.previous_command) / 0.1
+        force, rate = error[:3], error[3:]
+        # the norms and means as np.linalg.norm and np.mean compute them, without their dispatch
         return {
             "reward_alive": ALIVE_BONUS,
-            "reward_specific_force": two_kernel(float(np.linalg.norm(error[:3])), *SPECIFIC_FORCE_KERNEL),
-            "reward_angular_velocity": two_kernel(float(np.linalg.norm(error[3:])), *ANGULAR_VELOCITY_KERNEL),
-            "reward_workspace": -0.05 * float(np.mean(pose**2)),
-            "reward_command_rate": -0.05 * min(1.0, float(np.mean(change**2))),
+            "reward_specific_force": two_kernel(math.sqrt(force.dot(force)), *SPECIFIC_FORCE_KERNEL),
+            "reward_angular_velocity": two_kernel(math.sqrt(rate.dot(rate)), *ANGULAR_VELOCITY_KERNEL),
+            "reward_workspace": -0.05 * (float(np.add.reduce(pose**2)) / pose.size),
+            "reward_command_rate": -0.05 * min(1.0, float(np.add.reduce(change**2)) / change.size),
         }
 
     def info(self, state: CueingState) -> dict[str, Any]:

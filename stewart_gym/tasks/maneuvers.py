@@ -128,11 +128,13 @@ class Maneuver(ABC):
 
     def evaluate(self, t: float) -> VehicleMotion:
         """The vehicle motion at time ``t`` (s); fields of shapes (3,), (3,), (), (), (2,)."""
-        m = self._motion(np.array([float(t)]))
-        speed, yaw = np.asarray(m.speed), np.asarray(m.yaw)
-        return VehicleMotion(
-            m.specific_force[0], m.angular_velocity[0], float(speed[0]), float(yaw[0]), m.position[0]
-        )
+        # _motion's arithmetic on the one time, without its stacking
+        acc, speed, curvature, yaw, x, y = self._kinematics(np.clip(np.array([float(t)]), 0.0, self.duration))
+        v = float(speed[0])
+        rate = v * float(curvature[0])
+        force = np.array([float(acc[0]), v * rate, self.gravity])
+        position = np.array([float(x[0]), float(y[0])])
+        return VehicleMotion(force, np.array([0.0, 0.0, rate]), v, float(yaw[0]), position)
 
     def sample(self, times: ArrayLike) -> VehicleMotion:
         """The vehicle motion at each of ``times`` (shape (n,)); fields of shapes (n, 3), (n, 3),
