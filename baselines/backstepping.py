@@ -42,7 +42,7 @@ import numpy as np
 
 from baselines.hydraulic_control import HYDRAULIC_PRESSURE_BLOCKS
 from baselines.leg_observer import LegLengthObserver, PlatformEstimate
-from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
+from baselines.platform_state import FEEDFORWARD_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix, so3_log
@@ -132,9 +132,7 @@ class HydraulicBackstepping(BaselinePolicy):
     observation_blocks: ClassVar[tuple[str, ...]] = (
         "leg_lengths",
         "leg_rates",
-        *REFERENCE_BLOCKS,
-        "reference_acceleration",
-        "reference_angular_acceleration",
+        *FEEDFORWARD_BLOCKS,
         *HYDRAULIC_PRESSURE_BLOCKS,
     )
     model: HydraulicPlatformModel

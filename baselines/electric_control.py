@@ -20,7 +20,7 @@ import numpy as np
 
 from baselines.fl_lqr import FeedbackLinearizedPlatform
 from baselines.joint_pid import leg_effective_mass
-from baselines.platform_state import REFERENCE_BLOCKS, read_platform_state
+from baselines.platform_state import FEEDFORWARD_BLOCKS, REFERENCE_BLOCKS, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.electric_platform import ElectricPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
@@ -157,9 +157,7 @@ class ElectricFeedbackLinearizationLQR(FeedbackLinearizedPlatform):
         "leg_lengths",
         "leg_rates",
         "motor_currents",
-        *REFERENCE_BLOCKS,
-        "reference_acceleration",
-        "reference_angular_acceleration",
+        *FEEDFORWARD_BLOCKS,
     )
 
     def __init__(self, env: gym.Env, current_bandwidth: float = 50.0, **design: Any) -> None:

@@ -20,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.lqr_design import three_axis_alpha_lqr
-from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
+from baselines.platform_state import FEEDFORWARD_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_quaternion, skew
@@ -131,9 +131,7 @@ class FeedbackLinearizationLQR(FeedbackLinearizedPlatform):
     effort_units = ("N",)
     observation_blocks = (
         "leg_lengths",
-        *REFERENCE_BLOCKS,
-        "reference_acceleration",
-        "reference_angular_acceleration",
+        *FEEDFORWARD_BLOCKS,
     )
 
     def act(self, observation: np.ndarray, memory: dict[str, Any]) -> np.ndarray:

@@ -18,6 +18,12 @@ REFERENCE_BLOCKS: tuple[str, ...] = (
     "reference_velocity",
     "reference_angular_velocity",
 )
+#: the reference with its accelerations, the blocks a controller with feed-forward reads
+FEEDFORWARD_BLOCKS: tuple[str, ...] = (
+    *REFERENCE_BLOCKS,
+    "reference_acceleration",
+    "reference_angular_acceleration",
+)
 
 
 @dataclass

@@ -40,7 +40,7 @@ import control
 import gymnasium as gym
 import numpy as np
 
-from baselines.platform_state import REFERENCE_BLOCKS, PlatformState, read_platform_state
+from baselines.platform_state import FEEDFORWARD_BLOCKS, REFERENCE_BLOCKS, PlatformState, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.pneumatic_platform import PneumaticPlatformModel
@@ -53,9 +53,7 @@ PNEUMATIC_BLOCKS: tuple[str, ...] = (
     "leg_rates",
     "chamber_pressures_p",
     "chamber_pressures_n",
-    *REFERENCE_BLOCKS,
-    "reference_acceleration",
-    "reference_angular_acceleration",
+    *FEEDFORWARD_BLOCKS,
 )
 
 

@@ -28,7 +28,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.leg_observer import LegLengthObserver, PlatformEstimate
-from baselines.platform_state import REFERENCE_BLOCKS, read_platform_state
+from baselines.platform_state import FEEDFORWARD_BLOCKS, read_platform_state
 from baselines.policy import BaselinePolicy
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import matrix_to_rpy, rpy_to_matrix, skew, so3_log
@@ -125,9 +125,7 @@ class ObserverSlidingMode(BaselinePolicy):
     effort_units = ("N",)
     observation_blocks = (
         "leg_lengths",
-        *REFERENCE_BLOCKS,
-        "reference_acceleration",
-        "reference_angular_acceleration",
+        *FEEDFORWARD_BLOCKS,
     )
     #: the registry's default mode: output feedback from the leg lengths
     env_kwargs = {"observation": "leg_lengths"}

@@ -13,8 +13,8 @@ model) is on arrays, never on simulator handles.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass, field, fields
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -93,3 +93,15 @@ class Leg:
 
     def __post_init__(self) -> None:
         non_negative("block_noise", self.block_noise)
+
+
+SpecT = TypeVar("SpecT")
+
+
+def leg_spec(spec_class: type[SpecT], arguments: Mapping[str, Any], **converted: Any) -> SpecT:
+    """A leg's spec dataclass from an env constructor's ``locals()``: every field of
+    ``spec_class`` the constructor takes, by name, ``converted`` replacing some (a unit change);
+    the fields it does not take keep their defaults."""
+    names = {f.name for f in fields(spec_class)}  # type: ignore[arg-type]
+    chosen = {name: arguments[name] for name in names if name in arguments}
+    return spec_class(**{**chosen, **converted})

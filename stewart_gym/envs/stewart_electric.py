@@ -12,7 +12,7 @@ from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg
+from stewart_gym.envs.platform_parts import Leg, leg_spec
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.electric import ElectricLegSpec
 from stewart_gym.models.electric_platform import ElectricPlatformModel
@@ -135,10 +135,7 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     ) -> None:
         shared = self._take_keywords(locals())
         non_negative("current_noise", current_noise)
-        spec = ElectricLegSpec(
-            supply_voltage, resistance, inductance, torque_constant, rotor_inertia, screw_lead,
-            screw_efficiency,
-        )  # fmt: skip
+        spec = leg_spec(ElectricLegSpec, locals())
         platform = self.platform
         model = ElectricPlatformModel(**platform.model_keywords(spec.stall_force, shared), electric=spec)
         self._check_reflected_mass(model)

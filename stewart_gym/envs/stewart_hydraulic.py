@@ -11,7 +11,7 @@ from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg
+from stewart_gym.envs.platform_parts import Leg, leg_spec
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
@@ -162,18 +162,7 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
     ) -> None:
         shared = self._take_keywords(locals())
         non_negative("pressure_noise", pressure_noise)
-        spec = HydraulicLegSpec(
-            bore=bore,
-            rod_diameter=rod_diameter,
-            supply_pressure=supply_pressure,
-            rated_flow=rated_flow * LITRE_PER_MINUTE,
-            spool_time_constant=spool_time_constant,
-            bulk_modulus=bulk_modulus,
-            dead_volume=dead_volume,
-            internal_leakage=internal_leakage,
-            viscous_friction=viscous_friction,
-            coulomb_friction=coulomb_friction,
-        )
+        spec = leg_spec(HydraulicLegSpec, locals(), rated_flow=rated_flow * LITRE_PER_MINUTE)
         platform = self.platform
         actuator = HydraulicActuator(spec, platform.stroke)
         keywords = platform.model_keywords(spec.force_limit, shared)

@@ -13,7 +13,7 @@ from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg, Platform
+from stewart_gym.envs.platform_parts import Leg, Platform, leg_spec
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.pneumatic import PneumaticLegSpec, Seed002LegModel
@@ -185,16 +185,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
             non_negative(name, arguments[name])
         for t in impulse_times:
             non_negative("impulse_times", t)
-        spec = PneumaticLegSpec(
-            bore=bore,
-            rod_diameter=rod_diameter,
-            supply_pressure=supply_pressure,
-            valve_area=valve_area,
-            valve_time_constant=valve_time_constant,
-            dead_volume=dead_volume,
-            viscous_friction=viscous_friction,
-            coulomb_friction=coulomb_friction,
-        )
+        spec = leg_spec(PneumaticLegSpec, arguments)
         platform = self.platform
         actuator = PneumaticActuator(spec, platform.stroke, rest_pressure)
         model = self._nominal_model(spec, actuator.rest_pressure, platform, shared)
