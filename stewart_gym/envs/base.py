@@ -102,15 +102,10 @@ class SimEnv(gym.Env, Generic[ModelT, SimT]):
         control_delay: int = 0,
         disturbance_delay: float = 0.0,
     ) -> None:
-        """Take the keywords every env has, declared once here: ``observation`` (the env's
-        observation mode, which the env checks), ``scenario`` (:mod:`stewart_gym.scenarios`),
-        ``control_dt`` and ``physics_dt`` (s; the model checks that the one divides the other),
-        ``mass_error`` (the ``uncertainty`` scenario's error, a fraction of the nominal mass,
-        > -1), ``render_mode``, ``disturbance_delay`` (s the ``disturbance`` scenario's loads come
-        after the paper's times; the benchmark protocol draws it) and the robustness keywords
-        (:mod:`stewart_gym.envs.perturbations`). An env whose defaults differ from these names
-        them in its card's ``common_defaults``; its constructor passes its ``**common`` here first
-        (:meth:`_take_keywords`), so they are checked before anything is built."""
+        """Take the keywords every env has, declared once here (each env's Arguments section gives
+        them; the robustness ones: :mod:`stewart_gym.envs.perturbations`). An env
+        whose defaults differ names them in its card's ``common_defaults``; its constructor passes
+        its ``**common`` here first (:meth:`_take_keywords`), checked before anything is built."""
         check_scenario(scenario)
         one_of("render_mode", render_mode, (None, "rgb_array", "human"))
         check_mass_error(mass_error)

@@ -149,17 +149,11 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
     | ``angular_acceleration_limit`` | float | 1.0 | ``rates``: angular acceleration of ``u = 1``, rad/s² |
     | ``rates_return_bandwidth`` | float | 0.0 | ``rates``: the integrators' leak to neutral, rad/s |
     | ``observation`` | str | "cueing" | the one observation mode |
-    | ``scenario`` | str | "nominal" | "nominal", "disturbance", "uncertainty" or "noise" |
+    {{SHARED_ARGUMENTS}}
     | ``control_dt`` | float | 0.01 | control step, s |
     | ``physics_dt`` | float | 0.001 | physics step, s; divides ``control_dt`` |
     | ``mass_error`` | float | 0.1 | ``uncertainty``: payload this fraction heavier |
-    | ``render_mode`` | str or None | None | None, "rgb_array" or "human" |
-    | ``mass_scale`` | float | 1.0 | robustness: × simulated payload mass and inertia |
-    | ``noise_scale`` | float or None | None | robustness: × sensor noise sigmas (None: the scenario's) |
-    | ``disturbance_scale`` | float or None | None | robustness: × disturbance loads (None: the scenario's) |
     | ``actuator_lag`` | float | 0.0 | robustness: action-channel command lag, s |
-    | ``control_delay`` | int | 0 | robustness: the action applied is the one sent this many steps before |
-    | ``disturbance_delay`` | float | 0.0 | s the disturbance's loads come after the paper's times |
 
     ## Robustness keywords
     Those of every env (:mod:`stewart_gym.envs.perturbations`): ``mass_scale``, ``noise_scale``,
