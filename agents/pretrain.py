@@ -130,7 +130,7 @@ RECIPES: tuple[Recipe, ...] = (
         "Puma560Tracking-v0", "residual_ppo", "PPO", 40_000, "computed_torque", SCENARIOS,
         eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.02,
         not_shipped="five seeds of 40k steps: every evaluation fell from the start, computed_torque "
-        "itself (831.1), to 815-817 at 40k; the median seed's final network (seed 3, by the "
+        "itself (831.1), to 814.8-817.8 at 40k; the median seed's final network (seed 3, by the "
         "training-split score) on 8 drawn test tasks: 7.43 mrad [5.93, 8.76] nominal against "
         "computed_torque's 2.98 [2.12, 3.84], worse beyond the interval, 72.1 [54.9, 89.2] against "
         "78.1 [61.3, 92.8] under disturbance, level in the other two scenarios "
