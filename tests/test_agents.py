@@ -309,23 +309,24 @@ def test_every_shipped_residual_beats_its_baseline_where_it_was_trained(
     )
 
 
-def _mixed_residuals() -> list[tuple[str, str, str, tuple[str, ...]]]:
+def _mixed_residuals(protocol: str) -> list[tuple[str, str, str, tuple[str, ...]]]:
     from agents.pretrain import SHIPPED
 
     return [
         (f"stewart_gym/{r.env}", r.agent, r.residual, r.scenarios)
         for r in SHIPPED
-        if r.residual is not None and len(r.scenarios) > 1
+        if r.residual is not None and len(r.scenarios) > 1 and r.protocol == protocol
     ]
 
 
 @pytest.mark.slow  # full episodes in every scenario: a check of the shipped files
-@pytest.mark.parametrize(("env_id", "name", "baseline", "scenarios"), _mixed_residuals())
+@pytest.mark.parametrize(("env_id", "name", "baseline", "scenarios"), _mixed_residuals("paper"))
 def test_every_residual_trained_on_mixed_scenarios_beats_its_baseline_over_them(
     env_id: str, name: str, baseline: str, scenarios: tuple[str, ...]
 ) -> None:
-    """A residual trained on several scenarios at once was trained on their mix: its main metric
-    summed over them (seed-0 episodes) is 10 % below its baseline's, and it never fails."""
+    """A residual trained on several of the paper's scenarios at once was trained on their mix:
+    its main metric summed over them (seed-0 episodes) is 10 % below its baseline's, and it
+    never fails."""
     from agents.loading import pretrained_agents
 
     metric, _ = MAIN_METRIC[env_id]
@@ -340,6 +341,34 @@ def test_every_residual_trained_on_mixed_scenarios_beats_its_baseline_over_them(
         totals["agent"] += agent.metrics[metric]
         totals["prior"] += prior.metrics[metric]
     assert totals["agent"] < 0.9 * totals["prior"], totals
+
+
+#: drawn test episodes a scenario for the benchmark bar of a shipped residual
+BAR_EPISODES = 6
+
+
+@pytest.mark.slow  # drawn episodes in every scenario: a check of the shipped files
+@pytest.mark.parametrize(("env_id", "name", "baseline", "scenarios"), _mixed_residuals("benchmark"))
+def test_every_benchmark_residual_holds_its_baseline_in_every_scenario(
+    env_id: str, name: str, baseline: str, scenarios: tuple[str, ...]
+) -> None:
+    """Issue 29's bar for a residual trained on the training distribution, on drawn test tasks
+    (the seeds the tables use): no failure, and in every scenario its mean main metric is not
+    above the upper end of its baseline's 95 % interval on the same episodes (it can always
+    output zero, so worse than that is a defect)."""
+    from agents.registry import evaluation_cell
+    from stewart_gym.statistics import mean_interval
+
+    metric, _ = MAIN_METRIC[env_id]
+    for scenario in scenarios:
+        cells = [
+            evaluation_cell(p, env_id, {}, scenario, BAR_EPISODES, 0, "benchmark") for p in (name, baseline)
+        ]
+        agent_episodes, prior_episodes = (cell().episodes for cell in cells)
+        assert not any(episode["failure_rate"] for episode in agent_episodes), scenario
+        agent, prior = ([episode[metric] for episode in run] for run in (agent_episodes, prior_episodes))
+        interval = mean_interval(prior)
+        assert float(np.mean(agent)) <= interval.high, (scenario, np.mean(agent), interval)
 
 
 def test_every_recipe_reads_a_hyperparameter_entry_with_its_prior() -> None:
