@@ -199,7 +199,8 @@ RECIPES: tuple[Recipe, ...] = (
         "better than the clone in 204k steps)",
     ),
     # the headline pure agents on the benchmark protocol's training distribution, five seeds each
-    # (two at a time), the four scenarios mixed; the median seed ships
+    # (two at a time), the four scenarios mixed; the median seed ships (posture: every seed's best
+    # evaluation was its clone, 2654.6-2721.8, and PPO fell to 2459-2543 by 100k steps)
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/posture_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
