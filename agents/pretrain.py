@@ -211,16 +211,15 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
     ),
     Recipe(
-        "StewartServo-v0", "bc_ppo_one_seed", "PPO", 300_000, eval_every=10_000,
+        "StewartServo-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
-        not_shipped="shipped as bc_ppo until the five seeds below: one seed, nominal only, 1.12 mm "
-        "[0.709, 1.6] nominal on the benchmark protocol against servo_ik's 0.108 (RL kept none "
-        "better than the clone in 301k steps)",
     ),
     Recipe(
-        "StewartServo-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartServo-v0", "bc_ppo_five_seeds", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik", imitation_steps=40_000,
         protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+        not_shipped="not trained yet (the session's cores went to the posture clone's five seeds and "
+        "the full benchmark run): the five-seed replacement of bc_ppo, one seed on the paper's task",
     ),
     Recipe(
         "Puma560Tracking-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
@@ -246,16 +245,15 @@ RECIPES: tuple[Recipe, ...] = (
         protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.01,
     ),
     Recipe(
-        "StewartMotionCueing-v0", "bc_ppo_one_seed", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
-        not_shipped="shipped as bc_ppo until the five seeds below: one seed on the paper's "
-        "maneuvers, 2.27 [1.79, 4.13] thresholds nominal on the benchmark protocol against "
-        "fuzzy_washout's 2.16 (RL kept none better than the clone in 200k steps)",
     ),
     Recipe(
-        "StewartMotionCueing-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
-        hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
-        protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+        "StewartMotionCueing-v0", "bc_ppo_five_seeds", "PPO", 100_000, scenarios=SCENARIOS,
+        eval_every=20_000, hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout",
+        imitation_steps=40_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+        not_shipped="not trained yet (the session's cores went to the posture clone's five seeds and "
+        "the full benchmark run): the five-seed replacement of bc_ppo, one seed on the paper's maneuvers",
     ),
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo_free", "PPO", 300_000, scenarios=SCENARIOS, eval_every=20_000,
