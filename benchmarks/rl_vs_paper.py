@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from agents import make_policy, make_policy_env
-from agents.loading import METADATA_FILE, pretrained_agents, read_metadata
+from agents.loading import METADATA_FILE, PRETRAINED_DIR, pretrained_agents, read_metadata
 from agents.registry import evaluation_cell, policy_names
 from benchmarks import rl_table
 from stewart_gym.cells import report_failures, run_evaluations
@@ -120,8 +120,16 @@ def evaluate_benchmark(
         for evaluation in chunk:
             assert evaluation is not None
             row = evaluation.row()
-            rows.append(row if policy == name else {**row, "policy": policy, "seed_of": name})
+            rows.append(row if policy == name else {**row, "policy": portable(policy), "seed_of": name})
     return rows
+
+
+def portable(policy: str) -> str:
+    """An ``sb3:`` policy with its folder relative to the repository (``sb3:agents/pretrained/...``),
+    so that the JSON names the same row on every checkout."""
+    folder = Path(policy.removeprefix("sb3:"))
+    root = PRETRAINED_DIR.parent.parent
+    return f"sb3:{folder.relative_to(root)}" if folder.is_relative_to(root) else policy
 
 
 def merge_rows(key: str, old: list[dict[str, Any]], new: list[dict[str, Any]]) -> list[dict[str, Any]]:
