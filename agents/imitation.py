@@ -151,7 +151,7 @@ def imitate(
                 optimizer.step()
         print(
             f"[imitation] round {round_index + 1}/{rounds}: {len(x)} labelled steps, last batch mse "
-            f"{float(loss):.2e}, {time.perf_counter() - start:.0f} s",
+            f"{loss.item():.2e}, {time.perf_counter() - start:.0f} s",
             file=sys.stderr,
             flush=True,
         )
