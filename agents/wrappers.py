@@ -73,6 +73,10 @@ def _checked_weights(env: gym.Env, weights: dict[str, float]) -> dict[str, float
     return checked
 
 
+#: how often a drawn training task the env cannot start from is drawn again before its error stands
+MAX_REDRAWS = 10
+
+
 class LearningWrapper(gym.Wrapper):
     """An env seen through its :class:`agents.interface.Interface`.
 
@@ -115,7 +119,10 @@ class LearningWrapper(gym.Wrapper):
     task_draws : str, optional
         ``"training"`` (or ``"test"``): every episode reset without options draws its task from
         that split of the env's task distribution (:mod:`stewart_gym.protocols`; a seeded reset
-        restarts the draws from ``task_rng(split, seed)``), in place of ``randomize_task``.
+        restarts the draws from ``task_rng(split, seed)``), in place of ``randomize_task``. A draw
+        the platform cannot start from (a step whose first pose is out of a linkage's reach: 1 of
+        3000 training draws of the servo platform) is drawn again, at most
+        :data:`MAX_REDRAWS` times.
     """
 
     def __init__(
@@ -167,23 +174,34 @@ class LearningWrapper(gym.Wrapper):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
+        drawn = False
         if self.task_draws is not None:
             if seed is not None:
                 self._task_rng = task_rng(self.task_draws, seed)
-            if options is None:
-                task = self.env.unwrapped.task  # type: ignore[attr-defined]
-                options = task.draw_options(self._task_rng, self.task_draws)
+            drawn = options is None
         elif seed is not None:
             self._task_rng = np.random.default_rng(seed)
         if options is None and self.randomize_task and self.task_draws is None:
             options = self._training_options(seed)
             seed = None if options is not None and "initial_rpy" in options else seed  # already seeded
-        obs, info = self.env.reset(seed=seed, options=options)
+        obs, info = self._reset_drawn(seed) if drawn else self.env.reset(seed=seed, options=options)
         self.interface.reset()
         if self._teacher is not None:
             self._teacher.reset()
         self._obs = obs
         return self.interface.observe(obs), info
+
+    def _reset_drawn(self, seed: int | None) -> tuple[np.ndarray, dict[str, Any]]:
+        """Reset on a task drawn from the split, drawing again where the env rejects the draw."""
+        task = self.env.unwrapped.task  # type: ignore[attr-defined]
+        for attempt in range(MAX_REDRAWS + 1):
+            options = task.draw_options(self._task_rng, self.task_draws)
+            try:
+                return self.env.reset(seed=seed, options=options)
+            except ConfigurationError:
+                if attempt == MAX_REDRAWS:
+                    raise
+        raise AssertionError("unreachable")
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._obs is None:

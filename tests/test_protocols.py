@@ -131,6 +131,28 @@ def test_the_training_wrapper_draws_from_the_training_split() -> None:
     env.close()
 
 
+#: a training draw of the servo platform whose first pose is out of the linkage's reach: a step of
+#: (-10.75, 0, 10.75) mm and 3.2 deg of pitch at t = 0 (|e|/rho = 1.013 on two servos)
+SERVO_UNREACHABLE_DRAW = 1711
+
+
+def test_a_training_draw_the_platform_cannot_start_from_is_drawn_again() -> None:
+    from agents.wrappers import LearningWrapper
+
+    env = gym.make("stewart_gym/StewartServo-v0")
+    rng = task_rng("training", SERVO_UNREACHABLE_DRAW)
+    rejected = env.unwrapped.task.draw_options(rng, "training")
+    with pytest.raises(ConfigurationError, match="out of reach"):
+        env.reset(seed=0, options=rejected)
+    redrawn = env.unwrapped.task.draw_options(rng, "training")["reference"]  # the stream's next
+    wrapped = LearningWrapper(env, task_draws="training")
+    wrapped.reset(seed=SERVO_UNREACHABLE_DRAW)
+    drawn = env.unwrapped.task.reference
+    assert type(drawn) is type(redrawn)
+    np.testing.assert_array_equal(drawn.evaluate(2.3).position, redrawn.evaluate(2.3).position)
+    wrapped.close()
+
+
 def test_the_paper_protocol_repeats_the_papers_task_and_a_bad_protocol_is_refused() -> None:
     cell = evaluation_cell("fl_lqr", "StewartPosture-v0", {"max_episode_steps": 40}, "nominal", 2, 0)
     first, second = cell().episodes
