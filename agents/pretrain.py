@@ -211,15 +211,18 @@ RECIPES: tuple[Recipe, ...] = (
         hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
     ),
     Recipe(
-        "StewartServo-v0", "bc_ppo", "PPO", 300_000, eval_every=10_000,
+        "StewartServo-v0", "bc_ppo_one_seed", "PPO", 300_000, eval_every=10_000,
         hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik",
+        not_shipped="shipped as bc_ppo until the five seeds below: one seed on the paper's task in "
+        "nominal, 1.12 mm [0.709, 1.6] on 20 drawn nominal tasks against servo_ik's 0.108 [0.0699, 0.156] "
+        "(P 0 in every scenario)",
     ),
+    # (servo: selection RMSE 0.83-1.09 mm; seeds 0 and 1 stopped in the rollout after their
+    # 100k-step evaluation on a drawn step out of the linkage's reach, which is now drawn again)
     Recipe(
-        "StewartServo-v0", "bc_ppo_five_seeds", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
-        hyperparams="imitation/servo_bc_ppo.yml", imitate="servo_ik", imitation_steps=40_000,
+        "StewartServo-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
+        hyperparams="imitation/servo_bc_ppo_benchmark.yml", imitate="servo_ik", imitation_steps=40_000,
         protocol="benchmark", seeds=(0, 1, 2, 3, 4),
-        not_shipped="not trained yet (the session's cores went to the posture clone's five seeds and "
-        "the full benchmark run): the five-seed replacement of bc_ppo, one seed on the paper's task",
     ),
     Recipe(
         "Puma560Tracking-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
