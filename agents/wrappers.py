@@ -194,14 +194,12 @@ class LearningWrapper(gym.Wrapper):
     def _reset_drawn(self, seed: int | None) -> tuple[np.ndarray, dict[str, Any]]:
         """Reset on a task drawn from the split, drawing again where the env rejects the draw."""
         task = self.env.unwrapped.task  # type: ignore[attr-defined]
-        for attempt in range(MAX_REDRAWS + 1):
-            options = task.draw_options(self._task_rng, self.task_draws)
+        for _ in range(MAX_REDRAWS):
             try:
-                return self.env.reset(seed=seed, options=options)
+                return self.env.reset(seed=seed, options=task.draw_options(self._task_rng, self.task_draws))
             except ConfigurationError:
-                if attempt == MAX_REDRAWS:
-                    raise
-        raise AssertionError("unreachable")
+                continue
+        return self.env.reset(seed=seed, options=task.draw_options(self._task_rng, self.task_draws))
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._obs is None:

@@ -335,6 +335,11 @@ def sensed(
     return np.abs(np.asarray(specific_force)) >= f_th, np.abs(np.asarray(angular_velocity)) >= w_th
 
 
+def dead_zone(signal: FloatArray, threshold: FloatArray) -> FloatArray:
+    """The continuous dead zone ``sign(y) max(|y| - th, 0)``, per component."""
+    return np.sign(signal) * np.maximum(np.abs(signal) - threshold, 0.0)
+
+
 def apply_thresholds(
     specific_force: ArrayLike,
     angular_velocity: ArrayLike,
@@ -353,6 +358,6 @@ def apply_thresholds(
     w = np.asarray(angular_velocity, dtype=float)
     f_th, w_th = thresholds(parameters)
     if shift:
-        return np.sign(f) * np.maximum(np.abs(f) - f_th, 0.0), np.sign(w) * np.maximum(np.abs(w) - w_th, 0.0)
+        return dead_zone(f, f_th), dead_zone(w, w_th)
     f_on, w_on = sensed(f, w, parameters)
     return np.where(f_on, f, 0.0), np.where(w_on, w, 0.0)

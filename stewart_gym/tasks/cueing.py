@@ -22,7 +22,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
-from stewart_gym.models.vestibular import VestibularFilterBank, thresholds
+from stewart_gym.models.vestibular import VestibularFilterBank, dead_zone, thresholds
 from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.tasks.distributions import cueing_options
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
@@ -107,9 +107,7 @@ class CueingState:
         perception thresholds (:func:`~stewart_gym.models.vestibular.apply_thresholds`, the
         continuous dead zone) before the difference, so that a tilt whose perceived rotation stays
         below the canal threshold costs nothing, as tilt coordination intends."""
-        # apply_thresholds(..., shift=True) on both signals at once
-        p = self.perceived
-        noticed = np.sign(p) * np.maximum(np.abs(p) - _PERCEIVED_THRESHOLDS, 0.0)
+        noticed = dead_zone(self.perceived, _PERCEIVED_THRESHOLDS)  # both signals at once
         return np.concatenate((noticed[0:3] - noticed[6:9], noticed[3:6] - noticed[9:12]))
 
     @property
