@@ -9,6 +9,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
+from agents.training_config import MAX_TRAINING_SEED
 from stewart_gym.cells import report_failures
 from stewart_gym.parallel import Executor, ProgressBar, run_cells
 from stewart_gym.validation import ConfigurationError
@@ -24,13 +25,17 @@ def parse_seeds(text: str) -> list[int]:
 
 
 def check_seeds(seeds: Sequence[int], given: str | None = None) -> tuple[int, ...]:
-    """``seeds`` as a tuple of distinct integers >= 0; ``ConfigurationError`` naming ``--seeds``
+    """``seeds`` as a tuple of distinct integers from 0 to
+    :data:`~agents.training_config.MAX_TRAINING_SEED`; ``ConfigurationError`` naming ``--seeds``
     (and ``given``, the text they were read from) otherwise."""
     values = tuple(seeds)
     integers = all(isinstance(k, numbers.Integral) and not isinstance(k, bool) for k in values)
-    if not values or not integers or min(values) < 0 or len(set(values)) != len(values):
+    in_range = integers and bool(values) and 0 <= min(values) and max(values) <= MAX_TRAINING_SEED
+    if not in_range or len(set(values)) != len(values):
         shown = given if given is not None else list(values)
-        raise ConfigurationError(f"--seeds must list distinct integers >= 0, got {shown!r}")
+        raise ConfigurationError(
+            f"--seeds must list distinct integers from 0 to {MAX_TRAINING_SEED}, got {shown!r}"
+        )
     return tuple(int(k) for k in values)
 
 

@@ -49,6 +49,7 @@ from agents.training_config import (
     check_action_scale,
     check_baseline,
     check_imitation,
+    env_seed,
 )
 from agents.training_plan import TrainingPlan, make_eval_envs, make_vec_env, resolve
 from stewart_gym.validation import ConfigurationError
@@ -188,7 +189,7 @@ def train(config: TrainingConfig, **changes: Any) -> TrainingResult:
     config = plan.config
     gamma = float(plan.parameters.get("gamma", 0.99))
     venv = VecNormalize(make_vec_env(plan), **plan.normalize, clip_obs=10.0, gamma=gamma)
-    venv.seed(config.seed)
+    venv.seed(env_seed(config.seed))
     params = _model_parameters(plan, int(np.prod(venv.action_space.shape or (0,))))
     cls = algorithm_class(config.algorithm)
     model = cls(plan.policy, venv, seed=config.seed, verbose=0, device="cpu", **params)

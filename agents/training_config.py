@@ -8,18 +8,27 @@ saved with every checkpoint as JSON, so that ``--resume DIR`` rebuilds the same 
 ``n_envs`` counts training envs *per training scenario*: ``--scenarios all --n-envs 2`` steps
 eight envs, two of each scenario, so the scenarios keep equal weight. With ``n_envs`` 1 the envs
 step in the training process (one per scenario, as before ``n_envs`` existed); with more, each env
-steps in a worker process of its own (SB3's ``SubprocVecEnv``). Env ``i`` is seeded ``seed + i``
-(scenario-major order), so a run repeats exactly for the same ``n_envs``, and only for it.
+steps in a worker process of its own (SB3's ``SubprocVecEnv``). Env ``i`` is seeded
+``seed * ENV_SEED_STRIDE + i`` (scenario-major order), so a run repeats exactly for the same
+``n_envs``, and only for it, and two seeds of one recipe never train on the same task stream (with
+``seed + i``, seed k's env i + 1 was seed k + 1's env i).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from stewart_gym.validation import ConfigurationError, at_least
+
+#: training env ``i`` of seed ``s`` is seeded ``s * ENV_SEED_STRIDE + i``: the seeds' streams stay
+#: apart for up to this many envs, and below the evaluation's seeds (``agents.callbacks.EVAL_SEED``)
+ENV_SEED_STRIDE = 1000
+#: the largest training seed (its envs' seeds stay below the evaluation's)
+MAX_TRAINING_SEED = 999
 
 #: span of a learned correction, as a fraction of the action range: (0, MAX_ACTION_SCALE]
 MAX_ACTION_SCALE = 2.0
@@ -190,6 +199,19 @@ def check_imitation(
         raise ConfigurationError(f"{options[0]} starts a pure agent; it does not combine with {options[1]}")
     check_baseline(env_id, imitate, options[0])
     at_least(options[2], steps, 1)
+
+
+def check_training_seed(seed: int, option: str = "seed") -> int:
+    """``seed``; :class:`ConfigurationError` naming ``option`` unless an integer from 0 to
+    :data:`MAX_TRAINING_SEED` (its envs' seeds then stay below the evaluation's)."""
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or not 0 <= seed <= MAX_TRAINING_SEED:
+        raise ConfigurationError(f"{option} must be an integer from 0 to {MAX_TRAINING_SEED}, got {seed!r}")
+    return int(seed)
+
+
+def env_seed(seed: int) -> int:
+    """The seed of a run's first training env (env ``i`` gets this plus ``i``)."""
+    return check_training_seed(seed) * ENV_SEED_STRIDE
 
 
 def check_n_envs(n_envs: int | None, option: str = "n_envs") -> int | None:

@@ -20,12 +20,14 @@ import gymnasium as gym
 from agents.algorithms import algorithm_info, check_algorithm
 from agents.hyperparameters import load_hyperparameters, recorded_path
 from agents.training_config import (
+    ENV_SEED_STRIDE,
     InterfaceSettings,
     TrainingConfig,
     check_action_scale,
     check_baseline,
     check_imitation,
     check_n_envs,
+    check_training_seed,
 )
 from agents.wrappers import LearningWrapper
 from stewart_gym.protocols import check_protocol
@@ -92,6 +94,7 @@ def resolve(config: TrainingConfig) -> TrainingPlan:
     info = algorithm_info(algorithm)
     check_action_scale(config.action_scale)
     check_n_envs(config.n_envs)
+    check_training_seed(config.seed)
     at_least("timesteps", config.timesteps, 1)
     check_protocol(config.protocol)
     if not config.scenarios:
@@ -107,6 +110,11 @@ def resolve(config: TrainingConfig) -> TrainingPlan:
         raise ConfigurationError(
             f"imitate clones into a feed-forward actor stepped in one process: not with {algorithm} "
             f"and n_envs {n_envs}"
+        )
+    if n_envs * len(config.scenarios) > ENV_SEED_STRIDE:
+        raise ConfigurationError(
+            f"n_envs {n_envs} x {len(config.scenarios)} scenarios is more than the {ENV_SEED_STRIDE} "
+            "training envs a seed's streams hold"
         )
     scale = config.action_scale if config.action_scale is not None else file.action_scale
     interface = dataclasses.replace(file.interface, prior=prior, action_scale=float(scale))

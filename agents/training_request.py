@@ -24,6 +24,7 @@ from agents.training_config import (
     check_baseline,
     check_imitation,
     check_n_envs,
+    check_training_seed,
 )
 from stewart_gym.envs import canonical_env_id
 from stewart_gym.outputs import check_out_folder
@@ -135,8 +136,8 @@ def training_request(
     file = load_hyperparameters(env_id, algorithm, residual is not None, hyperparams)
     timesteps = timesteps if timesteps is not None else file.n_timesteps
     at_least("--timesteps", timesteps, 1)
+    check_training_seed(seed, "--seed")
     for option, value in (
-        ("--seed", seed),
         ("--eval-every", eval_every),
         ("--checkpoint-every", checkpoint_every),
         ("--actor-warmup", actor_warmup),

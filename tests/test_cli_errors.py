@@ -59,6 +59,8 @@ ARGUMENTS = [
     (TRAIN + ["--residual", "iff", "--residual-scale", "0"], "--residual-scale"),
     (TRAIN + ["--residual", "iff", "--residual-scale", "3"], "--residual-scale"),
     (TRAIN + ["--seed", "-1"], "--seed"),
+    (TRAIN + ["--seed", "1000"], "--seed"),
+    (TRAIN + ["--seeds", "0,1000"], "--seeds"),
     (TRAIN + ["--env-kwarg", "scenario='noise'"], "--scenarios"),
     (TRAIN + ["--env-kwarg", "physics_dt=0.0003"], "physics_dt"),
     (TRAIN + ["--env-kwarg", "solver_iterations=2.5"], "solver_iterations"),

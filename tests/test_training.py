@@ -27,6 +27,7 @@ from agents.train import train_agent  # noqa: E402
 from agents.training_config import InterfaceSettings, TrainingConfig  # noqa: E402
 from agents.training_plan import resolve  # noqa: E402
 from stewart_gym.envs import ENV_IDS  # noqa: E402
+from stewart_gym.scenarios import SCENARIOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 POSTURE = "stewart_gym/StewartPosture-v0"
@@ -83,6 +84,29 @@ def test_two_runs_with_the_same_n_envs_repeat_exactly(tmp_path) -> None:
         np.testing.assert_array_equal(a, b)
     curves = [_csv(Path(r.path) / "evaluations.csv") for r in runs]
     np.testing.assert_array_equal(curves[0][:, [0, 2, 3, 4]], curves[1][:, [0, 2, 3, 4]])  # not the times
+
+
+def test_two_seeds_of_a_recipe_train_on_different_task_streams() -> None:
+    from agents.training_config import MAX_TRAINING_SEED, env_seed
+    from agents.training_plan import make_vec_env
+    from stewart_gym.validation import ConfigurationError
+
+    def first_tasks(seed: int) -> list[tuple[float, ...]]:
+        config = TrainingConfig(POSTURE, "PPO", 10, seed=seed, scenarios=SCENARIOS, protocol="benchmark")
+        venv = make_vec_env(resolve(config))
+        venv.seed(env_seed(seed))
+        venv.reset()
+        # the drawn reference's pose at two instants names the task
+        samples = [[e.unwrapped.task.reference.evaluate(t) for t in (1.3, 2.7)] for e in venv.envs]
+        venv.close()
+        return [tuple(np.concatenate([np.r_[p.position, p.rpy] for p in pair])) for pair in samples]
+
+    seed_0, seed_1 = first_tasks(0), first_tasks(1)
+    assert len(set(seed_0)) == len(seed_0) == 4
+    # with env i seeded seed + i, seed 1's env i was seed 0's env i + 1
+    assert not set(seed_0) & set(seed_1)
+    with pytest.raises(ConfigurationError, match="seed must be an integer from 0 to"):
+        resolve(TrainingConfig(POSTURE, "PPO", 10, seed=MAX_TRAINING_SEED + 1))
 
 
 @pytest.mark.slow  # trains on several subprocess envs (16 s)
