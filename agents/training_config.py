@@ -25,10 +25,11 @@ from typing import Any
 from stewart_gym.validation import ConfigurationError, at_least
 
 #: training env ``i`` of seed ``s`` is seeded ``s * ENV_SEED_STRIDE + i``: the seeds' streams stay
-#: apart for up to this many envs, and below the evaluation's seeds (``agents.callbacks.EVAL_SEED``)
+#: apart for up to this many envs
 ENV_SEED_STRIDE = 1000
-#: the largest training seed (its envs' seeds stay below the evaluation's)
-MAX_TRAINING_SEED = 999
+#: the largest training seed: its envs' seeds stay below the seed selection's training-split draws
+#: (``agents.seed_selection.SELECTION_SEED``, 500 000) and the evaluation's (``EVAL_SEED``, 1 000 000)
+MAX_TRAINING_SEED = 499
 
 #: span of a learned correction, as a fraction of the action range: (0, MAX_ACTION_SCALE]
 MAX_ACTION_SCALE = 2.0
@@ -203,7 +204,7 @@ def check_imitation(
 
 def check_training_seed(seed: int, option: str = "seed") -> int:
     """``seed``; :class:`ConfigurationError` naming ``option`` unless an integer from 0 to
-    :data:`MAX_TRAINING_SEED` (its envs' seeds then stay below the evaluation's)."""
+    :data:`MAX_TRAINING_SEED` (its envs' seeds then stay below the selection's and evaluation's)."""
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or not 0 <= seed <= MAX_TRAINING_SEED:
         raise ConfigurationError(f"{option} must be an integer from 0 to {MAX_TRAINING_SEED}, got {seed!r}")
     return int(seed)

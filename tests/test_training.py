@@ -87,7 +87,9 @@ def test_two_runs_with_the_same_n_envs_repeat_exactly(tmp_path) -> None:
 
 
 def test_two_seeds_of_a_recipe_train_on_different_task_streams() -> None:
-    from agents.training_config import MAX_TRAINING_SEED, env_seed
+    from agents.callbacks import EVAL_SEED
+    from agents.seed_selection import SELECTION_SEED
+    from agents.training_config import ENV_SEED_STRIDE, MAX_TRAINING_SEED, env_seed
     from agents.training_plan import make_vec_env
     from stewart_gym.validation import ConfigurationError
 
@@ -105,6 +107,8 @@ def test_two_seeds_of_a_recipe_train_on_different_task_streams() -> None:
     assert len(set(seed_0)) == len(seed_0) == 4
     # with env i seeded seed + i, seed 1's env i was seed 0's env i + 1
     assert not set(seed_0) & set(seed_1)
+    # the last seed's envs stay below the seed selection's and the evaluation's streams
+    assert env_seed(MAX_TRAINING_SEED) + ENV_SEED_STRIDE <= min(SELECTION_SEED, EVAL_SEED)
     with pytest.raises(ConfigurationError, match="seed must be an integer from 0 to"):
         resolve(TrainingConfig(POSTURE, "PPO", 10, seed=MAX_TRAINING_SEED + 1))
 
