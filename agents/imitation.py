@@ -1,15 +1,17 @@
-"""Imitation start of a pure agent: behaviour cloning of a baseline into the actor before RL.
+"""Imitation start of an agent: behaviour cloning of a baseline into the actor before RL.
 
-A pure agent (prior ``"hold"``) has no baseline at run time, but it may start from one. Every
-step is labelled with the teacher's clean action expressed as the agent's correction,
-``a* = clip((u_teacher - hold) / scale, -1, 1)``, and the actor is fitted to the labels by mean
+A pure agent (prior ``"hold"``) has no baseline at run time, but it may start from one; a
+residual agent may start from another baseline than its prior (its network then learns the
+difference between the two). Every step is labelled with the teacher's clean action expressed
+as the agent's correction, ``a* = clip((u_teacher - prior) / scale, -1, 1)`` with ``prior`` the
+holding action or the residual's baseline, and the actor is fitted to the labels by mean
 squared error. The data comes in ``rounds`` (DAgger): in the first the teacher drives, in the
 later ones the actor fitted so far does, so that the data holds the states the actor itself
 drifts into; Gaussian noise on the executed action widens both. Off-policy algorithms also keep
 these transitions in their replay buffer, so that the critic first learns the value of the
 behaviour the actor starts from. The observation statistics are frozen at the end (the actor was
-fitted under them). RL then trains the network alone: the shipped policy is the network, the
-teacher is not part of it.
+fitted under them). RL then trains the network alone: the shipped policy is the network (on its
+prior), the teacher is not part of it.
 """
 
 from __future__ import annotations
@@ -78,7 +80,7 @@ def imitate(
         A freshly built SB3 SAC, TD3 or PPO model on ``venv``.
     venv
         Its ``VecNormalize(DummyVecEnv(...))`` of :class:`~agents.wrappers.LearningWrapper` envs
-        with the ``"hold"`` prior; its observation statistics are updated by the teacher's steps.
+        (a pure agent's or a residual's); its observation statistics are updated by the teacher's steps.
     teacher_name
         A baseline that drives the env.
     steps
@@ -103,8 +105,8 @@ def imitate(
     if steps < 1 or rounds < 1:
         raise ConfigurationError(f"imitation steps and rounds must be >= 1, got {steps} and {rounds}")
     wrappers = _wrappers(venv)
-    if any(w.interface.prior_name != "hold" or w.interface.task_space for w in wrappers):
-        raise ConfigurationError("imitation starts a pure agent: prior 'hold', joint-space actions")
+    if any(w.interface.task_space for w in wrappers):
+        raise ConfigurationError("imitation clones joint-space corrections, not task-space wrenches")
     teachers = [baselines.make(teacher_name, w.env) for w in wrappers]
     rng = np.random.default_rng(seed)
     start = time.perf_counter()

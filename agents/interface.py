@@ -114,6 +114,7 @@ class Interface:
             self._baseline = baselines.make(prior, env)
         self._integral: np.ndarray | None = None
         self._derived: dict[str, DerivedValue] = self._start_derivations()
+        self._last_prior: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         #: the scaled errors of the latest observation (before clipping)
         self.last_errors = np.zeros(0)
         self.size = int(
@@ -126,6 +127,7 @@ class Interface:
         """Forget the memory (call at every episode start)."""
         self._integral = None
         self._derived = self._start_derivations()
+        self._last_prior = None
         if self._baseline is not None:
             self._baseline.reset()
 
@@ -167,11 +169,18 @@ class Interface:
         return self.declaration.hold(obs)
 
     def prior(self, obs: np.ndarray) -> np.ndarray:
-        """The prior's normalised action for one raw observation."""
+        """The prior's normalised action for one raw observation. A baseline prior acts once per
+        observation: asked again for the same one (an imitation label, then the step's action),
+        it gives the same action without advancing its memory (a filter, a differenced rate)."""
         if self._baseline is None:
             return self.hold(np.asarray(obs, dtype=np.float64))
+        last = self._last_prior
+        if last is not None and last[0] is obs and np.array_equal(last[1], obs):
+            return last[2].copy()
         action, _ = self._baseline.predict(obs, deterministic=True)
-        return np.asarray(action, dtype=np.float64)
+        action = np.asarray(action, dtype=np.float64)
+        self._last_prior = (obs, np.array(obs, copy=True), action.copy())
+        return action
 
     def action(self, obs: np.ndarray, correction: np.ndarray) -> np.ndarray:
         """``clip(prior(obs) + scale · correction)``, the env action."""

@@ -191,14 +191,15 @@ def check_imitation(
     options: tuple[str, str, str] = ("imitate", "prior", "imitation_steps"),
 ) -> None:
     """:class:`ConfigurationError` unless ``imitate`` (when given) is a baseline of ``env_id``
-    cloned into a pure agent (no residual ``prior``) from ``steps`` >= 1 teacher steps; the
-    message names the three ``options`` (the CLI's ``--imitate``, ``--residual``,
-    ``--imitation-steps``)."""
+    other than the residual ``prior``, cloned from ``steps`` >= 1 teacher steps; the message
+    names the three ``options`` (the CLI's ``--imitate``, ``--residual``, ``--imitation-steps``)."""
     if imitate is None:
         return
-    if prior not in (None, "hold"):
-        raise ConfigurationError(f"{options[0]} starts a pure agent; it does not combine with {options[1]}")
     check_baseline(env_id, imitate, options[0])
+    if imitate == prior:
+        raise ConfigurationError(
+            f"{options[0]} {imitate!r} is the {options[1]} itself: its correction would be zero"
+        )
     at_least(options[2], steps, 1)
 
 

@@ -55,11 +55,12 @@ def _joint_options(rng: np.random.Generator, starts: JointSetPointSpread) -> dic
 
 
 def teacher_correction(interface: Any, teacher: Any, raw: np.ndarray) -> np.ndarray:
-    """``teacher``'s action on the raw observation ``raw`` as a correction through a pure agent's
-    ``interface``: ``clip((u_teacher - hold) / scale, -1, 1)``."""
+    """``teacher``'s action on the raw observation ``raw`` as a correction through ``interface``:
+    ``clip((u_teacher - prior) / scale, -1, 1)``, the prior a pure agent's holding action or a
+    residual's baseline (its action on ``raw``, which the step's own action then reuses)."""
     action, _ = teacher.predict(raw, deterministic=True)
-    hold = interface.hold(np.asarray(raw, dtype=np.float64))
-    return np.clip((np.asarray(action, dtype=np.float64) - hold) / interface.action_scale, -1.0, 1.0)
+    prior = interface.prior(raw)
+    return np.clip((np.asarray(action, dtype=np.float64) - prior) / interface.action_scale, -1.0, 1.0)
 
 
 def _checked_weights(env: gym.Env, weights: dict[str, float]) -> dict[str, float]:
@@ -108,9 +109,10 @@ class LearningWrapper(gym.Wrapper):
         acceleration that its metric scores. Weights are finite and >= 0, and ``reward_alive``
         keeps its weight of 1, so surviving still beats terminating.
     teacher : str, optional
-        Training only, a pure agent (prior ``"hold"``): a baseline that drives the env; each step's
-        reward then pays ``imitation_cost · mean((a - a*)²)`` for the distance of the correction
-        ``a`` from the teacher's action as a correction, ``a*`` (:meth:`teacher_correction`),
+        Training only: a baseline (not the residual's prior) whose action, as a correction, each step's
+        reward holds the agent near: it pays ``imitation_cost · mean((a - a*)²)`` for the distance
+        of the correction ``a`` from the teacher's action as a correction, ``a*``
+        (:meth:`teacher_correction`),
         which holds an imitation-started actor near its teacher until the task's reward pays for
         moving away (the residual's ``correction_cost``, for a network that carries the whole
         controller).
@@ -145,8 +147,8 @@ class LearningWrapper(gym.Wrapper):
         self.task_draws = task_draws
         self.reward_weights = _checked_weights(env, reward_weights or {})
         self.imitation_cost = non_negative("imitation_cost", imitation_cost)
-        if self.imitation_cost and (teacher is None or prior != "hold"):
-            raise ConfigurationError("imitation_cost needs a teacher and a pure agent (prior 'hold')")
+        if self.imitation_cost and (teacher is None or teacher == prior):
+            raise ConfigurationError("imitation_cost needs a teacher other than the prior")
         self.correction_cost = non_negative("correction_cost", correction_cost)
         self.error_cost = non_negative("error_cost", error_cost)
         if self.error_cost > MAX_ERROR_COST:
@@ -224,7 +226,7 @@ class LearningWrapper(gym.Wrapper):
 
     def teacher_correction(self) -> np.ndarray:
         """The teacher's action on the current observation as this agent's correction,
-        ``clip((u_teacher - hold) / scale, -1, 1)``; call it once per step (a teacher may carry
+        ``clip((u_teacher - prior) / scale, -1, 1)``; call it once per step (a teacher may carry
         state from step to step)."""
         if self._teacher is None:
             raise ConfigurationError("this wrapper has no teacher")

@@ -462,11 +462,51 @@ def test_imitation_clones_the_teacher_into_a_pure_actor_and_fills_the_replay_buf
         errors.append(np.abs(action - label).mean())
         features, *_ = probe.step(label)
     assert float(np.mean(errors)) < 0.1 * result.label_rms
-    with pytest.raises(ValueError, match="pure agent"):
-        residual = VecNormalize(DummyVecEnv([lambda: LearningWrapper(gym.make(servo), prior="fl_lqr")]))
-        imitate(sb3.TD3("MlpPolicy", residual, device="cpu"), residual, "servo_ik", 10)
     assert main(["train", "StewartServo-v0", "--imitate", "iff"]) == 2
-    assert main(["train", "StewartServo-v0", "--imitate", "servo_ik", "--residual", "fl_lqr"]) == 2
+    assert main(["train", "StewartServo-v0", "--imitate", "servo_ik", "--residual", "servo_ik"]) == 2
+
+
+def test_a_residual_clones_the_teachers_difference_from_its_prior() -> None:
+    import stable_baselines3 as sb3
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from agents.imitation import imitate, teacher_label
+    from agents.wrappers import LearningWrapper
+
+    puma = "stewart_gym/Puma560Tracking-v0"
+
+    def make() -> gym.Env:
+        return LearningWrapper(gym.make(puma, reference="sine"), prior="pd_gravity", action_scale=0.5)
+
+    venv = VecNormalize(DummyVecEnv([make]), norm_reward=False)
+    venv.seed(0)
+    model = sb3.PPO("MlpPolicy", venv, seed=0, device="cpu", n_steps=64, batch_size=64)
+    result = imitate(model, venv, "computed_torque", 1500, epochs=40)
+    assert result.label_rms > 0.05
+    # the label is the teacher's action less the prior's, in units of the correction's span
+    probe = make()
+    teacher, prior = baselines.make("computed_torque", probe.env), baselines.make("pd_gravity", probe.env)
+    probe.reset(seed=5)
+    raw = probe.raw_observation
+    expected = (teacher.predict(raw)[0] - prior.predict(raw)[0]) / 0.5
+    np.testing.assert_allclose(
+        teacher_label(probe, baselines.make("computed_torque", probe.env)), np.clip(expected, -1, 1)
+    )
+    # driven by the clone on its prior, the arm tracks the sine closer than the prior alone
+    errors = {}
+    for name in ("clone", "prior"):
+        features, _ = probe.reset(seed=5)
+        total = 0.0
+        for _ in range(200):
+            if name == "clone":
+                action, _ = model.predict(venv.normalize_obs(features[None, :])[0], deterministic=True)
+            else:
+                action = np.zeros(6, dtype=np.float32)
+            features, _, terminated, _, info = probe.step(action)
+            assert not terminated
+            total += float(np.sum((info["reference_joint_positions"] - info["joint_positions"]) ** 2))
+        errors[name] = total
+    assert errors["clone"] < 0.5 * errors["prior"]
 
 
 def test_imitation_cost_pays_the_distance_from_the_teacher_in_training_only() -> None:
