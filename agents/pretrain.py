@@ -127,7 +127,7 @@ RECIPES: tuple[Recipe, ...] = (
         "residual's did",
     ),
     Recipe(
-        "Puma560Tracking-v0", "residual_ppo", "PPO", 40_000, "computed_torque", SCENARIOS,
+        "Puma560Tracking-v0", "residual_ppo_computed_torque", "PPO", 40_000, "computed_torque", SCENARIOS,
         eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.02,
         not_shipped="five seeds of 40k steps: every evaluation fell from the start, computed_torque "
         "itself (831.1), to 814.8-817.8 at 40k; the median seed's final network (seed 3, by the "
@@ -135,6 +135,21 @@ RECIPES: tuple[Recipe, ...] = (
         "computed_torque's 2.98 [2.12, 3.84], worse beyond the interval, 72.1 [54.9, 89.2] against "
         "78.1 [61.3, 92.8] under disturbance, level in the other two scenarios "
         "(docs/attempts/Puma560Tracking-v0/residual_ppo_benchmark_seed*)",
+    ),
+    # the PUMA's agent: a correction on pd_gravity started by cloning computed_torque's difference
+    # from it (40k DAgger steps), then PPO, five seeds on the training distribution; the median ships
+    Recipe(
+        "Puma560Tracking-v0", "residual_ppo", "PPO", 20_000, "pd_gravity", SCENARIOS, eval_every=10_000,
+        hyperparams="puma/residual_ppo_pd_gravity.yml", imitate="computed_torque", imitation_steps=40_000,
+        protocol="benchmark", seeds=(0, 1, 2, 3, 4),
+    ),
+    Recipe(
+        "Puma560Tracking-v0", "residual_ppo_pd_gravity_rl", "PPO", 60_000, "pd_gravity", SCENARIOS,
+        eval_every=10_000, protocol="benchmark", hyperparams="attempts/puma_residual_ppo_pd_gravity_rl.yml",
+        not_shipped="PPO alone on pd_gravity, a quarter of the torque range, 128x128, log_std_init -1; "
+        "stopped at 30k steps: the evaluation return went from pd_gravity's 677.8 to 679.0 (the "
+        "180 mrad lag sits on the reward's wide kernel, whose slope is small; "
+        "docs/attempts/Puma560Tracking-v0/residual_ppo_pd_gravity_rl)",
     ),
     Recipe(
         "Puma560Tracking-v0", "residual_td3_benchmark", "TD3", 60_000, "computed_torque", SCENARIOS,
@@ -248,15 +263,15 @@ RECIPES: tuple[Recipe, ...] = (
         protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.01,
     ),
     Recipe(
-        "StewartMotionCueing-v0", "bc_ppo", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartMotionCueing-v0", "bc_ppo_one_seed", "PPO", 200_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout", imitation_steps=40_000,
+        not_shipped="shipped as bc_ppo until the five seeds below: one seed on the paper's maneuvers "
+        "drawn at random, 2.27 [1.79, 4.13] nominal on the benchmark protocol's combined perceived error",
     ),
     Recipe(
-        "StewartMotionCueing-v0", "bc_ppo_five_seeds", "PPO", 100_000, scenarios=SCENARIOS,
+        "StewartMotionCueing-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS,
         eval_every=20_000, hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout",
         imitation_steps=40_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4),
-        not_shipped="not trained yet (the session's cores went to the posture clone's five seeds and "
-        "the full benchmark run): the five-seed replacement of bc_ppo, one seed on the paper's maneuvers",
     ),
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo_free", "PPO", 300_000, scenarios=SCENARIOS, eval_every=20_000,
