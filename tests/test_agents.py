@@ -525,7 +525,7 @@ def test_imitation_cost_pays_the_distance_from_the_teacher_in_training_only() ->
         env.close()
     assert float(np.mean(labels[0] ** 2)) > 0.01
     assert rewards[0] - rewards[1] == pytest.approx(2.0 * float(np.mean(labels[0] ** 2)), rel=1e-6)
-    with pytest.raises(ValueError, match="imitation_cost"):
-        LearningWrapper(gym.make(servo), prior="fl_lqr", teacher="servo_ik", imitation_cost=1.0)
+    with pytest.raises(ValueError, match="imitation_cost needs a teacher other than the prior"):
+        LearningWrapper(gym.make(POSTURE), prior="fl_lqr", teacher="fl_lqr", imitation_cost=1.0)
     with pytest.raises(ValueError, match="imitation_cost"):
         LearningWrapper(gym.make(servo), imitation_cost=1.0)
