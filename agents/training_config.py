@@ -212,8 +212,9 @@ def check_training_seed(seed: int, option: str = "seed") -> int:
 
 
 def env_seed(seed: int) -> int:
-    """The seed of a run's first training env (env ``i`` gets this plus ``i``)."""
-    return check_training_seed(seed) * ENV_SEED_STRIDE
+    """The seed of a run's first training env (env ``i`` gets this plus ``i``), for a seed that
+    :func:`check_training_seed` passed (``agents.training_plan.resolve`` checks it)."""
+    return int(seed) * ENV_SEED_STRIDE
 
 
 def check_n_envs(n_envs: int | None, option: str = "n_envs") -> int | None:

@@ -184,8 +184,7 @@ def _budget(env_id: str, name: str) -> str:
     kind = "pure RL" if prior == "hold" else f"residual on {prior}"
     imitation = meta.get("imitation")
     if imitation:  # the first evaluation is of the cloned network itself
-        learned = "pure network" if prior == "hold" else f"residual on {prior}"
-        cloned = f"{learned} cloned from {imitation['teacher']}"
+        cloned = f"{'pure network' if prior == 'hold' else kind} cloned from {imitation['teacher']}"
         improved = meta.get("best_at_steps", 0) > _first_evaluation(folder)
         kind = f"{cloned}, then RL" if improved else f"{cloned} (RL kept none better)"
     return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
