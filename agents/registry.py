@@ -77,9 +77,11 @@ def _agent_path(name: str, env_id: str) -> str | None:
 def _describe_agent(env_id: str, name: str) -> str:
     meta = read_metadata(pretrained_agents(env_id)[name])
     prior = meta["interface"]["prior"]
-    kind = "pure RL about the holding effort" if prior == "hold" else f"residual on {prior}"
-    if meta.get("imitation"):
-        kind = f"pure network about the holding effort, cloned from {meta['imitation']['teacher']}"
+    imitation = meta.get("imitation")
+    pure = "pure network" if imitation else "pure RL"
+    kind = f"{pure} about the holding effort" if prior == "hold" else f"residual on {prior}"
+    if imitation:
+        kind += f", cloned from {imitation['teacher']}"
     steps = meta.get("training_timesteps", meta.get("timesteps_done"))
     minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
     text = f"pretrained {meta['algorithm']} agent, {kind}, {steps} steps ({minutes:.0f} min, 1 core)"

@@ -27,6 +27,8 @@ def test_list_names_the_shipped_agents_and_a_clones_teacher(capsys) -> None:
     assert main(["list"]) == 0
     out = capsys.readouterr().out
     assert "residual on backstepping" in out and "cloned from servo_ik" in out
+    # a residual started from another baseline is still a residual on its prior
+    assert "residual on pd_gravity, cloned from computed_torque" in out
 
 
 def test_compare_writes_stable_json_and_csv(tmp_path, capsys) -> None:
