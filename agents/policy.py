@@ -13,6 +13,7 @@ import gymnasium as gym
 import numpy as np
 
 from agents.compatibility import check_spaces
+from agents.inference import deterministic_actor
 from agents.interface import Interface, correction_space, feature_space, make_interface
 from agents.training_config import InterfaceSettings
 from stewart_gym.validation import ConfigurationError
@@ -48,6 +49,8 @@ class AgentPolicy:
         self.normalizer = normalizer
         self.name = name
         self._state: Any = None
+        #: the network's deterministic action without SB3's per-call set-up (None: ``predict``)
+        self._actor = deterministic_actor(model)
         check_spaces(name, model, feature_space(self.interface), correction_space(env))
 
     def reset(self) -> None:
@@ -83,8 +86,11 @@ class AgentPolicy:
         if episode_start is not None and bool(np.atleast_1d(episode_start)[0]):
             self.reset()
         carried = state if state is not None else self._state
-        correction, state = self.model.predict(
-            self.features(obs), state=carried, episode_start=episode_start, deterministic=deterministic
-        )
+        if deterministic and self._actor is not None:
+            correction = self._actor(self.features(obs))
+        else:
+            correction, state = self.model.predict(
+                self.features(obs), state=carried, episode_start=episode_start, deterministic=deterministic
+            )
         self._state = state
         return self.interface.action(obs, correction), state

@@ -94,12 +94,13 @@ def agent_seeds(env_id: str, name: str) -> list[Path]:
     return sorted(p for p in (folder / "seeds").iterdir() if (p / METADATA_FILE).is_file())
 
 
-def evaluate_benchmark(
-    key: str, episodes: int, seed: int, workers: int, only: set[str] | None = None
-) -> list[dict[str, Any]]:
-    """Table ``key`` on the benchmark protocol: every baseline and fitting shipped agent (and
-    its other seeds, their rows marked ``seed_of``) in every scenario, ``episodes`` drawn test
-    episodes a cell, the cells on ``workers`` processes; ``only``: just those policies."""
+def benchmark_cells(
+    key: str, episodes: int, seed: int, only: set[str] | None = None
+) -> tuple[list[tuple[str, str]], list[tuple[str, Any]]]:
+    """Table ``key``'s cells on the benchmark protocol: every baseline and fitting shipped agent
+    (and its other seeds) in every scenario, ``episodes`` drawn test episodes a cell; ``only``:
+    just those policies. Returns the (policy, name) pairs and the labelled cells, scenarios
+    innermost."""
     env_id, kwargs = table_env(key)
     names = [(name, name) for name in policy_names(env_id, "all", kwargs) if only is None or name in only]
     for name in list(dict(names)):
@@ -112,15 +113,35 @@ def evaluate_benchmark(
         for policy, name in names
         for scenario in SCENARIOS
     ]
-    results, failures = run_evaluations(cells, Executor(workers=workers), "rl-vs-paper")
-    if report_failures(failures, "rl-vs-paper"):
-        raise SystemExit(1)
+    return names, cells
+
+
+def benchmark_rows(names: list[tuple[str, str]], results: list[Evaluation | None]) -> list[dict[str, Any]]:
+    """The JSON rows of a table's :func:`benchmark_cells` results (an agent's other seeds marked
+    ``seed_of``)."""
     rows = []
     for (policy, name), chunk in zip(names, _chunks(results, len(SCENARIOS)), strict=True):
         for evaluation in chunk:
             assert evaluation is not None
             row = evaluation.row()
             rows.append(row if policy == name else {**row, "policy": portable(policy), "seed_of": name})
+    return rows
+
+
+def evaluate_benchmark(
+    keys: list[str], episodes: int, seed: int, workers: int, only: set[str] | None = None
+) -> dict[str, list[dict[str, Any]]]:
+    """Tables ``keys`` on the benchmark protocol, key -> rows: all their cells on one pool of
+    ``workers`` processes (a pool per table would idle a worker at each table's end)."""
+    tables = {key: benchmark_cells(key, episodes, seed, only) for key in keys}
+    cells = [cell for _, table_cells in tables.values() for cell in table_cells]
+    results, failures = run_evaluations(cells, Executor(workers=workers), "rl-vs-paper")
+    if report_failures(failures, "rl-vs-paper"):
+        raise SystemExit(1)
+    rows, start = {}, 0
+    for key, (names, table_cells) in tables.items():
+        rows[key] = benchmark_rows(names, results[start : start + len(table_cells)])
+        start += len(table_cells)
     return rows
 
 
@@ -370,15 +391,15 @@ def main(argv: list[str] | None = None) -> int:
     # an env subset replaces those envs' rows and keeps the others' from the last full run
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     start = time.perf_counter()
+    if benchmark and not args.render_only:
+        only = set(args.policies.split(",")) if args.policies else None
+        for env_id, new in evaluate_benchmark(env_ids, episodes, args.seed, args.workers, only).items():
+            results[env_id] = new if only is None else merge_rows(env_id, results.get(env_id, []), new)
     for env_id in env_ids:
         if args.render_only:  # the rows kept, those of agents no longer shipped left out
             results[env_id] = merge_rows(env_id, results.get(env_id, []), [])
-        elif benchmark and args.policies:
-            only = set(args.policies.split(","))
-            new = evaluate_benchmark(env_id, episodes, args.seed, args.workers, only)
-            results[env_id] = merge_rows(env_id, results.get(env_id, []), new)
         elif benchmark:
-            results[env_id] = evaluate_benchmark(env_id, episodes, args.seed, args.workers)
+            continue
         elif args.policies:
             new = evaluate_env(env_id, episodes, args.seed, set(args.policies.split(",")))
             results[env_id] = merge_rows(env_id, results.get(env_id, []), new)
