@@ -11,35 +11,26 @@ from agents.registry import check_policies, evaluation_cell, policy_names
 from stewart_gym.cells import CellFailure, report_failures, run_evaluations
 from stewart_gym.cli.options import (
     UsageError,
-    add_env_arguments,
-    add_scale_arguments,
-    env_kwargs,
+    add_cell_arguments,
+    cell_env,
     executor,
-    no_scenario_keyword,
     progress,
 )
 from stewart_gym.comparison import comparison_table, write_csv
-from stewart_gym.envs import canonical_env_id, env_class
+from stewart_gym.envs import env_class
 from stewart_gym.evaluation import Evaluation
 from stewart_gym.outputs import check_output, check_outputs, write_outputs
 from stewart_gym.protocols import PROTOCOLS, TASK_KEYWORDS, check_protocol
 from stewart_gym.scenarios import SCENARIOS, check_scenario
-from stewart_gym.validation import ConfigurationError, at_least
+from stewart_gym.validation import ConfigurationError
 
 HELP = "table of policies x scenarios"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The env, the policies, the scenarios, episodes, seed, files and where the cells run."""
-    add_env_arguments(parser)
-    parser.add_argument(
-        "--policies",
-        help="comma-separated baselines, agents, sb3:PATH, or 'all' (default: the baselines and, with the "
-        "rl extra, the shipped agents)",
-    )
+    add_cell_arguments(parser, "the baselines and, with the rl extra, the shipped agents")
     parser.add_argument("--scenarios", help=f"comma-separated (default: {','.join(SCENARIOS)})")
-    parser.add_argument("--episodes", type=int, default=3)
-    parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--protocol",
         help="benchmark (the default): each episode's task and scenario magnitudes drawn from the "
@@ -51,9 +42,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="envs with maneuvers (motion cueing): comma-separated names or 'all', one table each "
         "(default: the env's own)",
     )
-    parser.add_argument("--json", metavar="FILE")
-    parser.add_argument("--csv", metavar="FILE")
-    add_scale_arguments(parser)
 
 
 def _print_table(
@@ -104,16 +92,12 @@ def cmd_compare(args: argparse.Namespace) -> int:
     """Check everything, run the cells, print the table (also the finished part of an
     interrupted run), then write the files; exit 1 when a cell failed, the others kept. With
     ``--maneuver``, one table per maneuver (its rows carry the maneuver's name in the files)."""
-    env_id = canonical_env_id(args.env)
-    kwargs = env_kwargs(env_id, args.env_kwarg)
-    no_scenario_keyword(kwargs, "--scenarios")
+    env_id, kwargs = cell_env(args, "--scenarios")
     scenarios = args.scenarios.split(",") if args.scenarios else list(SCENARIOS)
     for scenario in scenarios:
         check_scenario(scenario)
     maneuvers = _maneuvers(env_id, args.maneuver, kwargs)
     policies = policy_names(env_id, args.policies, kwargs, agents_by_default=True)
-    at_least("--episodes", args.episodes, 1)
-    at_least("--seed", args.seed, 0)
     args.protocol = _protocol(args.protocol, kwargs, args.maneuver)
     check_outputs([("--json", args.json, check_output), ("--csv", args.csv, check_output)])
     check_policies(env_id, policies, kwargs)

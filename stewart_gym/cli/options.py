@@ -15,14 +15,18 @@ import sys
 from collections.abc import Sequence
 from typing import Any, NoReturn
 
+from stewart_gym.envs import canonical_env_id
 from stewart_gym.envs.keywords import check_env_keywords
 from stewart_gym.parallel import Executor
+from stewart_gym.validation import at_least
 
 __all__ = [
     "Parser",
     "UsageError",
+    "add_cell_arguments",
     "add_env_arguments",
     "add_scale_arguments",
+    "cell_env",
     "env_kwargs",
     "executor",
     "no_scenario_keyword",
@@ -51,6 +55,20 @@ def add_env_arguments(p: argparse.ArgumentParser) -> None:
         metavar="KEY=VALUE",
         help="env constructor keyword (repeatable); VALUE is a Python literal or a string",
     )
+
+
+def add_cell_arguments(p: argparse.ArgumentParser, policies_default: str) -> None:
+    """What every table of evaluation cells takes: the env, ``--policies`` (default
+    ``policies_default``), ``--episodes``, ``--seed``, the ``--json`` and ``--csv`` files and
+    where the cells run (:func:`add_scale_arguments`)."""
+    add_env_arguments(p)
+    choices = "comma-separated baselines, agents, sb3:PATH, or 'all'"
+    p.add_argument("--policies", help=f"{choices} (default: {policies_default})")
+    p.add_argument("--episodes", type=int, default=3)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="FILE")
+    p.add_argument("--csv", metavar="FILE")
+    add_scale_arguments(p)
 
 
 def add_scale_arguments(p: argparse.ArgumentParser) -> None:
@@ -91,6 +109,18 @@ def no_scenario_keyword(kwargs: dict[str, Any], option: str) -> None:
     """:class:`UsageError` for ``--env-kwarg scenario=...``, which ``option`` would silently override."""
     if "scenario" in kwargs:
         raise UsageError(f"choose the scenario with {option}, not --env-kwarg scenario=...")
+
+
+def cell_env(args: argparse.Namespace, scenario_option: str) -> tuple[str, dict[str, Any]]:
+    """The env id and keywords of :func:`add_cell_arguments`' arguments, checked: a known env,
+    keywords that fit it and none that ``scenario_option`` sets, ``--episodes`` at least 1 and
+    ``--seed`` at least 0."""
+    env_id = canonical_env_id(args.env)
+    kwargs = env_kwargs(env_id, args.env_kwarg)
+    no_scenario_keyword(kwargs, scenario_option)
+    at_least("--episodes", args.episodes, 1)
+    at_least("--seed", args.seed, 0)
+    return env_id, kwargs
 
 
 def executor(args: argparse.Namespace) -> Executor:

@@ -9,49 +9,33 @@ import json
 from agents.registry import check_policies, evaluation_cell, policy_names
 from stewart_gym.cells import report_failures, run_evaluations
 from stewart_gym.cli.options import (
-    add_env_arguments,
-    add_scale_arguments,
-    env_kwargs,
+    add_cell_arguments,
+    cell_env,
     executor,
-    no_scenario_keyword,
     progress,
 )
-from stewart_gym.envs import canonical_env_id
 from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
 from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.sweep import first_failures, format_table, sweep_document, sweep_rows, sweep_spec, write_csv
-from stewart_gym.validation import at_least
 
 HELP = "failure rate and main metric against one parameter"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The env, the policies, the parameter and its values, the scenario, episodes, seed, files."""
-    add_env_arguments(parser)
-    parser.add_argument(
-        "--policies", help="comma-separated baselines, agents, sb3:PATH, or 'all' (default: the baselines)"
-    )
+    add_cell_arguments(parser, "the baselines")
     parser.add_argument("--param", required=True, help="mass_scale, noise_scale, disturbance_scale, ...")
     parser.add_argument("--values", required=True, metavar="V1,V2,...", help="the parameter's values")
     parser.add_argument("--scenario", default="nominal", help=f"one of {', '.join(SCENARIOS)}")
-    parser.add_argument("--episodes", type=int, default=3)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--json", metavar="FILE")
-    parser.add_argument("--csv", metavar="FILE")
     parser.add_argument("--plot", metavar="FILE", help="metric and failure rate against the parameter")
-    add_scale_arguments(parser)
 
 
 def cmd_robustness(args: argparse.Namespace) -> int:
     """Check everything, run one cell per (policy, value), print the table and each policy's
     first failing value, then write the files."""
-    env_id = canonical_env_id(args.env)
-    kwargs = env_kwargs(env_id, args.env_kwarg)
+    env_id, kwargs = cell_env(args, "--scenario")
     spec = sweep_spec(env_id, args.param, args.values, args.scenario, kwargs)
-    no_scenario_keyword(kwargs, "--scenario")
     policies = policy_names(env_id, args.policies, kwargs)
-    at_least("--episodes", args.episodes, 1)
-    at_least("--seed", args.seed, 0)
     check_outputs(
         [
             ("--json", args.json, check_output),
