@@ -1,7 +1,8 @@
 """Env speed against the bare physics of the same scene, measured in one run.
 
-Env steps and bare physics steps (``sim.step_bare``: the plant's own per-physics-step work, no
-observation, reward or checks) are timed in interleaved chunks, each chunk of env steps paired
+Env steps and bare physics steps (``sim.step_bare``: the simulator's own work as its ``step``
+does it, the actuators at every physics step and a motion system's pose servo at every control
+step, with no observation, reward or checks) are timed in interleaved chunks, each chunk of env steps paired
 with the bare chunk of the same simulated time that follows it; the ratio reported is the median
 of the paired ratios, so that a machine whose speed drifts (shared cores, frequency scaling)
 still gives a stable ratio. Speeds are from the median chunk times.

@@ -10,6 +10,7 @@ import pytest
 
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
+from stewart_gym.models.rotations import rpy_to_matrix
 from stewart_gym.sim.cueing_platform import CommandPrefilter, PoseCommandTracker, RateCommand
 from stewart_gym.tasks.cueing_frames import WORKSPACE
 from stewart_gym.validation import ConfigurationError
@@ -82,3 +83,63 @@ def test_rate_command_return_leaks_to_neutral_on_the_closed_forms() -> None:
     assert pose[4] == pytest.approx(0.05 * 1.0 / w**2, rel=1e-3)
     with pytest.raises(ConfigurationError, match="rates_return_bandwidth"):
         RateCommand(dt, 10.0, 1.0, WORKSPACE, return_bandwidth=-1.0)
+
+
+def test_the_legs_weight_on_the_platform_is_each_legs_first_moment_times_gravity_across_it() -> None:
+    """The leg-weight wrench and the leg forces, leg by leg on the closed form: a leg hangs
+    ``(c / l) g⊥`` on its platform joint, ``g⊥ = g - (n·g) n``, ``c`` its first mass moment about
+    the universal joint; the actuator also carries the rod's weight along its axis."""
+    model = StewartPlatformModel(
+        geometry=StewartGeometry.motion_simulator(),
+        platform_mass=150.0,
+        platform_inertia=np.array([13.0, 13.0, 11.0]),
+        legs=LegMassProperties(),
+        stroke=(0.8, 1.3),
+        force_limit=4000.0,
+        control_dt=0.01,
+        physics_dt=0.001,
+    )
+    legs, g = model.legs, np.array([0.0, 0.0, -model.gravity])
+    p = model.home_position + np.array([0.05, -0.03, 0.04])
+    R = rpy_to_matrix(0.1, -0.05, 0.2)
+    expected = np.zeros(6)
+    for base, joint in zip(model.geometry.base_points, model.geometry.platform_points, strict=True):
+        arm = R @ np.asarray(joint)
+        leg = p + arm - np.asarray(base)
+        length = float(np.linalg.norm(leg))
+        n = leg / length
+        cylinder = legs.cylinder_mass * legs.cylinder_length / 2  # about the universal joint
+        rod = legs.rod_mass * (length - legs.rod_length / 2)
+        moment = cylinder + rod
+        load = moment / length * (g - (n @ g) * n)
+        expected += np.concatenate((load, np.cross(arm, load)))
+    np.testing.assert_allclose(model.leg_gravity_wrench(p, R), expected, rtol=1e-12, atol=1e-12)
+    wrench = np.array([100.0, -50.0, 1500.0, 20.0, -10.0, 5.0])
+    J = model.geometry.jacobian(p, R)
+    forces = np.linalg.solve(J.T, wrench - expected) + legs.rod_mass * model.gravity * J[:, 2]
+    np.testing.assert_allclose(model.wrench_to_leg_forces_with_legs(p, R, wrench), forces, rtol=1e-12)
+
+
+def test_the_benchmarks_bare_reference_is_the_simulators_own_step() -> None:
+    """``step_bare`` (the reference ``stewart-gym bench`` divides by) runs the pose servo every
+    control step as ``step`` does, so both leave the platform in the same state; a count of
+    physics steps that is no whole number of control steps is refused."""
+    import gymnasium as gym
+
+    import stewart_gym  # noqa: F401  (registers the envs)
+
+    command = np.array([0.3, -0.2, 0.1, 0.2, 0.0, -0.1])
+    stepped, bare = (gym.make("stewart_gym/StewartMotionCueing-v0").unwrapped for _ in range(2))
+    for env in (stepped, bare):
+        env.reset(seed=0)
+    substeps = stepped.model.substeps
+    for _ in range(30):
+        stepped.sim.step(command, substeps)
+    bare.sim.step_bare(command, 30 * substeps)
+    np.testing.assert_array_equal(bare.sim.state.position, stepped.sim.state.position)
+    np.testing.assert_array_equal(bare.sim.state.efforts, stepped.sim.state.efforts)
+    assert np.linalg.norm(stepped.sim.state.position - stepped.model.home_position) > 1e-3  # it moved
+    with pytest.raises(ConfigurationError, match="physics_steps"):
+        bare.sim.step_bare(command, substeps + 1)
+    stepped.close()
+    bare.close()

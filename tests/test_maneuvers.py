@@ -9,6 +9,7 @@ import pytest
 from scipy.integrate import quad
 
 from stewart_gym.models.nominal import STANDARD_GRAVITY
+from stewart_gym.tasks.cueing import MotionCueingTask
 from stewart_gym.tasks.maneuvers import (
     ISO_3888_1_SECTIONS,
     MANEUVER_NAMES,
@@ -175,3 +176,16 @@ def test_random_drive_reproducible_and_bounded():
     # the drives use their range: over ten seeds, peaks of 0.5-1.7 m/s² and 2.1-3.9 m/s²
     peaks = np.array(peaks)
     assert np.all(peaks.min(axis=0) > [0.4, 1.5]) and np.all(peaks.max(axis=0) > [1.5, 3.0])
+
+
+@pytest.mark.parametrize("name", list(MANEUVER_NAMES))
+def test_the_cueing_task_reads_each_control_step_as_the_maneuver_evaluates_it(name):
+    """The task's block table (the maneuver's vectorised sample) gives each control step's
+    signals as ``evaluate`` does, across block ends, and a time between steps is evaluated alone."""
+    task = MotionCueingTask(0.01, name)
+    task.begin_episode({}, np.random.default_rng(1))
+    for time in [k * 0.01 for k in (0, 1, 255, 256, 257, 1000, 2999)] + [0.123456, 3.0e-3]:
+        force, rate = task.vehicle_at(time)
+        motion = task.maneuver.evaluate(time)
+        np.testing.assert_allclose(force, motion.specific_force, rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(rate, motion.angular_velocity, rtol=1e-13, atol=1e-13)

@@ -16,7 +16,7 @@ from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.platform_env import PLATFORM_INFO_KEYS, PlatformEnv
 from stewart_gym.envs.platform_parts import Platform
 from stewart_gym.models.platform_model import StewartPlatformModel
-from stewart_gym.models.rotations import matrix_to_rpy
+from stewart_gym.models.rotations import tilted_rpy
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.sim.cueing_platform import CueingPlatformSim, OccupantHead, RateCommand
 from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CUEING_REWARD_TERMS, CueingState, MotionCueingTask
@@ -268,7 +268,7 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
     def _sense(self) -> CueingState:
         state, advance = self.sim.state, self._steps > 0
         force, rate = self._head.motion(state, advance)
-        offset, rpy = state.position - self.model.home_position, matrix_to_rpy(state.rotation)
+        offset, rpy = state.position - self.model.home_position, tilted_rpy(state.rotation)
         velocity, angular_velocity = state.velocity, state.angular_velocity
         if self.scenario.noise is not None:
             draws = self.scenario.noise.draw(self.np_random)

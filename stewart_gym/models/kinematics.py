@@ -287,9 +287,14 @@ class StewartGeometry:
             _as_array(rotation, (3, 3), "rotation", ValueError),
         )
 
-    def leg_parts(self, position: ArrayLike, rotation: ArrayLike) -> tuple[FloatArray, ...]:
+    def leg_parts(
+        self, position: ArrayLike, rotation: ArrayLike, checked: bool = True
+    ) -> tuple[FloatArray, ...]:
         """``(R b_i, L_i, |L_i|)``, the pieces :meth:`jacobian_of_parts` and a caller's own
-        leg arithmetic share, computed once."""
+        leg arithmetic share, computed once; ``checked`` False takes a pose that is already a
+        float (3,) position and (3, 3) rotation (a simulator's state) as it is."""
+        if not checked:
+            return self._legs(position, rotation)  # type: ignore[arg-type]
         return self._legs(*self._pose(position, rotation))
 
     def jacobian_of_parts(self, parts: tuple[FloatArray, ...]) -> FloatArray:

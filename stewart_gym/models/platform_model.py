@@ -128,15 +128,19 @@ class StewartPlatformModel(PlatformTiming):
     def _leg_gravity_wrench(self, arms: FloatArray, vectors: FloatArray) -> FloatArray:
         """:meth:`leg_gravity_wrench` from the joint arms ``R b_i`` and the leg vectors."""
         lengths = np.sqrt(np.add.reduce(vectors * vectors, axis=1))  # np.linalg.norm's own sum
-        n = vectors / lengths[:, None]
+        return self._gravity_wrench_of_legs(arms, vectors / lengths[:, None], lengths)
+
+    def _gravity_wrench_of_legs(self, arms: FloatArray, axes: FloatArray, lengths: FloatArray) -> FloatArray:
+        """The legs' weight on the platform from the arms, the unit leg axes and the lengths:
+        ``(c / l) g⊥ = (c / l) g (n_z n - e_z)`` per leg (``g⊥ = g - (n·g) n`` with ``g = -g e_z``)."""
         legs = self.legs
         moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
             lengths - legs.rod_length / 2
         )
-        g = np.array([0.0, 0.0, -self.gravity])
-        across = g[None, :] - (n @ g)[:, None] * n
-        loads = (moment / lengths)[:, None] * across
-        return np.concatenate((loads.sum(axis=0), cross_rows(arms, loads).sum(axis=0)))
+        weight = (moment / lengths) * self.gravity
+        loads = (weight * axes[:, 2])[:, None] * axes
+        loads[:, 2] -= weight
+        return np.concatenate((np.add.reduce(loads), np.add.reduce(cross_rows(arms, loads))))
 
     def wrench_to_leg_forces_with_legs(
         self, position: FloatArray, rotation: FloatArray, wrench: FloatArray
@@ -144,10 +148,29 @@ class StewartPlatformModel(PlatformTiming):
         """Actuator forces that put ``wrench`` on the platform once the legs' own weight is
         accounted for: the weight each leg hangs on the platform and the rod's weight that the
         actuator carries along the axis. Leg inertia is neglected."""
-        parts = self.geometry.leg_parts(position, rotation)
-        J = self.geometry.jacobian_of_parts(parts)
-        platform_part = wrench - self._leg_gravity_wrench(*parts[:2])
-        return np.linalg.solve(J.T, platform_part) + self.legs.rod_mass * self.gravity * J[:, 2]
+        return self.leg_forces_of_parts(self.geometry.leg_parts(position, rotation), wrench)
+
+    def leg_forces_of_parts(self, parts: tuple[FloatArray, ...], wrench: FloatArray) -> FloatArray:
+        """:meth:`wrench_to_leg_forces_with_legs` from the geometry's ``leg_parts`` (the pose
+        already checked: a simulator's own state).
+
+        The legs' weight on the platform, ``Σ w_i (n_z,i n_i - e_z)`` with ``w_i = (c_i / l_i) g``
+        (:meth:`leg_gravity_wrench`), is ``Jᵀ (w n_z) - h`` with ``h = (0, 0, Σ w, Σ w a_y,
+        -Σ w a_x, 0)`` (``a × e_z = (a_y, -a_x, 0)`` for the arms ``a``), so the forces are
+        ``solve(Jᵀ, wrench + h) - w n_z`` plus the rod weight along each axis: one solve, the
+        Jacobian's own rows reused."""
+        arms, vectors, lengths = parts
+        axes = vectors / lengths[:, None]
+        jacobian = np.concatenate((axes, cross_rows(arms, axes)), axis=1)
+        legs = self.legs
+        moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
+            lengths - legs.rod_length / 2
+        )
+        weights = (moment / lengths) * self.gravity
+        sx, sy, _ = weights @ arms
+        hung = np.array((0.0, 0.0, float(np.add.reduce(weights)), sy, -sx, 0.0))
+        along = legs.rod_mass * self.gravity - weights
+        return np.linalg.solve(jacobian.T, wrench + hung) + along * axes[:, 2]
 
     def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
         """Static actuator forces that hold the platform still at a pose (platform and leg

@@ -296,6 +296,11 @@ class VestibularFilterBank:
             raise ConfigurationError(
                 f"specific_force and angular_velocity must have 3 entries each, got {u.shape}"
             )
+        return self.step_stacked(u)
+
+    def step_stacked(self, u: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """:meth:`step` of the stacked input ``[specific_force, angular_velocity]``, a float (6,)
+        array taken as it is (a simulator's own signals, every control step)."""
         self._x = self._ad @ self._x + self._bd @ u
         y = self._c @ self._x
         return y[:3], y[3:]

@@ -24,7 +24,7 @@ import numpy as np
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, rpy_to_matrix, so3_log
 from stewart_gym.sim.ups_platform import UPSPlatformSim
-from stewart_gym.validation import non_negative, positive
+from stewart_gym.validation import ConfigurationError, non_negative, positive
 
 
 def cross3(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -129,17 +129,14 @@ class PoseCommandTracker:
         velocity, exact to first order in the small cueing angles)."""
         model = self.model
         pose, rates, accelerations = desired
-        target_position = model.home_position + pose[:3]
-        target_rotation = rpy_to_matrix(*pose[3:])
-        e_p = target_position - position
-        e_r = so3_log(target_rotation @ rotation.T)
-        linear = accelerations[:3] + self.kd * (rates[:3] - velocity) + self.kp * e_p
-        angular = accelerations[3:] + self.kd * (rates[3:] - angular_velocity) + self.kp * e_r
+        rotation_error = so3_log(rpy_to_matrix(*pose[3:]) @ rotation.T)
+        error = np.concatenate((model.home_position + pose[:3] - position, rotation_error))
+        twist = np.concatenate((velocity, angular_velocity))
+        commanded = accelerations + self.kd * (rates - twist) + self.kp * error
         inertia = model.inertia_world(rotation)
-        force = model.platform_mass * (linear + self._gravity)
-        torque = inertia @ angular + cross3(angular_velocity, inertia @ angular_velocity)
-        wrench = np.concatenate((force, torque))
-        return np.asarray(model.wrench_to_leg_forces_with_legs(position, rotation, wrench), dtype=float)
+        torque = inertia @ commanded[3:] + cross3(angular_velocity, inertia @ angular_velocity)
+        wrench = np.concatenate((model.platform_mass * (commanded[:3] + self._gravity), torque))
+        return model.leg_forces_of_parts(model.geometry.leg_parts(position, rotation, checked=False), wrench)
 
 
 class RateCommand:
@@ -307,4 +304,13 @@ class CueingPlatformSim(UPSPlatformSim):
         super().step(self._forces_for(command), substeps)
 
     def step_bare(self, command: FloatArray, physics_steps: int) -> None:
-        super().step_bare(self._forces_for(command), physics_steps)
+        """The benchmark's reference: the simulator's own work as :meth:`step` does it, the pose
+        servo (prefilter and tracker on the platform's state read back) every control step, the
+        force legs and the physics at every physics step; no observation, reward or checks."""
+        substeps = self.nominal.substeps
+        if physics_steps % substeps:
+            raise ConfigurationError(
+                f"physics_steps must be whole control steps of {substeps} physics steps, got {physics_steps}"
+            )
+        for _ in range(physics_steps // substeps):
+            super().step(self._forces_for(command), substeps)

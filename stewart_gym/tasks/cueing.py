@@ -56,6 +56,8 @@ SPECIFIC_FORCE_KERNEL = (1.0, 0.17)
 ANGULAR_VELOCITY_KERNEL = (0.2, math.radians(3.0))
 #: the perception thresholds of the perceived vector (vehicle force, rate, simulator force, rate)
 _PERCEIVED_THRESHOLDS = np.concatenate(2 * thresholds())
+#: control steps of the vehicle's signals evaluated at once
+VEHICLE_BLOCK = 256
 
 
 @dataclass(frozen=True)
@@ -157,6 +159,8 @@ class MotionCueingTask(Task[CueingState]):
         for bank in (self.vehicle_bank, self.simulator_bank):
             bank.reset(np.zeros(3), np.zeros(3))
         self.maneuver: Maneuver = self._make(default_maneuver, self.maneuver_kwargs, np.random.default_rng(0))
+        #: the maneuver's signals at the control steps, by block (:meth:`vehicle_at`)
+        self._vehicle_blocks: dict[int, FloatArray] = {}
         self._perceived = np.zeros(12)
 
     @staticmethod
@@ -183,12 +187,26 @@ class MotionCueingTask(Task[CueingState]):
         choice = options.get("maneuver", self.default_maneuver)
         kwargs = self.maneuver_kwargs if choice == self.default_maneuver else {}
         self.maneuver = self._make(choice, kwargs, rng)
+        self._vehicle_blocks = {}
         # the filters take specific force relative to rest (the module docstring): at rest, zero
         self.vehicle_bank.reset(np.zeros(3), np.zeros(3))
         self.simulator_bank.reset(np.zeros(3), np.zeros(3))
 
     def vehicle_at(self, time: float) -> tuple[FloatArray, FloatArray]:
-        """The vehicle's specific force and angular velocity at ``time``."""
+        """The vehicle's specific force and angular velocity at ``time``: at a control step's
+        time from blocks of :data:`VEHICLE_BLOCK` steps that the maneuver evaluates at once
+        (vectorised), at any other time evaluated alone."""
+        step = round(time / self.dt)
+        if step >= 0 and time == step * self.dt:
+            block, row = divmod(step, VEHICLE_BLOCK)
+            rows = self._vehicle_blocks.get(block)
+            if rows is None:
+                times = np.arange(block * VEHICLE_BLOCK, (block + 1) * VEHICLE_BLOCK) * self.dt
+                motion = self.maneuver.sample(times)
+                rows = np.concatenate((motion.specific_force, motion.angular_velocity), axis=1)
+                self._vehicle_blocks[block] = rows
+            values = rows[row]
+            return values[:3].copy(), values[3:].copy()
         motion = self.maneuver.evaluate(time)
         return np.asarray(motion.specific_force, dtype=float), np.asarray(
             motion.angular_velocity, dtype=float
@@ -210,8 +228,10 @@ class MotionCueingTask(Task[CueingState]):
         by one step when ``advance``; at reset they are read at rest), the preview window."""
         vehicle_force, vehicle_rate = self.vehicle_at(time)
         if advance:
-            f_v, w_v = self.vehicle_bank.step(vehicle_force - REST_SPECIFIC_FORCE, vehicle_rate)
-            f_s, w_s = self.simulator_bank.step(simulator_force - REST_SPECIFIC_FORCE, simulator_rate)
+            vehicle = np.concatenate((vehicle_force - REST_SPECIFIC_FORCE, vehicle_rate))
+            simulator = np.concatenate((simulator_force - REST_SPECIFIC_FORCE, simulator_rate))
+            f_v, w_v = self.vehicle_bank.step_stacked(vehicle)
+            f_s, w_s = self.simulator_bank.step_stacked(simulator)
             self._perceived = np.concatenate((f_v, w_v, f_s, w_s))
         elif time == 0.0:
             self._perceived = np.zeros(12)
