@@ -28,7 +28,7 @@ from stewart_gym.envs.platform_parts import Leg, Platform
 from stewart_gym.envs.pose_env import ORIENTATION_KERNEL, PoseTrackingEnv
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix
-from stewart_gym.scenarios import WrenchSchedule
+from stewart_gym.scenarios import WrenchSchedule, platform_disturbance
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.tasks.learning import LearningDeclaration, PoseStartSpread, state_block_features
 from stewart_gym.tasks.pose_layouts import LEG_LAYOUT, POSE_BOUNDS
@@ -105,17 +105,19 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
         leg: Leg,
         reference: str | PoseReference,
         reference_kwargs: dict[str, Any] | None,
-        loads: WrenchSchedule,
+        loads: WrenchSchedule | None = None,
         position_kernel: tuple[float, float] = (0.1, 0.001),
         orientation_kernel: tuple[float, float] = ORIENTATION_KERNEL,
     ) -> None:
-        """Compose the env from its parts (after ``_take_keywords``): the
-        observation (the leg's pose layout, or the leg-sensor layout, ended by the leg's observed
-        state blocks), the pose task on the named references with the reward kernels (m and rad,
-        wide and narrow), the scenario (``loads`` for
-        ``disturbance``, the payload error, the leg sensors' and the observed blocks' noise), the
-        simulator and the leg sensing."""
+        """Compose the env from its parts (after ``_take_keywords``): the observation (the
+        leg's pose layout, or the leg-sensor layout, ended by the leg's observed state blocks),
+        the pose task on the named references with the reward kernels (m and rad, wide and
+        narrow), the scenario (``loads`` for ``disturbance``, by default a step of the
+        platform's weight, the payload error, the leg sensors' and the observed blocks' noise),
+        the simulator and the leg sensing."""
         shared, model = self.common, leg.model
+        if loads is None:
+            loads = platform_disturbance(platform.mass * model.gravity)
         layout = leg.pose_layout if shared.observation == "pose" else LEG_LAYOUT
         blocks = leg.actuator.state_blocks
         self._spaces(*with_state_blocks(layout, POSE_BOUNDS, ("leg_lengths",), blocks, leg.observed_blocks))

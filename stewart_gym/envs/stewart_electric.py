@@ -17,7 +17,6 @@ from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.electric import ElectricLegSpec
 from stewart_gym.models.electric_platform import ElectricPlatformModel
 from stewart_gym.models.platform_model import StewartPlatformModel
-from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
 from stewart_gym.tasks.references import PoseReference
 from stewart_gym.validation import ConfigurationError
@@ -143,8 +142,7 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
             ElectricActuator(spec), model, (CURRENT_BLOCK,), current_noise, POSE_RATES_LAYOUT,
             starts_loaded=True,
         )  # fmt: skip
-        loads = platform_disturbance(platform.mass * model.gravity)
-        self._assemble(platform, leg, reference, reference_kwargs, loads)
+        self._assemble(platform, leg, reference, reference_kwargs)
 
     @staticmethod
     def _check_reflected_mass(model: ElectricPlatformModel) -> None:

@@ -15,7 +15,6 @@ from stewart_gym.envs.platform_parts import Leg, leg_spec
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
-from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.pose_layouts import POSE_RATES_LAYOUT
 from stewart_gym.tasks.references import PoseReference
 
@@ -168,5 +167,4 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
         keywords = platform.model_keywords(spec.force_limit, shared)
         model = HydraulicPlatformModel(**keywords, hydraulic=spec)
         leg = Leg(actuator, model, PRESSURE_BLOCKS, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True)
-        loads = platform_disturbance(platform.mass * model.gravity)
-        self._assemble(platform, leg, reference, reference_kwargs, loads)
+        self._assemble(platform, leg, reference, reference_kwargs)

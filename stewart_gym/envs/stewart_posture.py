@@ -18,7 +18,6 @@ from stewart_gym.envs.perturbations import DEFAULT_ROBUSTNESS_KEYWORDS
 from stewart_gym.envs.platform_parts import Leg
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.platform_model import StewartPlatformModel
-from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.tasks.references import PoseReference
 
 
@@ -134,8 +133,7 @@ class StewartPostureEnv(LegPlatformEnv, EzPickle):
         platform = self.platform
         non_negative("actuator_time_constant", actuator_time_constant)
         leg = self._leg(platform.rigid_model(force_limit, shared), actuator_time_constant)
-        loads = platform_disturbance(platform.mass * leg.model.gravity)
-        self._assemble(platform, leg, reference, reference_kwargs, loads)
+        self._assemble(platform, leg, reference, reference_kwargs)
 
     # ------------------------------------------------------------------ parts
     def _leg(self, model: StewartPlatformModel, time_constant: float) -> Leg:
