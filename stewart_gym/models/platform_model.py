@@ -128,19 +128,15 @@ class StewartPlatformModel(PlatformTiming):
     def _leg_gravity_wrench(self, arms: FloatArray, vectors: FloatArray) -> FloatArray:
         """:meth:`leg_gravity_wrench` from the joint arms ``R b_i`` and the leg vectors."""
         lengths = np.sqrt(np.add.reduce(vectors * vectors, axis=1))  # np.linalg.norm's own sum
-        return self._gravity_wrench_of_legs(arms, vectors / lengths[:, None], lengths)
-
-    def _gravity_wrench_of_legs(self, arms: FloatArray, axes: FloatArray, lengths: FloatArray) -> FloatArray:
-        """The legs' weight on the platform from the arms, the unit leg axes and the lengths:
-        ``(c / l) g⊥ = (c / l) g (n_z n - e_z)`` per leg (``g⊥ = g - (n·g) n`` with ``g = -g e_z``)."""
+        n = vectors / lengths[:, None]
         legs = self.legs
         moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
             lengths - legs.rod_length / 2
         )
-        weight = (moment / lengths) * self.gravity
-        loads = (weight * axes[:, 2])[:, None] * axes
-        loads[:, 2] -= weight
-        return np.concatenate((np.add.reduce(loads), np.add.reduce(cross_rows(arms, loads))))
+        g = np.array([0.0, 0.0, -self.gravity])
+        across = g[None, :] - (n @ g)[:, None] * n
+        loads = (moment / lengths)[:, None] * across
+        return np.concatenate((loads.sum(axis=0), cross_rows(arms, loads).sum(axis=0)))
 
     def wrench_to_leg_forces_with_legs(
         self, position: FloatArray, rotation: FloatArray, wrench: FloatArray
@@ -148,11 +144,16 @@ class StewartPlatformModel(PlatformTiming):
         """Actuator forces that put ``wrench`` on the platform once the legs' own weight is
         accounted for: the weight each leg hangs on the platform and the rod's weight that the
         actuator carries along the axis. Leg inertia is neglected."""
-        return self.leg_forces_of_parts(self.geometry.leg_parts(position, rotation), wrench)
+        parts = self.geometry.leg_parts(position, rotation)
+        J = self.geometry.jacobian_of_parts(parts)
+        platform_part = wrench - self._leg_gravity_wrench(*parts[:2])
+        return np.linalg.solve(J.T, platform_part) + self.legs.rod_mass * self.gravity * J[:, 2]
 
     def leg_forces_of_parts(self, parts: tuple[FloatArray, ...], wrench: FloatArray) -> FloatArray:
         """:meth:`wrench_to_leg_forces_with_legs` from the geometry's ``leg_parts`` (the pose
-        already checked: a simulator's own state).
+        already checked: a simulator's own state), by fewer operations: the same forces to
+        rounding (``tests/test_cueing_platform.py``), not to the bit, so the force-law
+        baselines keep :meth:`wrench_to_leg_forces_with_legs` and its tables their digits.
 
         The legs' weight on the platform, ``Σ w_i (n_z,i n_i - e_z)`` with ``w_i = (c_i / l_i) g``
         (:meth:`leg_gravity_wrench`), is ``Jᵀ (w n_z) - h`` with ``h = (0, 0, Σ w, Σ w a_y,
