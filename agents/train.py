@@ -50,6 +50,7 @@ from agents.training_config import (
     check_baseline,
     check_imitation,
     env_seed,
+    resumed_env_seed,
 )
 from agents.training_plan import TrainingPlan, make_eval_envs, make_vec_env, resolve
 from stewart_gym.validation import ConfigurationError
@@ -205,7 +206,7 @@ def train(config: TrainingConfig, **changes: Any) -> TrainingResult:
             f"[imitation] {config.imitate}: {cloned.steps} teacher steps, label rms {cloned.label_rms:.3f}, "
             f"fit mse {cloned.fit_mse:.4f}"
         )
-    return _learn(plan, model, writer, EvaluationHistory(), next_eval=0, next_checkpoint=None, resumed=False)
+    return _learn(plan, model, writer, EvaluationHistory(), next_eval=0, next_checkpoint=None)
 
 
 def _best_saved(out: Path, history: EvaluationHistory) -> EvaluationHistory:
@@ -248,14 +249,16 @@ def resume_training(path: str | Path, timesteps: int | None = None, option: str 
     model = algorithm_class(config.algorithm).load(str(folder / MODEL_FILE), env=venv, device="cpu")
     if (folder / REPLAY_BUFFER_FILE).is_file():
         model.load_replay_buffer(str(folder / REPLAY_BUFFER_FILE))
-    model.set_random_seed(config.seed + done)  # new episodes, seeded from where the run stopped
+    model.set_random_seed(config.seed + done)  # the networks' and exploration's draws go on anew
+    resumes = int(state.get("resumes", 0)) + 1
+    venv.seed(resumed_env_seed(config.seed, resumes, venv.num_envs))  # new tasks, the seed's own
     base = {**state["base_metadata"], "total_timesteps": config.timesteps}
     writer = AgentWriter(model, base, elapsed_before=float(state["wall_time_s"]))
     history = _best_saved(out, EvaluationHistory.from_json(state["evaluation"]))
     _log(
         f"[train] resuming {config.algorithm} on {config.env_id} in {out} at {done}/{config.timesteps} steps"
     )
-    return _learn(plan, model, writer, history, state["next_eval"], state["next_checkpoint"], resumed=True)
+    return _learn(plan, model, writer, history, state["next_eval"], state["next_checkpoint"], resumes)
 
 
 def _learn(
@@ -265,7 +268,7 @@ def _learn(
     history: EvaluationHistory,
     next_eval: int,
     next_checkpoint: int | None,
-    resumed: bool,
+    resumes: int = 0,
 ) -> TrainingResult:
     """Run SB3's ``learn`` to the plan's step count with the callbacks, then save the outcome."""
     from stable_baselines3.common.callbacks import CallbackList
@@ -291,6 +294,7 @@ def _learn(
             "evaluation": history.to_json(),
             "next_eval": evaluation.next_at if evaluation is not None else 0,
             "next_checkpoint": checkpoint.next_at,
+            "resumes": resumes,
         }
 
     checkpoint = CheckpointCallback(
@@ -308,7 +312,7 @@ def _learn(
         model.learn(
             total_timesteps=config.timesteps - model.num_timesteps,
             callback=CallbackList(callbacks),
-            reset_num_timesteps=not resumed,
+            reset_num_timesteps=resumes == 0,
         )
     finally:
         interrupt.restore()

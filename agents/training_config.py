@@ -217,6 +217,18 @@ def env_seed(seed: int) -> int:
     return int(seed) * ENV_SEED_STRIDE
 
 
+def resumed_env_seed(seed: int, resumes: int, n_envs: int) -> int:
+    """The seed of the first training env after the ``resumes``-th resume of a run of ``n_envs``
+    envs: the next ``n_envs`` streams of the seed's own :data:`ENV_SEED_STRIDE` (the tasks after a
+    resume are new, and no other seed's); :class:`ConfigurationError` once they are used up."""
+    if (resumes + 1) * n_envs > ENV_SEED_STRIDE:
+        raise ConfigurationError(
+            f"resume: seed {seed}'s {ENV_SEED_STRIDE} task streams are used up after {resumes - 1} resumes "
+            f"of {n_envs} envs; start a new run"
+        )
+    return env_seed(seed) + resumes * n_envs
+
+
 def check_n_envs(n_envs: int | None, option: str = "n_envs") -> int | None:
     """``n_envs`` (None: the file's); :class:`ConfigurationError` naming ``option`` unless >= 1."""
     if n_envs is not None:

@@ -113,6 +113,26 @@ def test_two_seeds_of_a_recipe_train_on_different_task_streams() -> None:
         resolve(TrainingConfig(POSTURE, "PPO", 10, seed=MAX_TRAINING_SEED + 1))
 
 
+def test_a_resumed_run_draws_new_tasks_of_its_own_seed() -> None:
+    """After each resume a run's envs take the next streams of their seed's own block: not the
+    streams the run already drew from, not another seed's (a resume had reseeded ``seed + steps
+    done``, another seed's block after a thousand steps)."""
+    from agents.training_config import ENV_SEED_STRIDE, env_seed, resumed_env_seed
+    from stewart_gym.validation import ConfigurationError
+
+    n = 8
+    streams = [set(range(env_seed(3), env_seed(3) + n))]
+    for resumes in (1, 2, 3):
+        start = resumed_env_seed(3, resumes, n)
+        streams.append(set(range(start, start + n)))
+    assert all(not a & b for k, a in enumerate(streams) for b in streams[k + 1 :])
+    assert all(env_seed(3) <= s < env_seed(4) for block in streams for s in block)
+    last = ENV_SEED_STRIDE // n - 1
+    assert resumed_env_seed(3, last, n) + n <= env_seed(4)
+    with pytest.raises(ConfigurationError, match="task streams are used up"):
+        resumed_env_seed(3, last + 1, n)
+
+
 @pytest.mark.slow  # trains on several subprocess envs (16 s)
 def test_n_envs_counts_envs_per_scenario(tmp_path) -> None:
     plan = resolve(TrainingConfig(POSTURE, "PPO", 10, scenarios=("nominal", "noise"), n_envs=3))
@@ -176,6 +196,7 @@ def test_an_interrupted_training_resumes_with_its_history_whole(tmp_path) -> Non
     before = _csv(out / "evaluations.csv")
     assert before[-1, 0] <= stopped
     assert main(["train", "StewartPosture-v0", "--resume", str(out)]) == 0
+    assert json.loads((out / "checkpoint" / "trainer_state.json").read_text())["resumes"] == 1
     after = _csv(out / "evaluations.csv")
     np.testing.assert_array_equal(after[: len(before)], before)  # the rows before the interrupt
     assert len(after) > len(before) and np.all(np.diff(after[:, 0]) > 0)
