@@ -28,7 +28,7 @@ def deterministic_actor(model: Any) -> Actor | None:
     from stable_baselines3.common.distributions import DiagGaussianDistribution
     from stable_baselines3.common.policies import ActorCriticPolicy
 
-    policy = getattr(model, "policy", None)
+    policy: Any = getattr(model, "policy", None)
     eligible = (
         type(policy) is ActorCriticPolicy
         and isinstance(policy.action_dist, DiagGaussianDistribution)
