@@ -35,10 +35,9 @@ def test_prefilter_step_response_is_the_critically_damped_closed_form() -> None:
         CommandPrefilter(0.0, dt)
 
 
-def test_tracker_puts_the_model_wrench_on_the_platform() -> None:
-    """At rest on target the tracker's forces carry the weight (the model's static forces); with a
-    desired acceleration, ``Jᵀ f`` less the legs' weight is ``m (a_d + g)`` and ``I α_d``."""
-    model = StewartPlatformModel(
+def _motion_simulator() -> StewartPlatformModel:
+    """The cueing env's platform: 150 kg on the motion-simulator geometry."""
+    return StewartPlatformModel(
         geometry=StewartGeometry.motion_simulator(),
         platform_mass=150.0,
         platform_inertia=np.array([13.0, 13.0, 11.0]),
@@ -48,6 +47,12 @@ def test_tracker_puts_the_model_wrench_on_the_platform() -> None:
         control_dt=0.01,
         physics_dt=0.001,
     )
+
+
+def test_tracker_puts_the_model_wrench_on_the_platform() -> None:
+    """At rest on target the tracker's forces carry the weight (the model's static forces); with a
+    desired acceleration, ``Jᵀ f`` less the legs' weight is ``m (a_d + g)`` and ``I α_d``."""
+    model = _motion_simulator()
     tracker = PoseCommandTracker(model, 20.0)
     p, R, zero = model.home_position, np.eye(3), np.zeros(3)
     still = (np.zeros(6), np.zeros(6), np.zeros(6))
@@ -89,16 +94,7 @@ def test_the_legs_weight_on_the_platform_is_each_legs_first_moment_times_gravity
     """The leg-weight wrench and the leg forces, leg by leg on the closed form: a leg hangs
     ``(c / l) g⊥`` on its platform joint, ``g⊥ = g - (n·g) n``, ``c`` its first mass moment about
     the universal joint; the actuator also carries the rod's weight along its axis."""
-    model = StewartPlatformModel(
-        geometry=StewartGeometry.motion_simulator(),
-        platform_mass=150.0,
-        platform_inertia=np.array([13.0, 13.0, 11.0]),
-        legs=LegMassProperties(),
-        stroke=(0.8, 1.3),
-        force_limit=4000.0,
-        control_dt=0.01,
-        physics_dt=0.001,
-    )
+    model = _motion_simulator()
     legs, g = model.legs, np.array([0.0, 0.0, -model.gravity])
     p = model.home_position + np.array([0.05, -0.03, 0.04])
     R = rpy_to_matrix(0.1, -0.05, 0.2)
