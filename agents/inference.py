@@ -6,7 +6,7 @@ distribution and converts the batch on each call; for one feed-forward Gaussian 
 (``ActorCriticPolicy``: PPO, A2C) the deterministic action is only the actor's mean, and that
 set-up is most of the time a step of an evaluated agent takes. :func:`deterministic_actor` runs
 the same torch operations on the same tensors (the action bit for bit that ``predict`` gives,
-``tests/test_agents.py`` checks it on every shipped agent) and leaves every other network to
+``tests/test_inference.py`` checks it on every shipped agent) and leaves every other network to
 ``predict``.
 """
 

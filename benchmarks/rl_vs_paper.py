@@ -391,20 +391,17 @@ def main(argv: list[str] | None = None) -> int:
     # an env subset replaces those envs' rows and keeps the others' from the last full run
     results: dict[str, Any] = json.loads(saved.read_text(encoding="utf-8")) if saved.is_file() else {}
     start = time.perf_counter()
-    if benchmark and not args.render_only:
-        only = set(args.policies.split(",")) if args.policies else None
+    only = set(args.policies.split(",")) if args.policies else None
+    if args.render_only:  # the rows kept, those of agents no longer shipped left out
+        for env_id in env_ids:
+            results[env_id] = merge_rows(env_id, results.get(env_id, []), [])
+    elif benchmark:
         for env_id, new in evaluate_benchmark(env_ids, episodes, args.seed, args.workers, only).items():
             results[env_id] = new if only is None else merge_rows(env_id, results.get(env_id, []), new)
-    for env_id in env_ids:
-        if args.render_only:  # the rows kept, those of agents no longer shipped left out
-            results[env_id] = merge_rows(env_id, results.get(env_id, []), [])
-        elif benchmark:
-            continue
-        elif args.policies:
-            new = evaluate_env(env_id, episodes, args.seed, set(args.policies.split(",")))
-            results[env_id] = merge_rows(env_id, results.get(env_id, []), new)
-        else:
-            results[env_id] = evaluate_env(env_id, episodes, args.seed)
+    else:
+        for env_id in env_ids:
+            new = evaluate_env(env_id, episodes, args.seed, only)
+            results[env_id] = new if only is None else merge_rows(env_id, results.get(env_id, []), new)
     elapsed = time.perf_counter() - start
     if benchmark:
         tables = [benchmark_markdown(key, results[key], args.seed) for key in keys if key in results]

@@ -125,14 +125,17 @@ class StewartPlatformModel(PlatformTiming):
         """
         return self._leg_gravity_wrench(*self.geometry.leg_parts(position, rotation)[:2])
 
+    def _first_moments(self, lengths: FloatArray) -> FloatArray:
+        """Each leg's first mass moment about its universal joint at length ``lengths``,
+        ``c = m_cyl l_cyl / 2 + m_rod (l - l_rod / 2)``, kg m."""
+        legs = self.legs
+        return legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (lengths - legs.rod_length / 2)
+
     def _leg_gravity_wrench(self, arms: FloatArray, vectors: FloatArray) -> FloatArray:
         """:meth:`leg_gravity_wrench` from the joint arms ``R b_i`` and the leg vectors."""
         lengths = np.sqrt(np.add.reduce(vectors * vectors, axis=1))  # np.linalg.norm's own sum
         n = vectors / lengths[:, None]
-        legs = self.legs
-        moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
-            lengths - legs.rod_length / 2
-        )
+        moment = self._first_moments(lengths)
         g = np.array([0.0, 0.0, -self.gravity])
         across = g[None, :] - (n @ g)[:, None] * n
         loads = (moment / lengths)[:, None] * across
@@ -163,14 +166,10 @@ class StewartPlatformModel(PlatformTiming):
         arms, vectors, lengths = parts
         axes = vectors / lengths[:, None]
         jacobian = np.concatenate((axes, cross_rows(arms, axes)), axis=1)
-        legs = self.legs
-        moment = legs.cylinder_mass * legs.cylinder_length / 2 + legs.rod_mass * (
-            lengths - legs.rod_length / 2
-        )
-        weights = (moment / lengths) * self.gravity
+        weights = (self._first_moments(lengths) / lengths) * self.gravity
         sx, sy, _ = weights @ arms
         hung = np.array((0.0, 0.0, float(np.add.reduce(weights)), sy, -sx, 0.0))
-        along = legs.rod_mass * self.gravity - weights
+        along = self.legs.rod_mass * self.gravity - weights
         return np.linalg.solve(jacobian.T, wrench + hung) + along * axes[:, 2]
 
     def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
