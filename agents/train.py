@@ -151,7 +151,7 @@ def _base_metadata(plan: TrainingPlan, params: dict[str, Any]) -> dict[str, Any]
         "eval_env_kwargs": plan.env_kwargs,
         "training_scenarios": list(config.scenarios),
         "training_tasks": (
-            "benchmark training distribution"
+            "benchmark training distribution: scenario magnitudes and tasks"
             if plan.task_draws
             else "randomized"
             if plan.randomize_task

@@ -28,7 +28,7 @@ import numpy as np
 
 from agents.interface import FEATURE_CLIP, correction_space, feature_space, make_interface
 from agents.training_config import InterfaceSettings
-from stewart_gym.protocols import task_rng
+from stewart_gym.protocols import drawn_scenario_keywords, task_rng
 from stewart_gym.tasks.joint_references import SetPoint
 from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread, TaskOptionMix
 from stewart_gym.validation import ConfigurationError, non_negative
@@ -119,11 +119,14 @@ class LearningWrapper(gym.Wrapper):
     imitation_cost : float
         Weight of that cost (needs ``teacher``).
     task_draws : str, optional
-        ``"training"`` (or ``"test"``): every episode reset without options draws its task from
-        that split of the env's task distribution (:mod:`stewart_gym.protocols`; a seeded reset
-        restarts the draws from ``task_rng(split, seed)``), in place of ``randomize_task``. A draw
-        the platform cannot start from (a step whose first pose is out of a linkage's reach: 1 of
-        3000 training draws of the servo platform) is drawn again, at most
+        ``"training"`` (or ``"test"``): every episode reset without options is drawn from that
+        split as a benchmark episode is (:func:`stewart_gym.protocols.draw_episode`): first the
+        scenario's magnitudes (the payload error's sign and size, the disturbance's size and
+        time, the noise level), for which the wrapper rebuilds its env from the env's spec with
+        the drawn keywords, then the task from the env's task distribution; a seeded reset
+        restarts the draws from ``task_rng(split, seed)``. This replaces ``randomize_task``. A
+        task the platform cannot start from (a step whose first pose is out of a linkage's
+        reach: 1 of 3000 training draws of the servo platform) is drawn again, at most
         :data:`MAX_REDRAWS` times.
     """
 
@@ -155,17 +158,26 @@ class LearningWrapper(gym.Wrapper):
             raise ConfigurationError(
                 f"error_cost must be at most {MAX_ERROR_COST} (every step must still pay), got {error_cost}"
             )
-        self.interface = make_interface(env, InterfaceSettings(prior, action_scale, leak_time, task_space))
+        #: the spec the env was built from: each drawn episode rebuilds it with its magnitudes
+        self._spec = env.spec
+        self._settings = InterfaceSettings(prior, action_scale, leak_time, task_space)
+        self._teacher_name = teacher
+        self._bind(env)
         self.observation_space = feature_space(self.interface)
         self.action_space = correction_space(env)
         self.randomize_task = bool(randomize_task)
-        self._teacher: Any = None
-        if teacher is not None:
-            import baselines
-
-            self._teacher = baselines.make(teacher, env)
         self._task_rng = np.random.default_rng()
         self._obs: np.ndarray | None = None
+
+    def _bind(self, env: gym.Env) -> None:
+        """Read ``env`` through the interface (and the teacher, if any): at construction, and
+        again when a drawn episode rebuilds the env."""
+        self.interface = make_interface(env, self._settings)
+        self._teacher: Any = None
+        if self._teacher_name is not None:
+            import baselines
+
+            self._teacher = baselines.make(self._teacher_name, env)
 
     @classmethod
     def from_settings(cls, env: gym.Env, settings: InterfaceSettings, **training: Any) -> LearningWrapper:
@@ -194,7 +206,10 @@ class LearningWrapper(gym.Wrapper):
         return self.interface.observe(obs), info
 
     def _reset_drawn(self, seed: int | None) -> tuple[np.ndarray, dict[str, Any]]:
-        """Reset on a task drawn from the split, drawing again where the env rejects the draw."""
+        """Reset on the scenario magnitudes and a task drawn from the split, drawing the task again
+        where the env rejects it."""
+        if self._rebuild_with_drawn_scenario() and seed is None:
+            seed = int(self._task_rng.integers(2**31))  # the new env's noise, from the same stream
         task = self.env.unwrapped.task  # type: ignore[attr-defined]
         for _ in range(MAX_REDRAWS):
             try:
@@ -202,6 +217,27 @@ class LearningWrapper(gym.Wrapper):
             except ConfigurationError:
                 continue
         return self.env.reset(seed=seed, options=task.draw_options(self._task_rng, self.task_draws))
+
+    def _rebuild_with_drawn_scenario(self) -> bool:
+        """Replace the env by one built with this episode's drawn scenario magnitudes; False (and
+        nothing drawn) for a scenario without any (``nominal``)."""
+        from stewart_gym.envs.keywords import make_env
+
+        spec = self._spec
+        if spec is None:
+            raise ConfigurationError("task_draws: the env has no spec to rebuild it from (build it with gym.make)")
+        kwargs = {k: v for k, v in spec.kwargs.items() if k != "scenario"}
+        if spec.max_episode_steps is not None:
+            kwargs["max_episode_steps"] = spec.max_episode_steps
+        scenario = str(spec.kwargs.get("scenario", "nominal"))
+        extra = drawn_scenario_keywords(spec.id, kwargs, scenario, self._task_rng)
+        if not extra:
+            return False
+        rebuilt = make_env(spec.id, {**kwargs, **extra}, scenario=scenario)
+        self.env.close()
+        self.env = rebuilt
+        self._bind(rebuilt)
+        return True
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._obs is None:

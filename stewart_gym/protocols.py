@@ -43,6 +43,7 @@ __all__ = [
     "EpisodeDraw",
     "check_protocol",
     "draw_episode",
+    "drawn_scenario_keywords",
     "scenario_keywords",
     "task_rng",
 ]
@@ -98,6 +99,28 @@ def scenario_keywords(
     return {}
 
 
+def drawn_scenario_keywords(
+    env_id: str, env_kwargs: dict[str, Any], scenario: str, rng: np.random.Generator
+) -> dict[str, Any]:
+    """The keywords one episode of ``scenario`` adds to ``env_id`` built with ``env_kwargs``:
+    :func:`scenario_keywords` sized by the env's own ``mass_error``, control step and episode
+    length, a caller's ``disturbance_delay`` added to the drawn one and a caller's
+    ``noise_scale`` / ``disturbance_scale`` scaling the drawn level."""
+    from stewart_gym.envs.keywords import keyword_defaults
+
+    defaults = keyword_defaults(env_id)
+    mass_error = float(env_kwargs.get("mass_error", defaults.get("mass_error", 0.1)))
+    control_dt = float(env_kwargs.get("control_dt", defaults.get("control_dt", 0.01)))
+    steps = env_kwargs.get("max_episode_steps") or gym.spec(env_id).max_episode_steps or 0
+    extra = scenario_keywords(scenario, mass_error, rng, control_dt, int(steps))
+    if "disturbance_delay" in extra and env_kwargs.get("disturbance_delay"):
+        extra["disturbance_delay"] += float(env_kwargs["disturbance_delay"])
+    for name in ("noise_scale", "disturbance_scale"):
+        if name in extra and env_kwargs.get(name) is not None:
+            extra[name] *= float(env_kwargs[name])
+    return extra
+
+
 @dataclass(frozen=True)
 class EpisodeDraw:
     """One benchmark episode: the env keywords it adds, its reset seed and reset options."""
@@ -113,19 +136,10 @@ def draw_episode(
     """Draw benchmark episode ``seed`` of ``env_id`` built with ``env_kwargs`` in ``scenario``:
     the env built with the drawn magnitudes (the caller closes it) and the draw. The task's
     options are drawn from the env's own task, so they fit its geometry."""
-    from stewart_gym.envs.keywords import keyword_defaults, make_env
+    from stewart_gym.envs.keywords import make_env
 
     rng = task_rng(split, seed)
-    defaults = keyword_defaults(env_id)
-    mass_error = float(env_kwargs.get("mass_error", defaults.get("mass_error", 0.1)))
-    control_dt = float(env_kwargs.get("control_dt", defaults.get("control_dt", 0.01)))
-    steps = env_kwargs.get("max_episode_steps") or gym.spec(env_id).max_episode_steps or 0
-    extra = scenario_keywords(scenario, mass_error, rng, control_dt, int(steps))
-    if "disturbance_delay" in extra and env_kwargs.get("disturbance_delay"):  # a caller's delay adds
-        extra["disturbance_delay"] += float(env_kwargs["disturbance_delay"])
-    for name in ("noise_scale", "disturbance_scale"):  # a caller's level scales the drawn one
-        if name in extra and env_kwargs.get(name) is not None:
-            extra[name] *= float(env_kwargs[name])
+    extra = drawn_scenario_keywords(env_id, env_kwargs, scenario, rng)
     env = make_env(env_id, {**env_kwargs, **extra}, scenario=scenario)
     try:
         options = env.unwrapped.task.draw_options(rng, split)  # type: ignore[attr-defined]

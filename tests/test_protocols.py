@@ -131,6 +131,30 @@ def test_the_training_wrapper_draws_from_the_training_split() -> None:
     env.close()
 
 
+@pytest.mark.parametrize("scenario", ["uncertainty", "disturbance", "noise"])
+def test_the_training_wrapper_draws_each_episodes_scenario_magnitudes(scenario: str) -> None:
+    from agents.wrappers import LearningWrapper
+
+    env_id = "stewart_gym/StewartPosture-v0"
+    kwargs = {"scenario": scenario, "max_episode_steps": 200, "noise_scale": 2.0}
+    wrapped = LearningWrapper(gym.make(env_id, **kwargs), prior="fl_lqr", task_draws="training")
+    first, _ = wrapped.reset(seed=7)
+    draw, env = draw_episode(env_id, {"max_episode_steps": 200, "noise_scale": 2.0}, scenario, 7, "training")
+    assert draw.env_kwargs  # the magnitudes of this scenario
+    assert {k: wrapped.env.spec.kwargs[k] for k in draw.env_kwargs} == draw.env_kwargs
+    raw, _ = env.reset(seed=draw.seed, options=draw.options)  # the first episode is draw 7's
+    np.testing.assert_array_equal(wrapped.raw_observation, raw)
+    env.close()
+    magnitudes = set()
+    for _ in range(4):
+        wrapped.reset()
+        magnitudes.add(tuple(wrapped.env.spec.kwargs[k] for k in draw.env_kwargs))
+        wrapped.step(np.zeros(wrapped.action_space.shape))
+    assert len(magnitudes) == 4  # every episode its own, drawn about the caller's keywords
+    assert wrapped.env.spec.kwargs.get("noise_scale", 2.0) <= 2.0 * 1.5
+    wrapped.close()
+
+
 #: a training draw of the servo platform whose first pose is out of the linkage's reach: a step of
 #: (-10.75, 0, 10.75) mm and 3.2 deg of pitch at t = 0 (|e|/rho = 1.013 on two servos)
 SERVO_UNREACHABLE_DRAW = 1711

@@ -44,7 +44,7 @@ Each benchmark episode also draws its scenario's magnitude: ``uncertainty`` a ``
 either sign, 0.5-1 x its value; ``disturbance`` ``disturbance_scale`` U(0.5, 1.5) and
 ``disturbance_delay``, the paper's load times moved later by 0 to a tenth of the episode, in
 whole control steps; ``noise`` ``noise_scale`` U(0.5, 1.5) and a fresh noise draw. Training
-episodes draw their tasks the same way and keep the scenarios' own magnitudes.
+episodes draw their magnitudes and tasks the same way, from the training stream.
 """
 POSE_PROTOCOLS += "\n" + SCENARIO_MAGNITUDES
 
