@@ -225,7 +225,9 @@ class LearningWrapper(gym.Wrapper):
 
         spec = self._spec
         if spec is None:
-            raise ConfigurationError("task_draws: the env has no spec to rebuild it from (build it with gym.make)")
+            raise ConfigurationError(
+                "task_draws: the env has no spec to rebuild it from (make it with gym.make)"
+            )
         kwargs = {k: v for k, v in spec.kwargs.items() if k != "scenario"}
         if spec.max_episode_steps is not None:
             kwargs["max_episode_steps"] = spec.max_episode_steps
