@@ -40,10 +40,9 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from baselines.hydraulic_control import HYDRAULIC_PRESSURE_BLOCKS
+from baselines.hydraulic_control import HYDRAULIC_PRESSURE_BLOCKS, LEG_SENSORS, HydraulicValvePolicy
 from baselines.leg_observer import LegLengthObserver, PlatformEstimate
 from baselines.platform_state import FEEDFORWARD_BLOCKS, PlatformState, read_platform_state
-from baselines.policy import BaselinePolicy
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
 from stewart_gym.models.rotations import rpy_to_matrix, so3_log
 from stewart_gym.validation import positive
@@ -95,7 +94,7 @@ def spool_for_force_rate(
     return np.asarray(demand / gain, dtype=float)
 
 
-class HydraulicBackstepping(BaselinePolicy):
+class HydraulicBackstepping(HydraulicValvePolicy):
     """Backstepping through the hydraulic force dynamics (see the module docstring).
 
     Parameters
@@ -127,15 +126,11 @@ class HydraulicBackstepping(BaselinePolicy):
     """
 
     name = "backstepping"
-    model_types = (HydraulicPlatformModel,)
-    effort_units = ("mA",)
     observation_blocks: ClassVar[tuple[str, ...]] = (
-        "leg_lengths",
-        "leg_rates",
+        *LEG_SENSORS,
         *FEEDFORWARD_BLOCKS,
         *HYDRAULIC_PRESSURE_BLOCKS,
     )
-    model: HydraulicPlatformModel
 
     def __init__(
         self,

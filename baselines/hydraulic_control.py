@@ -96,7 +96,21 @@ def _hold_load_pressure(model: HydraulicPlatformModel) -> float:
     return float(forces.mean()) / model.leg.cap_area
 
 
-class HydraulicJointPID(BaselinePolicy):
+#: the leg sensors every hydraulic controller reads
+LEG_SENSORS = ("leg_lengths", "leg_rates")
+
+
+class HydraulicValvePolicy(BaselinePolicy):
+    """A controller of the hydraulic platform: it reads its nominal
+    :class:`~stewart_gym.models.hydraulic_platform.HydraulicPlatformModel` and commands the six
+    servo-valves in mA."""
+
+    model_types = (HydraulicPlatformModel,)
+    effort_units = ("mA",)
+    model: HydraulicPlatformModel
+
+
+class HydraulicJointPID(HydraulicValvePolicy):
     """The conventional reference (seed 001 §2.3, Fig. 2.4): inverse kinematics of the reference
     pose and one PID per leg from its length error to its valve command,
     ``x_v = k_p e + k_i ∫e + k_d ė``.
@@ -119,10 +133,7 @@ class HydraulicJointPID(BaselinePolicy):
     """
 
     name = "joint_pid"
-    model_types = (HydraulicPlatformModel,)
-    effort_units = ("mA",)
-    observation_blocks: ClassVar[tuple[str, ...]] = ("leg_lengths", "leg_rates", *REFERENCE_BLOCKS)
-    model: HydraulicPlatformModel
+    observation_blocks: ClassVar[tuple[str, ...]] = (*LEG_SENSORS, *REFERENCE_BLOCKS)
 
     def __init__(
         self,

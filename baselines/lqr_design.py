@@ -64,7 +64,7 @@ import control
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from stewart_gym.validation import ConfigurationError
+from stewart_gym.validation import ConfigurationError, finite
 
 __all__ = [
     "SEED000_GAINS",
@@ -121,12 +121,7 @@ def _require_shape(matrix: FloatArray, shape: tuple[int, int], name: str) -> Non
 
 
 def _scalar(value: float, name: str, *, minimum: float, strict: bool) -> float:
-    try:
-        result = float(value)
-    except (TypeError, ValueError):
-        raise ConfigurationError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(result):
-        raise ConfigurationError(f"{name} must be finite, got {value!r}")
+    result = finite(name, value)
     if result < minimum or (strict and result == minimum):
         relation = ">" if strict else ">="
         raise ConfigurationError(f"{name} must be {relation} {minimum:g}, got {value!r}")

@@ -132,10 +132,8 @@ def measure_against(
     env, reference
         The two envs (compared per env step: give them the same control step for a per-second
         comparison).
-    steps, repeats
-        Env steps per repeat, and repeats.
-    chunk
-        Env steps per timed chunk (at most ``steps``).
+    steps, repeats, chunk
+        As in :func:`measure_speed`.
 
     Returns
     -------

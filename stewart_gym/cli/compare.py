@@ -9,13 +9,7 @@ from collections.abc import Sequence
 
 from agents.registry import check_policies, evaluation_cell, policy_names
 from stewart_gym.cells import CellFailure, report_failures, run_evaluations
-from stewart_gym.cli.options import (
-    UsageError,
-    add_cell_arguments,
-    cell_env,
-    executor,
-    progress,
-)
+from stewart_gym.cli.options import UsageError, add_cell_arguments, cell_env, executor, progress
 from stewart_gym.comparison import comparison_table, write_csv
 from stewart_gym.envs import env_class
 from stewart_gym.evaluation import Evaluation

@@ -8,12 +8,7 @@ import json
 
 from agents.registry import check_policies, evaluation_cell, policy_names
 from stewart_gym.cells import report_failures, run_evaluations
-from stewart_gym.cli.options import (
-    add_cell_arguments,
-    cell_env,
-    executor,
-    progress,
-)
+from stewart_gym.cli.options import add_cell_arguments, cell_env, executor, progress
 from stewart_gym.outputs import check_output, check_outputs, check_plot, write_outputs
 from stewart_gym.scenarios import SCENARIOS
 from stewart_gym.sweep import first_failures, format_table, sweep_document, sweep_rows, sweep_spec, write_csv

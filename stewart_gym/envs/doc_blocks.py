@@ -48,6 +48,22 @@ episodes draw their magnitudes and tasks the same way, from the training stream.
 """
 POSE_PROTOCOLS += "\n" + SCENARIO_MAGNITUDES
 
+#: the episode end of the pose-tracking leg platforms that end as ``StewartPosture-v0`` does
+LEG_EPISODE_END = """\
+Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
+``gap_tolerance`` (``"loop_closure"``), or the pose error exceeds 0.3 m or 30° or a value is
+non-finite (``"divergence"``). Truncated at 1000 steps (10 s).
+"""
+
+#: the scenarios of the leg platforms that keep ``StewartPosture-v0``'s loads (the env's own
+#: actuator sensors follow in its ``noise`` paragraph)
+POSTURE_SCENARIOS = """\
+Those of ``StewartPosture-v0``: ``nominal``; ``disturbance`` (a passenger's step load from 2 s
+to 5 s, a lateral knock at 6 s, a yaw torque impulse at 8 s, scaled by the payload's weight);
+``uncertainty`` (the simulated payload ``mass_error`` heavier, with its inertia); ``noise`` (the
+leg sensors as ``StewartPosture-v0``, and the actuator's sensors below).
+"""
+
 #: the Arguments rows of the keywords every U-P-S leg platform takes (``LegPlatformEnv``'s, the
 #: pose task's ``reference`` and ``reference_kwargs`` and the observation mode)
 LEG_PLATFORM_ARGUMENTS = """\
@@ -90,6 +106,8 @@ BLOCKS: dict[str, str] = {
     "POSE_PROTOCOLS": POSE_PROTOCOLS,
     "SCENARIO_MAGNITUDES": SCENARIO_MAGNITUDES,
     "LEG_PLATFORM_ARGUMENTS": LEG_PLATFORM_ARGUMENTS,
+    "LEG_EPISODE_END": LEG_EPISODE_END,
+    "POSTURE_SCENARIOS": POSTURE_SCENARIOS,
     "SHARED_ARGUMENTS": SHARED_ARGUMENTS,
     "ROBUSTNESS_TABLE_ARGUMENTS": ROBUSTNESS_TABLE_ARGUMENTS,
 }

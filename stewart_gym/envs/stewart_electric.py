@@ -12,7 +12,7 @@ from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg, leg_spec
+from stewart_gym.envs.platform_parts import Leg, Platform, leg_spec
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.electric import ElectricLegSpec
 from stewart_gym.models.electric_platform import ElectricPlatformModel
@@ -72,16 +72,12 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
     ``initial_rpy``, ``initial_velocity``, ``initial_angular_velocity``.
 
     ## Episode End
-    Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
-    ``gap_tolerance`` (``"loop_closure"``), or the pose error exceeds 0.3 m or 30° or a value is
-    non-finite (``"divergence"``). Truncated at 1000 steps (10 s).
+    {{LEG_EPISODE_END}}
 
     ## Scenarios
-    Those of ``StewartPosture-v0``: ``nominal``; ``disturbance`` (a passenger's step load from 2 s
-    to 5 s, a lateral knock at 6 s, a yaw torque impulse at 8 s, scaled by the payload's weight);
-    ``uncertainty`` (the simulated payload ``mass_error`` heavier, with its inertia); ``noise`` (leg
-    sensors as ``StewartPosture-v0`` and current sensors with ``current_noise`` standard
-    deviation, 0.1 A: about 0.2 % of a 50 A Hall sensor's range).
+    {{POSTURE_SCENARIOS}}
+    The current sensors have ``current_noise`` standard deviation in ``noise``, 0.1 A: about
+    0.2 % of a 50 A Hall sensor's range.
 
     ## Evaluation protocols
     {{POSE_PROTOCOLS}}
@@ -133,33 +129,37 @@ class StewartElectricEnv(LegPlatformEnv, EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        non_negative("current_noise", current_noise)
-        spec = leg_spec(ElectricLegSpec, locals())
-        platform = self.platform
-        model = ElectricPlatformModel(**platform.model_keywords(spec.stall_force, shared), electric=spec)
-        self._check_reflected_mass(model)
-        leg = Leg(
-            ElectricActuator(spec), model, (CURRENT_BLOCK,), current_noise, POSE_RATES_LAYOUT,
-            starts_loaded=True,
-        )  # fmt: skip
-        self._assemble(platform, leg, reference, reference_kwargs)
-
-    @staticmethod
-    def _check_reflected_mass(model: ElectricPlatformModel) -> None:
-        """Refuse a rotor whose reflected mass the sim cannot carry: the actuator applies it one
-        physics step behind (:mod:`stewart_gym.actuators.electric`), which diverges unless it stays
-        below the smallest inertia the legs see; 80 % of it at home is allowed."""
-        rigid = StewartPlatformModel.leg_space_inertia(model, model.home_position, np.eye(3))
-        smallest = float(np.linalg.eigvalsh(rigid)[0])
-        if model.leg.reflected_mass >= 0.8 * smallest:
-            raise ConfigurationError(
-                f"rotor_inertia {model.leg.rotor_inertia} reflects {model.leg.reflected_mass:.1f} kg "
-                f"into each leg, above 80 % of the platform's smallest leg-space inertia "
-                f"({smallest:.1f} kg at home); use a smaller rotor or a longer screw_lead"
-            )
+        leg = electric_leg(self.platform, leg_spec(ElectricLegSpec, locals()), shared, current_noise)
+        self._assemble(self.platform, leg, reference, reference_kwargs)
 
     def hold_action(self) -> np.ndarray:
         """The normalised voltages that hold the nominal platform still at home (for benchmarks)."""
         model = self.model
         forces = model.gravity_leg_forces(model.home_position, np.eye(3))
         return (model.leg.holding_voltage(forces) / model.leg.supply_voltage).astype(np.float32)
+
+
+def electric_leg(platform: Platform, spec: ElectricLegSpec, timing: Any, current_noise: float) -> Leg:
+    """Six ball-screw legs of ``spec`` on ``platform`` (``timing``: its control and physics steps),
+    their winding currents observed with ``current_noise`` A in the ``noise`` scenario and
+    started at the static leg forces."""
+    non_negative("current_noise", current_noise)
+    model = ElectricPlatformModel(**platform.model_keywords(spec.stall_force, timing), electric=spec)
+    _check_reflected_mass(model)
+    return Leg(
+        ElectricActuator(spec), model, (CURRENT_BLOCK,), current_noise, POSE_RATES_LAYOUT, starts_loaded=True
+    )
+
+
+def _check_reflected_mass(model: ElectricPlatformModel) -> None:
+    """Refuse a rotor whose reflected mass the sim cannot carry: the actuator applies it one
+    physics step behind (:mod:`stewart_gym.actuators.electric`), which diverges unless it stays
+    below the smallest inertia the legs see; 80 % of it at home is allowed."""
+    rigid = StewartPlatformModel.leg_space_inertia(model, model.home_position, np.eye(3))
+    smallest = float(np.linalg.eigvalsh(rigid)[0])
+    if model.leg.reflected_mass >= 0.8 * smallest:
+        raise ConfigurationError(
+            f"rotor_inertia {model.leg.rotor_inertia} reflects {model.leg.reflected_mass:.1f} kg "
+            f"into each leg, above 80 % of the platform's smallest leg-space inertia "
+            f"({smallest:.1f} kg at home); use a smaller rotor or a longer screw_lead"
+        )

@@ -11,7 +11,7 @@ from stewart_gym.envs.checks import non_negative
 from stewart_gym.envs.doc_blocks import with_doc_blocks
 from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.leg_platform import LegPlatformEnv
-from stewart_gym.envs.platform_parts import Leg, leg_spec
+from stewart_gym.envs.platform_parts import Leg, Platform, leg_spec
 from stewart_gym.envs.pose_env import POSE_INFO_KEYS
 from stewart_gym.models.hydraulic import LITRE_PER_MINUTE, HydraulicLegSpec
 from stewart_gym.models.hydraulic_platform import HydraulicPlatformModel
@@ -85,17 +85,13 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
     ``initial_angular_velocity``.
 
     ## Episode End
-    Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
-    ``gap_tolerance`` (``"loop_closure"``), or the pose error exceeds 0.3 m or 30° or a value is
-    non-finite (``"divergence"``). Truncated at 1000 steps (10 s).
+    {{LEG_EPISODE_END}}
 
     ## Scenarios
-    Those of ``StewartPosture-v0``: ``nominal``; ``disturbance`` (a passenger's step load from 2 s
-    to 5 s, a lateral knock at 6 s, a yaw torque impulse at 8 s, scaled by the payload's weight);
-    ``uncertainty`` (the simulated payload ``mass_error`` heavier, with its inertia); ``noise`` (leg
-    sensors as ``StewartPosture-v0`` and pressure
-    transducers with ``pressure_noise`` standard deviation, 0.2 % of a 250 bar transducer's
-    span: a class-0.5 transducer's accuracy is 0.5 % of span, its noise below that).
+    {{POSTURE_SCENARIOS}}
+    The pressure transducers have ``pressure_noise`` standard deviation in ``noise``, 0.2 % of a
+    250 bar transducer's span (a class-0.5 transducer's accuracy is 0.5 % of span, its noise
+    below that).
 
     ## Evaluation protocols
 
@@ -160,11 +156,16 @@ class StewartHydraulicEnv(LegPlatformEnv, EzPickle):
         **common: Any,
     ) -> None:
         shared = self._take_keywords(locals())
-        non_negative("pressure_noise", pressure_noise)
         spec = leg_spec(HydraulicLegSpec, locals(), rated_flow=rated_flow * LITRE_PER_MINUTE)
-        platform = self.platform
-        actuator = HydraulicActuator(spec, platform.stroke)
-        keywords = platform.model_keywords(spec.force_limit, shared)
-        model = HydraulicPlatformModel(**keywords, hydraulic=spec)
-        leg = Leg(actuator, model, PRESSURE_BLOCKS, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True)
-        self._assemble(platform, leg, reference, reference_kwargs)
+        leg = hydraulic_leg(self.platform, spec, shared, pressure_noise)
+        self._assemble(self.platform, leg, reference, reference_kwargs)
+
+
+def hydraulic_leg(platform: Platform, spec: HydraulicLegSpec, timing: Any, pressure_noise: float) -> Leg:
+    """Six servo-valve cylinders of ``spec`` on ``platform`` (``timing``: its control and physics
+    steps), their chamber pressures observed with ``pressure_noise`` Pa in the ``noise``
+    scenario and started at the static leg forces."""
+    non_negative("pressure_noise", pressure_noise)
+    model = HydraulicPlatformModel(**platform.model_keywords(spec.force_limit, timing), hydraulic=spec)
+    actuator = HydraulicActuator(spec, platform.stroke)
+    return Leg(actuator, model, PRESSURE_BLOCKS, pressure_noise, POSE_RATES_LAYOUT, starts_loaded=True)

@@ -95,9 +95,7 @@ class StewartPneumaticEnv(LegPlatformEnv, EzPickle):
     ``initial_velocity``, ``initial_angular_velocity``.
 
     ## Episode End
-    Terminated when a leg leaves its stroke (``"stroke_limit"``), the loop-closure gap exceeds
-    ``gap_tolerance`` (``"loop_closure"``), or the pose error exceeds 0.3 m or 30° or a value is
-    non-finite (``"divergence"``). Truncated at 1000 steps (10 s).
+    {{LEG_EPISODE_END}}
 
     ## Scenarios (seed 002's three phases)
     - ``nominal``: phase I.

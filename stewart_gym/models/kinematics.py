@@ -14,6 +14,7 @@ Conventions
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -336,13 +337,7 @@ class StewartGeometry:
     # ---------------------------------------------------------------------- forward kinematics
 
     def forward_kinematics(
-        self,
-        leg_lengths: ArrayLike,
-        initial_position: ArrayLike | None = None,
-        initial_rotation: ArrayLike | None = None,
-        *,
-        tol: float = 1e-12,
-        max_iterations: int = 50,
+        self, leg_lengths: ArrayLike, *guess: ArrayLike | None, **newton: Any
     ) -> tuple[FloatArray, FloatArray]:
         """Platform pose with the given leg lengths, by Newton–Raphson on SO(3).
 
@@ -350,14 +345,15 @@ class StewartGeometry:
         ----------
         leg_lengths : array_like, shape (6,)
             Target leg lengths, finite and > 0 (m).
+        *guess
+            ``initial_position, initial_rotation`` (either may also be given by name):
         initial_position : array_like, shape (3,), optional
             Initial guess (warm start), default :attr:`home_position`.
         initial_rotation : array_like, shape (3, 3), optional
             Initial guess of the rotation, default the identity.
-        tol : float
-            Convergence threshold on the largest leg-length residual (m).
-        max_iterations : int
-            Most Newton steps taken.
+        **newton
+            ``tol`` (float, 1e-12): the convergence threshold on the largest leg-length
+            residual (m); ``max_iterations`` (int, 50): the most Newton steps taken.
 
         Returns
         -------
@@ -379,13 +375,7 @@ class StewartGeometry:
         ``R = so3_exp(Δ[3:]) @ R``. The solution found is the assembly mode nearest the initial
         guess, so warm-start from the previous pose inside a control loop.
         """
-        position, rotation, _, _ = self.forward_kinematics_with_info(
-            leg_lengths,
-            initial_position,
-            initial_rotation,
-            tol=tol,
-            max_iterations=max_iterations,
-        )
+        position, rotation, _, _ = self.forward_kinematics_with_info(leg_lengths, *guess, **newton)
         return position, rotation
 
     def forward_kinematics_with_info(

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -126,38 +127,47 @@ def ups_learning(
     home = np.asarray(model.home_position, dtype=np.float64)  # type: ignore[attr-defined]
     geometry = model.geometry  # type: ignore[attr-defined]
     legs = LearnedFeature("leg_lengths", 0.05, geometry.leg_lengths(home, np.eye(3)))
-    if mode == "pose":
+
+    def pose() -> dict[str, Any]:
         leg_rates = features(("leg_rates", 0.1)) if leg_rates_in_pose else ()
-        declaration = LearningDeclaration(
-            errors=features(("position_error", 0.01), ("orientation_error", 0.01)),
-            states=(
+        return {
+            "errors": features(("position_error", 0.01), ("orientation_error", 0.01)),
+            "states": (
                 *features(("velocity", 0.1), ("angular_velocity", 0.1)),
                 *_ups_reference(home),
                 legs,
                 *leg_rates,
                 *extra_states,
             ),
-            hold=hold,
-            task_space=_leg_force_wrench(model, layout) if wrench else None,
-            training_starts=training_starts,
-        )
-    elif mode == "leg_lengths":
-        declaration = LearningDeclaration(
-            errors=(LearnedFeature("leg_length_error", 0.01, derive=ReferenceLegError(geometry)),),
-            states=(
+            "task_space": _leg_force_wrench(model, layout) if wrench else None,
+        }
+
+    def leg_lengths() -> dict[str, Any]:
+        return {
+            "errors": (LearnedFeature("leg_length_error", 0.01, derive=ReferenceLegError(geometry)),),
+            "states": (
                 LearnedFeature("leg_rates", 0.1),
                 LearnedFeature("leg_rate_error", 0.1, derive=ReferenceLegError(geometry, rates=True)),
                 *_ups_reference(home),
                 legs,
                 *extra_states,
             ),
-            hold=hold,
-            task_space=_leg_sensor_wrench(model, layout) if wrench else None,
-            velocities="measured leg rates",
-            training_starts=training_starts,
-        )
-    else:
+            "task_space": _leg_sensor_wrench(model, layout) if wrench else None,
+            "velocities": "measured leg rates",
+        }
+
+    modes = {"pose": pose, "leg_lengths": leg_lengths}
+    return _checked_declaration(layout, mode, modes, hold=hold, training_starts=training_starts)
+
+
+def _checked_declaration(
+    layout: Layout, mode: str, modes: dict[str, Callable[[], dict[str, Any]]], **common: Any
+) -> LearningDeclaration:
+    """The declaration of observation mode ``mode`` (``modes[mode]()`` its own keywords, ``common``
+    those of every mode), checked against ``layout``."""
+    if mode not in modes:
         raise ValueError(f"no learning declaration for observation mode {mode!r}")
+    declaration = LearningDeclaration(**modes[mode](), **common)
     declaration.check(layout, f"observation={mode!r}")
     return declaration
 
@@ -194,29 +204,31 @@ def servo_learning(model: object, layout: Layout, mode: str, hold: Hold) -> Lear
         ("reference_angular_acceleration", 5.0),
     )
     servos = features(("servo_angles", 0.3, geometry.home_angles), ("servo_rates", 3.0))
-    if mode == "pose":
-        declaration = LearningDeclaration(
-            errors=(
+
+    def pose() -> dict[str, Any]:
+        return {
+            "errors": (
                 LearnedFeature("position_error", 0.005, derive=Difference("position", "reference_position")),
                 LearnedFeature(
                     "orientation_error", 0.05, derive=QuaternionError("quaternion", "reference_quaternion")
                 ),
             ),
-            states=(*features(("velocity", 0.05), ("angular_velocity", 0.5)), *reference, *servos),
-            hold=hold,
-            task_space=_servo_wrench(model, layout),
-            training_starts=SERVO_TRAINING_STARTS,
-        )
-    elif mode == "servo_angles":
-        declaration = LearningDeclaration(
-            errors=(LearnedFeature("servo_angle_error", 0.05, derive=ReferenceServoError(geometry)),),
-            states=(*reference, *servos),
-            hold=hold,
-            task_space=_servo_wrench(model, layout),
-            velocities="measured servo rates",
-            training_starts=SERVO_TRAINING_STARTS,
-        )
-    else:
-        raise ValueError(f"no learning declaration for observation mode {mode!r}")
-    declaration.check(layout, f"observation={mode!r}")
-    return declaration
+            "states": (*features(("velocity", 0.05), ("angular_velocity", 0.5)), *reference, *servos),
+        }
+
+    def servo_angles() -> dict[str, Any]:
+        return {
+            "errors": (LearnedFeature("servo_angle_error", 0.05, derive=ReferenceServoError(geometry)),),
+            "states": (*reference, *servos),
+            "velocities": "measured servo rates",
+        }
+
+    modes = {"pose": pose, "servo_angles": servo_angles}
+    return _checked_declaration(
+        layout,
+        mode,
+        modes,
+        hold=hold,
+        task_space=_servo_wrench(model, layout),
+        training_starts=SERVO_TRAINING_STARTS,
+    )
