@@ -5,7 +5,8 @@ A leg-platform env (:class:`~stewart_gym.envs.leg_platform.LegPlatformEnv`) is t
 actuator, the nominal model the controllers see, the state blocks it observes and their noise, how
 an episode starts them), a pose task with its reference family and the scenario parts, put
 together by :meth:`~stewart_gym.envs.leg_platform.LegPlatformEnv._assemble`. A new actuator is a
-new :class:`Leg` (each leg env's constructor builds its own), not a copied constructor.
+new :class:`Leg` (built by a factory beside its env: ``hydraulic_leg``, ``electric_leg``), not a
+copied constructor.
 Both parts are plain values: the arithmetic they carry (the platform's model, the leg's nominal
 model) is on arrays, never on simulator handles.
 """
