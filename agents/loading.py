@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import pickle
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -37,6 +38,51 @@ def pretrained_agents(env_id: str) -> dict[str, Path]:
 def read_metadata(folder: Path) -> dict[str, Any]:
     with open(folder / METADATA_FILE, encoding="utf-8") as f:
         return json.load(f)
+
+
+@dataclass(frozen=True)
+class AgentSummary:
+    """What a shipped agent is, from its metadata: what ``stewart-gym list`` and the RL tables
+    say of it."""
+
+    algorithm: str
+    #: its prior: a baseline's name for a residual, ``"hold"`` for a pure agent
+    prior: str
+    #: the baseline cloned into it before RL (None: no imitation start)
+    teacher: str | None
+    steps: int
+    minutes: float
+    #: RL found a better network than the first evaluation's (for a clone: better than the clone)
+    improved_by_rl: bool
+
+    @property
+    def start(self) -> str:
+        """``"residual on <prior>"``, else ``"pure network"`` (cloned) or ``"pure RL"``."""
+        if self.prior != "hold":
+            return f"residual on {self.prior}"
+        return "pure RL" if self.teacher is None else "pure network"
+
+    @property
+    def kind(self) -> str:
+        """:attr:`start`, and the teacher it was cloned from."""
+        return self.start if self.teacher is None else f"{self.start} cloned from {self.teacher}"
+
+
+def agent_summary(folder: Path) -> AgentSummary:
+    """The :class:`AgentSummary` of the agent saved in ``folder``."""
+    meta = read_metadata(folder)
+    with open(folder / "evaluations.csv", encoding="utf-8") as f:
+        next(f)
+        first_evaluation = int(next(f).split(",")[0])
+    imitation = meta.get("imitation")
+    return AgentSummary(
+        algorithm=meta["algorithm"],
+        prior=meta["interface"]["prior"],
+        teacher=imitation["teacher"] if imitation else None,
+        steps=int(meta.get("training_timesteps", meta.get("timesteps_done", 0))),
+        minutes=meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0,
+        improved_by_rl=meta.get("best_at_steps", 0) > first_evaluation,
+    )
 
 
 def _sb3() -> Any:

@@ -44,7 +44,8 @@ class Recipe:
     #: a pure agent's imitation start: the baseline cloned into the actor, and the labelled steps
     imitate: str | None = None
     imitation_steps: int = 30_000
-    #: ``"benchmark"``: tasks drawn from the env's training distribution (:mod:`stewart_gym.protocols`)
+    #: ``"benchmark"``: scenario magnitudes and tasks drawn from the training distribution
+    #: (:mod:`stewart_gym.protocols`)
     protocol: str = "paper"
     #: several training seeds (two at a time) into ``out/<env>/<agent>``; then ship the median with
     #: ``python -m agents.seed_selection out/<env>/<agent> <env> <agent>``

@@ -27,7 +27,14 @@ import gymnasium as gym
 import baselines
 from agents.algorithms import ALGORITHMS, extra_of
 from agents.compatibility import AgentKeywordWarning, warn_sweep_differences
-from agents.loading import METADATA_FILE, agent_env_kwargs, load_agent, pretrained_agents, read_metadata
+from agents.loading import (
+    METADATA_FILE,
+    agent_env_kwargs,
+    agent_summary,
+    load_agent,
+    pretrained_agents,
+    read_metadata,
+)
 from stewart_gym.cells import EvaluationCell
 from stewart_gym.envs import canonical_env_id
 from stewart_gym.envs.card import env_card
@@ -75,16 +82,12 @@ def _agent_path(name: str, env_id: str) -> str | None:
 
 
 def _describe_agent(env_id: str, name: str) -> str:
-    meta = read_metadata(pretrained_agents(env_id)[name])
-    prior = meta["interface"]["prior"]
-    imitation = meta.get("imitation")
-    pure = "pure network" if imitation else "pure RL"
-    kind = f"{pure} about the holding effort" if prior == "hold" else f"residual on {prior}"
-    if imitation:
-        kind += f", cloned from {imitation['teacher']}"
-    steps = meta.get("training_timesteps", meta.get("timesteps_done"))
-    minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
-    text = f"pretrained {meta['algorithm']} agent, {kind}, {steps} steps ({minutes:.0f} min, 1 core)"
+    summary = agent_summary(pretrained_agents(env_id)[name])
+    kind = summary.start + (" about the holding effort" if summary.prior == "hold" else "")
+    if summary.teacher is not None:
+        kind += f", cloned from {summary.teacher}"
+    budget = f"{summary.steps} steps ({summary.minutes:.0f} min, 1 core)"
+    text = f"pretrained {summary.algorithm} agent, {kind}, {budget}"
     missing = missing_package(env_id, name)
     if missing is not None:
         text += f"; not loadable here: needs {missing} (pip install 'stewart-gym[{extra_of(missing)}]')"

@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from agents import make_policy, make_policy_env
-from agents.loading import METADATA_FILE, PRETRAINED_DIR, pretrained_agents, read_metadata
+from agents.loading import METADATA_FILE, PRETRAINED_DIR, agent_summary, pretrained_agents
 from agents.registry import evaluation_cell, policy_names
 from benchmarks import rl_table
 from stewart_gym.cells import report_failures, run_evaluations
@@ -187,28 +187,15 @@ def table_columns(key: str) -> list[tuple[str, str, dict[str, Any]]]:
     return [(scenario, scenario, {}) for scenario in SCENARIOS]
 
 
-def _first_evaluation(folder: Path) -> int:
-    """The step count of an agent's first evaluation (its learning curve's first row)."""
-    with open(folder / "evaluations.csv", encoding="utf-8") as f:
-        next(f)
-        return int(next(f).split(",")[0])
-
-
 def _budget(env_id: str, name: str) -> str:
     folder = pretrained_agents(env_id).get(name)
     if folder is None:
         return "-"
-    meta = read_metadata(folder)
-    steps = meta.get("training_timesteps", meta.get("timesteps_done", 0))
-    minutes = meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0
-    prior = meta["interface"]["prior"]
-    kind = "pure RL" if prior == "hold" else f"residual on {prior}"
-    imitation = meta.get("imitation")
-    if imitation:  # the first evaluation is of the cloned network itself
-        cloned = f"{'pure network' if prior == 'hold' else kind} cloned from {imitation['teacher']}"
-        improved = meta.get("best_at_steps", 0) > _first_evaluation(folder)
-        kind = f"{cloned}, then RL" if improved else f"{cloned} (RL kept none better)"
-    return f"{meta['algorithm']}, {kind}, {steps // 1000}k steps, {minutes:.0f} min"
+    summary = agent_summary(folder)
+    kind = summary.kind
+    if summary.teacher is not None:  # the first evaluation is of the cloned network itself
+        kind += ", then RL" if summary.improved_by_rl else " (RL kept none better)"
+    return f"{summary.algorithm}, {kind}, {summary.steps // 1000}k steps, {summary.minutes:.0f} min"
 
 
 def evaluate_env(key: str, episodes: int, seed: int, only: set[str] | None = None) -> list[dict[str, Any]]:
