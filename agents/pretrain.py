@@ -103,9 +103,10 @@ RECIPES: tuple[Recipe, ...] = (
         eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
         seeds=(0, 1, 2, 3, 4), residual_scale=0.25,
     ),
-    # on the benchmark protocol's training distribution, five seeds; the median seed's final
-    # network ships (every seed's best evaluation was its start, backstepping itself: 2986.5, and
-    # 2827-2966 after it; the final networks cut the hardest episodes and add a 0.1 mm floor)
+    # on the benchmark protocol's training distribution (its scenario magnitudes drawn too), five
+    # seeds; the median seed's final network ships (every seed's best evaluation was its start,
+    # backstepping itself: 2908.4, and 2807-2897 after it; on fixed magnitudes it had been 2986.5
+    # and 2827-2966)
     Recipe(
         "StewartHydraulic-v0", "residual_ppo", "PPO", 100_000, "backstepping", SCENARIOS,
         eval_every=10_000, protocol="benchmark", seeds=(0, 1, 2, 3, 4), residual_scale=0.05,
