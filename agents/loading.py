@@ -52,7 +52,8 @@ class AgentSummary:
     teacher: str | None
     steps: int
     minutes: float
-    #: RL found a better network than the first evaluation's (for a clone: better than the clone)
+    #: RL found a better network than the first evaluation's (for a clone: better than the clone);
+    #: False where the folder has no learning curve
     improved_by_rl: bool
 
     @property
@@ -71,9 +72,12 @@ class AgentSummary:
 def agent_summary(folder: Path) -> AgentSummary:
     """The :class:`AgentSummary` of the agent saved in ``folder``."""
     meta = read_metadata(folder)
-    with open(folder / "evaluations.csv", encoding="utf-8") as f:
-        next(f)
-        first_evaluation = int(next(f).split(",")[0])
+    curve = folder / "evaluations.csv"
+    first_evaluation = None  # an agent saved without its learning curve: RL's gain unknown
+    if curve.is_file():
+        with open(curve, encoding="utf-8") as f:
+            next(f)
+            first_evaluation = int(next(f).split(",")[0])
     imitation = meta.get("imitation")
     return AgentSummary(
         algorithm=meta["algorithm"],
@@ -81,7 +85,7 @@ def agent_summary(folder: Path) -> AgentSummary:
         teacher=imitation["teacher"] if imitation else None,
         steps=int(meta.get("training_timesteps", meta.get("timesteps_done", 0))),
         minutes=meta.get("training_wall_time_s", meta.get("wall_time_s", 0.0)) / 60.0,
-        improved_by_rl=meta.get("best_at_steps", 0) > first_evaluation,
+        improved_by_rl=first_evaluation is not None and meta.get("best_at_steps", 0) > first_evaluation,
     )
 
 
