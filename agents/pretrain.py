@@ -96,9 +96,8 @@ RECIPES: tuple[Recipe, ...] = (
         "circle under uncertainty, 9.4 mm there against smc's 12.9, but on drawn tasks under "
         "uncertainty it fell in 5 of 5 episodes (smc 5.5-13 mm)",
     ),
-    # on the training distribution (its scenario magnitudes drawn too), five seeds; the median
-    # seed's final network ships (every seed's best evaluation was within 0.5 of its start, smc
-    # itself: 2686.2, and 2671-2687 after it; on fixed magnitudes 2856.1 and 2843-2855)
+    # on the training distribution, five seeds; the median seed's final network ships (every seed's
+    # best evaluation was its start, smc itself: 2856.1, and 2843-2855 after it)
     Recipe(
         "StewartPneumatic-v0", "residual_ppo", "PPO", 100_000, "smc", SCENARIOS,
         eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
