@@ -74,6 +74,18 @@ def _checked_weights(env: gym.Env, weights: dict[str, float]) -> dict[str, float
     return checked
 
 
+def _spec_parts(env: gym.Env) -> tuple[str, dict[str, Any], str]:
+    """The env id, the keywords (its scenario apart, its episode length in) and the scenario of
+    the spec ``env`` was made from; :class:`ConfigurationError` for an env without one."""
+    spec = env.spec
+    if spec is None:
+        raise ConfigurationError("task_draws: the env has no spec to rebuild it from (make it with gym.make)")
+    kwargs = {k: v for k, v in spec.kwargs.items() if k != "scenario"}
+    if spec.max_episode_steps is not None:
+        kwargs["max_episode_steps"] = spec.max_episode_steps
+    return spec.id, kwargs, str(spec.kwargs.get("scenario", "nominal"))
+
+
 #: how often a drawn training task the env cannot start from is drawn again before its error stands
 MAX_REDRAWS = 10
 
@@ -158,8 +170,9 @@ class LearningWrapper(gym.Wrapper):
             raise ConfigurationError(
                 f"error_cost must be at most {MAX_ERROR_COST} (every step must still pay), got {error_cost}"
             )
-        #: the spec the env was built from: each drawn episode rebuilds it with its magnitudes
-        self._spec = env.spec
+        #: (env id, keywords, scenario) of the env's spec, which each drawn episode rebuilds with
+        #: its magnitudes (None: no draws)
+        self._rebuilt_from = _spec_parts(env) if task_draws is not None else None
         self._settings = InterfaceSettings(prior, action_scale, leak_time, task_space)
         self._teacher_name = teacher
         self._bind(env)
@@ -223,19 +236,12 @@ class LearningWrapper(gym.Wrapper):
         nothing drawn) for a scenario without any (``nominal``)."""
         from stewart_gym.envs.keywords import make_env
 
-        spec = self._spec
-        if spec is None:
-            raise ConfigurationError(
-                "task_draws: the env has no spec to rebuild it from (make it with gym.make)"
-            )
-        kwargs = {k: v for k, v in spec.kwargs.items() if k != "scenario"}
-        if spec.max_episode_steps is not None:
-            kwargs["max_episode_steps"] = spec.max_episode_steps
-        scenario = str(spec.kwargs.get("scenario", "nominal"))
-        extra = drawn_scenario_keywords(spec.id, kwargs, scenario, self._task_rng)
+        assert self._rebuilt_from is not None  # set wherever task_draws is
+        env_id, kwargs, scenario = self._rebuilt_from
+        extra = drawn_scenario_keywords(env_id, kwargs, scenario, self._task_rng)
         if not extra:
             return False
-        rebuilt = make_env(spec.id, {**kwargs, **extra}, scenario=scenario)
+        rebuilt = make_env(env_id, {**kwargs, **extra}, scenario=scenario)
         self.env.close()
         self.env = rebuilt
         self._bind(rebuilt)
