@@ -6,6 +6,11 @@ step, with no observation, reward or checks) are timed in interleaved chunks, ea
 with the bare chunk of the same simulated time that follows it; the ratio reported is the median
 of the paired ratios, so that a machine whose speed drifts (shared cores, frequency scaling)
 still gives a stable ratio. Speeds are from the median chunk times.
+
+A simulator with a controller of its own inside its step (the cueing platform's pose servo) also
+has ``sim.step_physics_alone``: the physics with the legs held, the servo run once per chunk.
+The env is timed against that too (``physics_alone_ratio``), which counts the servo as the env's
+Python rather than the plant's.
 """
 
 from __future__ import annotations
@@ -36,6 +41,8 @@ class BenchResult:
     control_dt: float
     physics_dt: float
     chunks: int
+    #: env / physics-alone time, median of the paired chunks (None: no inner controller)
+    physics_alone_ratio: float | None = None
 
     @property
     def real_time_factor(self) -> float:
@@ -64,7 +71,8 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
     action = np.asarray(hold, dtype=np.float32)
     substeps = base.model.substeps
     chunk = min(chunk, steps)
-    env_times, bare_times = [], []
+    alone = getattr(base.sim, "step_physics_alone", None)
+    env_times, bare_times, alone_times = [], [], []
     for _ in range(repeats * max(1, steps // chunk)):
         env.reset(seed=0)
         elapsed = 0.0
@@ -79,6 +87,11 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
         t0 = time.perf_counter()
         base.sim.step_bare(action, chunk * substeps)
         bare_times.append(time.perf_counter() - t0)
+        if alone is not None:
+            env.reset(seed=0)
+            t0 = time.perf_counter()
+            alone(action, chunk * substeps)
+            alone_times.append(time.perf_counter() - t0)
     env_t, bare_t = np.array(env_times), np.array(bare_times)
     low, high = np.percentile(env_t / bare_t, [25.0, 75.0])
     return BenchResult(
@@ -89,6 +102,7 @@ def measure_speed(env: gym.Env, steps: int = 1000, repeats: int = 5, chunk: int 
         control_dt=float(base.dt),
         physics_dt=float(base.model.physics_dt),
         chunks=len(env_times),
+        physics_alone_ratio=float(np.median(env_t / np.array(alone_times))) if alone_times else None,
     )
 
 

@@ -10,8 +10,9 @@ import pytest
 
 from stewart_gym.models.kinematics import StewartGeometry
 from stewart_gym.models.platform_model import LegMassProperties, StewartPlatformModel
-from stewart_gym.models.rotations import rpy_to_matrix
-from stewart_gym.sim.cueing_platform import CommandPrefilter, PoseCommandTracker, RateCommand
+from stewart_gym.models.rotations import rpy_to_matrix, so3_log
+from stewart_gym.sim.cueing_platform import RateCommand
+from stewart_gym.sim.pose_servo import CommandPrefilter, PoseCommandTracker
 from stewart_gym.tasks.cueing_frames import WORKSPACE
 from stewart_gym.validation import ConfigurationError
 
@@ -141,3 +142,28 @@ def test_the_benchmarks_bare_reference_is_the_simulators_own_step() -> None:
         bare.sim.step_bare(command, substeps + 1)
     stepped.close()
     bare.close()
+
+
+def test_the_float_tracker_is_the_models_array_arithmetic_at_random_states() -> None:
+    """The tracker's float arithmetic against the same law on the model's arrays: ``so3_log`` of
+    ``R_d Rᵀ``, ``R I Rᵀ``, and :meth:`wrench_to_leg_forces_with_legs`, at random tilted states."""
+    model = _motion_simulator()
+    tracker = PoseCommandTracker(model, 20.0)
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        p = model.home_position + rng.uniform(-0.1, 0.1, 3)
+        R = rpy_to_matrix(*rng.uniform(-0.2, 0.2, 3))
+        v, w = rng.normal(0.0, 0.3, 3), rng.normal(0.0, 0.3, 3)
+        pose, rates, accelerations = (
+            rng.uniform(-0.1, 0.1, 6),
+            rng.normal(0.0, 0.5, 6),
+            rng.normal(0.0, 2.0, 6),
+        )
+        error = np.concatenate((model.home_position + pose[:3] - p, so3_log(rpy_to_matrix(*pose[3:]) @ R.T)))
+        commanded = accelerations + tracker.kd * (rates - np.concatenate((v, w))) + tracker.kp * error
+        inertia = model.inertia_world(R)
+        torque = inertia @ commanded[3:] + np.cross(w, inertia @ w)
+        wrench = np.concatenate((model.platform_mass * (commanded[:3] + [0.0, 0.0, model.gravity]), torque))
+        expected = model.wrench_to_leg_forces_with_legs(p, R, wrench)
+        forces = tracker.leg_forces(p, R, v, w, (pose, rates, accelerations))
+        np.testing.assert_allclose(forces, expected, rtol=1e-10, atol=1e-9)

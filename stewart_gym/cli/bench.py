@@ -55,6 +55,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         f"env / bare physics time  {result.ratio:.3f}  (median of {result.chunks} paired chunks;"
         f" quartiles {low:.3f}-{high:.3f})"
     )
+    if result.physics_alone_ratio is not None:
+        alone = result.physics_alone_ratio
+        print(f"env / physics alone      {alone:.3f}  (median of the same chunks; the servo counted as env)")
     if against is not None:
         _print_against(env_id, against, args)
     return 0

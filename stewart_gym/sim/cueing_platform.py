@@ -2,34 +2,23 @@
 controller inside the simulator step.
 
 A cueing policy commands a pose; a motion system's own controller makes the platform follow it
-(the simulator's "inner loop"). :class:`CommandPrefilter` turns the commanded pose into a smooth
-desired trajectory (position, velocity, acceleration: a critically damped second-order filter per
-axis, exact per control step), and :class:`PoseCommandTracker` computes the leg forces that follow
-it on the nominal rigid-body model: the desired acceleration fed forward with a PD correction,
-``W = M (a_d + 2ζω (v_d - v) + ω² (p_d - p)) + G + [0; ω × I ω]``, the rotation error the rotation
-vector of ``R_d Rᵀ``, mapped to the legs with their own weight
-(:meth:`~stewart_gym.models.platform_model.StewartPlatformModel.wrench_to_leg_forces_with_legs`).
-This is the computed-torque law of ``StewartPosture-v0``'s ``fl_lqr`` baseline in its simplest
-form; it reads the simulator's true pose and twist (a motion system's own pose sensing, taken as
-ideal: the ``noise`` scenario perturbs what the cueing policy observes).
+(the simulator's "inner loop", :mod:`stewart_gym.sim.pose_servo`: a prefilter and a
+computed-torque tracker). The tracker reads the simulator's true pose and twist (a motion
+system's own pose sensing, taken as ideal: the ``noise`` scenario perturbs what the cueing policy
+observes).
 """
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
 from stewart_gym.models.platform_model import StewartPlatformModel
-from stewart_gym.models.rotations import FloatArray, rpy_to_matrix, so3_log
+from stewart_gym.models.rotations import FloatArray, rpy_to_matrix
+from stewart_gym.sim.pose_servo import CommandPrefilter, PoseCommandTracker
 from stewart_gym.sim.ups_platform import UPSPlatformSim
 from stewart_gym.validation import ConfigurationError, non_negative, positive
-
-
-def cross3(a: FloatArray, b: FloatArray) -> FloatArray:
-    """``a × b`` of two 3-vectors (numpy's ``cross`` costs ten times more on arrays this small)."""
-    return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]))
 
 
 class OccupantHead:
@@ -40,103 +29,35 @@ class OccupantHead:
 
     def __init__(self, height: float, dt: float, gravity: float) -> None:
         self.height, self.dt = float(height), float(dt)
-        self._gravity = np.array([0.0, 0.0, float(gravity)])
-        self._velocity = np.zeros(3)
+        self._gravity = float(gravity)
+        self._velocity = (0.0, 0.0, 0.0)
 
     def reset(self) -> None:
         """At rest: the next :meth:`motion` has no acceleration to difference."""
-        self._velocity = np.zeros(3)
+        self._velocity = (0.0, 0.0, 0.0)
 
     def motion(self, state: Any, advance: bool) -> tuple[FloatArray, FloatArray]:
         """The specific force (m/s²) and angular velocity (rad/s) at the head, head axes, from the
         platform ``state`` (position, rotation, velocity, angular velocity); ``advance`` False
         (the state of a reset) takes the acceleration as zero."""
-        R, omega = state.rotation, state.angular_velocity
-        arm = R @ np.array([0.0, 0.0, self.height])
-        velocity = state.velocity + cross3(omega, arm)
-        acceleration = (velocity - self._velocity) / self.dt if advance else np.zeros(3)
+        # on Python floats: every control step asks, and these are three-element vectors
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = state.rotation.tolist()
+        wx, wy, wz = state.angular_velocity.tolist()
+        vx, vy, vz = state.velocity.tolist()
+        h = self.height
+        ax, ay, az = r02 * h, r12 * h, r22 * h  # the head's arm, R [0, 0, h]
+        velocity = (vx + wy * az - wz * ay, vy + wz * ax - wx * az, vz + wx * ay - wy * ax)
+        if advance:
+            last, dt = self._velocity, self.dt
+            fx, fy = (velocity[0] - last[0]) / dt, (velocity[1] - last[1]) / dt
+            fz = (velocity[2] - last[2]) / dt + self._gravity
+        else:
+            fx, fy, fz = 0.0, 0.0, self._gravity
         self._velocity = velocity
-        return R.T @ (acceleration + self._gravity), R.T @ omega
-
-
-class CommandPrefilter:
-    """Six critically damped second-order filters ``ω_f² / (s + ω_f)²`` from the commanded pose
-    coordinates (displacement m, roll-pitch-yaw rad) to a desired trajectory with its first two
-    derivatives; the command is held over each control step (exact zero-order-hold update).
-
-    Parameters
-    ----------
-    bandwidth
-        ``ω_f``, rad/s (the filter's lag at low frequency is ``2/ω_f``).
-    dt
-        Control step, s.
-    """
-
-    def __init__(self, bandwidth: float, dt: float) -> None:
-        w = positive("prefilter_bandwidth", bandwidth)
-        A = np.array([[0.0, 1.0], [-w * w, -2.0 * w]])
-        B = np.array([0.0, w * w])
-        # exact discretisation of [A B; 0 0] (the matrix exponential by its Jordan form)
-        e, h = math.exp(-w * dt), dt
-        self._Ad = e * np.array([[1.0 + w * h, h], [-w * w * h, 1.0 - w * h]])
-        self._Bd = np.array([1.0 - e * (1.0 + w * h), w * w * h * e])
-        self._A, self._B = A, B
-        self._x = np.zeros((6, 2))
-
-    def reset(self, pose: FloatArray) -> None:
-        """At rest at ``pose`` (6,)."""
-        self._x = np.zeros((6, 2))
-        self._x[:, 0] = pose
-
-    def step(self, command: FloatArray) -> None:
-        """Advance one control step with ``command`` (6,) held."""
-        self._x = self._x @ self._Ad.T + np.outer(command, self._Bd)
-
-    def desired(self, command: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """Desired pose coordinates, their rates and accelerations now, for ``command`` held."""
-        x = self._x
-        acceleration = x @ self._A[1] + self._B[1] * command
-        return x[:, 0].copy(), x[:, 1].copy(), acceleration
-
-
-class PoseCommandTracker:
-    """Leg forces that make the platform follow a desired pose trajectory (module docstring).
-
-    Parameters
-    ----------
-    model
-        The nominal platform model.
-    bandwidth
-        ``ω`` of the PD error dynamics, rad/s; ``damping`` its ``ζ``.
-    """
-
-    def __init__(self, model: StewartPlatformModel, bandwidth: float, damping: float = 1.0) -> None:
-        self.model = model
-        self.kp = positive("tracker_bandwidth", bandwidth) ** 2
-        self.kd = 2.0 * positive("tracker_damping", damping) * bandwidth
-        self._gravity = np.array([0.0, 0.0, model.gravity])
-
-    def leg_forces(
-        self,
-        position: FloatArray,
-        rotation: FloatArray,
-        velocity: FloatArray,
-        angular_velocity: FloatArray,
-        desired: tuple[FloatArray, FloatArray, FloatArray],
-    ) -> FloatArray:
-        """Leg forces (N) for the platform's state and the desired pose coordinates, rates and
-        accelerations (displacement from home and roll-pitch-yaw; rpy rates taken as the angular
-        velocity, exact to first order in the small cueing angles)."""
-        model = self.model
-        pose, rates, accelerations = desired
-        rotation_error = so3_log(rpy_to_matrix(*pose[3:]) @ rotation.T)
-        error = np.concatenate((model.home_position + pose[:3] - position, rotation_error))
-        twist = np.concatenate((velocity, angular_velocity))
-        commanded = accelerations + self.kd * (rates - twist) + self.kp * error
-        inertia = model.inertia_world(rotation)
-        torque = inertia @ commanded[3:] + cross3(angular_velocity, inertia @ angular_velocity)
-        wrench = np.concatenate((model.platform_mass * (commanded[:3] + self._gravity), torque))
-        return model.leg_forces_of_parts(model.geometry.leg_parts(position, rotation, checked=False), wrench)
+        columns = ((r00, r10, r20), (r01, r11, r21), (r02, r12, r22))  # Rᵀ's rows
+        force = [c0 * fx + c1 * fy + c2 * fz for c0, c1, c2 in columns]
+        rate = [c0 * wx + c1 * wy + c2 * wz for c0, c1, c2 in columns]
+        return np.array(force), np.array(rate)
 
 
 class RateCommand:
@@ -314,3 +235,9 @@ class CueingPlatformSim(UPSPlatformSim):
             )
         for _ in range(physics_steps // substeps):
             super().step(self._forces_for(command), substeps)
+
+    def step_physics_alone(self, command: FloatArray, physics_steps: int) -> None:
+        """The benchmark's second reference, the physics alone: the legs held at the forces of one
+        servo step for all ``physics_steps``, so that what the env adds is measured against
+        PyBullet's own work (the servo counted as the env's Python, not as the plant's)."""
+        super().step_bare(self._forces_for(command), physics_steps)

@@ -8,6 +8,8 @@ mechanism has exactly six degrees of freedom. The prismatic joint variable is th
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from stewart_gym.actuators.base import LegActuator
@@ -30,6 +32,9 @@ class UPSPlatformSim(ClosedChainPlatformSim):
     def _scene(self, model: StewartPlatformModel) -> ChainScene:
         self._frames = leg_home_frames(model)
         self._base_points = np.array(model.geometry.base_points)
+        self._frame_rows = self._frames.tolist()
+        self._base_rows = self._base_points.tolist()
+        self._joint_rows = model.geometry.platform_points.tolist()
         return ChainScene(
             legs_urdf=legs_urdf(model),
             platform_urdf=platform_urdf(model),
@@ -52,15 +57,23 @@ class UPSPlatformSim(ClosedChainPlatformSim):
 
     # ----------------------------------------------------------------- derived from the state
     def loop_closure_gaps(self) -> FloatArray:
-        """Distance between each leg's rod end and its platform joint, m (zero for a closed loop)."""
+        """Distance between each leg's rod end and its platform joint, m (zero for a closed loop).
+
+        On Python floats, leg by leg (every control step of every U-P-S env asks, and numpy's
+        per-call overhead on (6, 3) arrays is most of the cost)."""
         state = self.state
-        q = state.joint_positions
-        sines, cosines = np.sin(q[:, :2]), np.cos(q[:, :2])
-        local = np.empty((6, 3))
-        local[:, 0] = sines[:, 1]
-        local[:, 1] = -sines[:, 0] * cosines[:, 1]
-        local[:, 2] = cosines[:, 0] * cosines[:, 1]
-        local *= q[:, 2:3]
-        ends = self._base_points + (self._frames @ local[:, :, None])[:, :, 0]
-        gaps = ends - state.position - self._platform_points @ state.rotation.T
-        return np.sqrt((gaps * gaps).sum(axis=1))
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = state.rotation.tolist()
+        px, py, pz = state.position.tolist()
+        gaps = []
+        for (u1, u2, length), frame, (bx, by, bz), (jx, jy, jz) in zip(
+            state.joint_positions.tolist(), self._frame_rows, self._base_rows, self._joint_rows, strict=True
+        ):
+            # the rod end in the leg's home frame: length Rx(u1) Ry(u2) e_z
+            cos2 = math.cos(u2)
+            lx, ly, lz = math.sin(u2) * length, -math.sin(u1) * cos2 * length, math.cos(u1) * cos2 * length
+            (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = frame
+            dx = bx + f00 * lx + f01 * ly + f02 * lz - px - (r00 * jx + r01 * jy + r02 * jz)
+            dy = by + f10 * lx + f11 * ly + f12 * lz - py - (r10 * jx + r11 * jy + r12 * jz)
+            dz = bz + f20 * lx + f21 * ly + f22 * lz - pz - (r20 * jx + r21 * jy + r22 * jz)
+            gaps.append(math.sqrt(dx * dx + dy * dy + dz * dz))
+        return np.array(gaps)

@@ -1,0 +1,179 @@
+"""A motion system's own pose servo: the command prefilter and the computed-torque tracker.
+
+:class:`CommandPrefilter` turns a commanded pose into a smooth desired trajectory (position,
+velocity, acceleration: a critically damped second-order filter per axis, exact per control
+step), and :class:`PoseCommandTracker` computes the leg forces that follow it on the nominal
+rigid-body model: the desired acceleration fed forward with a PD correction,
+``W = M (a_d + 2ζω (v_d - v) + ω² (p_d - p)) + G + [0; ω × I ω]``, the rotation error the rotation
+vector of ``R_d Rᵀ``, mapped to the legs with their own weight
+(:meth:`~stewart_gym.models.platform_model.StewartPlatformModel.wrench_to_leg_forces_with_legs`).
+This is the computed-torque law of ``StewartPosture-v0``'s ``fl_lqr`` baseline in its simplest
+form.
+
+Both run inside every control step of the cueing simulator. The tracker works on Python floats
+up to its one 6 x 6 solve: on three- and six-element vectors numpy's per-call overhead is most
+of the cost, and the float form takes half the time of the same law on arrays (47 against 88 µs
+here), which ``tests/test_cueing_platform.py`` checks it against at random states.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from stewart_gym.models.platform_model import StewartPlatformModel
+from stewart_gym.models.rotations import FloatArray, so3_log
+from stewart_gym.validation import positive
+
+
+class CommandPrefilter:
+    """Six critically damped second-order filters ``ω_f² / (s + ω_f)²`` from the commanded pose
+    coordinates (displacement m, roll-pitch-yaw rad) to a desired trajectory with its first two
+    derivatives; the command is held over each control step (exact zero-order-hold update).
+
+    Parameters
+    ----------
+    bandwidth
+        ``ω_f``, rad/s (the filter's lag at low frequency is ``2/ω_f``).
+    dt
+        Control step, s.
+    """
+
+    def __init__(self, bandwidth: float, dt: float) -> None:
+        w = positive("prefilter_bandwidth", bandwidth)
+        A = np.array([[0.0, 1.0], [-w * w, -2.0 * w]])
+        B = np.array([0.0, w * w])
+        # exact discretisation of [A B; 0 0] (the matrix exponential by its Jordan form)
+        e, h = math.exp(-w * dt), dt
+        self._Ad = e * np.array([[1.0 + w * h, h], [-w * w * h, 1.0 - w * h]])
+        self._Bd = np.array([1.0 - e * (1.0 + w * h), w * w * h * e])
+        self._A, self._B = A, B
+        self._x = np.zeros((6, 2))
+
+    def reset(self, pose: FloatArray) -> None:
+        """At rest at ``pose`` (6,)."""
+        self._x = np.zeros((6, 2))
+        self._x[:, 0] = pose
+
+    def step(self, command: FloatArray) -> None:
+        """Advance one control step with ``command`` (6,) held."""
+        self._x = self._x @ self._Ad.T + np.outer(command, self._Bd)
+
+    def desired(self, command: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Desired pose coordinates, their rates and accelerations now, for ``command`` held."""
+        x = self._x
+        acceleration = x @ self._A[1] + self._B[1] * command
+        return x[:, 0].copy(), x[:, 1].copy(), acceleration
+
+
+class PoseCommandTracker:
+    """Leg forces that make the platform follow a desired pose trajectory (module docstring).
+
+    Parameters
+    ----------
+    model
+        The nominal platform model.
+    bandwidth
+        ``ω`` of the PD error dynamics, rad/s; ``damping`` its ``ζ``.
+    """
+
+    def __init__(self, model: StewartPlatformModel, bandwidth: float, damping: float = 1.0) -> None:
+        self.model = model
+        self.kp = positive("tracker_bandwidth", bandwidth) ** 2
+        self.kd = 2.0 * positive("tracker_damping", damping) * bandwidth
+        geometry, legs = model.geometry, model.legs
+        self._joints = geometry.platform_points.tolist()
+        self._bases = geometry.base_points.tolist()
+        self._home = model.home_position.tolist()
+        self._inertia = model.platform_inertia.tolist()
+        # each leg's first mass moment about its universal joint is c0 + m_rod l
+        self._moment_at_zero = (
+            legs.cylinder_mass * legs.cylinder_length - legs.rod_mass * legs.rod_length
+        ) / 2
+        self._rod_mass, self._rod_weight = legs.rod_mass, legs.rod_mass * model.gravity
+
+    def leg_forces(
+        self,
+        position: FloatArray,
+        rotation: FloatArray,
+        velocity: FloatArray,
+        angular_velocity: FloatArray,
+        desired: tuple[FloatArray, FloatArray, FloatArray],
+    ) -> FloatArray:
+        """Leg forces (N) for the platform's state and the desired pose coordinates, rates and
+        accelerations (displacement from home and roll-pitch-yaw; rpy rates taken as the angular
+        velocity, exact to first order in the small cueing angles)."""
+        pose, rates, accelerations = (np.asarray(part, dtype=float).tolist() for part in desired)
+        R = np.asarray(rotation, dtype=float).tolist()
+        p = np.asarray(position, dtype=float).tolist()
+        wx, wy, wz = np.asarray(angular_velocity, dtype=float).tolist()
+        error = [h + d - x for h, d, x in zip(self._home, pose[:3], p, strict=True)]
+        error += self._rotation_error(pose[3:], R)
+        twist = [*np.asarray(velocity, dtype=float).tolist(), wx, wy, wz]
+        kp, kd = self.kp, self.kd
+        moves = zip(accelerations, rates, twist, error, strict=True)
+        cx, cy, cz, alpha_x, alpha_y, alpha_z = [a + kd * (r - t) + kp * e for a, r, t, e in moves]
+        # the world inertia R I Rᵀ, then I α + ω × I ω
+        ix, iy, iz = self._inertia
+        inertia = [
+            [row[0] * ix * col[0] + row[1] * iy * col[1] + row[2] * iz * col[2] for col in R] for row in R
+        ]
+        spin = [row[0] * wx + row[1] * wy + row[2] * wz for row in inertia]
+        torque = [row[0] * alpha_x + row[1] * alpha_y + row[2] * alpha_z for row in inertia]
+        torque[0] += wy * spin[2] - wz * spin[1]
+        torque[1] += wz * spin[0] - wx * spin[2]
+        torque[2] += wx * spin[1] - wy * spin[0]
+        mass, gravity = self.model.platform_mass, self.model.gravity
+        return self._forces_for_wrench(p, R, [mass * cx, mass * cy, mass * (cz + gravity), *torque])
+
+    @staticmethod
+    def _rotation_error(rpy: list[float], R: list[list[float]]) -> list[float]:
+        """The rotation vector of ``R_d Rᵀ``, ``R_d`` the roll-pitch-yaw matrix of ``rpy``
+        (:func:`~stewart_gym.models.rotations.so3_log`'s branches)."""
+        cr, sr = math.cos(rpy[0]), math.sin(rpy[0])
+        cp, sp = math.cos(rpy[1]), math.sin(rpy[1])
+        cy, sy = math.cos(rpy[2]), math.sin(rpy[2])
+        Rd = (
+            (cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
+            (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
+            (-sp, cp * sr, cp * cr),
+        )
+        E = [[d[0] * r[0] + d[1] * r[1] + d[2] * r[2] for r in R] for d in Rd]
+        vee = (E[2][1] - E[1][2], E[0][2] - E[2][0], E[1][0] - E[0][1])
+        cos_angle = 0.5 * (E[0][0] + E[1][1] + E[2][2] - 1.0)
+        angle = math.atan2(0.5 * math.sqrt(vee[0] ** 2 + vee[1] ** 2 + vee[2] ** 2), cos_angle)
+        if angle < 1e-6:
+            return [0.5 * v for v in vee]
+        if angle > 0.9 * math.pi:
+            return so3_log(np.array(E)).tolist()
+        scale = angle / (2.0 * math.sin(angle))
+        return [scale * v for v in vee]
+
+    def _forces_for_wrench(self, p: list[float], R: list[list[float]], wrench: list[float]) -> FloatArray:
+        """Actuator forces that put ``wrench`` on the platform with the legs' own weight accounted
+        for: :meth:`StewartPlatformModel.leg_forces_of_parts`'s one solve, ``Jᵀ f = wrench + h``
+        less each leg's hung weight along its axis, plus the rod's weight."""
+        gravity, rod_mass, moment_at_zero = self.model.gravity, self._rod_mass, self._moment_at_zero
+        px, py, pz = p
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+        jacobian_t: list[list[float]] = [[], [], [], [], [], []]  # Jᵀ: a row per wrench component
+        hung_x = hung_y = hung_z = 0.0
+        along = []
+        for (jx, jy, jz), (bx, by, bz) in zip(self._joints, self._bases, strict=True):
+            ax, ay, az = (
+                r00 * jx + r01 * jy + r02 * jz,
+                r10 * jx + r11 * jy + r12 * jz,
+                r20 * jx + r21 * jy + r22 * jz,
+            )
+            lx, ly, lz = ax + px - bx, ay + py - by, az + pz - bz
+            length = math.sqrt(lx * lx + ly * ly + lz * lz)
+            nx, ny, nz = lx / length, ly / length, lz / length
+            row = (nx, ny, nz, ay * nz - az * ny, az * nx - ax * nz, ax * ny - ay * nx)
+            for column, value in zip(jacobian_t, row, strict=True):
+                column.append(value)
+            weight = (moment_at_zero + rod_mass * length) / length * gravity
+            hung_x, hung_y, hung_z = hung_x + weight * ax, hung_y + weight * ay, hung_z + weight
+            along.append((self._rod_weight - weight) * nz)
+        rhs = [wrench[0], wrench[1], wrench[2] + hung_z, wrench[3] + hung_y, wrench[4] - hung_x, wrench[5]]
+        return np.linalg.solve(np.array(jacobian_t), rhs) + np.array(along)
