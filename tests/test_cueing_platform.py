@@ -144,6 +144,33 @@ def test_the_benchmarks_bare_reference_is_the_simulators_own_step() -> None:
     bare.close()
 
 
+def test_the_benchmarks_physics_alone_holds_the_legs_at_one_servo_step() -> None:
+    """``step_physics_alone`` (the second reference of ``stewart-gym bench``) runs the servo once
+    and holds its forces, where ``step_bare`` runs it every control step; ``measure_speed``
+    reports the env's time against it for the cueing env and not for an env without a servo."""
+    import gymnasium as gym
+
+    import stewart_gym  # noqa: F401  (registers the envs)
+    from stewart_gym.bench import measure_speed
+
+    command = np.array([0.3, -0.2, 0.1, 0.2, 0.0, -0.1])
+    alone, once = (gym.make("stewart_gym/StewartMotionCueing-v0").unwrapped for _ in range(2))
+    for env in (alone, once):
+        env.reset(seed=0)
+    substeps = alone.model.substeps
+    alone.sim.step_physics_alone(command, 30 * substeps)
+    once.sim.step(command, substeps)
+    np.testing.assert_array_equal(alone.sim.state.efforts, once.sim.state.efforts)
+    result = measure_speed(gym.make("stewart_gym/StewartMotionCueing-v0"), steps=20, repeats=1, chunk=10)
+    assert result.physics_alone_ratio is not None and result.physics_alone_ratio > 0.0
+    assert (
+        measure_speed(gym.make("stewart_gym/StewartPosture-v0"), steps=10, repeats=1).physics_alone_ratio
+        is None
+    )
+    alone.close()
+    once.close()
+
+
 def test_the_float_tracker_is_the_models_array_arithmetic_at_random_states() -> None:
     """The tracker's float arithmetic against the same law on the model's arrays: ``so3_log`` of
     ``R_d Rᵀ``, ``R I Rᵀ``, and :meth:`wrench_to_leg_forces_with_legs`, at random tilted states."""
