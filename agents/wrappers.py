@@ -33,6 +33,15 @@ from stewart_gym.tasks.joint_references import SetPoint
 from stewart_gym.tasks.learning import JointSetPointSpread, PoseStartSpread, TaskOptionMix
 from stewart_gym.validation import ConfigurationError, non_negative
 
+#: Training and model-selection envs are made without Gymnasium's passive env checker, which the
+#: contract suite (:mod:`stewart_gym.testing`) runs on every env: in Gymnasium 1.4 it marks an
+#: env's reset checked before that reset runs, so an env whose first reset rejects a drawn task
+#: (a servo step beyond the linkage's reach, which the training wrapper draws again) keeps no
+#: reset data, and its first step raises ``TypeError: cannot unpack non-iterable NoneType``
+#: (one servo seed of five died so, 2145 s into its run). The checker only warns; without it the
+#: training is the same.
+TRAINING_ENV_CHECKER = False
+
 #: the largest ``error_cost``: with errors clipped at FEATURE_CLIP, a step still earns 0.9 - 0.9 > 0
 MAX_ERROR_COST = 0.09
 
@@ -241,7 +250,7 @@ class LearningWrapper(gym.Wrapper):
         extra = drawn_scenario_keywords(env_id, kwargs, scenario, self._task_rng)
         if not extra:
             return False
-        rebuilt = make_env(env_id, {**kwargs, **extra}, scenario=scenario)
+        rebuilt = make_env(env_id, {**kwargs, **extra}, scenario=scenario, env_checker=TRAINING_ENV_CHECKER)
         self.env.close()
         self.env = rebuilt
         self._bind(rebuilt)

@@ -177,6 +177,31 @@ def test_a_training_draw_the_platform_cannot_start_from_is_drawn_again() -> None
     wrapped.close()
 
 
+def test_a_training_env_whose_first_draw_is_rejected_still_steps() -> None:
+    """The trainer's env, first reset on the servo draw out of the linkage's reach: the wrapper
+    draws again, and the env steps (Gymnasium 1.4's passive checker, had it wrapped the env,
+    would have kept no reset data from the rejected reset and raised at this first step)."""
+    from agents.training_config import TrainingConfig
+    from agents.training_plan import make_training_env, resolve
+
+    plan = resolve(TrainingConfig("stewart_gym/StewartServo-v0", "PPO", 10, prior="servo_ik"))
+    env = make_training_env(
+        "stewart_gym/StewartServo-v0",
+        plan.env_kwargs,
+        "nominal",
+        plan.interface,
+        False,
+        {},
+        False,
+        "training",
+    )
+    env.reset(seed=SERVO_UNREACHABLE_DRAW)
+    for _ in range(3):
+        _, reward, terminated, _, _ = env.step(np.zeros(env.action_space.shape))
+        assert np.isfinite(reward) and not terminated
+    env.close()
+
+
 def test_the_paper_protocol_repeats_the_papers_task_and_a_bad_protocol_is_refused() -> None:
     cell = evaluation_cell("fl_lqr", "StewartPosture-v0", {"max_episode_steps": 40}, "nominal", 2, 0)
     first, second = cell().episodes

@@ -96,13 +96,15 @@ def check_env_keywords(env_id: str, kwargs: dict[str, Any]) -> None:
         of_type(name, value, known[name])
 
 
-def make_env(env_id: str, env_kwargs: dict[str, Any], **extra: Any) -> gym.Env:
+def make_env(env_id: str, env_kwargs: dict[str, Any], *, env_checker: bool = True, **extra: Any) -> gym.Env:
     """``gymnasium.make(env_id, **env_kwargs, **extra)`` once :func:`check_env_keywords` has
     accepted the keywords' names and types (``extra`` wins over ``env_kwargs``); a module-level
-    function, so that a ``functools.partial`` of it pickles into a worker process."""
+    function, so that a ``functools.partial`` of it pickles into a worker process.
+    ``env_checker`` False leaves Gymnasium's passive checker out (a training env: see
+    :data:`agents.wrappers.TRAINING_ENV_CHECKER`)."""
     kwargs = {**env_kwargs, **extra}
     check_env_keywords(env_id, kwargs)
-    return gym.make(env_id, **kwargs)
+    return gym.make(env_id, **kwargs, disable_env_checker=not env_checker)
 
 
 def mode_combinations(env_id: str) -> list[dict[str, str]]:
