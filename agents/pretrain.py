@@ -238,8 +238,10 @@ RECIPES: tuple[Recipe, ...] = (
         "nominal, 1.12 mm [0.709, 1.6] on 20 drawn nominal tasks against servo_ik's 0.108 [0.0699, 0.156] "
         "(P 0 in every scenario)",
     ),
-    # (servo: selection RMSE 0.83-1.09 mm; seeds 0 and 1 stopped in the rollout after their
-    # 100k-step evaluation on a drawn step out of the linkage's reach, which is now drawn again)
+    # (servo, retrained on drawn scenario magnitudes too: selection RMSE 0.67-1.03 mm, the median
+    # seed 0; seed 3 died at a training env's first step after its first draw was rejected, which
+    # Gymnasium's passive checker did not survive (agents/wrappers.py, TRAINING_ENV_CHECKER), and
+    # was rerun alone with the same command and --seeds 3)
     Recipe(
         "StewartServo-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/servo_bc_ppo_benchmark.yml", imitate="servo_ik", imitation_steps=40_000,
