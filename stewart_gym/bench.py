@@ -38,11 +38,11 @@ class BenchResult:
     bare_physics_steps_per_s: float
     ratio: float
     ratio_quartiles: tuple[float, float]
+    #: env / physics-alone time, median of the paired chunks (None: no inner controller)
+    physics_alone_ratio: float | None
     control_dt: float
     physics_dt: float
     chunks: int
-    #: env / physics-alone time, median of the paired chunks (None: no inner controller)
-    physics_alone_ratio: float | None = None
 
     @property
     def real_time_factor(self) -> float:
