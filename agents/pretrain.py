@@ -96,16 +96,17 @@ RECIPES: tuple[Recipe, ...] = (
         "circle under uncertainty, 9.4 mm there against smc's 12.9, but on drawn tasks under "
         "uncertainty it fell in 5 of 5 episodes (smc 5.5-13 mm)",
     ),
-    # on the training distribution, five seeds; the median seed's final network ships (every seed's
-    # best evaluation was its start, smc itself: 2856.1, and 2843-2855 after it). Retrained with
-    # the scenario magnitudes drawn too (stop 38, the same recipe) it failed the residual bar and
-    # was not shipped: its median seed's final network 10.98 mm on six drawn uncertainty episodes
-    # against the top of smc's interval, 10.51 (tests/test_agents.py, holds_its_baseline), and
-    # seed 2 fell in 3 of 20 drawn uncertainty test episodes
+    # on the training distribution, its scenario magnitudes drawn too, five seeds; the median
+    # seed's final network ships (every seed's best evaluation was its start, smc itself: 2686.2,
+    # one seed 2686.4 at 10k steps). The correction spans 10 % of the valve range: at 25 % (the
+    # earlier agent's span, trained on fixed magnitudes) the same training failed the residual bar
+    # and was not shipped, its median seed's final network 10.98 mm on six drawn uncertainty
+    # episodes against the top of smc's interval, 10.51 (tests/test_agents.py,
+    # holds_its_baseline), and seed 2 falling in 3 of 20 drawn uncertainty test episodes
     Recipe(
         "StewartPneumatic-v0", "residual_ppo", "PPO", 100_000, "smc", SCENARIOS,
         eval_every=10_000, hyperparams="residual_ppo_linear.yml", protocol="benchmark",
-        seeds=(0, 1, 2, 3, 4), residual_scale=0.25,
+        seeds=(0, 1, 2, 3, 4), residual_scale=0.1,
     ),
     # on the benchmark protocol's training distribution (its scenario magnitudes drawn too), five
     # seeds; the median seed's final network ships (every seed's best evaluation was its start,
