@@ -115,8 +115,6 @@ def test_the_legs_weight_on_the_platform_is_each_legs_first_moment_times_gravity
     J = model.geometry.jacobian(p, R)
     forces = np.linalg.solve(J.T, wrench - expected) + legs.rod_mass * model.gravity * J[:, 2]
     np.testing.assert_allclose(model.wrench_to_leg_forces_with_legs(p, R, wrench), forces, rtol=1e-12)
-    parts = model.geometry.leg_parts(p, R, checked=False)
-    np.testing.assert_allclose(model.leg_forces_of_parts(parts, wrench), forces, rtol=1e-12)
 
 
 def test_the_benchmarks_bare_reference_is_the_simulators_own_step() -> None:

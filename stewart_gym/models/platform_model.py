@@ -152,26 +152,6 @@ class StewartPlatformModel(PlatformTiming):
         platform_part = wrench - self._leg_gravity_wrench(*parts[:2])
         return np.linalg.solve(J.T, platform_part) + self.legs.rod_mass * self.gravity * J[:, 2]
 
-    def leg_forces_of_parts(self, parts: tuple[FloatArray, ...], wrench: FloatArray) -> FloatArray:
-        """:meth:`wrench_to_leg_forces_with_legs` from the geometry's ``leg_parts`` (the pose
-        already checked: a simulator's own state), by fewer operations: the same forces to
-        rounding (``tests/test_cueing_platform.py``), not to the bit, so the force-law
-        baselines keep :meth:`wrench_to_leg_forces_with_legs` and its tables their digits.
-
-        The legs' weight on the platform, ``Σ w_i (n_z,i n_i - e_z)`` with ``w_i = (c_i / l_i) g``
-        (:meth:`leg_gravity_wrench`), is ``Jᵀ (w n_z) - h`` with ``h = (0, 0, Σ w, Σ w a_y,
-        -Σ w a_x, 0)`` (``a × e_z = (a_y, -a_x, 0)`` for the arms ``a``), so the forces are
-        ``solve(Jᵀ, wrench + h) - w n_z`` plus the rod weight along each axis: one solve, the
-        Jacobian's own rows reused."""
-        arms, vectors, lengths = parts
-        axes = vectors / lengths[:, None]
-        jacobian = np.concatenate((axes, cross_rows(arms, axes)), axis=1)
-        weights = (self._first_moments(lengths) / lengths) * self.gravity
-        sx, sy, _ = weights @ arms
-        hung = np.array((0.0, 0.0, float(np.add.reduce(weights)), sy, -sx, 0.0))
-        along = self.legs.rod_mass * self.gravity - weights
-        return np.linalg.solve(jacobian.T, wrench + hung) + along * axes[:, 2]
-
     def gravity_leg_forces(self, position: FloatArray, rotation: FloatArray) -> FloatArray:
         """Static actuator forces that hold the platform still at a pose (platform and leg
         weights)."""

@@ -152,8 +152,13 @@ class PoseCommandTracker:
 
     def _forces_for_wrench(self, p: list[float], R: list[list[float]], wrench: list[float]) -> FloatArray:
         """Actuator forces that put ``wrench`` on the platform with the legs' own weight accounted
-        for: :meth:`StewartPlatformModel.leg_forces_of_parts`'s one solve, ``Jᵀ f = wrench + h``
-        less each leg's hung weight along its axis, plus the rod's weight."""
+        for (:meth:`StewartPlatformModel.wrench_to_leg_forces_with_legs`'s law, the same forces
+        to rounding, by one solve).
+
+        The legs' weight on the platform, ``Σ w_i (n_z,i n_i - e_z)`` with ``w_i = (c_i / l_i) g``
+        (:meth:`StewartPlatformModel.leg_gravity_wrench`), is ``Jᵀ (w n_z) - h`` with ``h = (0,
+        0, Σ w, Σ w a_y, -Σ w a_x, 0)`` (``a × e_z = (a_y, -a_x, 0)`` for the arms ``a``), so the
+        forces are ``solve(Jᵀ, wrench + h) - w n_z`` plus the rod's weight along each axis."""
         gravity, rod_mass, moment_at_zero = self.model.gravity, self._rod_mass, self._moment_at_zero
         px, py, pz = p
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
