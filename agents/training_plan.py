@@ -30,6 +30,7 @@ from agents.training_config import (
     check_training_seed,
 )
 from agents.wrappers import TRAINING_ENV_CHECKER, LearningWrapper
+from stewart_gym.envs.keywords import make_env
 from stewart_gym.protocols import check_protocol
 from stewart_gym.validation import ConfigurationError, at_least
 
@@ -161,8 +162,7 @@ def make_training_env(
 
     if in_worker:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
-    kwargs = {**env_kwargs, "scenario": scenario}
-    env = gym.make(env_id, **kwargs, disable_env_checker=not TRAINING_ENV_CHECKER)
+    env = make_env(env_id, env_kwargs, scenario=scenario, env_checker=TRAINING_ENV_CHECKER)
     wrapped = LearningWrapper.from_settings(
         env, interface, randomize_task=randomize, task_draws=task_draws, **costs
     )
@@ -196,11 +196,7 @@ def make_eval_envs(plan: TrainingPlan) -> list[gym.Env]:
     """One evaluation env per training scenario: the env's own tasks, the objective's weights."""
     return [
         LearningWrapper.from_settings(
-            gym.make(
-                plan.config.env_id,
-                **{**plan.env_kwargs, "scenario": s},
-                disable_env_checker=not TRAINING_ENV_CHECKER,
-            ),
+            make_env(plan.config.env_id, plan.env_kwargs, scenario=s, env_checker=TRAINING_ENV_CHECKER),
             plan.interface,
             randomize_task=False,
             task_draws=plan.task_draws,
