@@ -98,6 +98,28 @@ def test_bank_matches_forced_response_on_random_input() -> None:
         np.testing.assert_allclose(out[ch], y[1:], atol=1e-6)
 
 
+def test_bank_steps_columns_of_signals_as_it_steps_one() -> None:
+    """``step_columns`` (the cueing task's two signals, one product) against ``step_stacked`` of
+    each signal alone, 500 steps of random inputs: the same states, the outputs to rounding."""
+    dt, n = 0.01, 500
+    rng = np.random.default_rng(1)
+    inputs = rng.normal(size=(n, 6, 2))
+    banks = [v.VestibularFilterBank(P, dt) for _ in range(2)]
+    for bank in banks:
+        bank.reset(np.zeros(3), np.zeros(3))
+    states = np.zeros((banks[0].n_states, 2))
+    for k in range(n):
+        states, outputs = banks[0].step_columns(states, inputs[k])
+        for column, bank in enumerate(banks):
+            np.testing.assert_allclose(
+                np.concatenate(bank.step_stacked(inputs[k][:, column])),
+                outputs[:, column],
+                rtol=1e-12,
+                atol=1e-12,
+            )
+            np.testing.assert_allclose(bank.state, states[:, column], rtol=1e-12, atol=1e-12)
+
+
 def test_bank_step_matches_continuous_step_response() -> None:
     dt = 0.005
     bank = v.VestibularFilterBank(P, dt)

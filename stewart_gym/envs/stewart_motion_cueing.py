@@ -277,7 +277,7 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
             angular_velocity = angular_velocity + draws["platform_angular_velocity"]
         stroke_use = self.model.stroke_use(state.drive_positions)
         self._gap = float(self.sim.loop_closure_gaps().max())
-        command, previous = self.sim.last_normalized.copy(), self._previous_command
+        command, previous = self.sim.last_normalized, self._previous_command  # made anew every step
         self._previous_command = command
         rates = None if self.sim.rates is None else self.sim.rates.state()
         pose = (offset, rpy, velocity, angular_velocity)

@@ -261,6 +261,8 @@ class VestibularFilterBank:
         self._ad, self._bd = zoh(self._a_cont, self._b_cont, self.dt)
         self._c = np.asarray(system.C)
         self._x = np.zeros(self._ad.shape[0])
+        #: [x'; y'] = [[Ad, Bd], [C Ad, C Bd]] [x; u]: a step and its output in one product
+        self._step_and_output = np.block([[self._ad, self._bd], [self._c @ self._ad, self._c @ self._bd]])
         self.reset()
 
     @property
@@ -304,6 +306,16 @@ class VestibularFilterBank:
         self._x = self._ad @ self._x + self._bd @ u
         y = self._c @ self._x
         return y[:3], y[3:]
+
+    def step_columns(self, states: FloatArray, inputs: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The bank's step for several signals at once, each its own column: ``states`` (15, k)
+        and the stacked inputs ``inputs`` (6, k); returns the new states and the outputs (6, k).
+        The bank's own state is not read or changed (one matrix product for k signals and their
+        outputs, where :meth:`step_stacked` takes three per signal; the outputs agree with its
+        to rounding)."""
+        n = self._ad.shape[0]
+        stepped = self._step_and_output @ np.concatenate((states, inputs))
+        return stepped[:n], stepped[n:]
 
     def output(self) -> tuple[FloatArray, FloatArray]:
         """The current perception, without stepping."""

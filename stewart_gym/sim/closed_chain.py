@@ -45,6 +45,10 @@ class PlatformState:
     actuator_state
         The actuator's published state blocks by name (chamber pressures, say; see
         :mod:`stewart_gym.actuators.blocks`); empty for actuators without state.
+    floats
+        Everything read, as Python floats, in the order above (position, rotation row by row,
+        velocity, angular velocity, joint positions chain by chain, drive rates), for per-step
+        arithmetic on a few numbers, where numpy's per-call cost is most of the work.
     """
 
     position: FloatArray
@@ -56,6 +60,7 @@ class PlatformState:
     drive_rates: FloatArray
     efforts: FloatArray
     actuator_state: Mapping[str, FloatArray] = field(default_factory=dict)
+    floats: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -250,8 +255,7 @@ class ClosedChainPlatformSim(BulletSim):
         legs, driven, control = self._legs, self._driven, pybullet.TORQUE_CONTROL
         set_motors, step_physics, joint_states = self._set_motors, self._step_physics, self._joint_states
         wrench = self._wrench
-        apply_load = not bare and bool(np.any(wrench))
-        force, torque = wrench[:3].tolist(), wrench[3:].tolist()
+        apply_load = not bare and bool(wrench.any())
         positions: Any = self.state.drive_positions  # an array, or lists for a list-reading actuator
         rates: Any = self.state.drive_rates
         if actuator.holds_force and not apply_load:
@@ -266,6 +270,7 @@ class ClosedChainPlatformSim(BulletSim):
         first_read = 0 if bare else 1  # after a step or reset the published state is the current one
         efforts = self._efforts
         as_list = actuator.reads_lists
+        force, torque = wrench[:3].tolist(), wrench[3:].tolist()
         for k in range(steps):
             if needs_state and k >= first_read:
                 states = joint_states(legs, driven)
@@ -287,18 +292,15 @@ class ClosedChainPlatformSim(BulletSim):
         states = self._joint_states(self._legs, self._all_joints)
         position, orientation = self._base_pose(self._platform)
         velocity, angular_velocity = self._base_velocity(self._platform)
-        read = readonly(
-            np.array(
-                (
-                    *position,
-                    *self._quaternion_matrix(orientation),
-                    *velocity,
-                    *angular_velocity,
-                    *[s[0] for s in states],
-                    *[states[k][1] for k in self._driven],
-                )
-            )
+        floats = (
+            *position,
+            *self._quaternion_matrix(orientation),
+            *velocity,
+            *angular_velocity,
+            *[s[0] for s in states],
+            *[states[k][1] for k in self._driven],
         )
+        read = readonly(np.array(floats))
         q = read[18:36].reshape(6, 3)
         self.state = PlatformState(
             position=read[0:3],
@@ -310,6 +312,7 @@ class ClosedChainPlatformSim(BulletSim):
             drive_rates=read[36:42],
             efforts=readonly(self._efforts),
             actuator_state=self.actuator.published_state(),
+            floats=floats,
         )
 
     # ----------------------------------------------------------------- snapshots

@@ -41,9 +41,8 @@ class OccupantHead:
         platform ``state`` (position, rotation, velocity, angular velocity); ``advance`` False
         (the state of a reset) takes the acceleration as zero."""
         # on Python floats: every control step asks, and these are three-element vectors
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = state.rotation.tolist()
-        wx, wy, wz = state.angular_velocity.tolist()
-        vx, vy, vz = state.velocity.tolist()
+        values = state.floats  # position, rotation by rows, velocity, angular velocity, ...
+        r00, r01, r02, r10, r11, r12, r20, r21, r22, vx, vy, vz, wx, wy, wz = values[3:18]
         h = self.height
         ax, ay, az = r02 * h, r12 * h, r22 * h  # the head's arm, R [0, 0, h]
         velocity = (vx + wy * az - wz * ay, vy + wz * ax - wx * az, vz + wx * ay - wy * ax)
@@ -173,6 +172,7 @@ class CueingPlatformSim(UPSPlatformSim):
         self.prefilter = CommandPrefilter(prefilter_bandwidth, nominal.control_dt)
         self.tracker = PoseCommandTracker(nominal, tracker_bandwidth)
         self._scale = np.array(workspace, dtype=float)
+        self._scale_floats = self._scale.tolist()
         #: the last command (normalised, as applied), its pose coordinates (displacement m,
         #: roll-pitch-yaw rad) and the leg forces it gave (N)
         self.last_normalized = np.zeros(6)
@@ -206,20 +206,16 @@ class CueingPlatformSim(UPSPlatformSim):
                 self.rates.stop_at(previous)
                 pose = previous
             command = pose / self._scale
-        self.last_normalized = np.asarray(command, dtype=float).copy()
-        pose = self.command_pose(command)
-        state = self.state
-        forces = self.tracker.leg_forces(
-            state.position,
-            state.rotation,
-            state.velocity,
-            state.angular_velocity,
-            self.prefilter.desired(pose),
-        )
-        self.prefilter.step(pose)
-        self.last_command, self.last_forces = pose, forces
-        limit = self.nominal.force_limit
-        return np.clip(forces / limit, -1.0, 1.0)
+        normalized = np.asarray(command, dtype=float).tolist()
+        pose_floats = [c * s for c, s in zip(normalized, self._scale_floats, strict=True)]
+        values = self.state.floats
+        p, R, v, w = values[0:3], (values[3:6], values[6:9], values[9:12]), values[12:15], values[15:18]
+        forces = self.tracker.leg_forces_of_floats(p, R, v, w, self.prefilter.desired(pose_floats))
+        self.prefilter.step(pose_floats)
+        self.last_normalized, self.last_command = np.array(normalized), np.array(pose_floats)
+        self.last_forces = forces
+        # minimum(maximum(.)) is np.clip's arithmetic without its per-call dispatch
+        return np.minimum(np.maximum(forces / self.nominal.force_limit, -1.0), 1.0)
 
     def step(self, command: FloatArray, substeps: int) -> None:
         super().step(self._forces_for(command), substeps)

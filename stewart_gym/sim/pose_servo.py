@@ -19,8 +19,10 @@ here), which ``tests/test_cueing_platform.py`` checks it against at random state
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
+from scipy.linalg.lapack import dgesv
 
 from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray, so3_log
@@ -30,7 +32,8 @@ from stewart_gym.validation import positive
 class CommandPrefilter:
     """Six critically damped second-order filters ``ω_f² / (s + ω_f)²`` from the commanded pose
     coordinates (displacement m, roll-pitch-yaw rad) to a desired trajectory with its first two
-    derivatives; the command is held over each control step (exact zero-order-hold update).
+    derivatives; the command is held over each control step (exact zero-order-hold update). On
+    Python floats, as the tracker is: six two-state filters are a few dozen multiplications.
 
     Parameters
     ----------
@@ -42,29 +45,33 @@ class CommandPrefilter:
 
     def __init__(self, bandwidth: float, dt: float) -> None:
         w = positive("prefilter_bandwidth", bandwidth)
-        A = np.array([[0.0, 1.0], [-w * w, -2.0 * w]])
-        B = np.array([0.0, w * w])
-        # exact discretisation of [A B; 0 0] (the matrix exponential by its Jordan form)
+        # exact discretisation of [A B; 0 0], A = [[0, 1], [-w², -2w]], B = [0, w²] (the matrix
+        # exponential by its Jordan form): x' = Ad x + Bd u
         e, h = math.exp(-w * dt), dt
-        self._Ad = e * np.array([[1.0 + w * h, h], [-w * w * h, 1.0 - w * h]])
-        self._Bd = np.array([1.0 - e * (1.0 + w * h), w * w * h * e])
-        self._A, self._B = A, B
-        self._x = np.zeros((6, 2))
+        self._ad = ((e * (1.0 + w * h), e * h), (e * (-w * w * h), e * (1.0 - w * h)))
+        self._bd = (1.0 - e * (1.0 + w * h), w * w * h * e)
+        #: the acceleration row of A, and B's
+        self._a1, self._b1 = (-w * w, -2.0 * w), w * w
+        self._pose, self._rate = [0.0] * 6, [0.0] * 6
 
     def reset(self, pose: FloatArray) -> None:
         """At rest at ``pose`` (6,)."""
-        self._x = np.zeros((6, 2))
-        self._x[:, 0] = pose
+        self._pose, self._rate = [float(p) for p in pose], [0.0] * 6
 
-    def step(self, command: FloatArray) -> None:
+    def step(self, command: Sequence[float]) -> None:
         """Advance one control step with ``command`` (6,) held."""
-        self._x = self._x @ self._Ad.T + np.outer(command, self._Bd)
+        (a00, a01), (a10, a11) = self._ad
+        b0, b1 = self._bd
+        pose, rate = self._pose, self._rate
+        self._pose = [p * a00 + v * a01 + c * b0 for p, v, c in zip(pose, rate, command, strict=True)]
+        self._rate = [p * a10 + v * a11 + c * b1 for p, v, c in zip(pose, rate, command, strict=True)]
 
-    def desired(self, command: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """Desired pose coordinates, their rates and accelerations now, for ``command`` held."""
-        x = self._x
-        acceleration = x @ self._A[1] + self._B[1] * command
-        return x[:, 0].copy(), x[:, 1].copy(), acceleration
+    def desired(self, command: Sequence[float]) -> tuple[list[float], list[float], list[float]]:
+        """Desired pose coordinates, their rates and accelerations now (six floats each), for
+        ``command`` held."""
+        (k0, k1), b = self._a1, self._b1
+        moves = zip(self._pose, self._rate, command, strict=True)
+        return list(self._pose), list(self._rate), [p * k0 + v * k1 + b * c for p, v, c in moves]
 
 
 class PoseCommandTracker:
@@ -99,18 +106,30 @@ class PoseCommandTracker:
         rotation: FloatArray,
         velocity: FloatArray,
         angular_velocity: FloatArray,
-        desired: tuple[FloatArray, FloatArray, FloatArray],
+        desired: tuple[Sequence[float], Sequence[float], Sequence[float]],
     ) -> FloatArray:
         """Leg forces (N) for the platform's state and the desired pose coordinates, rates and
         accelerations (displacement from home and roll-pitch-yaw; rpy rates taken as the angular
         velocity, exact to first order in the small cueing angles)."""
-        pose, rates, accelerations = (np.asarray(part, dtype=float).tolist() for part in desired)
-        R = np.asarray(rotation, dtype=float).tolist()
-        p = np.asarray(position, dtype=float).tolist()
-        wx, wy, wz = np.asarray(angular_velocity, dtype=float).tolist()
+        parts = (position, rotation, velocity, angular_velocity)
+        p, flat, v, w = (np.asarray(part, dtype=float).ravel().tolist() for part in parts)
+        return self.leg_forces_of_floats(p, (flat[0:3], flat[3:6], flat[6:9]), v, w, desired)
+
+    def leg_forces_of_floats(
+        self,
+        p: Sequence[float],
+        R: Sequence[Sequence[float]],
+        velocity: Sequence[float],
+        angular_velocity: Sequence[float],
+        desired: tuple[Sequence[float], Sequence[float], Sequence[float]],
+    ) -> FloatArray:
+        """:meth:`leg_forces` of a state given as Python floats: position, the rotation's rows,
+        velocity, angular velocity (the simulator's state as read, every control step)."""
+        pose, rates, accelerations = desired
+        wx, wy, wz = angular_velocity
         error = [h + d - x for h, d, x in zip(self._home, pose[:3], p, strict=True)]
         error += self._rotation_error(pose[3:], R)
-        twist = [*np.asarray(velocity, dtype=float).tolist(), wx, wy, wz]
+        twist = [*velocity, wx, wy, wz]
         kp, kd = self.kp, self.kd
         moves = zip(accelerations, rates, twist, error, strict=True)
         cx, cy, cz, alpha_x, alpha_y, alpha_z = [a + kd * (r - t) + kp * e for a, r, t, e in moves]
@@ -128,7 +147,7 @@ class PoseCommandTracker:
         return self._forces_for_wrench(p, R, [mass * cx, mass * cy, mass * (cz + gravity), *torque])
 
     @staticmethod
-    def _rotation_error(rpy: list[float], R: list[list[float]]) -> list[float]:
+    def _rotation_error(rpy: Sequence[float], R: Sequence[Sequence[float]]) -> list[float]:
         """The rotation vector of ``R_d Rᵀ``, ``R_d`` the roll-pitch-yaw matrix of ``rpy``
         (:func:`~stewart_gym.models.rotations.so3_log`'s branches)."""
         cr, sr = math.cos(rpy[0]), math.sin(rpy[0])
@@ -150,7 +169,9 @@ class PoseCommandTracker:
         scale = angle / (2.0 * math.sin(angle))
         return [scale * v for v in vee]
 
-    def _forces_for_wrench(self, p: list[float], R: list[list[float]], wrench: list[float]) -> FloatArray:
+    def _forces_for_wrench(
+        self, p: Sequence[float], R: Sequence[Sequence[float]], wrench: list[float]
+    ) -> FloatArray:
         """Actuator forces that put ``wrench`` on the platform with the legs' own weight accounted
         for (:meth:`StewartPlatformModel.wrench_to_leg_forces_with_legs`'s law, the same forces
         to rounding, by one solve).
@@ -162,7 +183,7 @@ class PoseCommandTracker:
         gravity, rod_mass, moment_at_zero = self.model.gravity, self._rod_mass, self._moment_at_zero
         px, py, pz = p
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
-        jacobian_t: list[list[float]] = [[], [], [], [], [], []]  # Jᵀ: a row per wrench component
+        jacobian: list[tuple[float, ...]] = []  # a row per leg
         hung_x = hung_y = hung_z = 0.0
         along = []
         for (jx, jy, jz), (bx, by, bz) in zip(self._joints, self._bases, strict=True):
@@ -174,11 +195,14 @@ class PoseCommandTracker:
             lx, ly, lz = ax + px - bx, ay + py - by, az + pz - bz
             length = math.sqrt(lx * lx + ly * ly + lz * lz)
             nx, ny, nz = lx / length, ly / length, lz / length
-            row = (nx, ny, nz, ay * nz - az * ny, az * nx - ax * nz, ax * ny - ay * nx)
-            for column, value in zip(jacobian_t, row, strict=True):
-                column.append(value)
+            jacobian.append((nx, ny, nz, ay * nz - az * ny, az * nx - ax * nz, ax * ny - ay * nx))
             weight = (moment_at_zero + rod_mass * length) / length * gravity
             hung_x, hung_y, hung_z = hung_x + weight * ax, hung_y + weight * ay, hung_z + weight
             along.append((self._rod_weight - weight) * nz)
         rhs = [wrench[0], wrench[1], wrench[2] + hung_z, wrench[3] + hung_y, wrench[4] - hung_x, wrench[5]]
-        return np.linalg.solve(np.array(jacobian_t), rhs) + np.array(along)
+        # LAPACK's dgesv, as numpy.linalg.solve calls it, without numpy's per-call checks; J in C
+        # order is Jᵀ in Fortran order, so nothing is copied
+        *_, forces, info = dgesv(np.array(jacobian).T, rhs)
+        if info > 0:
+            raise np.linalg.LinAlgError(f"the leg Jacobian is singular at the pose {p}, rotation {R}")
+        return forces + np.array(along)

@@ -61,13 +61,14 @@ class UPSPlatformSim(ClosedChainPlatformSim):
 
         On Python floats, leg by leg (every control step of every U-P-S env asks, and numpy's
         per-call overhead on (6, 3) arrays is most of the cost)."""
-        state = self.state
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = state.rotation.tolist()
-        px, py, pz = state.position.tolist()
+        values = self.state.floats  # position, rotation by rows, ..., joint positions from 18
+        px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22 = values[:12]
+        joints = values[18:36]
         gaps = []
-        for (u1, u2, length), frame, (bx, by, bz), (jx, jy, jz) in zip(
-            state.joint_positions.tolist(), self._frame_rows, self._base_rows, self._joint_rows, strict=True
+        for k, (frame, (bx, by, bz), (jx, jy, jz)) in enumerate(
+            zip(self._frame_rows, self._base_rows, self._joint_rows, strict=True)
         ):
+            u1, u2, length = joints[3 * k : 3 * k + 3]
             # the rod end in the leg's home frame: length Rx(u1) Ry(u2) e_z
             cos2 = math.cos(u2)
             lx, ly, lz = math.sin(u2) * length, -math.sin(u1) * cos2 * length, math.cos(u1) * cos2 * length

@@ -56,8 +56,24 @@ SPECIFIC_FORCE_KERNEL = (1.0, 0.17)
 ANGULAR_VELOCITY_KERNEL = (0.2, math.radians(3.0))
 #: the perception thresholds of the perceived vector (vehicle force, rate, simulator force, rate)
 _PERCEIVED_THRESHOLDS = np.concatenate(2 * thresholds())
+_PERCEIVED_THRESHOLD_FLOATS = _PERCEIVED_THRESHOLDS.tolist()
+_WORKSPACE_FLOATS = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY)).tolist()
+#: the vestibular filters' inputs at rest, a row per signal (specific force then angular velocity)
+_REST_INPUTS = np.tile(np.concatenate((REST_SPECIFIC_FORCE, np.zeros(3))), (2, 1))
+#: the preview of a task without one
+_NO_PREVIEW = np.zeros((0, 6))
+_NO_PREVIEW.flags.writeable = False
 #: control steps of the vehicle's signals evaluated at once
 VEHICLE_BLOCK = 256
+
+
+def _sum_of_squares(values: list[float]) -> float:
+    """``np.add.reduce(values**2)`` of a few floats, in numpy's order (sequential; not ``sum``,
+    which Python 3.12 compensates)."""
+    total = 0.0
+    for value in values:
+        total += value * value
+    return total
 
 
 @dataclass(frozen=True)
@@ -154,10 +170,11 @@ class MotionCueingTask(Task[CueingState]):
         self.default_maneuver = default_maneuver
         self.maneuver_kwargs = dict(maneuver_kwargs or {})
         self.preview_steps, self.preview_dt = int(preview_steps), float(preview_dt)
-        self.vehicle_bank = VestibularFilterBank(dt=self.dt)
-        self.simulator_bank = VestibularFilterBank(dt=self.dt)
-        for bank in (self.vehicle_bank, self.simulator_bank):
-            bank.reset(np.zeros(3), np.zeros(3))
+        #: the vestibular model both signals pass through, and its states: the vehicle's in the
+        #: first column, the simulator's in the second (at rest: the filters take specific force
+        #: relative to rest, the module docstring)
+        self.vestibular = VestibularFilterBank(dt=self.dt)
+        self._filter_states = np.zeros((self.vestibular.n_states, 2))
         self.maneuver: Maneuver = self._make(default_maneuver, self.maneuver_kwargs, np.random.default_rng(0))
         #: the maneuver's signals at the control steps, by block (:meth:`vehicle_at`)
         self._vehicle_blocks: dict[int, FloatArray] = {}
@@ -188,9 +205,7 @@ class MotionCueingTask(Task[CueingState]):
         kwargs = self.maneuver_kwargs if choice == self.default_maneuver else {}
         self.maneuver = self._make(choice, kwargs, rng)
         self._vehicle_blocks = {}
-        # the filters take specific force relative to rest (the module docstring): at rest, zero
-        self.vehicle_bank.reset(np.zeros(3), np.zeros(3))
-        self.simulator_bank.reset(np.zeros(3), np.zeros(3))
+        self._filter_states = np.zeros((self.vestibular.n_states, 2))
 
     def vehicle_at(self, time: float) -> tuple[FloatArray, FloatArray]:
         """The vehicle's specific force and angular velocity at ``time``: at a control step's
@@ -228,19 +243,21 @@ class MotionCueingTask(Task[CueingState]):
         by one step when ``advance``; at reset they are read at rest), the preview window."""
         vehicle_force, vehicle_rate = self.vehicle_at(time)
         if advance:
-            vehicle = np.concatenate((vehicle_force - REST_SPECIFIC_FORCE, vehicle_rate))
-            simulator = np.concatenate((simulator_force - REST_SPECIFIC_FORCE, simulator_rate))
-            f_v, w_v = self.vehicle_bank.step_stacked(vehicle)
-            f_s, w_s = self.simulator_bank.step_stacked(simulator)
-            self._perceived = np.concatenate((f_v, w_v, f_s, w_s))
+            signals = np.concatenate((vehicle_force, vehicle_rate, simulator_force, simulator_rate))
+            inputs = signals.reshape(2, 6) - _REST_INPUTS  # a row per signal
+            self._filter_states, outputs = self.vestibular.step_columns(self._filter_states, inputs.T)
+            self._perceived = outputs.T.ravel()  # [f̂_vehicle, ω̂_vehicle, f̂_simulator, ω̂_simulator]
         elif time == 0.0:
             self._perceived = np.zeros(12)
-        preview = np.array(
-            [
-                np.concatenate(self.vehicle_at(time + k * self.preview_dt))
-                for k in range(1, self.preview_steps + 1)
-            ]
-        ).reshape(self.preview_steps, 6)
+        if self.preview_steps:
+            preview = np.array(
+                [
+                    np.concatenate(self.vehicle_at(time + k * self.preview_dt))
+                    for k in range(1, self.preview_steps + 1)
+                ]
+            )
+        else:
+            preview = _NO_PREVIEW
         offset, rpy, velocity, angular_velocity = platform
         return CueingState(
             time=time,
@@ -261,11 +278,12 @@ class MotionCueingTask(Task[CueingState]):
         )
 
     def write_observation(self, obs: np.ndarray, layout: Mapping[str, slice], state: CueingState) -> None:
+        perceived = state.perceived
         blocks = {
             "vehicle_specific_force": state.vehicle_force - REST_SPECIFIC_FORCE,
             "vehicle_angular_velocity": state.vehicle_rate,
-            "perceived_vehicle": state.perceived[:6],
-            "perceived_simulator": state.perceived[6:],
+            "perceived_vehicle": perceived[:6],
+            "perceived_simulator": perceived[6:],
             "platform_offset": state.offset,
             "platform_rpy": state.rpy,
             "platform_velocity": state.velocity,
@@ -279,40 +297,51 @@ class MotionCueingTask(Task[CueingState]):
             preview = state.preview.copy()
             preview[:, :3] -= REST_SPECIFIC_FORCE
             blocks["preview"] = preview.ravel()
-        for name, part in layout.items():
-            obs[part] = blocks[name]
+        # a stacked layout (cueing_layout): its blocks end to end, in order, so one copy
+        obs[:] = np.concatenate([blocks[name] for name in layout])
 
     def failure(self, state: CueingState, observation: np.ndarray) -> str | None:
-        if not (np.all(np.isfinite(observation)) and np.all(np.isfinite(state.perceived))):
+        if not (np.isfinite(observation).all() and np.isfinite(state.perceived).all()):
             return "divergence"
         return None
 
     def reward_terms(
         self, state: CueingState, action: np.ndarray, termination: str | None
     ) -> dict[str, float]:
-        error = state.noticed_error
-        pose = np.concatenate((state.offset / WORKSPACE_POSITION, state.rpy / WORKSPACE_RPY))
-        change = (state.command - state.previous_command) / 0.1
-        force, rate = error[:3], error[3:]
-        # the norms and means as np.linalg.norm and np.mean compute them, without their dispatch
+        # on Python floats (every control step asks, on six-element vectors): the noticed error is
+        # CueingState.noticed_error's dead zone, the means those of np.mean
+        noticed = [
+            math.copysign(max(abs(y) - threshold, 0.0), y)
+            for y, threshold in zip(state.perceived.tolist(), _PERCEIVED_THRESHOLD_FLOATS, strict=True)
+        ]
+        fx, fy, fz, wx, wy, wz = (v - s for v, s in zip(noticed[:6], noticed[6:], strict=True))
+        pose = [
+            x / size
+            for x, size in zip(state.offset.tolist() + state.rpy.tolist(), _WORKSPACE_FLOATS, strict=True)
+        ]
+        commands = zip(state.command.tolist(), state.previous_command.tolist(), strict=True)
+        change = [(c - p) / 0.1 for c, p in commands]
+        force_error = math.sqrt(fx * fx + fy * fy + fz * fz)
+        rate_error = math.sqrt(wx * wx + wy * wy + wz * wz)
         return {
             "reward_alive": ALIVE_BONUS,
-            "reward_specific_force": two_kernel(math.sqrt(force.dot(force)), *SPECIFIC_FORCE_KERNEL),
-            "reward_angular_velocity": two_kernel(math.sqrt(rate.dot(rate)), *ANGULAR_VELOCITY_KERNEL),
-            "reward_workspace": -0.05 * (float(np.add.reduce(pose**2)) / pose.size),
-            "reward_command_rate": -0.05 * min(1.0, float(np.add.reduce(change**2)) / change.size),
+            "reward_specific_force": two_kernel(force_error, *SPECIFIC_FORCE_KERNEL),
+            "reward_angular_velocity": two_kernel(rate_error, *ANGULAR_VELOCITY_KERNEL),
+            "reward_workspace": -0.05 * (_sum_of_squares(pose) / 6),
+            "reward_command_rate": -0.05 * min(1.0, _sum_of_squares(change) / 6),
         }
 
     def info(self, state: CueingState) -> dict[str, Any]:
-        signals = np.concatenate(([state.time], state.perceived, [float(np.max(state.stroke_use))]))
+        # a state's arrays are its own, made anew at every step (state_at): no copies needed
+        signals = np.array([state.time, *state.perceived.tolist(), state.stroke_use.max()])
         return {
-            "vehicle_specific_force": state.vehicle_force.copy(),
-            "vehicle_angular_velocity": state.vehicle_rate.copy(),
-            "simulator_specific_force": state.simulator_force.copy(),
-            "simulator_angular_velocity": state.simulator_rate.copy(),
+            "vehicle_specific_force": state.vehicle_force,
+            "vehicle_angular_velocity": state.vehicle_rate,
+            "simulator_specific_force": state.simulator_force,
+            "simulator_angular_velocity": state.simulator_rate,
             "sensation_error": state.sensation_error,
             "cueing_signals": signals,
-            "platform_offset": state.offset.copy(),
-            "platform_rpy": state.rpy.copy(),
-            "stroke_use": state.stroke_use.copy(),
+            "platform_offset": state.offset,
+            "platform_rpy": state.rpy,
+            "stroke_use": state.stroke_use,
         }
