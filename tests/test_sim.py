@@ -167,7 +167,9 @@ def test_loop_closure_gap_stays_small_in_aggressive_motion(
         command = _leg_pd(sim, model, *target((k + 1) * model.control_dt))
         assert np.all(np.abs(command) <= 1.0), "the test motion must not saturate the legs"
         sim.step(command, model.substeps)
-        worst_gap = max(worst_gap, float(sim.loop_closure_gaps().max()))
+        gaps = sim.loop_closure_gaps()
+        assert sim.largest_loop_closure_gap() == gaps.max()  # the env's per-step form, on floats
+        worst_gap = max(worst_gap, float(gaps.max()))
         fastest = max(fastest, float(np.abs(sim.state.drive_rates).max()))
         lengths.append(sim.state.drive_positions)
     low, high = model.stroke

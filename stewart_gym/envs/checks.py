@@ -35,12 +35,14 @@ def normalized_action(action: Any, size: int) -> np.ndarray:
     raw = np.asarray(action)
     if raw.dtype.kind not in "iuf":  # bool, complex, str, object
         raise ValueError(f"action must be real numbers, got {raw.dtype} values {action!r}")
-    u = raw.astype(np.float64)
-    if u.shape != (size,):
-        raise ValueError(f"action must have shape ({size},), got {u.shape}")
-    if not np.isfinite(u).all():
-        raise ValueError(f"action must be finite, got {u}")
-    return np.minimum(np.maximum(u, -1.0), 1.0)
+    if raw.shape != (size,):
+        raise ValueError(f"action must have shape ({size},), got {raw.shape}")
+    # on Python floats (every step asks, of a few numbers): float32 and integer values are exact
+    # in them, as in float64
+    values = raw.tolist()
+    if not all(math.isfinite(value) for value in values):
+        raise ValueError(f"action must be finite, got {raw.astype(np.float64)}")
+    return np.array([min(max(value, -1.0), 1.0) for value in values], dtype=np.float64)
 
 
 def reset_options(options: dict[str, Any] | None, known: Iterable[str]) -> dict[str, Any]:

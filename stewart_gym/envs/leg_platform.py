@@ -205,7 +205,7 @@ class LegPlatformEnv(PoseTrackingEnv[StewartPlatformModel, UPSPlatformSim]):
             "leg_rates": rates,
             **actuator_state,
         }
-        gap = float(self.sim.loop_closure_gaps().max())
+        gap = self.sim.largest_loop_closure_gap()
         return self.task.state_at(
             self.time, state.position, state.rotation, sensors, state.efforts, gap, measured_pose
         )

@@ -276,7 +276,7 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
             velocity = velocity + draws["platform_velocity"]
             angular_velocity = angular_velocity + draws["platform_angular_velocity"]
         stroke_use = self.model.stroke_use(state.drive_positions)
-        self._gap = float(self.sim.loop_closure_gaps().max())
+        self._gap = self.sim.largest_loop_closure_gap()
         command, previous = self.sim.last_normalized, self._previous_command  # made anew every step
         self._previous_command = command
         rates = None if self.sim.rates is None else self.sim.rates.state()

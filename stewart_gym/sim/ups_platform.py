@@ -57,10 +57,19 @@ class UPSPlatformSim(ClosedChainPlatformSim):
 
     # ----------------------------------------------------------------- derived from the state
     def loop_closure_gaps(self) -> FloatArray:
-        """Distance between each leg's rod end and its platform joint, m (zero for a closed loop).
+        """Distance between each leg's rod end and its platform joint, m (zero for a closed loop)."""
+        return np.array(self._gap_list())
 
-        On Python floats, leg by leg (every control step of every U-P-S env asks, and numpy's
-        per-call overhead on (6, 3) arrays is most of the cost)."""
+    def largest_loop_closure_gap(self) -> float:
+        """The largest of :meth:`loop_closure_gaps` (NaN where one is NaN, as ``np.max``), asked
+        at every control step."""
+        gaps = self._gap_list()
+        total = sum(gaps)  # NaN exactly when a gap is (the gaps are never negative)
+        return total if total != total else max(gaps)
+
+    def _gap_list(self) -> list[float]:
+        """The gaps on Python floats, leg by leg (numpy's per-call overhead on (6, 3) arrays is
+        most of the cost of the same arithmetic on arrays)."""
         values = self.state.floats  # position, rotation by rows, ..., joint positions from 18
         px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22 = values[:12]
         joints = values[18:36]
@@ -77,4 +86,4 @@ class UPSPlatformSim(ClosedChainPlatformSim):
             dy = by + f10 * lx + f11 * ly + f12 * lz - py - (r10 * jx + r11 * jy + r12 * jz)
             dz = bz + f20 * lx + f21 * ly + f22 * lz - pz - (r20 * jx + r21 * jy + r22 * jz)
             gaps.append(math.sqrt(dx * dx + dy * dy + dz * dz))
-        return np.array(gaps)
+        return gaps

@@ -301,7 +301,9 @@ class MotionCueingTask(Task[CueingState]):
         obs[:] = np.concatenate([blocks[name] for name in layout])
 
     def failure(self, state: CueingState, observation: np.ndarray) -> str | None:
-        if not (np.isfinite(observation).all() and np.isfinite(state.perceived).all()):
+        # a sum is non-finite exactly when an entry is (a running platform's values are far below
+        # the 1e306 at which a sum of finite ones could overflow), and is cheaper than isfinite
+        if not math.isfinite(sum(observation.tolist()) + sum(state.perceived.tolist())):
             return "divergence"
         return None
 
