@@ -69,8 +69,11 @@ class PlatformEnv(SimEnv[ModelT, SimT]):
         """``"stroke_limit"`` when a leg of the simulator is at or past an end of the model's
         stroke, else None."""
         low, high = self.model.stroke  # type: ignore[attr-defined]
-        lengths = self.sim.state.drive_positions  # type: ignore[attr-defined]
-        return "stroke_limit" if float(lengths.min()) <= low or float(lengths.max()) >= high else None
+        lengths = self.sim.state.drive_positions.tolist()  # type: ignore[attr-defined]
+        total = sum(lengths)  # a NaN length makes np.min and np.max NaN: no limit then
+        if total != total and any(length != length for length in lengths):
+            return None
+        return "stroke_limit" if min(lengths) <= low or max(lengths) >= high else None
 
     def _finish(self, obs: np.ndarray, termination: str | None) -> np.ndarray:
         """The float32 observation, clipped to the space (NaN/inf zeroed on divergence); ``obs``,

@@ -10,10 +10,13 @@ vector of ``R_d Rᵀ``, mapped to the legs with their own weight
 This is the computed-torque law of ``StewartPosture-v0``'s ``fl_lqr`` baseline in its simplest
 form.
 
-Both run inside every control step of the cueing simulator. The tracker works on Python floats
-up to its one 6 x 6 solve: on three- and six-element vectors numpy's per-call overhead is most
-of the cost, and the float form takes half the time of the same law on arrays (47 against 88 µs
-here), which ``tests/test_cueing_platform.py`` checks it against at random states.
+Both run inside every control step of the cueing simulator, on Python floats: on three- and
+six-element vectors numpy's per-call overhead is most of the cost. The tracker reads the
+simulator's state as floats (:attr:`~stewart_gym.sim.closed_chain.PlatformState.floats`) and
+solves its one 6 x 6 system by LAPACK's ``dgesv`` called directly (``numpy.linalg.solve`` calls
+the same routine behind some microseconds of checks). A call takes about 30 µs here, against
+88 µs for the same law on arrays; ``tests/test_cueing_platform.py`` checks it against the model's
+array arithmetic at random states.
 """
 
 from __future__ import annotations
