@@ -219,9 +219,10 @@ class MotionCueingTask(Task[CueingState]):
                 times = np.arange(block * VEHICLE_BLOCK, (block + 1) * VEHICLE_BLOCK) * self.dt
                 motion = self.maneuver.sample(times)
                 rows = np.concatenate((motion.specific_force, motion.angular_velocity), axis=1)
+                rows.flags.writeable = False  # handed out as views
                 self._vehicle_blocks[block] = rows
             values = rows[row]
-            return values[:3].copy(), values[3:].copy()
+            return values[:3], values[3:]
         motion = self.maneuver.evaluate(time)
         return np.asarray(motion.specific_force, dtype=float), np.asarray(
             motion.angular_velocity, dtype=float
@@ -265,7 +266,7 @@ class MotionCueingTask(Task[CueingState]):
             vehicle_rate=vehicle_rate,
             simulator_force=np.asarray(simulator_force, dtype=float),
             simulator_rate=np.asarray(simulator_rate, dtype=float),
-            perceived=self._perceived.copy(),
+            perceived=self._perceived,  # made anew at every step and reset
             preview=preview,
             offset=offset,
             rpy=rpy,
