@@ -221,8 +221,9 @@ RECIPES: tuple[Recipe, ...] = (
         "better than the clone in 204k steps)",
     ),
     # the headline pure agents on the benchmark protocol's training distribution, five seeds each
-    # (two at a time), the four scenarios mixed; the median seed ships (posture: every seed's best
-    # evaluation was its clone, 2654.6-2721.8, and PPO fell to 2459-2543 by 100k steps)
+    # (two at a time), the four scenarios mixed; the median seed ships (posture, retrained on drawn
+    # scenario magnitudes too: every seed's best evaluation was its clone, 2637.4-2683.7, and PPO
+    # fell to 2467-2593 by 100k steps; selection RMSE 1.50-1.58 mm, the median seed 4)
     Recipe(
         "StewartPosture-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/posture_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
