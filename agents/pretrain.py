@@ -278,6 +278,9 @@ RECIPES: tuple[Recipe, ...] = (
         not_shipped="shipped as bc_ppo until the five seeds below: one seed on the paper's maneuvers "
         "drawn at random, 2.27 [1.79, 4.13] nominal on the benchmark protocol's combined perceived error",
     ),
+    # (cueing, retrained on drawn scenario magnitudes too: PPO raised every seed's evaluation by
+    # 1.5-14 of 5175-5204, best at 40k-60k steps; selection error 3.34-3.43, the median seed 2; the
+    # seeds trained on fixed magnitudes had been 2.23 nominal on drawn tasks, P 0.40)
     Recipe(
         "StewartMotionCueing-v0", "bc_ppo", "PPO", 100_000, scenarios=SCENARIOS,
         eval_every=20_000, hyperparams="imitation/cueing_bc_ppo.yml", imitate="fuzzy_washout",
