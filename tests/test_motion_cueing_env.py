@@ -156,3 +156,29 @@ def test_the_rates_command_stops_short_of_the_stroke_ends() -> None:
                 break
         env.close()
         assert 0.85 < worst < 0.92, (leak, worst)
+
+
+def test_the_noticed_error_is_the_vestibular_dead_zone_of_both_signals() -> None:
+    """``CueingState.noticed_error`` (floats, the reward's) against
+    :func:`~stewart_gym.models.vestibular.dead_zone` on arrays, at perceived vectors about the
+    thresholds, some components below them: the vehicle's noticed signal less the simulator's."""
+    from stewart_gym.models.vestibular import dead_zone, thresholds
+    from stewart_gym.tasks.cueing import CueingState
+
+    limits = np.concatenate(2 * thresholds())
+    rng = np.random.default_rng(5)
+    zero = np.zeros(3)
+    inside = 0
+    for _ in range(200):
+        perceived = limits * rng.normal(0.0, 2.0, 12)
+        vectors = dict.fromkeys(("vehicle_force", "vehicle_rate", "simulator_force", "simulator_rate"), zero)
+        platform = dict.fromkeys(("offset", "rpy", "velocity", "angular_velocity"), zero)
+        commands = dict.fromkeys(("stroke_use", "command", "previous_command"), np.zeros(6))
+        state = CueingState(
+            time=0.0, perceived=perceived, preview=np.zeros((0, 6)), **vectors, **platform, **commands
+        )
+        noticed = dead_zone(perceived, limits)
+        expected = np.concatenate((noticed[0:3] - noticed[6:9], noticed[3:6] - noticed[9:12]))
+        np.testing.assert_array_equal(state.noticed_error, expected)
+        inside += int(np.sum(noticed == 0.0))
+    assert inside > 200  # the draws test the zone as well as the shift beyond it

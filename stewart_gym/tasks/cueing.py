@@ -22,7 +22,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
-from stewart_gym.models.vestibular import VestibularFilterBank, dead_zone, thresholds
+from stewart_gym.models.vestibular import VestibularFilterBank, thresholds
 from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.tasks.distributions import cueing_options
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
@@ -55,8 +55,7 @@ CUEING_INFO_KEYS: tuple[str, ...] = (
 SPECIFIC_FORCE_KERNEL = (1.0, 0.17)
 ANGULAR_VELOCITY_KERNEL = (0.2, math.radians(3.0))
 #: the perception thresholds of the perceived vector (vehicle force, rate, simulator force, rate)
-_PERCEIVED_THRESHOLDS = np.concatenate(2 * thresholds())
-_PERCEIVED_THRESHOLD_FLOATS = _PERCEIVED_THRESHOLDS.tolist()
+_PERCEIVED_THRESHOLDS: list[float] = np.concatenate(2 * thresholds()).tolist()
 _WORKSPACE_FLOATS = np.concatenate((WORKSPACE_POSITION, WORKSPACE_RPY)).tolist()
 #: the vestibular filters' inputs at rest, a row per signal (specific force then angular velocity)
 _REST_INPUTS = np.tile(np.concatenate((REST_SPECIFIC_FORCE, np.zeros(3))), (2, 1))
@@ -120,13 +119,18 @@ class CueingState:
     command_rates: FloatArray | None = None
 
     @property
-    def noticed_error(self) -> FloatArray:
-        """The sensation error of what the occupant notices: each perceived signal through the
-        perception thresholds (:func:`~stewart_gym.models.vestibular.apply_thresholds`, the
-        continuous dead zone) before the difference, so that a tilt whose perceived rotation stays
-        below the canal threshold costs nothing, as tilt coordination intends."""
-        noticed = dead_zone(self.perceived, _PERCEIVED_THRESHOLDS)  # both signals at once
-        return np.concatenate((noticed[0:3] - noticed[6:9], noticed[3:6] - noticed[9:12]))
+    def noticed_error(self) -> list[float]:
+        """The sensation error of what the occupant notices, specific force (3) then angular
+        velocity (3): each perceived signal through the perception thresholds
+        (:func:`~stewart_gym.models.vestibular.dead_zone`, ``sign(y) max(|y| - th, 0)``) before
+        the difference, so that a tilt whose perceived rotation stays below the canal threshold
+        costs nothing, as tilt coordination intends. On Python floats: the reward asks at every
+        control step."""
+        noticed = [
+            math.copysign(max(abs(y) - threshold, 0.0), y)
+            for y, threshold in zip(self.perceived.tolist(), _PERCEIVED_THRESHOLDS, strict=True)
+        ]
+        return [v - s for v, s in zip(noticed[:6], noticed[6:], strict=True)]
 
     @property
     def sensation_error(self) -> FloatArray:
@@ -311,13 +315,9 @@ class MotionCueingTask(Task[CueingState]):
     def reward_terms(
         self, state: CueingState, action: np.ndarray, termination: str | None
     ) -> dict[str, float]:
-        # on Python floats (every control step asks, on six-element vectors): the noticed error is
-        # CueingState.noticed_error's dead zone, the means those of np.mean
-        noticed = [
-            math.copysign(max(abs(y) - threshold, 0.0), y)
-            for y, threshold in zip(state.perceived.tolist(), _PERCEIVED_THRESHOLD_FLOATS, strict=True)
-        ]
-        fx, fy, fz, wx, wy, wz = (v - s for v, s in zip(noticed[:6], noticed[6:], strict=True))
+        # on Python floats (every control step asks, on six-element vectors): the means are those
+        # of np.mean
+        fx, fy, fz, wx, wy, wz = state.noticed_error
         pose = [
             x / size
             for x, size in zip(state.offset.tolist() + state.rpy.tolist(), _WORKSPACE_FLOATS, strict=True)
