@@ -41,6 +41,13 @@ def finite(name: str, value: Any) -> float:
     return result
 
 
+def contains_nan(values: Sequence[float]) -> bool:
+    """Whether a NaN is among ``values`` (Python floats, a few of them, every control step): one
+    sum first, which is NaN whenever an entry is (or when +inf meets -inf), then the exact test."""
+    total = sum(values)
+    return total != total and any(value != value for value in values)
+
+
 def positive(name: str, value: Any) -> float:
     """``value`` as a float; :class:`ConfigurationError` naming ``name`` unless finite and > 0."""
     result = finite(name, value)

@@ -191,3 +191,19 @@ def test_vector_option_norm_bound() -> None:
     np.testing.assert_array_equal(ok, [1.0, 1.0, 0.0])
     with pytest.raises(ConfigurationError, match="'v' must have a norm of at most 1.2"):
         vector_option({"v": [1.0, 1.0, 0.0]}, "v", None, max_norm=1.2)
+
+
+def test_contains_nan_is_numpys_isnan_on_vectors_with_infinities() -> None:
+    """The per-step NaN test (the loop-closure gap, the stroke limit) against ``np.isnan``, on
+    vectors holding NaN, +inf and -inf (whose sum is NaN without a NaN among them)."""
+    import numpy as np
+
+    from stewart_gym.validation import contains_nan
+
+    rng = np.random.default_rng(0)
+    for _ in range(5000):
+        values = rng.uniform(0.0, 2.0, 6)
+        for k in rng.integers(0, 6, rng.integers(0, 3)):
+            values[k] = rng.choice([np.nan, np.inf, -np.inf])
+        assert contains_nan(values.tolist()) == bool(np.isnan(values).any())
+    assert not contains_nan([math.inf, -math.inf, 1.0]) and contains_nan([1.0, math.nan])

@@ -23,6 +23,7 @@ from stewart_gym.scenarios import (
     WrenchSchedule,
     select_scenario,
 )
+from stewart_gym.validation import contains_nan
 
 #: what a platform's mechanism adds to its task's ``info``: its leg forces and loop-closure gap
 PLATFORM_INFO_KEYS: tuple[str, ...] = ("leg_forces", "loop_closure_gap")
@@ -70,8 +71,7 @@ class PlatformEnv(SimEnv[ModelT, SimT]):
         stroke, else None."""
         low, high = self.model.stroke  # type: ignore[attr-defined]
         lengths = self.sim.state.drive_positions.tolist()  # type: ignore[attr-defined]
-        total = sum(lengths)  # a NaN length makes np.min and np.max NaN: no limit then
-        if total != total and any(length != length for length in lengths):
+        if contains_nan(lengths):  # np.min and np.max would be NaN: no limit then
             return None
         return "stroke_limit" if min(lengths) <= low or max(lengths) >= high else None
 

@@ -17,6 +17,7 @@ from stewart_gym.models.platform_model import StewartPlatformModel
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.sim.closed_chain import ChainScene, ClosedChainPlatformSim
 from stewart_gym.sim.urdf_builder import leg_home_frames, legs_urdf, platform_urdf
+from stewart_gym.validation import contains_nan
 
 
 class UPSPlatformSim(ClosedChainPlatformSim):
@@ -64,8 +65,7 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         """The largest of :meth:`loop_closure_gaps` (NaN where one is NaN, as ``np.max``), asked
         at every control step."""
         gaps = self._gap_list()
-        total = sum(gaps)  # NaN exactly when a gap is (the gaps are never negative)
-        return total if total != total else max(gaps)
+        return math.nan if contains_nan(gaps) else max(gaps)
 
     def _gap_list(self) -> list[float]:
         """The gaps on Python floats, leg by leg (numpy's per-call overhead on (6, 3) arrays is
