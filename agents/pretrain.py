@@ -81,7 +81,18 @@ RECIPES: tuple[Recipe, ...] = (
         "paper's task in nominal, 0.292 mm [0.215, 0.371] on 20 drawn nominal tasks against "
         "servo_ik's 0.118 [0.087, 0.154], worse in every scenario",
     ),
-    Recipe("StewartVibration-v0", "sac", "SAC", 150_000, actor_warmup=WARMUP),
+    Recipe(
+        "StewartVibration-v0", "sac_default_task", "SAC", 150_000, actor_warmup=WARMUP,
+        not_shipped="shipped as sac until the retrained one below: one seed on the default excitation "
+        "in nominal only, 0.155 m/s² [0.12, 0.228] on 20 drawn nominal tasks against iff's 0.138 "
+        "[0.117, 0.184], 5.29 under disturbance (iff 2.7) and 3.96 under uncertainty (iff 0.252)",
+    ),
+    # on the benchmark protocol's training distribution, the four scenarios mixed, one seed (not
+    # the env's headline agent, which is residual_ppo)
+    Recipe(
+        "StewartVibration-v0", "sac", "SAC", 150_000, scenarios=SCENARIOS, actor_warmup=WARMUP,
+        protocol="benchmark",
+    ),
     Recipe(
         "StewartVibration-v0", "residual_ppo_uncertainty", "PPO", 150_000, "iff", ("uncertainty",),
         eval_every=10_000, hyperparams="residual_ppo_linear.yml",
@@ -230,8 +241,19 @@ RECIPES: tuple[Recipe, ...] = (
         protocol="benchmark", seeds=(0, 1, 2, 3, 4),
     ),
     Recipe(
-        "StewartPosture-v0", "leg_bc_ppo", "PPO", 120_000, scenarios=SCENARIOS, eval_every=20_000,
+        "StewartPosture-v0", "leg_bc_ppo_paper_magnitudes", "PPO", 120_000, scenarios=SCENARIOS,
+        eval_every=20_000, hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr",
+        imitation_steps=40_000,
+        not_shipped="shipped as leg_bc_ppo until the retrained one below: one seed on the paper's "
+        "tasks drawn at random with the paper's scenario magnitudes, 0.161 mm [0.152, 0.19] on 20 "
+        "drawn nominal tasks against fl_lqr's 0.0463 [0.03, 0.1] (RL kept none better than the clone)",
+    ),
+    # the sensor-only clone on the benchmark protocol's training distribution (scenario magnitudes
+    # drawn too), one seed: the bc_ppo recipe above on the leg sensors (not a headline agent)
+    Recipe(
+        "StewartPosture-v0", "leg_bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
+        protocol="benchmark",
     ),
     Recipe(
         "StewartServo-v0", "bc_ppo_one_seed", "PPO", 300_000, eval_every=10_000,
