@@ -42,7 +42,9 @@ def normalized_action(action: Any, size: int) -> np.ndarray:
     values = raw.tolist()
     if not all(math.isfinite(value) for value in values):
         raise ValueError(f"action must be finite, got {raw.astype(np.float64)}")
-    return np.array([min(max(value, -1.0), 1.0) for value in values], dtype=np.float64)
+    # a comparison per value, where min(max(.)) makes two builtin calls (finite values: the same)
+    clipped = [v if -1.0 <= v <= 1.0 else (1.0 if v > 1.0 else -1.0) for v in values]
+    return np.array(clipped, dtype=np.float64)
 
 
 def reset_options(options: dict[str, Any] | None, known: Iterable[str]) -> dict[str, Any]:

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, so3_exp, wxyz_to_xyzw
+from stewart_gym.records import frozen_record
 from stewart_gym.sim.bullet_sim import BulletSim, readonly
 from stewart_gym.sim.quiet import pybullet
 from stewart_gym.validation import ConfigurationError
@@ -156,6 +157,7 @@ class ClosedChainPlatformSim(BulletSim):
             )
         self._platform_points = np.array(model.geometry.platform_points)
         self._wrench = np.zeros(6)
+        self._loaded = False  # whether the wrench is not zero (asked every control step)
         self._efforts = np.zeros(6)
         self.set_mass_properties(
             model.platform_mass if platform_mass is None else platform_mass,
@@ -211,6 +213,7 @@ class ClosedChainPlatformSim(BulletSim):
         )
         c.resetBaseVelocity(self._platform, v.tolist(), w.tolist())
         self._wrench = np.zeros(6)
+        self._loaded = False
         self.actuator.place(joints[:, self._drive_column].copy())
         self.actuator.reset()
         self._efforts = np.zeros(6)
@@ -226,6 +229,7 @@ class ClosedChainPlatformSim(BulletSim):
         """Force (N) and torque (N m), world axes, at the platform's centre of mass, applied every
         physics step until changed."""
         self._wrench = np.concatenate((np.asarray(force, float), np.asarray(torque, float)))
+        self._loaded = bool(self._wrench.any())
 
     def _apply_wrench(self, force: list[float], torque: list[float]) -> None:
         """Apply the external wrench for the coming physics step (PyBullet clears it after each)."""
@@ -255,7 +259,7 @@ class ClosedChainPlatformSim(BulletSim):
         legs, driven, control = self._legs, self._driven, pybullet.TORQUE_CONTROL
         set_motors, step_physics, joint_states = self._set_motors, self._step_physics, self._joint_states
         wrench = self._wrench
-        apply_load = not bare and bool(wrench.any())
+        apply_load = not bare and self._loaded
         positions: Any = self.state.drive_positions  # an array, or lists for a list-reading actuator
         rates: Any = self.state.drive_rates
         if actuator.holds_force and not apply_load:
@@ -302,7 +306,8 @@ class ClosedChainPlatformSim(BulletSim):
         )
         read = readonly(np.array(floats))
         q = read[18:36].reshape(6, 3)
-        self.state = PlatformState(
+        self.state = frozen_record(
+            PlatformState,
             position=read[0:3],
             rotation=read[3:12].reshape(3, 3),
             velocity=read[12:15],
@@ -327,6 +332,7 @@ class ClosedChainPlatformSim(BulletSim):
         self.client.restoreState(stateId=snapshot.bullet_state)
         self.actuator.set_state(snapshot.actuator_state)
         self._wrench = snapshot.external_wrench.copy()
+        self._loaded = bool(self._wrench.any())
         self._efforts = snapshot.efforts.copy()
         self._read_state()
 
