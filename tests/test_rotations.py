@@ -322,6 +322,17 @@ def test_tilted_rpy_is_matrix_to_rpy_away_from_gimbal_lock() -> None:
         np.testing.assert_allclose(tilted_rpy(rotation), rpy, atol=1e-12)
 
 
+def test_tilted_rpy_of_rows_is_tilted_rpy_exactly() -> None:
+    """The float form the cueing env calls every step: the same values to the bit, NaN too."""
+    from stewart_gym.models.rotations import rpy_to_matrix, tilted_rpy, tilted_rpy_of_rows
+
+    rng = np.random.default_rng(8)
+    rotations = [rpy_to_matrix(*rpy) for rpy in rng.uniform(-0.5, 0.5, (100, 3))] + [np.full((3, 3), np.nan)]
+    for rotation in rotations:
+        from_rows = np.array(tilted_rpy_of_rows(rotation.ravel().tolist()))
+        assert from_rows.tobytes() == tilted_rpy(rotation).tobytes()
+
+
 def test_tilted_rpy_keeps_nan_and_clamps_rounding_past_one() -> None:
     from stewart_gym.models.rotations import tilted_rpy
 

@@ -403,3 +403,10 @@ def test_a_step_after_step_bare_starts_from_the_state_step_bare_left() -> None:
     np.testing.assert_array_equal(sim.state.drive_positions, after_bare)
     sim.discard_state(snapshot)
     env.close()
+
+
+def test_stroke_use_of_floats_is_stroke_use_exactly(model: StewartPlatformModel) -> None:
+    """The float form the cueing env calls every step: the same values to the bit."""
+    lengths = np.random.default_rng(3).uniform(model.stroke[0] - 0.05, model.stroke[1] + 0.05, (50, 6))
+    for row in lengths:
+        assert np.array(model.stroke_use_of_floats(row.tolist())).tobytes() == model.stroke_use(row).tobytes()

@@ -16,7 +16,7 @@ from stewart_gym.envs.keywords import typed_keywords
 from stewart_gym.envs.platform_env import PLATFORM_INFO_KEYS, PlatformEnv
 from stewart_gym.envs.platform_parts import Platform
 from stewart_gym.models.platform_model import StewartPlatformModel
-from stewart_gym.models.rotations import tilted_rpy
+from stewart_gym.models.rotations import tilted_rpy_of_rows
 from stewart_gym.scenarios import platform_disturbance
 from stewart_gym.sim.cueing_platform import CueingPlatformSim, OccupantHead, RateCommand
 from stewart_gym.tasks.cueing import CUEING_INFO_KEYS, CUEING_REWARD_TERMS, CueingState, MotionCueingTask
@@ -267,21 +267,22 @@ class StewartMotionCueingEnv(PlatformEnv[StewartPlatformModel, CueingPlatformSim
 
     def _sense(self) -> CueingState:
         state, advance = self.sim.state, self._steps > 0
-        force, rate = self._head.motion(state, advance)
-        offset, rpy = state.position - self.model.home_position, tilted_rpy(state.rotation)
+        head = self._head.motion(state, advance)
+        offset = state.position - self.model.home_position
+        rpy = np.array(tilted_rpy_of_rows(state.floats[3:12]))  # the rotation's rows
         velocity, angular_velocity = state.velocity, state.angular_velocity
         if self.scenario.noise is not None:
             draws = self.scenario.noise.draw(self.np_random)
             offset, rpy = offset + draws["platform_offset"], rpy + draws["platform_rpy"]
             velocity = velocity + draws["platform_velocity"]
             angular_velocity = angular_velocity + draws["platform_angular_velocity"]
-        stroke_use = self.model.stroke_use(state.drive_positions)
+        stroke_use = np.array(self.model.stroke_use_of_floats(state.drive_positions.tolist()))
         self._gap = self.sim.largest_loop_closure_gap()
         command, previous = self.sim.last_normalized, self._previous_command  # made anew every step
         self._previous_command = command
         rates = None if self.sim.rates is None else self.sim.rates.state()
         pose = (offset, rpy, velocity, angular_velocity)
-        return self.task.state_at(self.time, force, rate, pose, stroke_use, command, previous, advance, rates)
+        return self.task.state_at(self.time, head, pose, stroke_use, command, previous, advance, rates)
 
     def _mechanism_limit(self, state: Any) -> str | None:
         gap = "loop_closure" if self._gap > self.gap_tolerance else None

@@ -7,6 +7,7 @@ steps. Scenarios may perturb the simulated truth (payload mass, inertia); this m
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -82,9 +83,18 @@ class StewartPlatformModel(PlatformTiming):
 
     def stroke_use(self, lengths: FloatArray) -> FloatArray:
         """Each leg's distance from mid-stroke over half the stroke (1: at an end)."""
-        low, high = self.stroke
-        middle, half = 0.5 * (low + high), 0.5 * (high - low)
+        middle, half = self._stroke_middle_and_half()
         return np.abs(np.asarray(lengths, dtype=float) - middle) / half
+
+    def stroke_use_of_floats(self, lengths: Sequence[float]) -> list[float]:
+        """:meth:`stroke_use` of leg lengths given as Python floats (a control step's), as
+        floats: the same values."""
+        middle, half = self._stroke_middle_and_half()
+        return [abs(length - middle) / half for length in lengths]
+
+    def _stroke_middle_and_half(self) -> tuple[float, float]:
+        low, high = self.stroke
+        return 0.5 * (low + high), 0.5 * (high - low)
 
     @property
     def effort_limits(self) -> FloatArray:

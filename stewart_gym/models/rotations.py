@@ -12,6 +12,7 @@ Conventions
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -109,13 +110,19 @@ def tilted_rpy(rotation: np.ndarray) -> np.ndarray:
     """:func:`matrix_to_rpy` in closed form, for a rotation far from gimbal lock (a platform's,
     whose tilt is capped at 30 degrees, or the isolator's payload, which tilts by milliradians);
     the two agree to rounding there, and this one is cheap enough for every control step."""
-    return np.array(
-        (
-            math.atan2(rotation[2, 1], rotation[2, 2]),
-            -math.asin(_clamped_unit(float(rotation[2, 0]))),
-            math.atan2(rotation[1, 0], rotation[0, 0]),
-        )
-    )
+    r = rotation
+    return np.array(_tilted(r[0, 0], r[1, 0], float(r[2, 0]), r[2, 1], r[2, 2]))
+
+
+def tilted_rpy_of_rows(rows: Sequence[float]) -> list[float]:
+    """:func:`tilted_rpy` of a rotation given as its nine entries row by row, Python floats (a
+    simulator's state as read), as three floats: the same values."""
+    r00, _, _, r10, _, _, r20, r21, r22 = rows
+    return _tilted(r00, r10, r20, r21, r22)
+
+
+def _tilted(r00: float, r10: float, r20: float, r21: float, r22: float) -> list[float]:
+    return [math.atan2(r21, r22), -math.asin(_clamped_unit(r20)), math.atan2(r10, r00)]
 
 
 def rpy_rate_matrix(rpy: ArrayLike) -> FloatArray:

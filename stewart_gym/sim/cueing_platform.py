@@ -36,10 +36,10 @@ class OccupantHead:
         """At rest: the next :meth:`motion` has no acceleration to difference."""
         self._velocity = (0.0, 0.0, 0.0)
 
-    def motion(self, state: Any, advance: bool) -> tuple[FloatArray, FloatArray]:
-        """The specific force (m/s²) and angular velocity (rad/s) at the head, head axes, from the
-        platform ``state`` (position, rotation, velocity, angular velocity); ``advance`` False
-        (the state of a reset) takes the acceleration as zero."""
+    def motion(self, state: Any, advance: bool) -> list[float]:
+        """The specific force (m/s²) then the angular velocity (rad/s) at the head, head axes, six
+        floats, from the platform ``state`` (position, rotation, velocity, angular velocity);
+        ``advance`` False (the state of a reset) takes the acceleration as zero."""
         # on Python floats: every control step asks, and these are three-element vectors
         values = state.floats  # position, rotation by rows, velocity, angular velocity, ...
         r00, r01, r02, r10, r11, r12, r20, r21, r22, vx, vy, vz, wx, wy, wz = values[3:18]
@@ -55,8 +55,7 @@ class OccupantHead:
         self._velocity = velocity
         columns = ((r00, r10, r20), (r01, r11, r21), (r02, r12, r22))  # Rᵀ's rows
         force = [c0 * fx + c1 * fy + c2 * fz for c0, c1, c2 in columns]
-        rate = [c0 * wx + c1 * wy + c2 * wz for c0, c1, c2 in columns]
-        return np.array(force), np.array(rate)
+        return force + [c0 * wx + c1 * wy + c2 * wz for c0, c1, c2 in columns]
 
 
 class RateCommand:
@@ -214,8 +213,11 @@ class CueingPlatformSim(UPSPlatformSim):
         self.prefilter.step(pose_floats)
         self.last_normalized, self.last_command = np.array(normalized), np.array(pose_floats)
         self.last_forces = forces
-        # minimum(maximum(.)) is np.clip's arithmetic without its per-call dispatch
-        return np.minimum(np.maximum(forces / self.nominal.force_limit, -1.0), 1.0)
+        # minimum(maximum(.)) in place is np.clip's arithmetic without its per-call dispatch
+        normalized_forces = forces / self.nominal.force_limit
+        return np.minimum(
+            np.maximum(normalized_forces, -1.0, out=normalized_forces), 1.0, out=normalized_forces
+        )
 
     def step(self, command: FloatArray, substeps: int) -> None:
         super().step(self._forces_for(command), substeps)

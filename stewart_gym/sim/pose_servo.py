@@ -93,8 +93,11 @@ class PoseCommandTracker:
         self.kp = positive("tracker_bandwidth", bandwidth) ** 2
         self.kd = 2.0 * positive("tracker_damping", damping) * bandwidth
         geometry, legs = model.geometry, model.legs
-        self._joints = geometry.platform_points.tolist()
-        self._bases = geometry.base_points.tolist()
+        #: per leg, its platform joint (platform axes) then its base point, six floats
+        self._leg_points = [
+            (*joint.tolist(), *base.tolist())
+            for joint, base in zip(geometry.platform_points, geometry.base_points, strict=True)
+        ]
         self._home = model.home_position.tolist()
         self._inertia = model.platform_inertia.tolist()
         # each leg's first mass moment about its universal joint is c0 + m_rod l
@@ -129,25 +132,56 @@ class PoseCommandTracker:
         """:meth:`leg_forces` of a state given as Python floats: position, the rotation's rows,
         velocity, angular velocity (the simulator's state as read, every control step)."""
         pose, rates, accelerations = desired
+        (hx, hy, hz), (px, py, pz), (vx, vy, vz) = self._home, p, velocity
         wx, wy, wz = angular_velocity
-        error = [h + d - x for h, d, x in zip(self._home, pose[:3], p, strict=True)]
-        error += self._rotation_error(pose[3:], R)
-        twist = [*velocity, wx, wy, wz]
+        dx, dy, dz = pose[0], pose[1], pose[2]
+        rx, ry, rz = self._rotation_error(pose[3:], R)
+        (a0, a1, a2, a3, a4, a5), (v0, v1, v2, v3, v4, v5) = accelerations, rates
         kp, kd = self.kp, self.kd
-        moves = zip(accelerations, rates, twist, error, strict=True)
-        cx, cy, cz, alpha_x, alpha_y, alpha_z = [a + kd * (r - t) + kp * e for a, r, t, e in moves]
-        # the world inertia R I Rᵀ, then I α + ω × I ω
+        # the desired acceleration with the PD correction, axis by axis
+        cx = a0 + kd * (v0 - vx) + kp * (hx + dx - px)
+        cy = a1 + kd * (v1 - vy) + kp * (hy + dy - py)
+        cz = a2 + kd * (v2 - vz) + kp * (hz + dz - pz)
+        alpha_x = a3 + kd * (v3 - wx) + kp * rx
+        alpha_y = a4 + kd * (v4 - wy) + kp * ry
+        alpha_z = a5 + kd * (v5 - wz) + kp * rz
+        # the world inertia R I Rᵀ (entry i, j: Σ_k R_ik I_k R_jk, written out: nested
+        # comprehensions cost more than the arithmetic), then I α + ω × I ω
         ix, iy, iz = self._inertia
-        inertia = [
-            [row[0] * ix * col[0] + row[1] * iy * col[1] + row[2] * iz * col[2] for col in R] for row in R
-        ]
-        spin = [row[0] * wx + row[1] * wy + row[2] * wz for row in inertia]
-        torque = [row[0] * alpha_x + row[1] * alpha_y + row[2] * alpha_z for row in inertia]
-        torque[0] += wy * spin[2] - wz * spin[1]
-        torque[1] += wz * spin[0] - wx * spin[2]
-        torque[2] += wx * spin[1] - wy * spin[0]
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+        s00, s01, s02 = r00 * ix, r01 * iy, r02 * iz
+        s10, s11, s12 = r10 * ix, r11 * iy, r12 * iz
+        s20, s21, s22 = r20 * ix, r21 * iy, r22 * iz
+        i00, i01, i02 = (
+            s00 * r00 + s01 * r01 + s02 * r02,
+            s00 * r10 + s01 * r11 + s02 * r12,
+            s00 * r20 + s01 * r21 + s02 * r22,
+        )
+        i10, i11, i12 = (
+            s10 * r00 + s11 * r01 + s12 * r02,
+            s10 * r10 + s11 * r11 + s12 * r12,
+            s10 * r20 + s11 * r21 + s12 * r22,
+        )
+        i20, i21, i22 = (
+            s20 * r00 + s21 * r01 + s22 * r02,
+            s20 * r10 + s21 * r11 + s22 * r12,
+            s20 * r20 + s21 * r21 + s22 * r22,
+        )
+        spin_x, spin_y, spin_z = (
+            i00 * wx + i01 * wy + i02 * wz,
+            i10 * wx + i11 * wy + i12 * wz,
+            i20 * wx + i21 * wy + i22 * wz,
+        )
         mass, gravity = self.model.platform_mass, self.model.gravity
-        return self._forces_for_wrench(p, R, [mass * cx, mass * cy, mass * (cz + gravity), *torque])
+        wrench = [
+            mass * cx,
+            mass * cy,
+            mass * (cz + gravity),
+            i00 * alpha_x + i01 * alpha_y + i02 * alpha_z + (wy * spin_z - wz * spin_y),
+            i10 * alpha_x + i11 * alpha_y + i12 * alpha_z + (wz * spin_x - wx * spin_z),
+            i20 * alpha_x + i21 * alpha_y + i22 * alpha_z + (wx * spin_y - wy * spin_x),
+        ]
+        return self._forces_for_wrench(p, R, wrench)
 
     @staticmethod
     def _rotation_error(rpy: Sequence[float], R: Sequence[Sequence[float]]) -> list[float]:
@@ -161,14 +195,24 @@ class PoseCommandTracker:
             (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
             (-sp, cp * sr, cp * cr),
         )
-        E = [[d[0] * r[0] + d[1] * r[1] + d[2] * r[2] for r in R] for d in Rd]
-        vee = (E[2][1] - E[1][2], E[0][2] - E[2][0], E[1][0] - E[0][1])
-        cos_angle = 0.5 * (E[0][0] + E[1][1] + E[2][2] - 1.0)
+        # E = R_d Rᵀ, entry i, j the dot product of R_d's row i and R's row j, written out
+        (d00, d01, d02), (d10, d11, d12), (d20, d21, d22) = Rd
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+        e00, e11, e22 = (
+            d00 * r00 + d01 * r01 + d02 * r02,
+            d10 * r10 + d11 * r11 + d12 * r12,
+            d20 * r20 + d21 * r21 + d22 * r22,
+        )
+        e01, e02 = d00 * r10 + d01 * r11 + d02 * r12, d00 * r20 + d01 * r21 + d02 * r22
+        e10, e12 = d10 * r00 + d11 * r01 + d12 * r02, d10 * r20 + d11 * r21 + d12 * r22
+        e20, e21 = d20 * r00 + d21 * r01 + d22 * r02, d20 * r10 + d21 * r11 + d22 * r12
+        vee = (e21 - e12, e02 - e20, e10 - e01)
+        cos_angle = 0.5 * (e00 + e11 + e22 - 1.0)
         angle = math.atan2(0.5 * math.sqrt(vee[0] ** 2 + vee[1] ** 2 + vee[2] ** 2), cos_angle)
         if angle < 1e-6:
             return [0.5 * v for v in vee]
         if angle > 0.9 * math.pi:
-            return so3_log(np.array(E)).tolist()
+            return so3_log(np.array(((e00, e01, e02), (e10, e11, e12), (e20, e21, e22)))).tolist()
         scale = angle / (2.0 * math.sin(angle))
         return [scale * v for v in vee]
 
@@ -184,12 +228,13 @@ class PoseCommandTracker:
         0, Σ w, Σ w a_y, -Σ w a_x, 0)`` (``a × e_z = (a_y, -a_x, 0)`` for the arms ``a``), so the
         forces are ``solve(Jᵀ, wrench + h) - w n_z`` plus the rod's weight along each axis."""
         gravity, rod_mass, moment_at_zero = self.model.gravity, self._rod_mass, self._moment_at_zero
+        rod_weight = self._rod_weight
         px, py, pz = p
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
         jacobian: list[tuple[float, ...]] = []  # a row per leg
         hung_x = hung_y = hung_z = 0.0
         along = []
-        for (jx, jy, jz), (bx, by, bz) in zip(self._joints, self._bases, strict=True):
+        for jx, jy, jz, bx, by, bz in self._leg_points:
             ax, ay, az = (
                 r00 * jx + r01 * jy + r02 * jz,
                 r10 * jx + r11 * jy + r12 * jz,
@@ -201,7 +246,7 @@ class PoseCommandTracker:
             jacobian.append((nx, ny, nz, ay * nz - az * ny, az * nx - ax * nz, ax * ny - ay * nx))
             weight = (moment_at_zero + rod_mass * length) / length * gravity
             hung_x, hung_y, hung_z = hung_x + weight * ax, hung_y + weight * ay, hung_z + weight
-            along.append((self._rod_weight - weight) * nz)
+            along.append((rod_weight - weight) * nz)
         rhs = [wrench[0], wrench[1], wrench[2] + hung_z, wrench[3] + hung_y, wrench[4] - hung_x, wrench[5]]
         # LAPACK's dgesv, as numpy.linalg.solve calls it, without numpy's per-call checks; J in C
         # order is Jᵀ in Fortran order, so nothing is copied

@@ -33,9 +33,13 @@ class UPSPlatformSim(ClosedChainPlatformSim):
     def _scene(self, model: StewartPlatformModel) -> ChainScene:
         self._frames = leg_home_frames(model)
         self._base_points = np.array(model.geometry.base_points)
-        self._frame_rows = self._frames.tolist()
-        self._base_rows = self._base_points.tolist()
-        self._joint_rows = model.geometry.platform_points.tolist()
+        #: per leg, fifteen floats: its home frame by rows, its base point, its platform joint
+        self._leg_constants = [
+            (*frame.ravel().tolist(), *base.tolist(), *joint.tolist())
+            for frame, base, joint in zip(
+                self._frames, self._base_points, model.geometry.platform_points, strict=True
+            )
+        ]
         return ChainScene(
             legs_urdf=legs_urdf(model),
             platform_urdf=platform_urdf(model),
@@ -72,16 +76,14 @@ class UPSPlatformSim(ClosedChainPlatformSim):
         most of the cost of the same arithmetic on arrays)."""
         values = self.state.floats  # position, rotation by rows, ..., joint positions from 18
         px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22 = values[:12]
-        joints = values[18:36]
         gaps = []
-        for k, (frame, (bx, by, bz), (jx, jy, jz)) in enumerate(
-            zip(self._frame_rows, self._base_rows, self._joint_rows, strict=True)
+        for constants, u1, u2, length in zip(
+            self._leg_constants, values[18:36:3], values[19:36:3], values[20:36:3], strict=True
         ):
-            u1, u2, length = joints[3 * k : 3 * k + 3]
+            f00, f01, f02, f10, f11, f12, f20, f21, f22, bx, by, bz, jx, jy, jz = constants
             # the rod end in the leg's home frame: length Rx(u1) Ry(u2) e_z
             cos2 = math.cos(u2)
             lx, ly, lz = math.sin(u2) * length, -math.sin(u1) * cos2 * length, math.cos(u1) * cos2 * length
-            (f00, f01, f02), (f10, f11, f12), (f20, f21, f22) = frame
             dx = bx + f00 * lx + f01 * ly + f02 * lz - px - (r00 * jx + r01 * jy + r02 * jz)
             dy = by + f10 * lx + f11 * ly + f12 * lz - py - (r10 * jx + r11 * jy + r12 * jz)
             dz = bz + f20 * lx + f21 * ly + f22 * lz - pz - (r20 * jx + r21 * jy + r22 * jz)

@@ -15,7 +15,7 @@ of a step; it never reads the simulator.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -23,6 +23,7 @@ import numpy as np
 
 from stewart_gym.models.rotations import FloatArray
 from stewart_gym.models.vestibular import VestibularFilterBank, thresholds
+from stewart_gym.records import frozen_record
 from stewart_gym.tasks.cueing_frames import REST_SPECIFIC_FORCE, WORKSPACE_POSITION, WORKSPACE_RPY
 from stewart_gym.tasks.distributions import cueing_options
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
@@ -235,8 +236,7 @@ class MotionCueingTask(Task[CueingState]):
     def state_at(
         self,
         time: float,
-        simulator_force: FloatArray,
-        simulator_rate: FloatArray,
+        simulator_motion: Sequence[float],
         platform: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
         stroke_use: FloatArray,
         command: FloatArray,
@@ -244,11 +244,14 @@ class MotionCueingTask(Task[CueingState]):
         advance: bool,
         command_rates: FloatArray | None = None,
     ) -> CueingState:
-        """The step's state: the vehicle at ``time``, both through the vestibular filters (advanced
-        by one step when ``advance``; at reset they are read at rest), the preview window."""
+        """The step's state: the vehicle at ``time`` and the simulator's ``simulator_motion`` (the
+        specific force then the angular velocity at the occupant's head, head axes), both through
+        the vestibular filters (advanced by one step when ``advance``; at reset they are read at
+        rest), the preview window."""
         vehicle_force, vehicle_rate = self.vehicle_at(time)
+        simulator = np.array(simulator_motion, dtype=float)
         if advance:
-            signals = np.concatenate((vehicle_force, vehicle_rate, simulator_force, simulator_rate))
+            signals = np.concatenate((vehicle_force, vehicle_rate, simulator))
             inputs = signals.reshape(2, 6) - _REST_INPUTS  # a row per signal
             self._filter_states, outputs = self.vestibular.step_columns(self._filter_states, inputs.T)
             self._perceived = outputs.T.ravel()  # [f̂_vehicle, ω̂_vehicle, f̂_simulator, ω̂_simulator]
@@ -264,12 +267,13 @@ class MotionCueingTask(Task[CueingState]):
         else:
             preview = _NO_PREVIEW
         offset, rpy, velocity, angular_velocity = platform
-        return CueingState(
+        return frozen_record(
+            CueingState,
             time=time,
             vehicle_force=vehicle_force,
             vehicle_rate=vehicle_rate,
-            simulator_force=np.asarray(simulator_force, dtype=float),
-            simulator_rate=np.asarray(simulator_rate, dtype=float),
+            simulator_force=simulator[:3],
+            simulator_rate=simulator[3:],
             perceived=self._perceived,  # made anew at every step and reset
             preview=preview,
             offset=offset,
@@ -302,8 +306,8 @@ class MotionCueingTask(Task[CueingState]):
             preview = state.preview.copy()
             preview[:, :3] -= REST_SPECIFIC_FORCE
             blocks["preview"] = preview.ravel()
-        # a stacked layout (cueing_layout): its blocks end to end, in order, so one copy
-        obs[:] = np.concatenate([blocks[name] for name in layout])
+        # a stacked layout (cueing_layout): its blocks end to end, in order, written in place
+        np.concatenate([blocks[name] for name in layout], out=obs)
 
     def failure(self, state: CueingState, observation: np.ndarray) -> str | None:
         # a sum is non-finite exactly when an entry is (a running platform's values are far below
