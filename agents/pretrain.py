@@ -83,15 +83,21 @@ RECIPES: tuple[Recipe, ...] = (
     ),
     Recipe(
         "StewartVibration-v0", "sac_default_task", "SAC", 150_000, actor_warmup=WARMUP,
-        not_shipped="shipped as sac until the retrained one below: one seed on the default excitation "
-        "in nominal only, 0.155 m/s² [0.12, 0.228] on 20 drawn nominal tasks against iff's 0.138 "
-        "[0.117, 0.184], 5.29 under disturbance (iff 2.7) and 3.96 under uncertainty (iff 0.252)",
+        not_shipped="shipped as sac until the benchmark protocol, withdrawn with the retrained one "
+        "below: one seed on the default excitation in nominal only, 0.155 m/s² [0.12, 0.228] on 20 "
+        "drawn nominal tasks against iff's 0.138 [0.117, 0.184], but 5.29 under disturbance (iff "
+        "2.7) and 3.96 under uncertainty, worse than the passive platform's 1.09",
     ),
-    # on the benchmark protocol's training distribution, the four scenarios mixed, one seed (not
-    # the env's headline agent, which is residual_ppo)
+    # the isolator's pure agent on the benchmark protocol's training distribution, the four
+    # scenarios mixed, one seed (not the env's headline agent, which is residual_ppo)
     Recipe(
         "StewartVibration-v0", "sac", "SAC", 150_000, scenarios=SCENARIOS, actor_warmup=WARMUP,
         protocol="benchmark",
+        not_shipped="withdrawn: no evaluation on the training distribution beat its start (862.0, "
+        "the untrained actor, which is the passive platform: 0.914 m/s² on 20 drawn nominal test "
+        "tasks); 603-735 from 20k to 150k steps; its final network 0.278 [0.224, 0.335] nominal "
+        "against iff's 0.159 [0.129, 0.19], and worse than passive under disturbance (8.99 against "
+        "6.65) and uncertainty (2.52 against 1.2), its forces at the 25 N span",
     ),
     Recipe(
         "StewartVibration-v0", "residual_ppo_uncertainty", "PPO", 150_000, "iff", ("uncertainty",),
@@ -249,7 +255,9 @@ RECIPES: tuple[Recipe, ...] = (
         "drawn nominal tasks against fl_lqr's 0.0463 [0.03, 0.1] (RL kept none better than the clone)",
     ),
     # the sensor-only clone on the benchmark protocol's training distribution (scenario magnitudes
-    # drawn too), one seed: the bc_ppo recipe above on the leg sensors (not a headline agent)
+    # drawn too), one seed: the bc_ppo recipe above on the leg sensors (not a headline agent); its
+    # best evaluation was its clone (2703.5), PPO fell to 2518 by 100k steps; 0.118 mm [0.103,
+    # 0.153] on 20 drawn nominal test tasks
     Recipe(
         "StewartPosture-v0", "leg_bc_ppo", "PPO", 100_000, scenarios=SCENARIOS, eval_every=20_000,
         hyperparams="imitation/posture_leg_bc_ppo.yml", imitate="fl_lqr", imitation_steps=40_000,
