@@ -145,41 +145,20 @@ class PoseCommandTracker:
         alpha_x = a3 + kd * (v3 - wx) + kp * rx
         alpha_y = a4 + kd * (v4 - wy) + kp * ry
         alpha_z = a5 + kd * (v5 - wz) + kp * rz
-        # the world inertia R I Rᵀ (entry i, j: Σ_k R_ik I_k R_jk, written out: nested
-        # comprehensions cost more than the arithmetic), then I α + ω × I ω
+        # the world inertia R I Rᵀ (row i: R's row i scaled by I, dotted with each row of R),
+        # then I α + ω × I ω
         ix, iy, iz = self._inertia
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
-        s00, s01, s02 = r00 * ix, r01 * iy, r02 * iz
-        s10, s11, s12 = r10 * ix, r11 * iy, r12 * iz
-        s20, s21, s22 = r20 * ix, r21 * iy, r22 * iz
-        i00, i01, i02 = (
-            s00 * r00 + s01 * r01 + s02 * r02,
-            s00 * r10 + s01 * r11 + s02 * r12,
-            s00 * r20 + s01 * r21 + s02 * r22,
-        )
-        i10, i11, i12 = (
-            s10 * r00 + s11 * r01 + s12 * r02,
-            s10 * r10 + s11 * r11 + s12 * r12,
-            s10 * r20 + s11 * r21 + s12 * r22,
-        )
-        i20, i21, i22 = (
-            s20 * r00 + s21 * r01 + s22 * r02,
-            s20 * r10 + s21 * r11 + s22 * r12,
-            s20 * r20 + s21 * r21 + s22 * r22,
-        )
-        spin_x, spin_y, spin_z = (
-            i00 * wx + i01 * wy + i02 * wz,
-            i10 * wx + i11 * wy + i12 * wz,
-            i20 * wx + i21 * wy + i22 * wz,
-        )
+        inertia = [_dot_rows((r0 * ix, r1 * iy, r2 * iz), R) for r0, r1, r2 in R]
+        spin_x, spin_y, spin_z = _dot_rows(angular_velocity, inertia)
+        torque_x, torque_y, torque_z = _dot_rows((alpha_x, alpha_y, alpha_z), inertia)
         mass, gravity = self.model.platform_mass, self.model.gravity
         wrench = [
             mass * cx,
             mass * cy,
             mass * (cz + gravity),
-            i00 * alpha_x + i01 * alpha_y + i02 * alpha_z + (wy * spin_z - wz * spin_y),
-            i10 * alpha_x + i11 * alpha_y + i12 * alpha_z + (wz * spin_x - wx * spin_z),
-            i20 * alpha_x + i21 * alpha_y + i22 * alpha_z + (wx * spin_y - wy * spin_x),
+            torque_x + (wy * spin_z - wz * spin_y),
+            torque_y + (wz * spin_x - wx * spin_z),
+            torque_z + (wx * spin_y - wy * spin_x),
         ]
         return self._forces_for_wrench(p, R, wrench)
 
@@ -195,17 +174,8 @@ class PoseCommandTracker:
             (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
             (-sp, cp * sr, cp * cr),
         )
-        # E = R_d Rᵀ, entry i, j the dot product of R_d's row i and R's row j, written out
-        (d00, d01, d02), (d10, d11, d12), (d20, d21, d22) = Rd
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
-        e00, e11, e22 = (
-            d00 * r00 + d01 * r01 + d02 * r02,
-            d10 * r10 + d11 * r11 + d12 * r12,
-            d20 * r20 + d21 * r21 + d22 * r22,
-        )
-        e01, e02 = d00 * r10 + d01 * r11 + d02 * r12, d00 * r20 + d01 * r21 + d02 * r22
-        e10, e12 = d10 * r00 + d11 * r01 + d12 * r02, d10 * r20 + d11 * r21 + d12 * r22
-        e20, e21 = d20 * r00 + d21 * r01 + d22 * r02, d20 * r10 + d21 * r11 + d22 * r12
+        # E = R_d Rᵀ: row i, R_d's row i dotted with each row of R
+        (e00, e01, e02), (e10, e11, e12), (e20, e21, e22) = [_dot_rows(row, R) for row in Rd]
         vee = (e21 - e12, e02 - e20, e10 - e01)
         cos_angle = 0.5 * (e00 + e11 + e22 - 1.0)
         angle = math.atan2(0.5 * math.sqrt(vee[0] ** 2 + vee[1] ** 2 + vee[2] ** 2), cos_angle)
@@ -254,3 +224,11 @@ class PoseCommandTracker:
         if info > 0:
             raise np.linalg.LinAlgError(f"the leg Jacobian is singular at the pose {p}, rotation {R}")
         return forces + np.array(along)
+
+
+def _dot_rows(x: Sequence[float], rows: Sequence[Sequence[float]]) -> tuple[float, float, float]:
+    """``(x · rows[0], x · rows[1], x · rows[2])`` of three-vectors on Python floats (each dot
+    product summed left to right, as the array arithmetic it replaces)."""
+    x0, x1, x2 = x
+    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = rows
+    return x0 * a0 + x1 * a1 + x2 * a2, x0 * b0 + x1 * b1 + x2 * b2, x0 * c0 + x1 * c1 + x2 * c2
