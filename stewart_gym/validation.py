@@ -48,6 +48,13 @@ def contains_nan(values: Sequence[float]) -> bool:
     return total != total and any(value != value for value in values)
 
 
+def all_finite(values: Sequence[float]) -> bool:
+    """Whether every one of ``values`` (Python floats, every control step) is finite, as
+    ``np.isfinite(values).all()``: one sum first, finite exactly when every entry is unless
+    finite entries overflow it, and then the exact test."""
+    return math.isfinite(sum(values)) or all(math.isfinite(value) for value in values)
+
+
 def positive(name: str, value: Any) -> float:
     """``value`` as a float; :class:`ConfigurationError` naming ``name`` unless finite and > 0."""
     result = finite(name, value)

@@ -207,3 +207,19 @@ def test_contains_nan_is_numpys_isnan_on_vectors_with_infinities() -> None:
             values[k] = rng.choice([np.nan, np.inf, -np.inf])
         assert contains_nan(values.tolist()) == bool(np.isnan(values).any())
     assert not contains_nan([math.inf, -math.inf, 1.0]) and contains_nan([1.0, math.nan])
+
+
+def test_all_finite_is_numpys_isfinite_on_vectors_with_infinities_and_overflow() -> None:
+    """The per-step finiteness test (the isolator's divergence check) against ``np.isfinite``,
+    NaN and infinities among the entries, and finite entries whose sum overflows."""
+    import numpy as np
+
+    from stewart_gym.validation import all_finite
+
+    rng = np.random.default_rng(1)
+    for _ in range(5000):
+        values = rng.uniform(-2.0, 2.0, 9)
+        for k in rng.integers(0, 9, rng.integers(0, 3)):
+            values[k] = rng.choice([np.nan, np.inf, -np.inf, 1e308])
+        assert all_finite(values.tolist()) == bool(np.isfinite(values).all())
+    assert all_finite([1e308, 1e308]) and not all_finite([1.0, math.inf])

@@ -100,3 +100,23 @@ def pytest_approx(value: float):
     import pytest
 
     return pytest.approx(value, rel=1e-9)
+
+
+def test_the_loop_closure_gaps_on_floats_match_the_array_arithmetic_of_the_joints() -> None:
+    """The per-step gap (Python floats) against the same gap on arrays, from PyBullet's link
+    frames and the payload's pose as read: equal to rounding of the metre-scale coordinates,
+    micrometre-scale gaps in a shaking run, and the largest one is the one the env reports."""
+    env = gym.make("stewart_gym/StewartVibration-v0", scenario="disturbance")
+    env.reset(seed=4)
+    policy = baselines.make("iff", env)
+    sim = env.unwrapped.sim
+    obs = env.reset(seed=4)[0]
+    for _ in range(150):
+        obs, _, terminated, _, info = env.step(policy.predict(obs, deterministic=True)[0])
+        assert not terminated
+        ends = np.array([link[4] for link in sim._link_states(sim._legs, sim._slides)])
+        joints = sim._payload_position + sim._joint_arms @ sim._payload_rotation.T
+        expected = np.linalg.norm(ends - joints, axis=1)
+        np.testing.assert_allclose(sim.loop_closure_gaps(), expected, rtol=0, atol=1e-15)
+        assert info["loop_closure_gap"] == sim.loop_closure_gaps().max()
+        assert 0.0 < info["loop_closure_gap"] < 1e-4

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any, ClassVar
 
-import numpy as np
 from gymnasium.utils import EzPickle
 
 from stewart_gym.envs.card import EnvCard
@@ -27,6 +26,7 @@ from stewart_gym.tasks.isolation import (
 )
 from stewart_gym.tasks.isolation_learning import isolation_learning
 from stewart_gym.tasks.learning import LearningDeclaration
+from stewart_gym.validation import contains_nan
 
 #: the largest gap of a payload joint before the episode ends (``"loop_closure"``), m
 LOOP_CLOSURE_LIMIT = 1e-3
@@ -242,7 +242,9 @@ class StewartVibrationEnv(IsolationEnv[IsolatorModel, IsolatorSim], EzPickle):
         return IsolationState(self.sim.state, draw, self.sim.loop_closure_gap())
 
     def _mechanism_limit(self, state: IsolationState) -> str | None:
-        if np.maximum.reduce(np.abs(state.sensors.leg_deformations)) > self.leg_stroke:
+        deformations = state.sensors.leg_deformations.tolist()
+        # on floats, as np.maximum.reduce(np.abs(.)): a NaN among them sets no limit
+        if not contains_nan(deformations) and max(abs(d) for d in deformations) > self.leg_stroke:
             return "stroke_limit"
         if state.loop_closure_gap > LOOP_CLOSURE_LIMIT:
             return "loop_closure"

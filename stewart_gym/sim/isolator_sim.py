@@ -29,9 +29,11 @@ import numpy as np
 
 from stewart_gym.models.isolator import IsolatorModel
 from stewart_gym.models.rotations import FloatArray, matrix_to_quaternion, matrix_to_rpy, wxyz_to_xyzw
+from stewart_gym.records import frozen_record
 from stewart_gym.sim.bullet_sim import BulletSim, readonly
 from stewart_gym.sim.quiet import pybullet
 from stewart_gym.sim.urdf_builder import leg_home_frames
+from stewart_gym.validation import contains_nan
 
 _BASE_PD = (4.0e5, 2.0e3)  # N/m and N s/m per 1000 kg: about 3 Hz, well under the isolator modes
 _BLOCK = 1000  # physics steps of prescribed base motion evaluated at once
@@ -221,6 +223,7 @@ class IsolatorSim(BulletSim):
         self._kp, self._kd = (g * mass / 1000.0 for g in _BASE_PD)
         self._preload_list = self._preload.tolist()
         self._joint_arms = model.geometry.platform_points - model.com_offset
+        self._joint_arm_rows = self._joint_arms.tolist()
         self._rest_list = self._rest.tolist()
         self._wrench = np.zeros(6)
         self._wrench_on = False
@@ -375,9 +378,11 @@ class IsolatorSim(BulletSim):
         base_position = self._base_pose(self._legs)[0]
         base_velocity = self._base_velocity(self._legs)[0]
         rotation = self._quaternion_matrix(orientation)
-        read = readonly(
-            np.array((*velocity, *angular_velocity, *base_velocity, *position, *base_position, *rotation))
-        )
+        floats = (*velocity, *angular_velocity, *base_velocity, *position, *base_position, *rotation)
+        #: what was read as Python floats: the payload's position at 9:12, its rotation by rows at
+        #: 15:24 (the per-step loop-closure gap's arithmetic)
+        self._body_floats = floats
+        read = readonly(np.array(floats))
         self._velocities = read[0:9]  # payload linear, payload angular, base linear
         self._payload_velocity = read[0:3]
         self._payload_angular_velocity = read[3:6]
@@ -394,7 +399,8 @@ class IsolatorSim(BulletSim):
 
     def _publish(self) -> None:
         accelerations = self._accelerations
-        self.state = IsolatorState(
+        self.state = frozen_record(
+            IsolatorState,
             time=self._t,
             leg_forces=readonly(self._forces),
             leg_deformations=readonly(self._lengths - self._rest),
@@ -415,17 +421,31 @@ class IsolatorSim(BulletSim):
 
     def loop_closure_gaps(self) -> FloatArray:
         """Distance between each upper leg's end and its payload joint, m."""
-        return np.sqrt(self._squared_gaps())
+        return np.sqrt(np.array(self._squared_gaps()))
 
     def loop_closure_gap(self) -> float:
         """The largest of :meth:`loop_closure_gaps` (NaN if one is), m."""
-        return math.sqrt(np.maximum.reduce(self._squared_gaps()))
+        squared = self._squared_gaps()
+        return math.nan if contains_nan(squared) else math.sqrt(max(squared))
 
-    def _squared_gaps(self) -> FloatArray:
+    def _squared_gaps(self) -> list[float]:
+        """The squared gaps on Python floats, leg by leg, from the upper legs' ends as PyBullet
+        places them and the payload's pose as read (asked every control step: numpy's per-call
+        overhead on (6, 3) arrays was most of their cost)."""
         self.check_open()
-        ends = np.array([s[4] for s in self._link_states(self._legs, self._slides)])
-        gaps = ends - (self._payload_position + self._joint_arms @ self._payload_rotation.T)
-        return np.einsum("ij,ij->i", gaps, gaps)
+        values = self._body_floats
+        px, py, pz = values[9:12]
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = values[15:24]
+        squared = []
+        for link, (jx, jy, jz) in zip(
+            self._link_states(self._legs, self._slides), self._joint_arm_rows, strict=True
+        ):
+            ex, ey, ez = link[4]  # the link frame's world position: the upper leg's end
+            dx = ex - (px + (r00 * jx + r01 * jy + r02 * jz))
+            dy = ey - (py + (r10 * jx + r11 * jy + r12 * jz))
+            dz = ez - (pz + (r20 * jx + r21 * jy + r22 * jz))
+            squared.append(dx * dx + dy * dy + dz * dz)
+        return squared
 
     # ----------------------------------------------------------------- snapshots, rendering
     def render_rgb(self, width: int = 320, height: int = 240) -> np.ndarray:

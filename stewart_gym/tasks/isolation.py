@@ -24,7 +24,7 @@ from stewart_gym.tasks.distributions import isolation_options
 from stewart_gym.tasks.excitation import AXIS_NAMES, EXCITATION_NAMES, BaseExcitation, make_excitation
 from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.tasks.task import Task
-from stewart_gym.validation import ConfigurationError, one_of, positive
+from stewart_gym.validation import ConfigurationError, all_finite, one_of, positive
 
 #: The reward terms of an isolation env, in the order they are summed.
 ISOLATION_REWARD_TERMS: tuple[str, ...] = (
@@ -227,7 +227,7 @@ class IsolationTask(Task[IsolationState]):
     def failure(self, state: IsolationState, observation: np.ndarray) -> str | None:
         """``"divergence"`` when the observation or the loop-closure gap is non-finite or the payload
         is past ``divergence_offset`` from home; else None."""
-        finite = bool(np.isfinite(observation).all()) and math.isfinite(state.loop_closure_gap)
+        finite = all_finite(observation.tolist()) and math.isfinite(state.loop_closure_gap)
         offset = state.sensors.payload_offset
         if not finite or float(offset @ offset) > self.divergence_offset**2:
             return "divergence"
