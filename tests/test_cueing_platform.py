@@ -36,6 +36,19 @@ def test_prefilter_step_response_is_the_critically_damped_closed_form() -> None:
         CommandPrefilter(0.0, dt)
 
 
+def test_the_prefilters_one_pass_is_desired_then_step() -> None:
+    """The servo's per-step call gives the same desired trajectory and leaves the same state as
+    ``desired`` then ``step``, to the bit, over a random command sequence."""
+    one_pass, two_calls = CommandPrefilter(30.0, 0.02), CommandPrefilter(30.0, 0.02)
+    for prefilter in (one_pass, two_calls):
+        prefilter.reset(np.full(6, 0.1))
+    for command in np.random.default_rng(5).uniform(-1.0, 1.0, (50, 6)).tolist():
+        expected = two_calls.desired(command)
+        two_calls.step(command)
+        assert one_pass.desired_then_step(command) == expected
+        assert one_pass.desired(command) == two_calls.desired(command)
+
+
 def _motion_simulator() -> StewartPlatformModel:
     """The cueing env's platform: 150 kg on the motion-simulator geometry."""
     return StewartPlatformModel(

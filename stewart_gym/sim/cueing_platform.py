@@ -209,8 +209,7 @@ class CueingPlatformSim(UPSPlatformSim):
         pose_floats = [c * s for c, s in zip(normalized, self._scale_floats, strict=True)]
         values = self.state.floats
         p, R, v, w = values[0:3], (values[3:6], values[6:9], values[9:12]), values[12:15], values[15:18]
-        forces = self.tracker.leg_forces_of_floats(p, R, v, w, self.prefilter.desired(pose_floats))
-        self.prefilter.step(pose_floats)
+        forces = self.tracker.leg_forces_of_floats(p, R, v, w, self.prefilter.desired_then_step(pose_floats))
         self.last_normalized, self.last_command = np.array(normalized), np.array(pose_floats)
         self.last_forces = forces
         # minimum(maximum(.)) in place is np.clip's arithmetic without its per-call dispatch
