@@ -15,9 +15,9 @@ six-element vectors numpy's per-call overhead is most of the cost. The tracker r
 simulator's state as floats (:attr:`~stewart_gym.sim.closed_chain.PlatformState.floats`) and
 solves its one 6 x 6 system by LAPACK's ``dgesv`` called directly (``numpy.linalg.solve`` calls
 the same routine behind some microseconds of checks); the 3 x 3 products are written out
-(:func:`_dot_rows`), where comprehensions cost more than their arithmetic. A call takes about 25 µs
-here, against 88 µs for the same law on arrays; ``tests/test_cueing_platform.py`` checks it against the model's
-array arithmetic at random states.
+(:func:`_dot_rows`), where comprehensions cost more than their arithmetic. A call takes about
+25 µs here, against 88 µs for the same law on arrays; ``tests/test_cueing_platform.py`` checks it
+against the model's array arithmetic at random states.
 """
 
 from __future__ import annotations
