@@ -115,7 +115,8 @@ def test_the_loop_closure_gaps_on_floats_match_the_array_arithmetic_of_the_joint
         obs, _, terminated, _, info = env.step(policy.predict(obs, deterministic=True)[0])
         assert not terminated
         ends = np.array([link[4] for link in sim._link_states(sim._legs, sim._slides)])
-        joints = sim._payload_position + sim._joint_arms @ sim._payload_rotation.T
+        arms = sim.model.geometry.platform_points - sim.model.com_offset
+        joints = sim._payload_position + arms @ sim._payload_rotation.T
         expected = np.linalg.norm(ends - joints, axis=1)
         np.testing.assert_allclose(sim.loop_closure_gaps(), expected, rtol=0, atol=1e-15)
         assert info["loop_closure_gap"] == sim.loop_closure_gaps().max()

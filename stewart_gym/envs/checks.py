@@ -13,7 +13,7 @@ from typing import Any, overload
 
 import numpy as np
 
-from stewart_gym.validation import ConfigurationError, non_negative, one_of, positive
+from stewart_gym.validation import ConfigurationError, all_finite, non_negative, one_of, positive
 
 __all__ = [
     "check_mass_error",
@@ -40,7 +40,7 @@ def normalized_action(action: Any, size: int) -> np.ndarray:
     # on Python floats (every step asks, of a few numbers): float32 and integer values are exact
     # in them, as in float64
     values = raw.tolist()
-    if not all(math.isfinite(value) for value in values):
+    if not all_finite(values):
         raise ValueError(f"action must be finite, got {raw.astype(np.float64)}")
     # a comparison per value, where min(max(.)) makes two builtin calls (finite values: the same)
     clipped = [v if -1.0 <= v <= 1.0 else (1.0 if v > 1.0 else -1.0) for v in values]

@@ -156,8 +156,7 @@ class ClosedChainPlatformSim(BulletSim):
                 b.tolist(),
             )
         self._platform_points = np.array(model.geometry.platform_points)
-        self._wrench = np.zeros(6)
-        self._loaded = False  # whether the wrench is not zero (asked every control step)
+        self._hold_wrench(np.zeros(6))
         self._efforts = np.zeros(6)
         self.set_mass_properties(
             model.platform_mass if platform_mass is None else platform_mass,
@@ -212,8 +211,7 @@ class ClosedChainPlatformSim(BulletSim):
             self._platform, position.tolist(), wxyz_to_xyzw(matrix_to_quaternion(rotation))
         )
         c.resetBaseVelocity(self._platform, v.tolist(), w.tolist())
-        self._wrench = np.zeros(6)
-        self._loaded = False
+        self._hold_wrench(np.zeros(6))
         self.actuator.place(joints[:, self._drive_column].copy())
         self.actuator.reset()
         self._efforts = np.zeros(6)
@@ -228,8 +226,11 @@ class ClosedChainPlatformSim(BulletSim):
     def set_external_wrench(self, force: FloatArray, torque: FloatArray) -> None:
         """Force (N) and torque (N m), world axes, at the platform's centre of mass, applied every
         physics step until changed."""
-        self._wrench = np.concatenate((np.asarray(force, float), np.asarray(torque, float)))
-        self._loaded = bool(self._wrench.any())
+        self._hold_wrench(np.concatenate((np.asarray(force, float), np.asarray(torque, float))))
+
+    def _hold_wrench(self, wrench: FloatArray) -> None:
+        self._wrench = wrench
+        self._loaded = bool(wrench.any())  # asked every control step, so kept, not recomputed
 
     def _apply_wrench(self, force: list[float], torque: list[float]) -> None:
         """Apply the external wrench for the coming physics step (PyBullet clears it after each)."""
@@ -331,8 +332,7 @@ class ClosedChainPlatformSim(BulletSim):
         """Return to a snapshot taken by :meth:`save_state`."""
         self.client.restoreState(stateId=snapshot.bullet_state)
         self.actuator.set_state(snapshot.actuator_state)
-        self._wrench = snapshot.external_wrench.copy()
-        self._loaded = bool(self._wrench.any())
+        self._hold_wrench(snapshot.external_wrench.copy())
         self._efforts = snapshot.efforts.copy()
         self._read_state()
 

@@ -222,8 +222,8 @@ class IsolatorSim(BulletSim):
         mass = model.base_mass
         self._kp, self._kd = (g * mass / 1000.0 for g in _BASE_PD)
         self._preload_list = self._preload.tolist()
-        self._joint_arms = model.geometry.platform_points - model.com_offset
-        self._joint_arm_rows = self._joint_arms.tolist()
+        #: each payload joint from the payload's centre of mass, payload axes (the gaps' arms)
+        self._joint_arm_rows = (model.geometry.platform_points - model.com_offset).tolist()
         self._rest_list = self._rest.tolist()
         self._wrench = np.zeros(6)
         self._wrench_on = False

@@ -71,23 +71,22 @@ class CommandPrefilter:
         self._rate = [p * a10 + v * a11 + c * b1 for p, v, c in zip(pose, rate, command, strict=True)]
 
     def desired_then_step(self, command: Sequence[float]) -> tuple[list[float], list[float], list[float]]:
-        """:meth:`desired` for ``command`` held, then :meth:`step` with it, in one pass (the
-        servo's use, every control step): the same values."""
-        (a00, a01), (a10, a11) = self._ad
-        b0, b1 = self._bd
-        (k0, k1), b = self._a1, self._b1
-        pose, rate = self._pose, self._rate  # step makes new lists: these are not written again
-        accelerations = [p * k0 + v * k1 + b * c for p, v, c in zip(pose, rate, command, strict=True)]
-        self._pose = [p * a00 + v * a01 + c * b0 for p, v, c in zip(pose, rate, command, strict=True)]
-        self._rate = [p * a10 + v * a11 + c * b1 for p, v, c in zip(pose, rate, command, strict=True)]
-        return pose, rate, accelerations
+        """:meth:`desired` for ``command`` held, then :meth:`step` with it (the servo's use, every
+        control step): the same values, without :meth:`desired`'s copies of the state lists,
+        which :meth:`step` replaces rather than writes."""
+        desired = self._pose, self._rate, self._accelerations(command)
+        self.step(command)
+        return desired
 
     def desired(self, command: Sequence[float]) -> tuple[list[float], list[float], list[float]]:
         """Desired pose coordinates, their rates and accelerations now (six floats each), for
         ``command`` held."""
+        return list(self._pose), list(self._rate), self._accelerations(command)
+
+    def _accelerations(self, command: Sequence[float]) -> list[float]:
         (k0, k1), b = self._a1, self._b1
         moves = zip(self._pose, self._rate, command, strict=True)
-        return list(self._pose), list(self._rate), [p * k0 + v * k1 + b * c for p, v, c in moves]
+        return [p * k0 + v * k1 + b * c for p, v, c in moves]
 
 
 class PoseCommandTracker:

@@ -29,7 +29,7 @@ from stewart_gym.tasks.distributions import cueing_options
 from stewart_gym.tasks.maneuvers import MANEUVERS, Maneuver
 from stewart_gym.tasks.rewards import ALIVE_BONUS, two_kernel
 from stewart_gym.tasks.task import Task
-from stewart_gym.validation import ConfigurationError, one_of
+from stewart_gym.validation import ConfigurationError, all_finite, one_of
 
 #: the reward terms, in the order they are summed
 CUEING_REWARD_TERMS: tuple[str, ...] = (
@@ -310,9 +310,7 @@ class MotionCueingTask(Task[CueingState]):
         np.concatenate([blocks[name] for name in layout], out=obs)
 
     def failure(self, state: CueingState, observation: np.ndarray) -> str | None:
-        # a sum is non-finite exactly when an entry is (a running platform's values are far below
-        # the 1e306 at which a sum of finite ones could overflow), and is cheaper than isfinite
-        if not math.isfinite(sum(observation.tolist()) + sum(state.perceived.tolist())):
+        if not all_finite(observation.tolist() + state.perceived.tolist()):
             return "divergence"
         return None
 
